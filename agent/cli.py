@@ -1,0 +1,354 @@
+"""The ``teachbot`` command line (also ``python -m agent``).
+
+Exit status: 0 on success, 2 on bad input with one line on stderr (never a traceback),
+130 when interrupted. Commands print JSON (one object per line) where DESIGN.md says so.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sqlite3
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any, NoReturn
+
+import numpy as np
+
+from agent.config import ConfigError, TeachbotConfig, default_cache_dir, load_config
+
+__all__ = ["main"]
+
+
+class UsageError(ValueError):
+    """Bad command-line input."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports a usage error as one line and exit status 2."""
+
+    def error(self, message: str) -> NoReturn:
+        raise UsageError(f"{self.prog}: {message}")
+
+
+def _print_json(obj: Any) -> None:
+    sys.stdout.write(json.dumps(obj, ensure_ascii=False) + "\n")
+
+
+# -- eval -----------------------------------------------------------------------------------
+
+
+def _parse_cap(text: str) -> int | None:
+    if text.lower() == "none":
+        return None
+    if not text.isdigit() or int(text) < 1:
+        raise argparse.ArgumentTypeError(f"cap must be a positive integer or none, got {text!r}")
+    return int(text)
+
+
+def _parse_fractions(text: str) -> tuple[float, ...]:
+    try:
+        values = tuple(float(part) for part in text.split(",") if part.strip())
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"fractions must be numbers, got {text!r}") from None
+    if not values or any(not 0.0 < v <= 1.0 for v in values):
+        raise argparse.ArgumentTypeError("fractions must be in (0, 1]")
+    return values
+
+
+def _cmd_eval(args: argparse.Namespace, config: TeachbotConfig) -> int:
+    from agent.evaluate import EvalSettings, evaluate, format_table
+    from memory.dataset import load_manifest
+    from memory.evaluation import DEFAULT_FRACTIONS, plot_report
+    from memory.learners import LEARNERS
+
+    methods = (
+        tuple(m.strip() for m in args.methods.split(",") if m.strip())
+        if args.methods
+        else tuple(LEARNERS)
+    )
+    settings = EvalSettings(
+        descriptor=args.descriptor,
+        methods=methods,
+        patches=args.patches,
+        cap=args.cap,
+        n=args.n,
+        k=args.k,
+        distance=args.distance,
+        seed=args.seed,
+        fractions=args.fractions or DEFAULT_FRACTIONS,
+    )
+    dataset = load_manifest(args.dataset)
+    cache = (
+        None
+        if args.no_cache or not config.descriptor.cache
+        else (default_cache_dir() / "descriptors.sqlite")
+    )
+    report = evaluate(dataset, settings, cache, progress=not args.no_progress)
+    print(format_table(report))
+    if args.json:
+        if args.json == "-":
+            _print_json(report)
+        else:
+            Path(args.json).write_text(json.dumps(report, indent=1) + "\n", encoding="utf-8")
+    if args.plot:
+        plot_report(report, args.plot)
+    return 0
+
+
+# -- memory ---------------------------------------------------------------------------------
+
+
+def _memory_path(args: argparse.Namespace, config: TeachbotConfig) -> Path:
+    from memory.store import default_memory_path
+
+    if args.memory:
+        return Path(args.memory).expanduser()
+    if config.memory.path:
+        return Path(config.memory.path).expanduser()
+    return default_memory_path()
+
+
+def _open_store(args: argparse.Namespace, config: TeachbotConfig, write: bool) -> Any:
+    from agent.evaluate import auto_distance
+    from memory.store import MemoryStore
+
+    path = _memory_path(args, config)
+    if not write:
+        return MemoryStore.open(path, read_only=True)
+    if path.exists():
+        return MemoryStore.open(path, synchronous=config.memory.synchronous)
+    m = config.memory
+    descriptor = config.descriptor.name
+    params: dict[str, Any] = {
+        "distance": auto_distance(descriptor) if m.distance == "auto" else m.distance,
+        "unknown_threshold": m.unknown_threshold,
+    }
+    if m.learner.startswith("incremental"):
+        params.update(cap=m.cap, n=m.n, k=m.k)
+    elif m.learner == "offline-knn":
+        params.update(k=m.k)
+    elif m.learner in ("offline-svm", "slda"):
+        params = {}
+    return MemoryStore.open(
+        path, learner=m.learner, params=params, descriptor=descriptor, synchronous=m.synchronous
+    )
+
+
+def _describe_views(
+    store: Any,
+    config: TeachbotConfig,
+    images: Sequence[str],
+    box: tuple[int, int, int, int] | None,
+    mask: str | None,
+) -> np.ndarray:
+    from perception.descriptors import DescriptorCache, make_descriptor
+    from perception.images import crop_view, load_image, load_mask
+
+    descriptor = make_descriptor(store.descriptor or config.descriptor.name)
+    descriptor.setup()
+    patches, masks = [], []
+    for path in images:
+        image = load_image(path)
+        view_mask = load_mask(mask, image.shape[:2]) if mask else None
+        if box is not None or view_mask is not None:
+            image, view_mask = crop_view(image, box, view_mask)
+        patches.append(image)
+        masks.append(view_mask)
+    if not config.descriptor.cache:
+        return descriptor.describe_batch(patches, masks)
+    with DescriptorCache(default_cache_dir() / "descriptors.sqlite") as cache:
+        return cache.describe_batch(descriptor, patches, masks)
+
+
+def _parse_box(text: str | None) -> tuple[int, int, int, int] | None:
+    if text is None:
+        return None
+    try:
+        x, y, w, h = (int(v) for v in text.split(","))
+    except ValueError:
+        raise UsageError(f"--box must be x,y,w,h in pixels, got {text!r}") from None
+    return x, y, w, h
+
+
+def _summarise_state(state: dict[str, np.ndarray]) -> dict[str, Any]:
+    summary: dict[str, Any] = {}
+    for key, value in state.items():
+        if value.ndim == 0:
+            summary[key] = value.item()
+        elif value.ndim == 1 and value.size <= 64 and value.dtype.kind in "iu":
+            summary[key] = value.tolist()
+        else:
+            summary[key] = {"shape": list(value.shape)}
+    return summary
+
+
+def _cmd_memory(args: argparse.Namespace, config: TeachbotConfig) -> int:
+    action = args.action
+    write = action in ("forget", "relabel", "import", "learn")
+    store = _open_store(args, config, write)
+    try:
+        if action == "list":
+            for label, size in store.stats().per_label.items():
+                _print_json({"label": label, "vectors": size})
+        elif action == "show":
+            if args.label is None:
+                stats = store.stats()
+                _print_json(
+                    {
+                        "path": str(store.path),
+                        "learner": store.learner_name,
+                        "params": store.learner.params(),
+                        "descriptor": store.descriptor,
+                        "dim": store.dim,
+                        "labels": stats.n_labels,
+                        "stored_vectors": stats.stored_vectors,
+                        "updates": stats.n_updates,
+                        "integrity": store.integrity_check(),
+                    }
+                )
+            else:
+                from memory.base import LabelError, check_label
+
+                label = check_label(args.label)
+                if label not in store.labels():
+                    raise LabelError(f"unknown label {label!r}")
+                _print_json(
+                    {
+                        "label": label,
+                        "vectors": store.stats().per_label[label],
+                        "state": _summarise_state(store.learner.label_state(label)),
+                        "events": [
+                            {"seq": e.seq, "time": e.time, "op": e.op, **e.detail}
+                            for e in store.events(label=label, limit=20)
+                        ],
+                    }
+                )
+        elif action == "forget":
+            for label in args.labels:
+                seq = store.forget(label)
+                _print_json({"forgot": label, "seq": seq})
+        elif action == "relabel":
+            seq = store.relabel(args.old, args.new)
+            _print_json({"relabelled": args.old, "as": args.new, "seq": seq})
+        elif action == "export":
+            store.export(args.file)
+            _print_json({"exported": str(args.file), "labels": len(store.labels())})
+        elif action == "import":
+            labels = store.import_(args.file, replace=args.replace)
+            _print_json({"imported": str(args.file), "labels": labels, "replace": args.replace})
+        elif action == "learn":
+            vectors = _describe_views(store, config, args.images, _parse_box(args.box), args.mask)
+            for path, vector in zip(args.images, vectors, strict=True):
+                seq = store.learn_one(vector, args.label)
+                _print_json(
+                    {
+                        "image": path,
+                        "label": args.label,
+                        "seq": seq,
+                        "vectors": store.stats().per_label[args.label.strip()],
+                    }
+                )
+        elif action == "recognize":
+            vectors = _describe_views(store, config, args.images, _parse_box(args.box), args.mask)
+            for path, vector in zip(args.images, vectors, strict=True):
+                rec = store.recognize(vector)
+                _print_json(
+                    {
+                        "image": path,
+                        "label": None if rec.unknown else rec.label,
+                        "best": rec.label,
+                        "confidence": round(rec.confidence, 4),
+                        "distance": None
+                        if not np.isfinite(rec.distance)
+                        else round(rec.distance, 6),
+                        "unknown": rec.unknown,
+                        "threshold": rec.threshold,
+                    }
+                )
+    finally:
+        store.close()
+    return 0
+
+
+# -- the parser -----------------------------------------------------------------------------
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from agent.evaluate import PATCHES
+    from memory.distances import DISTANCES
+    from memory.learners import LEARNERS
+
+    parser = _Parser(prog="teachbot", description=__doc__.splitlines()[0] if __doc__ else None)
+    parser.add_argument("--config", help="YAML configuration file")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    ev = sub.add_parser("eval", help="the paper's protocol on a manifest dataset")
+    ev.add_argument("--dataset", required=True, help="folder with manifest.csv")
+    ev.add_argument("--descriptor", default="hcrgb", choices=("hcrgb", "hsv", "cnn", "fused"))
+    ev.add_argument("--methods", help=f"comma-separated, from: {','.join(LEARNERS)} (default all)")
+    ev.add_argument("--patches", default="manual", choices=PATCHES)
+    ev.add_argument("--cap", type=_parse_cap, default=20, help="clusters per class, or none")
+    ev.add_argument("--n", type=int, default=3, help="merges before each replacement")
+    ev.add_argument("--k", type=int, default=3, help="voting neighbours")
+    ev.add_argument("--distance", default="auto", choices=("auto", *DISTANCES))
+    ev.add_argument("--seed", type=int, default=0)
+    ev.add_argument("--fractions", type=_parse_fractions, help="e.g. 0.5,1.0 (default every 0.1)")
+    ev.add_argument("--json", help="write the report here (- for stdout)")
+    ev.add_argument("--plot", help="write a PNG of accuracy against stream fraction")
+    ev.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    ev.add_argument("--no-cache", action="store_true", help="do not use the descriptor cache")
+    ev.set_defaults(handler=_cmd_eval)
+
+    mem = sub.add_parser("memory", help="the persistent object memory")
+    mem.add_argument("--memory", help="the memory file (default from the config)")
+    mem_sub = mem.add_subparsers(dest="action", required=True, parser_class=_Parser)
+    mem_sub.add_parser("list", help="one JSON line per known object")
+    show = mem_sub.add_parser("show", help="the memory, or one object in detail")
+    show.add_argument("label", nargs="?")
+    forget = mem_sub.add_parser("forget", help="forget objects")
+    forget.add_argument("labels", nargs="+")
+    relabel = mem_sub.add_parser("relabel", help="rename an object (joins a known one)")
+    relabel.add_argument("old")
+    relabel.add_argument("new")
+    export = mem_sub.add_parser("export", help="write a portable file")
+    export.add_argument("file")
+    imp = mem_sub.add_parser("import", help="add the objects of a portable file")
+    imp.add_argument("file")
+    imp.add_argument("--replace", action="store_true", help="empty this memory first")
+    for name, text in (
+        ("learn", "learn views of one object"),
+        ("recognize", "what is this? for each image"),
+    ):
+        p = mem_sub.add_parser(name, help=text)
+        p.add_argument("images", nargs="+")
+        if name == "learn":
+            p.add_argument("--label", required=True)
+        p.add_argument("--box", help="crop x,y,w,h before describing")
+        p.add_argument("--mask", help="object mask image")
+    mem.set_defaults(handler=_cmd_memory)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    from memory.base import MemoryInputError
+    from memory.dataset import DatasetError
+
+    try:
+        args = build_parser().parse_args(argv)
+        config = load_config(args.config)
+        return int(args.handler(args, config))
+    except KeyboardInterrupt:
+        sys.stderr.write("teachbot: interrupted\n")
+        return 130
+    except (UsageError, ConfigError, MemoryInputError, DatasetError) as exc:
+        return _fail(str(exc))
+    except (ValueError, OSError, RuntimeError, sqlite3.Error) as exc:
+        return _fail(f"{type(exc).__name__}: {exc}" if not str(exc) else str(exc))
+
+
+def _fail(message: str) -> int:
+    line = " ".join(message.split()) or "error"
+    sys.stderr.write(f"teachbot: error: {line}\n")
+    return 2

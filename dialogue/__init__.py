@@ -1,0 +1,1 @@
+"""Dialogue: utterance understanding, the dialogue state machine and multimodal fusion (issue 3)."""

@@ -1,0 +1,181 @@
+"""Distances between descriptors, and a growable table of vectors searched by k-NN.
+
+Euclidean, cosine and Hellinger are euclidean distances after a fixed map (identity, L2
+normalisation, element-wise square root), so the table stores mapped vectors and one
+matrix-vector product ranks them all. Chi-square has no such map and is computed directly.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+__all__ = ["DISTANCES", "VectorTable", "check_distance", "embed", "pair_distances", "to_distance"]
+
+DISTANCES = ("euclidean", "cosine", "hellinger", "chi2")
+
+_EPS = 1e-12
+
+
+def check_distance(name: str) -> str:
+    if name not in DISTANCES:
+        raise ValueError(f"unknown distance {name!r}; choose one of {', '.join(DISTANCES)}")
+    return name
+
+
+def embed(x: np.ndarray, distance: str) -> np.ndarray:
+    """Map vectors (1-D or rows of a 2-D array) so that euclidean distance ranks them."""
+    x = np.asarray(x, dtype=np.float64)
+    if distance == "cosine":
+        norm = np.linalg.norm(x, axis=-1, keepdims=True)
+        return x / np.maximum(norm, _EPS)
+    if distance == "hellinger":
+        # For L1-normalised histograms, ||sqrt(p) - sqrt(q)|| / sqrt(2) is the Hellinger distance.
+        total = np.maximum(np.abs(x).sum(axis=-1, keepdims=True), _EPS)
+        return np.sqrt(np.clip(x, 0.0, None) / total) / math.sqrt(2.0)
+    return x
+
+
+def to_distance(squared_embedded: np.ndarray | float, distance: str) -> np.ndarray:
+    """Squared euclidean distance between embedded vectors -> the named distance."""
+    sq = np.maximum(np.asarray(squared_embedded, dtype=np.float64), 0.0)
+    if distance == "cosine":
+        return sq / 2.0  # 1 - cos for unit vectors
+    return np.sqrt(sq)
+
+
+def _chi2(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Symmetric chi-square: 0.5 * sum (a-b)^2 / (a+b), rows of a against one b (or pairwise)."""
+    num = (a - b) ** 2
+    den = np.clip(a, 0.0, None) + np.clip(b, 0.0, None) + _EPS
+    return 0.5 * np.sum(num / den, axis=-1)
+
+
+def pair_distances(points: np.ndarray, distance: str) -> np.ndarray:
+    """All pairwise distances between the rows of ``points`` (raw descriptors), n x n."""
+    if distance == "chi2":
+        return _chi2(points[:, None, :], points[None, :, :])
+    e = embed(points, distance)
+    sq = np.sum((e[:, None, :] - e[None, :, :]) ** 2, axis=-1)
+    return to_distance(sq, distance)
+
+
+class VectorTable:
+    """Rows of vectors with an owner id each; rows can be added, replaced and removed.
+
+    Storage is one contiguous float32 block that doubles when full; a removed row is
+    recycled, and its squared norm is set to +inf so that searches skip it for free.
+    """
+
+    def __init__(self, distance: str, dim: int | None = None) -> None:
+        self.distance = check_distance(distance)
+        self._dim = dim
+        self._emb = np.zeros((0, 0), dtype=np.float32)
+        self._raw: np.ndarray | None = None  # chi2 needs the raw vectors
+        self._sqnorm = np.zeros(0, dtype=np.float64)
+        self._owner = np.zeros(0, dtype=np.int64)
+        self._free: list[int] = []
+        self._size = 0  # rows ever used (high-water mark)
+        self.count = 0
+
+    def _ensure(self, dim: int) -> None:
+        if self._emb.shape[1] == 0:
+            self._dim = dim
+            self._emb = np.zeros((16, dim), dtype=np.float32)
+            self._sqnorm = np.full(16, np.inf)
+            self._owner = np.full(16, -1, dtype=np.int64)
+            if self.distance == "chi2":
+                self._raw = np.zeros((16, dim), dtype=np.float32)
+        if self._size == self._emb.shape[0] and not self._free:
+            grow = self._emb.shape[0]
+            self._emb = np.vstack([self._emb, np.zeros((grow, dim), dtype=np.float32)])
+            self._sqnorm = np.concatenate([self._sqnorm, np.full(grow, np.inf)])
+            self._owner = np.concatenate([self._owner, np.full(grow, -1, dtype=np.int64)])
+            if self._raw is not None:
+                self._raw = np.vstack([self._raw, np.zeros((grow, dim), dtype=np.float32)])
+
+    def add(self, vector: np.ndarray, owner: int) -> int:
+        self._ensure(vector.size)
+        if self._free:
+            row = self._free.pop()
+        else:
+            row = self._size
+            self._size += 1
+        self.set(row, vector)
+        self._owner[row] = owner
+        self.count += 1
+        return row
+
+    def set(self, row: int, vector: np.ndarray) -> None:
+        e = embed(vector, self.distance).astype(np.float32)
+        self._emb[row] = e
+        self._sqnorm[row] = float(np.dot(e.astype(np.float64), e.astype(np.float64)))
+        if self._raw is not None:
+            self._raw[row] = vector
+
+    def remove(self, row: int) -> None:
+        self._sqnorm[row] = np.inf
+        self._owner[row] = -1
+        self._free.append(row)
+        self.count -= 1
+
+    def set_owner(self, row: int, owner: int) -> None:
+        self._owner[row] = owner
+
+    def search(self, x: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The k nearest rows to ``x``: (rows, owners, distances), nearest first.
+
+        Ties in distance go to the lower row number, so results do not depend on the
+        order numpy's partial sort happens to return.
+        """
+        if self.count == 0:
+            empty = np.zeros(0, dtype=np.int64)
+            return empty, empty, np.zeros(0)
+        k = min(k, self.count)
+        if self.distance == "chi2":
+            if self._raw is None:
+                raise RuntimeError("chi2 table without raw vectors")
+            dist = _chi2(self._raw[: self._size].astype(np.float64), x)
+            dist[self._owner[: self._size] < 0] = np.inf
+            score = dist
+        else:
+            e = embed(x, self.distance).astype(np.float32)
+            dots = self._emb[: self._size] @ e
+            score = self._sqnorm[: self._size] - 2.0 * dots.astype(np.float64)
+            score += float(np.dot(e, e))
+        if k < score.size:
+            part = np.argpartition(score, k - 1)[:k]
+            # include rows tied with the k-th best so the tie rule below sees them all
+            kth = score[part].max()
+            part = np.flatnonzero(score <= kth)
+        else:
+            part = np.arange(score.size)
+        order = np.lexsort((part, score[part]))[:k]
+        rows = part[order]
+        dist_rows = (
+            score[rows] if self.distance == "chi2" else to_distance(score[rows], self.distance)
+        )
+        return rows, self._owner[rows].copy(), np.asarray(dist_rows, dtype=np.float64)
+
+    def search_many(self, xs: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """Batched k-NN for evaluation: (owners, distances), each n x k (k capped by count)."""
+        k = min(k, self.count)
+        n = len(xs)
+        if k == 0:
+            return np.zeros((n, 0), dtype=np.int64), np.zeros((n, 0))
+        if self.distance == "chi2":
+            out_o = np.zeros((n, k), dtype=np.int64)
+            out_d = np.zeros((n, k))
+            for i, x in enumerate(xs):
+                _, owners, dists = self.search(x, k)
+                out_o[i], out_d[i] = owners, dists
+            return out_o, out_d
+        e = embed(xs, self.distance).astype(np.float32)
+        score = self._sqnorm[None, : self._size] - 2.0 * (e @ self._emb[: self._size].T)
+        score += np.sum(e.astype(np.float64) ** 2, axis=1, keepdims=True)
+        # stable sort: equal distances keep row order, the same tie rule as search()
+        order = np.argsort(score, axis=1, kind="stable")[:, :k]
+        owners = self._owner[order]
+        dists = to_distance(np.take_along_axis(score, order, axis=1), self.distance)
+        return owners, np.asarray(dists)

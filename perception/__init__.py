@@ -1,0 +1,1 @@
+"""Perception: images, descriptors (and later body, hands, interaction type, target patches, speech)."""

@@ -1,0 +1,31 @@
+"""Shared fixtures: where the real data lives, and small synthetic streams."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+SHARED_DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
+
+
+def shared_dataset(name: str) -> Path:
+    """The folder of a real dataset in ../shared/data, or skip the test saying why."""
+    folder = SHARED_DATA / name
+    if not (folder / "manifest.csv").is_file():
+        pytest.skip(f"needs the real dataset {folder} (../shared/data is absent here)")
+    return folder
+
+
+@pytest.fixture
+def blob_stream() -> tuple[np.ndarray, list[str]]:
+    """Views of 8 objects as gaussian blobs in 16-d, interleaved, 40 views per object."""
+    rng = np.random.default_rng(7)
+    centres = rng.normal(scale=3.0, size=(8, 16))
+    xs, ys = [], []
+    for i in range(320):
+        c = i % 8
+        xs.append(np.abs(centres[c] + rng.normal(scale=0.5, size=16)))
+        ys.append(f"object {c}")
+    return np.array(xs), ys

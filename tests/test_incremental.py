@@ -1,0 +1,166 @@
+"""The paper's learner, step by step on tiny examples where every number can be checked."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from memory import IncrementalClusterMemory, OfflineKNN, make_learner
+
+
+def v(value: float) -> np.ndarray:
+    return np.array([float(value)])
+
+
+def clusters(memory: IncrementalClusterMemory, label: str) -> list[tuple[float, int, int, int]]:
+    state = memory.label_state(label)
+    return [
+        (float(c[0]), int(n), int(p), int(q))
+        for c, n, p, q in zip(
+            state["centroids"], state["n_views"], state["positive"], state["negative"], strict=True
+        )
+    ]
+
+
+def test_paper_schedule_merge_vote_then_replace() -> None:
+    memory = IncrementalClusterMemory(cap=3, n=2, k=1, distance="euclidean")
+    for value in (0, 10, 20):
+        memory.learn_one(v(value), "cup")
+    assert clusters(memory, "cup") == [(0, 1, 0, 0), (10, 1, 0, 0), (20, 1, 0, 0)]
+    # update 1 at the cap: furthest pair (0, 20) voted down, closest (10, 11) merged
+    memory.learn_one(v(11), "cup")
+    assert clusters(memory, "cup") == [(0, 1, 0, 1), (10.5, 2, 1, 0), (20, 1, 0, 1)]
+    # update 2: furthest (0, 20) again; closest (0, 1) merged, votes summed
+    memory.learn_one(v(1), "cup")
+    assert clusters(memory, "cup") == [(0.5, 2, 1, 2), (10.5, 2, 1, 0), (20, 1, 0, 2)]
+    # update 3 = n + 1: the worst cluster is replaced; 0.5 and 20 tie on negative votes,
+    # 20 has fewer positive votes, so it goes; the newcomer is the youngest
+    memory.learn_one(v(30), "cup")
+    assert clusters(memory, "cup") == [(0.5, 2, 1, 2), (10.5, 2, 1, 0), (30, 1, 0, 0)]
+    # and the cycle starts again: update 4 merges
+    memory.learn_one(v(29), "cup")
+    assert [c[0] for c in clusters(memory, "cup")] == [0.5, 10.5, 29.5]
+    assert memory.stats().stored_vectors == 3
+
+
+def test_count_weighted_merge() -> None:
+    memory = IncrementalClusterMemory(cap=2, n=5, k=1)
+    memory.learn_one(v(0), "a")
+    memory.learn_one(v(100), "a")
+    memory.learn_one(v(2), "a")  # merge 0 and 2 -> 1 (2 views)
+    memory.learn_one(v(4), "a")  # merge 1 (2 views) and 4 (1 view) -> 2 (3 views)
+    assert clusters(memory, "a")[0][:2] == (2.0, 3)
+
+
+def test_schedules_are_per_label() -> None:
+    memory = IncrementalClusterMemory(cap=2, n=1, k=1)
+    for value in (0, 10):
+        memory.learn_one(v(value), "a")
+        memory.learn_one(v(value + 100), "b")
+    memory.learn_one(v(1), "a")  # a: update 1 -> (0, 10) voted down, (0, 1) merged
+    memory.learn_one(v(50), "a")  # a: update 2 -> replace 10 (same votes, fewer positive)
+    memory.learn_one(v(101), "b")  # b: update 1 -> merge, not replace
+    assert [c[0] for c in clusters(memory, "a")] == [0.5, 50]
+    assert [c[1] for c in clusters(memory, "b")] == [2, 1]
+
+
+def test_mindist_always_merges_the_closest_pair() -> None:
+    memory = make_learner("incremental-mindist", cap=2, k=1)
+    for value in (0, 10, 9, 30):
+        memory.learn_one(v(value), "a")
+    assert isinstance(memory, IncrementalClusterMemory)
+    # (10, 9) merged to 9.5; then 30 joins: closest pair (0, 9.5) is merged
+    assert [round(c[0], 4) for c in clusters(memory, "a")] == [round((0 + 9.5 * 2) / 3, 4), 30]
+
+
+def test_random_replaces_by_seed() -> None:
+    def run(seed: int) -> list[float]:
+        memory = make_learner("incremental-random", cap=3, seed=seed, k=1)
+        for value in range(20):
+            memory.learn_one(v(value), "a")
+        assert isinstance(memory, IncrementalClusterMemory)
+        return [c[0] for c in clusters(memory, "a")]
+
+    assert run(1) == run(1)
+    assert any(run(1) != run(s) for s in range(2, 6))
+    assert run(1)[-1] == 19  # the newest view is always kept
+
+
+def test_uncapped_equals_offline_knn(blob_stream) -> None:
+    xs, ys = blob_stream
+    uncapped = IncrementalClusterMemory(cap=None, distance="cosine")
+    knn = OfflineKNN(distance="cosine")
+    for x, y in zip(xs[:200], ys[:200], strict=True):
+        uncapped.learn_one(x, y)
+        knn.learn_one(x, y)
+    assert uncapped.predict_many(xs[200:]) == knn.predict_many(xs[200:])
+    assert uncapped.stats().stored_vectors == 200
+
+
+def test_majority_vote_and_tie_to_nearest() -> None:
+    memory = IncrementalClusterMemory(cap=None, k=3)
+    for value, label in ((0, "a"), (1, "a"), (2.5, "b"), (10, "c")):
+        memory.learn_one(v(value), label)
+    rec = memory.recognize(v(2.2))  # neighbours b(0.3), a(1.2), a(2.2): a wins 2 to 1
+    assert rec.label == "a" and rec.confidence == pytest.approx(2 / 3)
+    assert [n[0] for n in rec.neighbours] == ["b", "a", "a"]
+    two = IncrementalClusterMemory(cap=None, k=2)
+    for value, label in ((0, "a"), (3, "b")):
+        two.learn_one(v(value), label)
+    assert two.predict_one(v(1)) == "a"  # one vote each: the nearest decides
+    assert two.predict_one(v(2)) == "b"
+
+
+def test_open_set_threshold_is_calibrated(blob_stream) -> None:
+    xs, ys = blob_stream
+    memory = IncrementalClusterMemory(cap=10)
+    assert memory.threshold() is None
+    for x, y in zip(xs[:160], ys[:160], strict=True):
+        memory.learn_one(x, y)
+    threshold = memory.threshold()
+    assert threshold is not None and threshold > 0
+    known = [memory.recognize(x).unknown for x in xs[160:]]
+    assert np.mean(known) < 0.1  # new views of known objects are known
+    far = np.abs(np.random.default_rng(1).normal(scale=3.0, size=(20, 16))) + 20.0
+    assert all(memory.recognize(x).unknown for x in far)  # a new object is not
+
+
+def test_fixed_threshold_wins_over_calibration() -> None:
+    memory = IncrementalClusterMemory(unknown_threshold=0.5, k=1)
+    memory.learn_one(v(0), "a")
+    assert not memory.recognize(v(0.4)).unknown
+    assert memory.recognize(v(0.6)).unknown
+
+
+@pytest.mark.parametrize("distance", ["euclidean", "cosine", "hellinger", "chi2"])
+def test_every_distance_recognises(distance: str, blob_stream) -> None:
+    xs, ys = blob_stream
+    memory = IncrementalClusterMemory(cap=5, distance=distance)
+    for x, y in zip(xs[:240], ys[:240], strict=True):
+        memory.learn_one(x, y)
+    predicted = memory.predict_many(xs[240:])
+    assert np.mean([p == y for p, y in zip(predicted, ys[240:], strict=True)]) > 0.9
+    assert predicted == [memory.predict_one(x) for x in xs[240:]]
+
+
+@pytest.mark.parametrize(
+    "kwargs",
+    [
+        {"cap": 0},
+        {"n": 0},
+        {"k": 0},
+        {"criterion": "best"},
+        {"distance": "manhattan"},
+        {"unknown_quantile": 0.0},
+    ],
+)
+def test_bad_hyper_parameters(kwargs) -> None:
+    with pytest.raises(ValueError):
+        IncrementalClusterMemory(**kwargs)
+
+
+def test_make_learner_rejects_unknown_names_and_params() -> None:
+    with pytest.raises(ValueError, match="unknown learner"):
+        make_learner("deep-magic")
+    with pytest.raises(ValueError, match="bad parameters"):
+        make_learner("ncm", cap=3)
