@@ -78,6 +78,7 @@ def _cmd_eval(args: argparse.Namespace, config: TeachbotConfig) -> int:
         distance=args.distance,
         seed=args.seed,
         fractions=args.fractions or DEFAULT_FRACTIONS,
+        jobs=args.jobs,
     )
     dataset = load_manifest(args.dataset)
     cache = (
@@ -295,6 +296,7 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--distance", default="auto", choices=("auto", *DISTANCES))
     ev.add_argument("--seed", type=int, default=0)
     ev.add_argument("--fractions", type=_parse_fractions, help="e.g. 0.5,1.0 (default every 0.1)")
+    ev.add_argument("--jobs", type=int, default=1, help="folds in parallel processes")
     ev.add_argument("--json", help="write the report here (- for stdout)")
     ev.add_argument("--plot", help="write a PNG of accuracy against stream fraction")
     ev.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")

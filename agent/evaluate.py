@@ -6,6 +6,7 @@ both stay independent of each other.
 
 from __future__ import annotations
 
+import functools
 import sys
 import time
 from collections.abc import Callable, Sequence
@@ -59,6 +60,8 @@ class EvalSettings:
     """Shuffles the stream within each group."""
     fractions: tuple[float, ...] = DEFAULT_FRACTIONS
     """Stream fractions at which accuracy is measured."""
+    jobs: int = 1
+    """Folds run in this many processes (times are then measured under that load)."""
 
 
 def auto_distance(descriptor: str) -> str:
@@ -90,26 +93,35 @@ def method_factories(settings: EvalSettings) -> dict[str, Callable[[], ObjectLea
         if name == "ncm":
             return {"distance": distance}
         if name == "offline-svm":
-            return {"seed": settings.seed}
+            return {"distance": distance, "seed": settings.seed}
         return {}
 
     factories: dict[str, Callable[[], ObjectLearner]] = {}
     for name in settings.methods:
         make_learner(name, **params(name))  # bad parameters fail before any work
-        factories[name] = lambda name=name: make_learner(name, **params(name))  # type: ignore[misc]
+        factories[name] = functools.partial(make_learner, name, **params(name))
     return factories
 
 
-def _view(entry: ManifestEntry, patches: str) -> tuple[np.ndarray, np.ndarray | None]:
-    from perception.images import crop_view, load_image, load_mask
+def _view(entry: ManifestEntry, patches: str) -> tuple[np.ndarray, np.ndarray | None, bool]:
+    """(patch, its mask, whether the manual patch fell back to the whole frame)."""
+    from perception.images import ImageError, crop_view, load_image, load_mask
 
     image = load_image(entry.path)
     if patches == "full":
-        return image, None
-    mask = load_mask(entry.mask, image.shape[:2]) if entry.mask is not None else None
+        return image, None, False
+    try:
+        mask = load_mask(entry.mask, image.shape[:2]) if entry.mask is not None else None
+    except ImageError as exc:
+        if "empty mask" not in str(exc):
+            raise
+        mask = None  # e.g. CORe50's noisy depth masks: some frames have no foreground
+        if entry.box is None:
+            return image, None, True
     if entry.box is None and mask is None:
-        return image, None  # the dataset's images are already object patches (COIL-100)
-    return crop_view(image, entry.box, mask)
+        return image, None, False  # the dataset's images are already patches (COIL-100)
+    patch, patch_mask = crop_view(image, entry.box, mask)
+    return patch, patch_mask, False
 
 
 def dataset_features(
@@ -119,8 +131,9 @@ def dataset_features(
     cache_path: Path | None = None,
     progress: bool = False,
     chunk: int = 64,
-) -> np.ndarray:
-    """One descriptor per manifest entry (rows in manifest order), cached by image content."""
+) -> tuple[np.ndarray, int]:
+    """One descriptor per manifest entry (rows in manifest order), cached by image content,
+    and how many manual patches fell back to the whole frame (an empty mask)."""
     from perception.descriptors import DescriptorCache, make_descriptor
 
     if patches not in PATCHES:
@@ -135,12 +148,14 @@ def dataset_features(
     entries = dataset.entries
     bar = _progress(len(entries), f"{dataset.name} {descriptor_name}", progress)
     rows: list[np.ndarray] = []
+    fallbacks = 0
     cache = DescriptorCache(cache_path) if cache_path is not None else None
     try:
         for start in range(0, len(entries), chunk):
             views = [_view(e, patches) for e in entries[start : start + chunk]]
             images = [v[0] for v in views]
             masks = [v[1] for v in views]
+            fallbacks += sum(v[2] for v in views)
             if cache is not None:
                 rows.append(cache.describe_batch(descriptor, images, masks))
             else:
@@ -150,7 +165,7 @@ def dataset_features(
         if cache is not None:
             cache.close()
         bar(0, close=True)
-    return np.vstack(rows).astype(np.float64)
+    return np.vstack(rows).astype(np.float64), fallbacks
 
 
 def _progress(total: int, label: str, enabled: bool) -> Callable[..., None]:
@@ -180,15 +195,16 @@ def evaluate(
     """The eval JSON of DESIGN.md for one dataset, descriptor and patch choice."""
     factories = method_factories(settings)
     started = time.perf_counter()
+    fallbacks = 0
     if features is None:
-        features = dataset_features(
+        features, fallbacks = dataset_features(
             dataset, settings.descriptor, settings.patches, cache_path, progress
         )
     feature_s = time.perf_counter() - started
     labels = [e.label for e in dataset.entries]
     groups = [e.group for e in dataset.entries]
     n_groups = len(set(groups))
-    step = _progress(n_groups * len(factories), "folds x methods", progress)
+    step = _progress(n_groups, "folds", progress)
     results = run_protocol(
         features,
         labels,
@@ -196,7 +212,8 @@ def evaluate(
         factories,
         settings.fractions,
         settings.seed,
-        on_step=lambda method, group: step(1),
+        on_fold=lambda group: step(1),
+        jobs=settings.jobs,
     )
     step(0, close=True)
     return {
@@ -211,8 +228,10 @@ def evaluate(
         "n": settings.n,
         "k": settings.k,
         "seed": settings.seed,
+        "jobs": settings.jobs,
         "n_views": len(labels),
         "n_labels": len(set(labels)),
+        "patch_fallbacks": fallbacks,
         "feature_seconds": round(feature_s, 2),
         "protocol_seconds": round(time.perf_counter() - started - feature_s, 2),
         "methods": {name: result.as_dict() for name, result in results.items()},

@@ -205,7 +205,7 @@ class ObjectLearner:
 
     def predict_proba_one(self, x: np.ndarray) -> dict[str, float]:
         vector = check_vector(x, self.dim)
-        if not self.labels():
+        if self._is_empty():
             return {}
         return self._proba(vector)
 
@@ -215,7 +215,7 @@ class ObjectLearner:
 
     def recognize(self, x: np.ndarray) -> Recognition:
         vector = check_vector(x, self.dim)
-        if not self.labels():
+        if self._is_empty():
             return Recognition(None, 0.0, math.inf, True, None)
         return self._recognize(vector)
 
@@ -316,6 +316,10 @@ class ObjectLearner:
 
     def _label_sizes(self) -> dict[str, int]:
         raise NotImplementedError
+
+    def _is_empty(self) -> bool:
+        """Cheap emptiness check for the per-query path (labels() sorts every label)."""
+        return not self._label_sizes()
 
     def _learn(self, x: np.ndarray, label: str) -> None:
         raise NotImplementedError

@@ -8,6 +8,7 @@ matrix-vector product ranks them all. Chi-square has no such map and is computed
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -57,8 +58,16 @@ def pair_distances(points: np.ndarray, distance: str) -> np.ndarray:
     if distance == "chi2":
         return _chi2(points[:, None, :], points[None, :, :])
     e = embed(points, distance)
-    sq = np.sum((e[:, None, :] - e[None, :, :]) ** 2, axis=-1)
+    sqnorm = np.einsum("ij,ij->i", e, e)
+    sq = sqnorm[:, None] + sqnorm[None, :] - 2.0 * (e @ e.T)  # one BLAS call, not n*n*d
+    np.fill_diagonal(sq, 0.0)
     return to_distance(sq, distance)
+
+
+#: Below this many rows a search is one brute-force matrix-vector product.
+PRUNE_MIN_ROWS = 4096
+#: Width of the projection used for lower bounds in pruned searches.
+PRUNE_DIM = 64
 
 
 class VectorTable:
@@ -66,10 +75,22 @@ class VectorTable:
 
     Storage is one contiguous float32 block that doubles when full; a removed row is
     recycled, and its squared norm is set to +inf so that searches skip it for free.
+
+    Large tables are searched exactly but with pruning: the rows are also kept projected
+    onto their top ``PRUNE_DIM`` principal directions. A projection onto orthonormal
+    directions never lengthens a vector, so the projected distance is a lower bound of the
+    true one; only rows whose bound beats the k-th best true distance found so far are
+    compared in full. The directions are refitted each time the table doubles; how good
+    they are changes the speed, never the answer.
     """
 
-    def __init__(self, distance: str, dim: int | None = None) -> None:
+    def __init__(self, distance: str, dim: int | None = None, prune: bool = True) -> None:
         self.distance = check_distance(distance)
+        self.prune = prune and distance != "chi2"
+        self._basis: np.ndarray | None = None  # d x PRUNE_DIM, orthonormal columns
+        self._proj = np.zeros((0, 0), dtype=np.float32)
+        self._projnorm = np.zeros(0, dtype=np.float64)
+        self._basis_rows = 0
         self._dim = dim
         self._emb = np.zeros((0, 0), dtype=np.float32)
         self._raw: np.ndarray | None = None  # chi2 needs the raw vectors
@@ -92,6 +113,9 @@ class VectorTable:
             self._emb = np.vstack([self._emb, np.zeros((grow, dim), dtype=np.float32)])
             self._sqnorm = np.concatenate([self._sqnorm, np.full(grow, np.inf)])
             self._owner = np.concatenate([self._owner, np.full(grow, -1, dtype=np.int64)])
+            if self._basis is not None:
+                self._proj = np.vstack([self._proj, np.zeros((grow, PRUNE_DIM), np.float32)])
+                self._projnorm = np.concatenate([self._projnorm, np.full(grow, np.inf)])
             if self._raw is not None:
                 self._raw = np.vstack([self._raw, np.zeros((grow, dim), dtype=np.float32)])
 
@@ -111,11 +135,27 @@ class VectorTable:
         e = embed(vector, self.distance).astype(np.float32)
         self._emb[row] = e
         self._sqnorm[row] = float(np.dot(e.astype(np.float64), e.astype(np.float64)))
+        if self._basis is not None:
+            p = e @ self._basis
+            self._proj[row] = p
+            self._projnorm[row] = float(np.dot(p.astype(np.float64), p.astype(np.float64)))
         if self._raw is not None:
             self._raw[row] = vector
 
+    def distances_to(self, x: np.ndarray, rows: Sequence[int]) -> np.ndarray:
+        """Distances from raw ``x`` to the given rows, in the table's own distance."""
+        index = np.asarray(rows, dtype=np.int64)
+        if self.distance == "chi2":
+            if self._raw is None:
+                raise RuntimeError("chi2 table without raw vectors")
+            return np.asarray(_chi2(self._raw[index].astype(np.float64), x))
+        e = embed(x, self.distance).astype(np.float32)
+        return np.asarray(to_distance(self._exact(e, index), self.distance))
+
     def remove(self, row: int) -> None:
         self._sqnorm[row] = np.inf
+        if self._basis is not None:
+            self._projnorm[row] = np.inf
         self._owner[row] = -1
         self._free.append(row)
         self.count -= 1
@@ -138,12 +178,55 @@ class VectorTable:
                 raise RuntimeError("chi2 table without raw vectors")
             dist = _chi2(self._raw[: self._size].astype(np.float64), x)
             dist[self._owner[: self._size] < 0] = np.inf
-            score = dist
-        else:
-            e = embed(x, self.distance).astype(np.float32)
-            dots = self._emb[: self._size] @ e
-            score = self._sqnorm[: self._size] - 2.0 * dots.astype(np.float64)
-            score += float(np.dot(e, e))
+            return self._select(np.arange(self._size), dist, k)
+        e = embed(x, self.distance).astype(np.float32)
+        if self._wants_basis():
+            self._fit_basis()
+        if self._basis is None or self.count < PRUNE_MIN_ROWS:
+            return self._select(np.arange(self._size), self._exact(e, slice(0, self._size)), k)
+        # pruned: lower bounds for all rows, exact distances for the few that can win
+        p = e @ self._basis
+        bound = self._projnorm[: self._size] - 2.0 * (self._proj[: self._size] @ p)
+        bound += float(np.dot(p.astype(np.float64), p.astype(np.float64)))
+        first = np.argpartition(bound, min(bound.size, 8 * k + 56) - 1)[: 8 * k + 56]
+        kth = np.partition(self._exact(e, first), k - 1)[k - 1]
+        # float32 rounding slack: a bound may exceed its true distance by a hair
+        rows = np.flatnonzero(bound <= kth * (1.0 + 1e-4) + 1e-6)
+        return self._select(rows, self._exact(e, rows), k)
+
+    def _exact(self, e: np.ndarray, rows: np.ndarray | slice) -> np.ndarray:
+        """Squared euclidean distances from embedded ``e`` to the given rows (inf if free)."""
+        score = self._sqnorm[rows] - 2.0 * (self._emb[rows] @ e).astype(np.float64)
+        return np.asarray(score + float(np.dot(e.astype(np.float64), e.astype(np.float64))))
+
+    def _wants_basis(self) -> bool:
+        if not self.prune or self.count < PRUNE_MIN_ROWS or self._emb.shape[1] <= 2 * PRUNE_DIM:
+            return False
+        return self._basis is None or self.count >= 2 * self._basis_rows
+
+    def _fit_basis(self) -> None:
+        """Top principal directions of (a sample of) the rows, by a randomised range finder."""
+        rng = np.random.default_rng(0)
+        alive = np.flatnonzero(np.isfinite(self._sqnorm[: self._size]))
+        sample = alive if alive.size <= 4096 else np.sort(rng.choice(alive, 4096, replace=False))
+        x = self._emb[sample].astype(np.float64)
+        x -= x.mean(axis=0)
+        omega = rng.normal(size=(x.shape[1], PRUNE_DIM + 16))
+        q, _ = np.linalg.qr(x @ omega)
+        for _ in range(2):  # power iterations sharpen the leading directions
+            q, _ = np.linalg.qr(x @ (x.T @ q))
+        _, _, vt = np.linalg.svd(q.T @ x, full_matrices=False)
+        self._basis = np.ascontiguousarray(vt[:PRUNE_DIM].T, dtype=np.float32)
+        proj = self._emb @ self._basis
+        self._proj = np.ascontiguousarray(proj, dtype=np.float32)
+        self._projnorm = np.sum(proj.astype(np.float64) ** 2, axis=1)
+        self._projnorm[~np.isfinite(self._sqnorm)] = np.inf
+        self._basis_rows = self.count
+
+    def _select(
+        self, rows: np.ndarray, score: np.ndarray, k: int
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The k best of ``rows`` by ``score`` (ties: lower row), as search() returns them."""
         if k < score.size:
             part = np.argpartition(score, k - 1)[:k]
             # include rows tied with the k-th best so the tie rule below sees them all
@@ -151,12 +234,11 @@ class VectorTable:
             part = np.flatnonzero(score <= kth)
         else:
             part = np.arange(score.size)
-        order = np.lexsort((part, score[part]))[:k]
-        rows = part[order]
-        dist_rows = (
-            score[rows] if self.distance == "chi2" else to_distance(score[rows], self.distance)
-        )
-        return rows, self._owner[rows].copy(), np.asarray(dist_rows, dtype=np.float64)
+        order = np.lexsort((rows[part], score[part]))[:k]
+        best = part[order]
+        dist = score[best] if self.distance == "chi2" else to_distance(score[best], self.distance)
+        chosen = rows[best]
+        return chosen, self._owner[chosen].copy(), np.asarray(dist, dtype=np.float64)
 
     def search_many(self, xs: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
         """Batched k-NN for evaluation: (owners, distances), each n x k (k capped by count)."""

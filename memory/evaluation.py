@@ -26,6 +26,9 @@ __all__ = ["DEFAULT_FRACTIONS", "FoldResult", "MethodResult", "plot_report", "ru
 
 DEFAULT_FRACTIONS = tuple(round(0.1 * i, 1) for i in range(1, 11))
 
+#: Where learners that refit in a batch are measured (the points the paper reports).
+BATCH_FRACTIONS = ("0.5", "1.0")
+
 #: How many held-out views per fold are timed one by one for ``predict_ms``.
 _TIMED_PREDICTIONS = 50
 
@@ -101,6 +104,71 @@ def _checkpoints(n: int, fractions: Sequence[float]) -> dict[int, list[str]]:
     return points
 
 
+def _fold_stream(groups: np.ndarray, unique_groups: list[str], fold: int, seed: int) -> list[int]:
+    rng = np.random.default_rng([seed, fold])
+    stream: list[int] = []
+    for group in unique_groups:
+        if group != unique_groups[fold]:
+            stream.extend(rng.permutation(np.flatnonzero(groups == group)).tolist())
+    return stream
+
+
+def _run_fold(
+    fold: int,
+    features: np.ndarray,
+    labels: np.ndarray,
+    groups: np.ndarray,
+    unique_groups: list[str],
+    methods: Mapping[str, Callable[[], ObjectLearner]],
+    fractions: Sequence[float],
+    seed: int,
+) -> dict[str, tuple[FoldResult, float, float]]:
+    """One held-out group, every method: (result, learn ms per view, median predict ms)."""
+    held_out = unique_groups[fold]
+    stream = _fold_stream(groups, unique_groups, fold, seed)
+    test = np.flatnonzero(groups == held_out)
+    out: dict[str, tuple[FoldResult, float, float]] = {}
+    for name, factory in methods.items():
+        learner = factory()
+        wanted = fractions
+        if getattr(learner, "refits_in_batch", False):
+            wanted = [f for f in fractions if _key(f) in BATCH_FRACTIONS] or [max(fractions)]
+        checkpoints = _checkpoints(len(stream), wanted)
+        accuracy: dict[str, float] = {}
+        learn_time = 0.0
+        for position, index in enumerate(stream, start=1):
+            start = time.perf_counter()
+            learner.learn_one(features[index], str(labels[index]))
+            learn_time += time.perf_counter() - start
+            if position in checkpoints:
+                predicted = learner.predict_many(features[test])
+                correct = float(
+                    np.mean([p == t for p, t in zip(predicted, labels[test], strict=True)])
+                )
+                for key in checkpoints[position]:
+                    accuracy[key] = correct
+        timed = []
+        for index in test[:_TIMED_PREDICTIONS]:
+            start = time.perf_counter()
+            learner.predict_one(features[index])
+            timed.append(time.perf_counter() - start)
+        stats = learner.stats()
+        result = FoldResult(
+            held_out,
+            len(stream),
+            len(test),
+            accuracy,
+            stats.stored_vectors,
+            stats.max_vectors_per_class,
+        )
+        out[name] = (
+            result,
+            1000.0 * learn_time / max(1, len(stream)),
+            1000.0 * float(np.median(timed)) if timed else 0.0,
+        )
+    return out
+
+
 def run_protocol(
     features: np.ndarray,
     labels: Sequence[str],
@@ -108,12 +176,15 @@ def run_protocol(
     methods: Mapping[str, Callable[[], ObjectLearner]],
     fractions: Sequence[float] = DEFAULT_FRACTIONS,
     seed: int = 0,
-    on_step: Callable[[str, str], None] | None = None,
+    on_fold: Callable[[str], None] | None = None,
+    jobs: int = 1,
 ) -> dict[str, MethodResult]:
     """Run every method over the leave-one-group-out folds; results by method name.
 
-    ``methods`` maps a name to a factory of a fresh learner. ``on_step(method, group)`` is
-    called after each method finishes a fold (for a progress bar).
+    ``methods`` maps a name to a factory of a fresh learner (picklable when ``jobs > 1``:
+    folds then run in that many processes, and the times are measured under that load).
+    Learners that refit in a batch (``refits_in_batch``, the SVM) are measured only at the
+    paper's points, 50% and 100%. ``on_fold(group)`` is called as each fold finishes.
     """
     features = np.asarray(features, dtype=np.float64)
     labels_arr = np.asarray(labels, dtype=object)
@@ -123,63 +194,36 @@ def run_protocol(
     unique_groups = sorted(set(groups_arr.tolist()))
     if len(unique_groups) < 2:
         raise ValueError("leave-one-group-out needs at least two groups")
-    folds: dict[str, list[FoldResult]] = {name: [] for name in methods}
-    learn_ms: dict[str, list[float]] = {name: [] for name in methods}
-    predict_ms: dict[str, list[float]] = {name: [] for name in methods}
-    for fold_index, held_out in enumerate(unique_groups):
-        rng = np.random.default_rng([seed, fold_index])
-        stream: list[int] = []
-        for group in unique_groups:
-            if group != held_out:
-                members = np.flatnonzero(groups_arr == group)
-                stream.extend(rng.permutation(members).tolist())
-        test = np.flatnonzero(groups_arr == held_out)
-        checkpoints = _checkpoints(len(stream), fractions)
-        for name, factory in methods.items():
-            learner = factory()
-            accuracy: dict[str, float] = {}
-            learn_time = 0.0
-            for position, index in enumerate(stream, start=1):
-                start = time.perf_counter()
-                learner.learn_one(features[index], str(labels_arr[index]))
-                learn_time += time.perf_counter() - start
-                if position in checkpoints:
-                    predicted = learner.predict_many(features[test])
-                    correct = np.mean(
-                        [p == t for p, t in zip(predicted, labels_arr[test], strict=True)]
-                    )
-                    for key in checkpoints[position]:
-                        accuracy[key] = float(correct)
-            timed = []
-            for index in test[:_TIMED_PREDICTIONS]:
-                start = time.perf_counter()
-                learner.predict_one(features[index])
-                timed.append(time.perf_counter() - start)
-            stats = learner.stats()
-            folds[name].append(
-                FoldResult(
-                    held_out,
-                    len(stream),
-                    len(test),
-                    accuracy,
-                    stats.stored_vectors,
-                    stats.max_vectors_per_class,
-                )
-            )
-            learn_ms[name].append(1000.0 * learn_time / max(1, len(stream)))
-            predict_ms[name].append(1000.0 * float(np.median(timed)) if timed else 0.0)
-            if on_step is not None:
-                on_step(name, held_out)
+    if jobs < 1:
+        raise ValueError(f"jobs must be at least 1, got {jobs}")
+    _checkpoints(1, fractions)  # bad fractions fail before any work
+    args = (features, labels_arr, groups_arr, unique_groups, methods, tuple(fractions), seed)
+    per_fold: list[dict[str, tuple[FoldResult, float, float]]] = []
+    if jobs == 1:
+        for fold in range(len(unique_groups)):
+            per_fold.append(_run_fold(fold, *args))
+            if on_fold is not None:
+                on_fold(unique_groups[fold])
+    else:
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
+            futures = [pool.submit(_run_fold, fold, *args) for fold in range(len(unique_groups))]
+            for fold, future in enumerate(futures):
+                per_fold.append(future.result())
+                if on_fold is not None:
+                    on_fold(unique_groups[fold])
     results: dict[str, MethodResult] = {}
-    for name, per_fold in folds.items():
-        keys = per_fold[0].accuracy.keys()
+    for name in methods:
+        folds = [fold[name][0] for fold in per_fold]
+        keys = folds[0].accuracy.keys()
         results[name] = MethodResult(
-            accuracy={k: float(np.mean([f.accuracy[k] for f in per_fold])) for k in keys},
-            per_fold=per_fold,
-            stored_vectors=round(float(np.mean([f.stored_vectors for f in per_fold]))),
-            max_vectors_per_class=max(f.max_vectors_per_class for f in per_fold),
-            learn_ms=float(np.median(learn_ms[name])),
-            predict_ms=float(np.median(predict_ms[name])),
+            accuracy={k: float(np.mean([f.accuracy[k] for f in folds])) for k in keys},
+            per_fold=folds,
+            stored_vectors=round(float(np.mean([f.stored_vectors for f in folds]))),
+            max_vectors_per_class=max(f.max_vectors_per_class for f in folds),
+            learn_ms=float(np.median([fold[name][1] for fold in per_fold])),
+            predict_ms=float(np.median([fold[name][2] for fold in per_fold])),
         )
     return results
 

@@ -16,7 +16,9 @@ from __future__ import annotations
 
 import json
 import math
+import warnings
 from collections import deque
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
@@ -75,15 +77,27 @@ class _OpenSetCalibration:
         self.margin = margin
         self.min_samples = min_samples
         self.samples: deque[float] = deque(maxlen=window)
+        self._cached: float | None = None
+        self._stale = True
 
     def record(self, distance: float) -> None:
         if math.isfinite(distance):
             self.samples.append(distance)
+            self._stale = True
+
+    def reset(self, samples: Sequence[float]) -> None:
+        self.samples.clear()
+        self.samples.extend(samples)
+        self._stale = True
 
     def threshold(self) -> float | None:
-        if len(self.samples) < self.min_samples:
-            return None
-        return float(np.quantile(np.fromiter(self.samples, float), self.quantile)) * self.margin
+        if self._stale:
+            self._stale = False
+            self._cached = None
+            if len(self.samples) >= self.min_samples:
+                values = np.fromiter(self.samples, float)
+                self._cached = float(np.quantile(values, self.quantile)) * self.margin
+        return self._cached
 
 
 class _TableLearner(ObjectLearner):
@@ -131,21 +145,19 @@ class _TableLearner(ObjectLearner):
         owner = self._owner_of.pop(label)
         del self._label_of[owner]
 
+    def _is_empty(self) -> bool:
+        return self._table.count == 0
+
     def threshold(self) -> float | None:
         if self.unknown_threshold is not None:
             return self.unknown_threshold
         return self._calibration.threshold()
 
-    def _nearest_of(self, x: np.ndarray, vectors: np.ndarray) -> float:
-        if len(vectors) == 0:
+    def _nearest_of(self, x: np.ndarray, rows: Sequence[int]) -> float:
+        """Distance from ``x`` to the nearest of the given table rows (inf if none)."""
+        if len(rows) == 0:
             return math.inf
-        if self.distance == "chi2":
-            d = pair_distances(np.vstack([x[None, :], vectors]), "chi2")[0, 1:]
-            return float(d.min())
-        e = embed(vectors, self.distance)
-        q = embed(x, self.distance)
-        sq = float(np.min(np.sum((e - q) ** 2, axis=1)))
-        return float(sq / 2.0) if self.distance == "cosine" else math.sqrt(max(sq, 0.0))
+        return float(np.min(self._table.distances_to(x, rows)))
 
     def _recognize(self, x: np.ndarray) -> Recognition:
         _, owners, dists = self._table.search(x, self.k)
@@ -182,8 +194,7 @@ class _TableLearner(ObjectLearner):
         return {"calibration": np.array(list(self._calibration.samples), dtype=np.float64)}
 
     def _set_extra_global_state(self, state: State) -> None:
-        self._calibration.samples.clear()
-        self._calibration.samples.extend(state["calibration"].tolist())
+        self._calibration.reset(state["calibration"].tolist())
 
 
 @dataclass
@@ -256,7 +267,7 @@ class IncrementalClusterMemory(_TableLearner):
     def _learn(self, x: np.ndarray, label: str) -> None:
         clusters = self._clusters.get(label)
         if clusters:
-            self._calibration.record(self._nearest_of(x, np.stack([c.centroid for c in clusters])))
+            self._calibration.record(self._nearest_of(x, [c.row for c in clusters]))
         else:
             clusters = self._clusters.setdefault(label, [])
             self._at_cap_updates[label] = 0
@@ -445,7 +456,7 @@ class NearestClassMean(_TableLearner):
             self._means[label] = (x, 1, self._table.add(x, self._owner(label)))
             return
         mean, count, row = entry
-        self._calibration.record(self._nearest_of(x, mean[None, :]))
+        self._calibration.record(self._nearest_of(x, [row]))
         mean = mean + (x - mean) / (count + 1)
         self._table.set(row, mean)
         self._means[label] = (mean, count + 1, row)
@@ -548,40 +559,60 @@ class _StoredViews(ObjectLearner):
 
 
 class OfflineSVM(_StoredViews):
-    """Baseline: a linear SVM (scikit-learn) refitted on all views kept so far.
+    """Baseline: an SVM (scikit-learn) refitted on all views kept so far.
 
-    Its ``predict_proba_one`` is a softmax of the one-vs-rest decision values, not a
-    calibrated probability; it never answers "unknown".
+    The views are first mapped as the k-NN learners see them (``distance``: square root for
+    Hellinger, unit length for cosine), then a linear one-vs-rest SVM (liblinear, default)
+    or an RBF-kernel SVM (libsvm, slower to fit and ~100x slower to query with many
+    classes) is fitted. Standardising the features instead made liblinear take 150 s per
+    fit on COIL-100 histograms (and lose accuracy), so it is not done.
+    Its ``predict_proba_one`` is a softmax of the decision values, not a calibrated
+    probability; it never answers "unknown".
     """
 
     name: ClassVar[str] = "offline-svm"
+    #: Each prediction after new views is a full refit: evaluate it at few points only.
+    refits_in_batch: ClassVar[bool] = True
 
-    def __init__(self, C: float = 1.0, seed: int = 0) -> None:
+    def __init__(
+        self,
+        C: float = 1.0,
+        kernel: str = "linear",
+        distance: str = "euclidean",
+        seed: int = 0,
+    ) -> None:
         super().__init__()
         if C <= 0:
             raise ValueError(f"C must be positive, got {C}")
+        if kernel not in ("rbf", "linear"):
+            raise ValueError(f"kernel must be rbf or linear, got {kernel!r}")
         self.C = C
+        self.kernel = kernel
+        self.distance = check_distance(distance)
         self.seed = seed
         self._model: Any = None
         self._classes: list[str] = []
 
     def params(self) -> dict[str, Any]:
-        return {"C": self.C, "seed": self.seed}
+        return {"C": self.C, "kernel": self.kernel, "distance": self.distance, "seed": self.seed}
 
     def _fit(self) -> None:
-        from sklearn.pipeline import make_pipeline
-        from sklearn.preprocessing import StandardScaler
-        from sklearn.svm import LinearSVC
+        from sklearn.svm import SVC, LinearSVC
 
         xs, ys = self._training_set()
         self._classes = sorted(set(ys))
         if len(self._classes) == 1:
             self._model = None
         else:
-            model = make_pipeline(
-                StandardScaler(), LinearSVC(C=self.C, dual="auto", random_state=self.seed)
-            )
-            model.fit(xs, ys)
+            model: Any
+            if self.kernel == "linear":
+                model = LinearSVC(C=self.C, dual="auto", random_state=self.seed)
+            else:
+                model = SVC(C=self.C, kernel="rbf", gamma="scale", random_state=self.seed)
+            with warnings.catch_warnings():
+                # few views per class early in a stream is expected, not a regression problem
+                warnings.filterwarnings("ignore", message="The number of unique classes")
+                model.fit(embed(xs, self.distance), ys)
             self._model = model
         self._dirty = False
 
@@ -590,7 +621,9 @@ class OfflineSVM(_StoredViews):
             self._fit()
         if self._model is None:
             return np.zeros((len(xs), 1)), self._classes
-        decision = np.asarray(self._model.decision_function(xs), dtype=np.float64)
+        decision = np.asarray(
+            self._model.decision_function(embed(xs, self.distance)), dtype=np.float64
+        )
         classes = [str(c) for c in self._model.classes_]
         if decision.ndim == 1:  # two classes: one decision value for classes_[1]
             decision = np.stack([-decision, decision], axis=1)
@@ -626,7 +659,9 @@ class StreamingLDA(ObjectLearner):
         mean, count = self._means.get(label, (np.zeros_like(x), 0))
         delta = x - mean
         seen = self._n_seen
-        self._cov = (seen * self._cov + np.outer(delta, delta) * seen / (seen + 1)) / (seen + 1)
+        # cov <- (seen * cov + seen / (seen + 1) * delta delta^T) / (seen + 1), in place
+        self._cov *= seen / (seen + 1)
+        self._cov += np.multiply.outer(delta * (seen / (seen + 1) ** 2), delta)
         self._means[label] = (mean + delta / (count + 1), count + 1)
         self._n_seen += 1
         self._precision = None

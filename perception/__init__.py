@@ -1,1 +1,1 @@
-"""Perception: images, descriptors (and later body, hands, interaction type, target patches, speech)."""
+"""Perception: images and view descriptors (body, hands, gestures and speech come next)."""

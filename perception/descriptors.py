@@ -262,8 +262,9 @@ class CNNDescriptor:
     name = "cnn"
     kind = "embedding"
 
-    def __init__(self, input_size: int = 224, batch_size: int = 16,
-                 threads: int | None = None) -> None:
+    def __init__(
+        self, input_size: int = 224, batch_size: int = 16, threads: int | None = None
+    ) -> None:
         self.input_size = _check_int("input_size", input_size, 32, 1024)
         self.batch_size = _check_int("batch_size", batch_size, 1)
         self.threads = None if threads is None else _check_int("threads", threads, 1)
@@ -274,7 +275,10 @@ class CNNDescriptor:
     def setup(self) -> None:
         """Load the weights from the installed wheel; never downloads anything.
 
-        threads, when given, sets torch's process-wide intra-op thread count.
+        threads, when given, sets torch's process-wide intra-op thread count. threads=1 is
+        the safe choice when other processes share the CPU: on 2 cores with the other core
+        busy, torch's default 2 threads stall at every OpenMP barrier (measured: ~2 s per
+        view at batch 1 instead of ~45 ms).
         """
         if self._model is not None:
             return
@@ -315,8 +319,9 @@ class CNNDescriptor:
         height, width = img.shape[:2]
         size = self.input_size
         shrinking = height > size or width > size
-        resized = cv2.resize(img, (size, size),
-                             interpolation=cv2.INTER_AREA if shrinking else cv2.INTER_LINEAR)
+        resized = cv2.resize(
+            img, (size, size), interpolation=cv2.INTER_AREA if shrinking else cv2.INTER_LINEAR
+        )
         return (resized.astype(np.float32) - _CNN_MEAN) / _CNN_STD
 
     def describe(self, image: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
@@ -350,12 +355,16 @@ class CNNDescriptor:
 
     def config_key(self) -> str:
         # batch_size and threads change speed, not the vector
-        return (f"cnn:model=efficientnet-lite0,size={self.input_size},"
-                f"norm=(x-127)/128,fill={_CNN_FILL},pool=avg")
+        return (
+            f"cnn:model=efficientnet-lite0,size={self.input_size},"
+            f"norm=(x-127)/128,fill={_CNN_FILL},pool=avg"
+        )
 
     def __repr__(self) -> str:
-        return (f"CNNDescriptor(input_size={self.input_size}, batch_size={self.batch_size}, "
-                f"threads={self.threads})")
+        return (
+            f"CNNDescriptor(input_size={self.input_size}, batch_size={self.batch_size}, "
+            f"threads={self.threads})"
+        )
 
 
 class FusedDescriptor:
@@ -366,8 +375,7 @@ class FusedDescriptor:
     name = "fused"
     kind = "embedding"
 
-    def __init__(self, parts: Sequence[Descriptor], weights: Sequence[float] | None = None
-                 ) -> None:
+    def __init__(self, parts: Sequence[Descriptor], weights: Sequence[float] | None = None) -> None:
         self.parts: tuple[Descriptor, ...] = tuple(parts)
         if not self.parts:
             raise ValueError("FusedDescriptor needs at least one part")
@@ -416,11 +424,17 @@ class FusedDescriptor:
         slots = _masks_for(images, masks)
         if not images:
             return np.empty((0, self.dim), dtype=np.float32)
-        blocks = [
-            self._embed(part, part.describe_batch(images, slots)) * scale
-            for part, scale in zip(self.parts, self._scales, strict=True)
+        return self.combine([part.describe_batch(images, slots) for part in self.parts])
+
+    def combine(self, blocks: Sequence[np.ndarray]) -> np.ndarray:
+        """The fused rows from each part's own rows (lets a cache reuse the parts' vectors)."""
+        if len(blocks) != len(self.parts):
+            raise ValueError(f"got {len(blocks)} blocks for {len(self.parts)} parts")
+        scaled = [
+            self._embed(part, block) * scale
+            for part, block, scale in zip(self.parts, blocks, self._scales, strict=True)
         ]
-        return np.hstack(blocks).astype(np.float32)
+        return np.hstack(scaled).astype(np.float32)
 
     def config_key(self) -> str:
         inner = "+".join(
@@ -507,8 +521,9 @@ class DescriptorCache:
             ) from exc
 
     def _init_schema(self, conn: sqlite3.Connection) -> None:
-        tables = {row[0] for row in conn.execute(
-            "SELECT name FROM sqlite_master WHERE type = 'table'")}
+        tables = {
+            row[0] for row in conn.execute("SELECT name FROM sqlite_master WHERE type = 'table'")
+        }
         if tables and "teachbot_meta" not in tables:
             raise DescriptorCacheError(
                 f"{self.path}: an SQLite file but not a teachbot descriptor cache "
@@ -527,10 +542,14 @@ class DescriptorCache:
         if not tables:
             conn.execute("BEGIN IMMEDIATE")
             try:
-                conn.execute("CREATE TABLE IF NOT EXISTS teachbot_meta "
-                             "(key TEXT PRIMARY KEY, value TEXT NOT NULL)")
-                conn.executemany("INSERT OR REPLACE INTO teachbot_meta VALUES (?, ?)",
-                                 [("format", _CACHE_FORMAT), ("version", _CACHE_VERSION)])
+                conn.execute(
+                    "CREATE TABLE IF NOT EXISTS teachbot_meta "
+                    "(key TEXT PRIMARY KEY, value TEXT NOT NULL)"
+                )
+                conn.executemany(
+                    "INSERT OR REPLACE INTO teachbot_meta VALUES (?, ?)",
+                    [("format", _CACHE_FORMAT), ("version", _CACHE_VERSION)],
+                )
                 conn.execute(
                     "CREATE TABLE IF NOT EXISTS vectors (config TEXT NOT NULL, "
                     "digest TEXT NOT NULL, dim INTEGER NOT NULL, data BLOB NOT NULL, "
@@ -550,8 +569,9 @@ class DescriptorCache:
         """The stored vector, or None on a miss."""
         conn = self._connection()
         with self._errors("cannot read"):
-            row = conn.execute("SELECT dim, data FROM vectors WHERE config = ? AND digest = ?",
-                               (key_desc, digest)).fetchone()
+            row = conn.execute(
+                "SELECT dim, data FROM vectors WHERE config = ? AND digest = ?", (key_desc, digest)
+            ).fetchone()
         if row is None:
             return None
         dim, data = int(row[0]), bytes(row[1])
@@ -573,8 +593,9 @@ class DescriptorCache:
         with self._errors("cannot write"):
             conn.execute("INSERT OR REPLACE INTO vectors VALUES (?, ?, ?, ?)", row)
 
-    def describe(self, descriptor: Descriptor, image: np.ndarray,
-                 mask: np.ndarray | None = None) -> np.ndarray:
+    def describe(
+        self, descriptor: Descriptor, image: np.ndarray, mask: np.ndarray | None = None
+    ) -> np.ndarray:
         """descriptor.describe(image, mask), computed only if not cached."""
         return self.describe_batch(descriptor, [image], [mask])[0]
 
@@ -584,8 +605,16 @@ class DescriptorCache:
         images: Sequence[np.ndarray],
         masks: Sequence[np.ndarray | None] | None = None,
     ) -> np.ndarray:
-        """N x dim vectors; only the misses go through descriptor.describe_batch (once each)."""
+        """N x dim vectors; only the misses go through descriptor.describe_batch (once each).
+
+        A fused descriptor is cached part by part, so it reuses the vectors its parts
+        already have here.
+        """
         slots = _masks_for(images, masks)
+        if isinstance(descriptor, FusedDescriptor):
+            return descriptor.combine(
+                [self.describe_batch(part, images, slots) for part in descriptor.parts]
+            )
         key = descriptor.config_key()
         dim = descriptor.dim
         out = np.empty((len(images), dim), dtype=np.float32)
@@ -603,15 +632,15 @@ class DescriptorCache:
         if not missing:
             return out
         firsts = [indices[0] for indices in missing.values()]
-        computed = np.asarray(descriptor.describe_batch([images[i] for i in firsts],
-                                                        [slots[i] for i in firsts]))
+        computed = np.asarray(
+            descriptor.describe_batch([images[i] for i in firsts], [slots[i] for i in firsts])
+        )
         if computed.shape != (len(firsts), dim):
             raise ValueError(
                 f"{descriptor.name}.describe_batch returned shape {computed.shape}, "
                 f"expected {(len(firsts), dim)}"
             )
-        rows = [self._rows(key, digest, vec)
-                for digest, vec in zip(missing, computed, strict=True)]
+        rows = [self._rows(key, digest, vec) for digest, vec in zip(missing, computed, strict=True)]
         conn = self._connection()
         with self._errors("cannot write"):
             conn.execute("BEGIN IMMEDIATE")
@@ -640,8 +669,12 @@ class DescriptorCache:
     def __enter__(self) -> DescriptorCache:
         return self
 
-    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
-                 tb: TracebackType | None) -> None:
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
         self.close()
 
     def __repr__(self) -> str:

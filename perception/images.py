@@ -130,8 +130,9 @@ def load_image(path: str | os.PathLike[str], max_pixels: int = DEFAULT_MAX_PIXEL
     pixels = _to_uint8(pixels, p)
     channels = 1 if pixels.ndim == 2 else pixels.shape[2]
     if channels == 1:
-        return np.ascontiguousarray(cv2.cvtColor(pixels.reshape(pixels.shape[:2]),
-                                                 cv2.COLOR_GRAY2RGB))
+        return np.ascontiguousarray(
+            cv2.cvtColor(pixels.reshape(pixels.shape[:2]), cv2.COLOR_GRAY2RGB)
+        )
     if channels == 2:  # gray + alpha
         return np.ascontiguousarray(cv2.cvtColor(pixels[:, :, 0].copy(), cv2.COLOR_GRAY2RGB))
     if channels == 3:
@@ -151,9 +152,7 @@ def load_mask(
     Nearest-neighbour resizing keeps the mask binary. An alpha channel is ignored, like in
     load_image, so that masks saved from image editors read the same as their colours show.
     """
-    if shape is not None and (
-        len(shape) != 2 or any(int(s) != s or s <= 0 for s in shape)
-    ):
+    if shape is not None and (len(shape) != 2 or any(int(s) != s or s <= 0 for s in shape)):
         raise ValueError(f"shape must be two positive ints (height, width), got {shape!r}")
     p, pixels = _decode(path, max_pixels, "mask")
     if pixels.ndim == 3:
@@ -163,8 +162,9 @@ def load_mask(
         mask = pixels != 0
     if shape is not None and mask.shape != tuple(shape):
         height, width = int(shape[0]), int(shape[1])
-        resized = cv2.resize(mask.astype(np.uint8), (width, height),
-                             interpolation=cv2.INTER_NEAREST)
+        resized = cv2.resize(
+            mask.astype(np.uint8), (width, height), interpolation=cv2.INTER_NEAREST
+        )
         mask = resized.astype(bool)
     if not mask.any():
         raise ImageError(f"{p}: empty mask (no foreground pixel)")
@@ -184,9 +184,7 @@ def _check_mask(mask: np.ndarray, image: np.ndarray) -> np.ndarray:
     if not isinstance(mask, np.ndarray) or mask.ndim != 2:
         raise ValueError("mask must be a 2-D numpy array")
     if mask.shape != image.shape[:2]:
-        raise ValueError(
-            f"mask shape {mask.shape} does not match image size {image.shape[:2]}"
-        )
+        raise ValueError(f"mask shape {mask.shape} does not match image size {image.shape[:2]}")
     return mask.astype(bool)
 
 
@@ -229,8 +227,9 @@ def crop_view(
     x1 = min(width, math.ceil(x + w + dx))
     y1 = min(height, math.ceil(y + h + dy))
     if x1 <= x0 or y1 <= y0:
-        raise ImageError(f"box {tuple(box or ())} is empty after clipping to the "
-                         f"{width}x{height} image")
+        raise ImageError(
+            f"box {tuple(box or ())} is empty after clipping to the {width}x{height} image"
+        )
     patch = image[y0:y1, x0:x1].copy()
     if bmask is None:
         return patch, None

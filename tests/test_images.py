@@ -81,14 +81,22 @@ def test_truncated_png_is_corrupt(tmp_path: Path) -> None:
 
 
 def _png_chunk(kind: bytes, payload: bytes) -> bytes:
-    return (struct.pack(">I", len(payload)) + kind + payload
-            + struct.pack(">I", zlib.crc32(kind + payload) & 0xFFFFFFFF))
+    return (
+        struct.pack(">I", len(payload))
+        + kind
+        + payload
+        + struct.pack(">I", zlib.crc32(kind + payload) & 0xFFFFFFFF)
+    )
 
 
 def test_zero_size_png_is_refused(tmp_path: Path) -> None:
     header = struct.pack(">IIBBBBB", 0, 5, 8, 2, 0, 0, 0)  # width 0, 8-bit RGB
-    data = (b"\x89PNG\r\n\x1a\n" + _png_chunk(b"IHDR", header)
-            + _png_chunk(b"IDAT", zlib.compress(b"")) + _png_chunk(b"IEND", b""))
+    data = (
+        b"\x89PNG\r\n\x1a\n"
+        + _png_chunk(b"IHDR", header)
+        + _png_chunk(b"IDAT", zlib.compress(b""))
+        + _png_chunk(b"IEND", b"")
+    )
     path = tmp_path / "zero.png"
     path.write_bytes(data)
     with pytest.raises(ImageError, match=r"zero\.png"):

@@ -1,0 +1,156 @@
+"""learn_one / predict_one latency of the incremental memory as the number of objects grows.
+
+Each object holds 20 clusters of 1280-d vectors (the cap, as after a long teaching life).
+The vectors are synthetic but shaped like real EfficientNet-Lite0 features: measured on
+iCub patches, the variance of the j-th principal direction falls as j^-1.37 and the
+within-class variance is 0.74 of the between-class variance; both are reproduced here,
+then the vectors are L2-normalised and compared by cosine distance, as the CNN descriptor is.
+
+Pruned search (the default) and brute force are measured side by side in one run, on the
+same vectors and queries; the ratio is the number to trust on a noisy machine.
+
+    python benchmarks/bench_memory.py                  # 10, 100, 1000, 10000 objects
+    python benchmarks/bench_memory.py --objects 10 100 --queries 100
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from memory import IncrementalClusterMemory, MemoryStore
+
+DIM = 1280
+CAP = 20
+SPECTRUM_SLOPE = -1.37  # variance of principal direction j ~ j^slope (iCub, EfficientNet-Lite0)
+WITHIN_BETWEEN = 0.74  # within-class / between-class variance (iCub, EfficientNet-Lite0)
+
+
+def make_views(rng: np.random.Generator, centres: np.ndarray, labels: np.ndarray) -> np.ndarray:
+    std = np.sqrt(np.arange(1, DIM + 1, dtype=np.float64) ** SPECTRUM_SLOPE)
+    noise = rng.normal(size=(len(labels), DIM)) * std * np.sqrt(WITHIN_BETWEEN)
+    views = centres[labels] + noise
+    return views / np.linalg.norm(views, axis=1, keepdims=True)
+
+
+def percentiles(samples: list[float]) -> tuple[float, float]:
+    ms = np.array(samples) * 1000.0
+    return float(np.median(ms)), float(np.percentile(ms, 95))
+
+
+@dataclass(frozen=True)
+class Row:
+    """One line of the table."""
+
+    objects: int
+    vectors: int | None
+    search: str
+    learn: tuple[float, float]
+    predict: tuple[float, float]
+    accuracy: float
+
+
+def measure(n_objects: int, queries: int, seed: int) -> list[Row]:
+    rng = np.random.default_rng(seed)
+    std = np.sqrt(np.arange(1, DIM + 1, dtype=np.float64) ** SPECTRUM_SLOPE)
+    centres = rng.normal(size=(n_objects, DIM)) * std
+    centres[:, 0] += 3.0  # real pooled features share a large common component
+    fill_labels = np.repeat(np.arange(n_objects), CAP)
+    fill = make_views(rng, centres, fill_labels)
+    query_labels = rng.integers(n_objects, size=queries)
+    query_views = make_views(rng, centres, query_labels)
+    learn_labels = rng.integers(n_objects, size=queries)
+    learn_views = make_views(rng, centres, learn_labels)
+    names = [f"object {i}" for i in range(n_objects)]
+
+    rows: list[Row] = []
+    for search in ("pruned", "brute"):
+        memory = IncrementalClusterMemory(cap=CAP, distance="cosine")
+        memory._table.prune = search == "pruned"  # a speed knob only: answers are identical
+        for x, label in zip(fill, fill_labels, strict=True):
+            memory.learn_one(x, names[label])
+        memory.predict_one(query_views[0])  # fits the pruning basis outside the timing
+        predict_times, answers = [], []
+        for x in query_views:
+            start = time.perf_counter()
+            answers.append(memory.predict_one(x))
+            predict_times.append(time.perf_counter() - start)
+        learn_times = []
+        for x, label in zip(learn_views, learn_labels, strict=True):
+            start = time.perf_counter()
+            memory.learn_one(x, names[label])  # at the cap: merge / vote / replace
+            learn_times.append(time.perf_counter() - start)
+        accuracy = float(
+            np.mean([a == names[t] for a, t in zip(answers, query_labels, strict=True)])
+        )
+        rows.append(
+            Row(
+                n_objects,
+                memory.stats().stored_vectors,
+                search,
+                percentiles(learn_times),
+                percentiles(predict_times),
+                accuracy,
+            )
+        )
+        del memory
+    if n_objects <= 1000:
+        with tempfile.TemporaryDirectory() as folder:
+            store = MemoryStore.open(
+                Path(folder) / "m.sqlite", params={"cap": CAP, "distance": "cosine"}
+            )
+            for x, label in zip(fill[: 20 * min(n_objects, 100)], fill_labels, strict=False):
+                store.learner.learn_one(x, names[label])  # fill in memory, then persist per learn
+            commit_times = []
+            for x, label in zip(learn_views[:100], learn_labels[:100], strict=True):
+                if label >= min(n_objects, 100):
+                    continue
+                start = time.perf_counter()
+                store.learn_one(x, names[label])
+                commit_times.append(time.perf_counter() - start)
+            store.close()
+        if commit_times:
+            nan = float("nan")
+            rows.append(
+                Row(n_objects, None, "store commit", percentiles(commit_times), (nan, nan), nan)
+            )
+    return rows
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--objects", type=int, nargs="+", default=[10, 100, 1000, 10000])
+    parser.add_argument("--queries", type=int, default=300)
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args()
+    header = (
+        f"{'objects':>8} {'vectors':>8} {'search':>13} {'learn med':>10} {'learn p95':>10} "
+        f"{'pred med':>9} {'pred p95':>9} {'pred x':>7} {'acc':>5}"
+    )
+    print(f"incremental memory, cap {CAP}, {DIM}-d, cosine; times in ms; 'pred x' = brute/pruned")
+    print(header)
+    for n in args.objects:
+        rows = measure(n, args.queries, args.seed)
+        brute = next(r for r in rows if r.search == "brute")
+        for row in rows:
+            speedup = brute.predict[0] / row.predict[0] if row.search == "pruned" else float("nan")
+            vectors = "-" if row.vectors is None else str(row.vectors)
+            print(
+                f"{row.objects:>8} {vectors:>8} {row.search:>13} {row.learn[0]:>10.3f} "
+                f"{row.learn[1]:>10.3f} {row.predict[0]:>9.3f} {row.predict[1]:>9.3f} "
+                f"{speedup:>7.1f} {row.accuracy:>5.2f}",
+                flush=True,
+            )
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

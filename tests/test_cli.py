@@ -1,0 +1,213 @@
+"""The teachbot CLI: JSON out, exit 2 with one line on stderr for bad input, memory intact."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from agent.cli import main
+from tests.conftest import shared_dataset
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def write_image(path: Path, colour: tuple[int, int, int], noise: int = 0) -> Path:
+    rng = np.random.default_rng(abs(hash((path.name, noise))) % 2**32)
+    image = np.zeros((48, 48, 3), dtype=np.uint8)
+    image[:] = colour[::-1]  # cv2 writes BGR
+    image[8:40, 8:40] = np.clip(
+        np.array(colour[::-1]) + rng.integers(-noise, noise + 1, size=(32, 32, 3)), 0, 255
+    )
+    cv2.imwrite(str(path), image)
+    return path
+
+
+@pytest.fixture
+def env(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    monkeypatch.setenv("TEACHBOT_CACHE_DIR", str(tmp_path / "cache"))
+    monkeypatch.setenv("XDG_DATA_HOME", str(tmp_path / "data"))
+    return tmp_path
+
+
+def test_learn_recognize_list_show_forget(env: Path, capsys) -> None:
+    memory = str(env / "m.sqlite")
+    reds = [write_image(env / f"red{i}.png", (200, 30, 30), noise=20 + i) for i in range(3)]
+    blues = [write_image(env / f"blue{i}.png", (30, 30, 200), noise=20 + i) for i in range(3)]
+    code, out, _ = run(
+        capsys, "memory", "--memory", memory, "learn", *map(str, reds[:2]), "--label", "red mug"
+    )
+    assert code == 0 and [json.loads(line)["label"] for line in out.splitlines()] == ["red mug"] * 2
+    assert (
+        run(
+            capsys,
+            "memory",
+            "--memory",
+            memory,
+            "learn",
+            str(blues[0]),
+            str(blues[1]),
+            "--label",
+            "blue ball",
+        )[0]
+        == 0
+    )
+    code, out, _ = run(
+        capsys, "memory", "--memory", memory, "recognize", str(reds[2]), str(blues[2])
+    )
+    answers = [json.loads(line) for line in out.splitlines()]
+    assert code == 0 and [a["best"] for a in answers] == ["red mug", "blue ball"]
+    code, out, _ = run(capsys, "memory", "--memory", memory, "list")
+    assert [json.loads(line) for line in out.splitlines()] == [
+        {"label": "blue ball", "vectors": 2},
+        {"label": "red mug", "vectors": 2},
+    ]
+    code, out, _ = run(capsys, "memory", "--memory", memory, "show", "red mug")
+    shown = json.loads(out)
+    assert shown["vectors"] == 2 and [e["op"] for e in shown["events"]] == ["learn", "learn"]
+    code, out, _ = run(capsys, "memory", "--memory", memory, "show")
+    assert json.loads(out)["descriptor"] == "hcrgb" and json.loads(out)["integrity"] == "ok"
+    assert run(capsys, "memory", "--memory", memory, "forget", "red mug")[0] == 0
+    code, out, _ = run(capsys, "memory", "--memory", memory, "list")
+    assert [json.loads(line)["label"] for line in out.splitlines()] == ["blue ball"]
+
+
+def test_export_import(env: Path, capsys) -> None:
+    a, b = str(env / "a.sqlite"), str(env / "b.sqlite")
+    img = write_image(env / "x.png", (10, 200, 10), noise=5)
+    assert run(capsys, "memory", "--memory", a, "learn", str(img), "--label", "leaf")[0] == 0
+    assert run(capsys, "memory", "--memory", a, "export", str(env / "a.npz"))[0] == 0
+    assert run(capsys, "memory", "--memory", b, "import", str(env / "a.npz"))[0] == 0
+    code, out, _ = run(capsys, "memory", "--memory", b, "list")
+    assert json.loads(out) == {"label": "leaf", "vectors": 1}
+    code, _, err = run(capsys, "memory", "--memory", b, "import", str(env / "a.npz"))
+    assert code == 2 and "already known" in err
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["memory", "forget", "pear"], "unknown label 'pear'"),
+        (["memory", "learn", "missing.png", "--label", "x"], "missing.png"),
+        (["memory", "learn", "{text}", "--label", "x"], "text.png"),
+        (["memory", "learn", "{image}", "--label", "   "], "label"),
+        (["memory", "learn", "{image}", "--label", "x", "--box", "1,2"], "--box"),
+        (["memory", "frobnicate"], "invalid choice"),
+        (["eval", "--dataset", "/nowhere"], "no such dataset folder"),
+        (["eval", "--dataset", "{bad_dataset}"], "missing"),
+        (["eval", "--dataset", "{bad_dataset}", "--cap", "-3"], "cap"),
+        (["--config", "{bad_config}", "memory", "list"], "unknown key 'memory.colour'"),
+        (["memory", "--memory", "{corrupt}", "list"], "not a teachbot memory"),
+        (
+            ["memory", "--memory", "{corrupt}", "learn", "{image}", "--label", "x"],
+            "not a teachbot memory",
+        ),
+    ],
+)
+def test_bad_input_exit_2_one_line(env: Path, capsys, argv: list[str], message: str) -> None:
+    memory = env / "m.sqlite"
+    image = write_image(env / "img.png", (120, 120, 0))
+    assert (
+        run(capsys, "memory", "--memory", str(memory), "learn", str(image), "--label", "lemon")[0]
+        == 0
+    )
+    before = memory.read_bytes()
+    (env / "text.png").write_text("I am not an image")
+    (env / "corrupt.sqlite").write_bytes(b"garbage" * 500)
+    bad = env / "bad_dataset"
+    bad.mkdir()
+    (bad / "manifest.csv").write_text("path,label,group\nnope.png,a,g1\nnope2.png,b,g2\n")
+    (env / "bad.yaml").write_text("memory:\n  cap: 4\n  colour: red\n")
+    names = {
+        "text": env / "text.png",
+        "image": image,
+        "bad_dataset": bad,
+        "bad_config": env / "bad.yaml",
+        "corrupt": env / "corrupt.sqlite",
+    }
+    argv = [a.format(**names) for a in argv]
+    if argv[0] == "memory" and "--memory" not in argv:
+        argv = ["memory", "--memory", str(memory), *argv[1:]]
+    code, out, err = run(capsys, *argv)
+    assert code == 2, (out, err)
+    assert len(err.strip().splitlines()) == 1 and message in err, err
+    assert "Traceback" not in err
+    assert memory.read_bytes() == before  # the memory is untouched
+    assert (env / "corrupt.sqlite").read_bytes() == b"garbage" * 500
+
+
+def test_console_script_and_python_m(env: Path) -> None:
+    result = subprocess.run(
+        [sys.executable, "-m", "agent", "memory", "--memory", str(env / "none.sqlite"), "list"],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        check=False,
+    )
+    assert result.returncode == 0 and result.stdout == "" and not (env / "none.sqlite").exists()
+    result = subprocess.run(
+        [sys.executable, "-m", "agent", "memory", "forget", "x", "--bogus"],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        check=False,
+    )
+    assert result.returncode == 2 and len(result.stderr.strip().splitlines()) == 1
+
+
+@pytest.mark.shared_data
+def test_eval_json_on_real_data(env: Path, capsys) -> None:
+    core50 = shared_dataset("core50")
+    report_path = env / "report.json"
+    plot_path = env / "plot.png"
+    code, out, err = run(
+        capsys,
+        "eval",
+        "--dataset",
+        str(core50),
+        "--descriptor",
+        "hcrgb",
+        "--no-progress",
+        "--json",
+        str(report_path),
+        "--plot",
+        str(plot_path),
+    )
+    assert code == 0, err
+    report = json.loads(report_path.read_text())
+    assert report["dataset"] == "core50" and report["patches"] == "manual"
+    assert report["folds"] == 9 and report["descriptor"] == "hcrgb"
+    assert set(report["methods"]) == {
+        "incremental",
+        "incremental-random",
+        "incremental-mindist",
+        "offline-knn",
+        "offline-svm",
+        "ncm",
+        "slda",
+    }
+    for name, result in report["methods"].items():
+        assert {
+            "accuracy",
+            "per_fold",
+            "stored_vectors",
+            "max_vectors_per_class",
+            "learn_ms",
+            "predict_ms",
+        } <= set(result)
+        assert {"0.5", "1.0"} <= set(result["accuracy"]), name
+        assert all(0.0 <= a <= 1.0 for a in result["accuracy"].values())
+        assert len(result["per_fold"]) == 9
+    assert len(report["methods"]["incremental"]["accuracy"]) == 10
+    assert plot_path.stat().st_size > 1000 and "incremental" in out
