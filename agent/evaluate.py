@@ -90,7 +90,7 @@ def method_factories(settings: EvalSettings) -> dict[str, Callable[[], ObjectLea
             }
         if name == "offline-knn":
             return {"k": settings.k, "distance": distance}
-        if name == "ncm":
+        if name in ("ncm", "slda"):
             return {"distance": distance}
         if name == "offline-svm":
             return {"distance": distance, "seed": settings.seed}

@@ -169,6 +169,13 @@ def _run_fold(
     return out
 
 
+def _one_blas_thread() -> None:
+    """Worker processes share the cores: threaded BLAS in each of them would thrash."""
+    from threadpoolctl import threadpool_limits
+
+    threadpool_limits(1)
+
+
 def run_protocol(
     features: np.ndarray,
     labels: Sequence[str],
@@ -207,7 +214,7 @@ def run_protocol(
     else:
         from concurrent.futures import ProcessPoolExecutor
 
-        with ProcessPoolExecutor(max_workers=jobs) as pool:
+        with ProcessPoolExecutor(max_workers=jobs, initializer=_one_blas_thread) as pool:
             futures = [pool.submit(_run_fold, fold, *args) for fold in range(len(unique_groups))]
             for fold, future in enumerate(futures):
                 per_fold.append(future.result())

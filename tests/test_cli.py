@@ -192,6 +192,7 @@ def test_eval_json_on_real_data(env: Path, capsys) -> None:
         "incremental",
         "incremental-random",
         "incremental-mindist",
+        "incremental-lda",
         "offline-knn",
         "offline-svm",
         "ncm",

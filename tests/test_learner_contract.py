@@ -9,7 +9,12 @@ import pytest
 
 from memory import LEARNERS, LabelError, MemoryInputError, load_learner, make_learner
 
-CAPPED = {"incremental": 5, "incremental-random": 5, "incremental-mindist": 5}
+CAPPED = {
+    "incremental": 5,
+    "incremental-random": 5,
+    "incremental-mindist": 5,
+    "incremental-lda": 5,
+}
 
 
 def build(name: str):
