@@ -550,7 +550,9 @@ class IncrementalLDA(IncrementalClusterMemory):
             self._packed = None
         if self._packed is None:
             labels = sorted(self._clusters)
-            centroids, owners, log_weights = [], [], []
+            centroids: list[np.ndarray] = []
+            owners: list[int] = []
+            log_weights: list[float] = []
             for index, label in enumerate(labels):
                 clusters = self._clusters[label]
                 counts = np.array([c.n_views for c in clusters], dtype=np.float64)
