@@ -101,6 +101,8 @@ def test_export_import(env: Path, capsys) -> None:
         (["memory", "forget", "pear"], "unknown label 'pear'"),
         (["memory", "learn", "missing.png", "--label", "x"], "missing.png"),
         (["memory", "learn", "{text}", "--label", "x"], "text.png"),
+        (["memory", "learn", "{empty}", "--label", "x"], "empty.png"),
+        (["memory", "learn", "{image}", "--label", "x", "--mask", "{blank_mask}"], "empty mask"),
         (["memory", "learn", "{image}", "--label", "   "], "label"),
         (["memory", "learn", "{image}", "--label", "x", "--box", "1,2"], "--box"),
         (["memory", "frobnicate"], "invalid choice"),
@@ -124,6 +126,8 @@ def test_bad_input_exit_2_one_line(env: Path, capsys, argv: list[str], message: 
     )
     before = memory.read_bytes()
     (env / "text.png").write_text("I am not an image")
+    (env / "empty.png").write_bytes(b"")
+    cv2.imwrite(str(env / "blank_mask.png"), np.zeros((48, 48), dtype=np.uint8))
     (env / "corrupt.sqlite").write_bytes(b"garbage" * 500)
     bad = env / "bad_dataset"
     bad.mkdir()
@@ -131,6 +135,8 @@ def test_bad_input_exit_2_one_line(env: Path, capsys, argv: list[str], message: 
     (env / "bad.yaml").write_text("memory:\n  cap: 4\n  colour: red\n")
     names = {
         "text": env / "text.png",
+        "empty": env / "empty.png",
+        "blank_mask": env / "blank_mask.png",
         "image": image,
         "bad_dataset": bad,
         "bad_config": env / "bad.yaml",
