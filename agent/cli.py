@@ -301,10 +301,12 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--plot", help="write a PNG of accuracy against stream fraction")
     ev.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     ev.add_argument("--no-cache", action="store_true", help="do not use the descriptor cache")
+    ev.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")
     ev.set_defaults(handler=_cmd_eval)
 
     mem = sub.add_parser("memory", help="the persistent object memory")
     mem.add_argument("--memory", help="the memory file (default from the config)")
+    mem.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")
     mem_sub = mem.add_subparsers(dest="action", required=True, parser_class=_Parser)
     mem_sub.add_parser("list", help="one JSON line per known object")
     show = mem_sub.add_parser("show", help="the memory, or one object in detail")

@@ -110,6 +110,7 @@ def test_export_import(env: Path, capsys) -> None:
         (["eval", "--dataset", "{bad_dataset}"], "missing"),
         (["eval", "--dataset", "{bad_dataset}", "--cap", "-3"], "cap"),
         (["--config", "{bad_config}", "memory", "list"], "unknown key 'memory.colour'"),
+        (["memory", "--config", "{bad_config}", "list"], "unknown key 'memory.colour'"),
         (["memory", "--memory", "{corrupt}", "list"], "not a teachbot memory"),
         (
             ["memory", "--memory", "{corrupt}", "learn", "{image}", "--label", "x"],
