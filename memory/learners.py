@@ -9,7 +9,9 @@ Tie rules (so that runs are reproducible to the bit):
 - Closest / furthest pair: the pair (i, j), i < j, with the smallest / largest centroid
   distance; equal distances go to the lexicographically smallest (i, j).
 - Worst cluster: most negative votes; then fewest positive votes; then the oldest.
-- A merge keeps the place (and age) of the older cluster of the pair.
+- A merge keeps the place (and age) of the older cluster of the pair; its positive votes are
+  the sum + 1, its negative votes the smaller of the two (a sum would make the cluster that
+  most views support the next to be replaced).
 """
 
 from __future__ import annotations
@@ -216,9 +218,9 @@ class IncrementalClusterMemory(_TableLearner):
 
     - ``paper``: a schedule that repeats every ``n + 1`` updates of the label. On the first
       ``n``, the new singleton joins the label's clusters, the two clusters furthest apart get
-      a negative vote each, and the two closest are merged (count-weighted centroid, votes
-      summed, positive votes +1), which brings the label back to ``cap``. On the
-      ``(n + 1)``-th, the worst-scored cluster is replaced by the new singleton.
+      a negative vote each, and the two closest are merged (count-weighted centroid, positive
+      votes summed + 1, the smaller negative count kept), which brings the label back to
+      ``cap``. On the ``(n + 1)``-th, the worst-scored cluster is replaced by the new singleton.
     - ``random``: a uniformly chosen cluster (seeded) is replaced by the new singleton.
     - ``mindist``: the closest pair (the new singleton included) is always merged.
 
@@ -326,7 +328,9 @@ class IncrementalClusterMemory(_TableLearner):
         a.centroid = (a.n_views * a.centroid + b.n_views * b.centroid) / total
         a.n_views = total
         a.positive = a.positive + b.positive + 1
-        a.negative = a.negative + b.negative
+        # not summed: a merged cluster is as central as its more central half, and summing
+        # made the best-supported cluster the next one to be replaced
+        a.negative = min(a.negative, b.negative)
         if a.row < 0:  # i is the newcomer only if j is too, which cannot be: i < j
             raise RuntimeError("merge order broken")
         self._table.set(a.row, a.centroid)
@@ -414,8 +418,11 @@ class IncrementalLDA(IncrementalClusterMemory):
 
     - per object, up to ``cap - 1`` clusters kept by the paper's schedule (criterion
       ``paper``), plus the object's running mean: at most ``cap`` vectors per object;
-    - one within-class covariance shared by all objects (the streaming update of SLDA,
-      Hayes & Kanan 2020), shrunk by ``shrinkage``.
+    - one within-class covariance shared by all objects, updated exactly per view (SLDA's
+      published update adds a new class's first view uncentred and weighs by the global
+      count; here each view adds count/(count+1) of its deviation from its class mean),
+      shrunk by ``shrinkage``. ``forget`` drops an object's mean and clusters but its
+      scatter stays in the shared covariance.
 
     An object's score is a two-part mixture in the whitened space (Mahalanobis distance
     d under the shared covariance): half its mass on the object's mean, half spread over
@@ -505,11 +512,13 @@ class IncrementalLDA(IncrementalClusterMemory):
     def _learn(self, x: np.ndarray, label: str) -> None:
         if self._cov is None:
             self._cov = np.zeros((x.size, x.size))
-        mean, count = self._class_means.get(label, (np.zeros_like(x), 0))
+        mean, count = self._class_means.get(label, (x, 0))
         delta = x - mean
         seen = self._n_seen
+        # pooled within-class covariance, exactly: the scatter grows by
+        # count / (count + 1) * delta delta^T (nothing for a class's first view)
         self._cov *= seen / (seen + 1)
-        self._cov += np.multiply.outer(delta * (seen / (seen + 1) ** 2), delta)
+        self._cov += np.multiply.outer(delta * (count / ((count + 1) * (seen + 1))), delta)
         self._class_means[label] = (mean + delta / (count + 1), count + 1)
         self._n_seen += 1
         self._since_refresh += 1

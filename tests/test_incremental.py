@@ -30,17 +30,27 @@ def test_paper_schedule_merge_vote_then_replace() -> None:
     # update 1 at the cap: furthest pair (0, 20) voted down, closest (10, 11) merged
     memory.learn_one(v(11), "cup")
     assert clusters(memory, "cup") == [(0, 1, 0, 1), (10.5, 2, 1, 0), (20, 1, 0, 1)]
-    # update 2: furthest (0, 20) again; closest (0, 1) merged, votes summed
+    # update 2: furthest (0, 20) again; closest (0, 1) merged, keeping the smaller
+    # negative count (the newcomer's 0)
     memory.learn_one(v(1), "cup")
-    assert clusters(memory, "cup") == [(0.5, 2, 1, 2), (10.5, 2, 1, 0), (20, 1, 0, 2)]
-    # update 3 = n + 1: the worst cluster is replaced; 0.5 and 20 tie on negative votes,
-    # 20 has fewer positive votes, so it goes; the newcomer is the youngest
+    assert clusters(memory, "cup") == [(0.5, 2, 1, 0), (10.5, 2, 1, 0), (20, 1, 0, 2)]
+    # update 3 = n + 1: the worst cluster (most negative votes) is replaced by the newcomer,
+    # which becomes the youngest
     memory.learn_one(v(30), "cup")
-    assert clusters(memory, "cup") == [(0.5, 2, 1, 2), (10.5, 2, 1, 0), (30, 1, 0, 0)]
+    assert clusters(memory, "cup") == [(0.5, 2, 1, 0), (10.5, 2, 1, 0), (30, 1, 0, 0)]
     # and the cycle starts again: update 4 merges
     memory.learn_one(v(29), "cup")
     assert [c[0] for c in clusters(memory, "cup")] == [0.5, 10.5, 29.5]
     assert memory.stats().stored_vectors == 3
+
+
+def test_worst_ties_go_to_fewer_positive_then_older() -> None:
+    memory = IncrementalClusterMemory(cap=3, n=1, k=1)
+    for value in (0, 10, 20):
+        memory.learn_one(v(value), "cup")
+    memory.learn_one(v(9), "cup")  # (0, 20) voted down, (9, 10) merged: [0 n1, 9.5 p1, 20 n1]
+    memory.learn_one(v(50), "cup")  # replace: 0 and 20 tie (n1, p0): the older, 0, goes
+    assert [c[0] for c in clusters(memory, "cup")] == [9.5, 20, 50]
 
 
 def test_count_weighted_merge() -> None:
