@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sqlite3
 import sys
 from collections.abc import Sequence
@@ -79,7 +80,13 @@ def _cmd_eval(args: argparse.Namespace, config: TeachbotConfig) -> int:
         seed=args.seed,
         fractions=args.fractions or DEFAULT_FRACTIONS,
         jobs=args.jobs,
+        skip_incompatible=not args.methods,
     )
+    for output in (args.json, args.plot):
+        if output and output != "-":
+            folder = Path(output).expanduser().resolve().parent
+            if not folder.is_dir() or not os.access(folder, os.W_OK):
+                raise UsageError(f"{output}: cannot write there (no such folder or no permission)")
     dataset = load_manifest(args.dataset)
     cache = (
         None
@@ -111,34 +118,33 @@ def _memory_path(args: argparse.Namespace, config: TeachbotConfig) -> Path:
     return default_memory_path()
 
 
-def _open_store(args: argparse.Namespace, config: TeachbotConfig, write: bool) -> Any:
+def _open_store(path: Path, config: TeachbotConfig, write: bool) -> Any:
+    """The memory at ``path``; a new file takes its learner and descriptor from the config."""
     from agent.evaluate import auto_distance
     from memory.store import MemoryStore
 
-    path = _memory_path(args, config)
     if not write:
         return MemoryStore.open(path, read_only=True)
-    if path.exists():
+    if path.exists() and path.stat().st_size > 0:
         return MemoryStore.open(path, synchronous=config.memory.synchronous)
     m = config.memory
     descriptor = config.descriptor.name
     params: dict[str, Any] = {
         "distance": auto_distance(descriptor) if m.distance == "auto" else m.distance,
-        "unknown_threshold": m.unknown_threshold,
     }
+    if m.learner not in ("offline-svm", "slda"):
+        params["unknown_threshold"] = m.unknown_threshold
     if m.learner.startswith("incremental"):
         params.update(cap=m.cap, n=m.n, k=m.k)
     elif m.learner == "offline-knn":
         params.update(k=m.k)
-    elif m.learner in ("offline-svm", "slda"):
-        params = {}
     return MemoryStore.open(
         path, learner=m.learner, params=params, descriptor=descriptor, synchronous=m.synchronous
     )
 
 
 def _describe_views(
-    store: Any,
+    descriptor_name: str,
     config: TeachbotConfig,
     images: Sequence[str],
     box: tuple[int, int, int, int] | None,
@@ -147,8 +153,7 @@ def _describe_views(
     from perception.descriptors import DescriptorCache, make_descriptor
     from perception.images import crop_view, load_image, load_mask
 
-    descriptor = make_descriptor(store.descriptor or config.descriptor.name)
-    descriptor.setup()
+    descriptor = make_descriptor(descriptor_name)
     patches, masks = [], []
     for path in images:
         image = load_image(path)
@@ -157,6 +162,7 @@ def _describe_views(
             image, view_mask = crop_view(image, box, view_mask)
         patches.append(image)
         masks.append(view_mask)
+    descriptor.setup()
     if not config.descriptor.cache:
         return descriptor.describe_batch(patches, masks)
     with DescriptorCache(default_cache_dir() / "descriptors.sqlite") as cache:
@@ -186,91 +192,115 @@ def _summarise_state(state: dict[str, np.ndarray]) -> dict[str, Any]:
 
 
 def _cmd_memory(args: argparse.Namespace, config: TeachbotConfig) -> int:
-    action = args.action
-    write = action in ("forget", "relabel", "import", "learn")
-    store = _open_store(args, config, write)
-    try:
-        if action == "list":
-            for label, size in store.stats().per_label.items():
-                _print_json({"label": label, "vectors": size})
-        elif action == "show":
-            if args.label is None:
-                stats = store.stats()
-                _print_json(
-                    {
-                        "path": str(store.path),
-                        "learner": store.learner_name,
-                        "params": store.learner.params(),
-                        "descriptor": store.descriptor,
-                        "dim": store.dim,
-                        "labels": stats.n_labels,
-                        "stored_vectors": stats.stored_vectors,
-                        "updates": stats.n_updates,
-                        "integrity": store.integrity_check(),
-                    }
-                )
-            else:
-                from memory.base import LabelError, check_label
+    """Everything that can be checked is checked read-only first: a bad command never
+    creates or changes the memory file."""
+    from memory.base import LabelError, check_label, read_portable
 
-                label = check_label(args.label)
-                if label not in store.labels():
-                    raise LabelError(f"unknown label {label!r}")
-                _print_json(
-                    {
-                        "label": label,
-                        "vectors": store.stats().per_label[label],
-                        "state": _summarise_state(store.learner.label_state(label)),
-                        "events": [
-                            {"seq": e.seq, "time": e.time, "op": e.op, **e.detail}
-                            for e in store.events(label=label, limit=20)
-                        ],
-                    }
-                )
-        elif action == "forget":
+    action = args.action
+    path = _memory_path(args, config)
+    with _open_store(path, config, write=False) as current:
+        known = set(current.labels())
+        descriptor_name = current.descriptor or config.descriptor.name
+        if action in ("forget", "relabel"):
+            wanted = args.labels if action == "forget" else [args.old]
+            for name in [check_label(name) for name in wanted]:
+                if name not in known:
+                    listing = ", ".join(sorted(known)[:10]) or "nothing yet"
+                    raise LabelError(f"unknown label {name!r} (known: {listing})")
+            if action == "relabel":
+                check_label(args.new)
+        label: str | None = None
+        vectors: np.ndarray | None = None
+        if action in ("learn", "recognize"):
+            label = check_label(args.label) if action == "learn" else None
+            vectors = _describe_views(
+                descriptor_name, config, args.images, _parse_box(args.box), args.mask
+            )
+        if action == "import":
+            read_portable(args.file)
+        if action == "export" and Path(args.file).resolve() == path.resolve():
+            raise UsageError(f"{args.file}: that is the memory itself; export to another file")
+        if action in ("list", "show", "export", "recognize"):
+            _memory_read(args, current, vectors)
+            return 0
+    with _open_store(path, config, write=True) as store:
+        if action == "forget":
             for label in args.labels:
-                seq = store.forget(label)
-                _print_json({"forgot": label, "seq": seq})
+                _print_json({"forgot": label, "seq": store.forget(label)})
         elif action == "relabel":
             seq = store.relabel(args.old, args.new)
             _print_json({"relabelled": args.old, "as": args.new, "seq": seq})
-        elif action == "export":
-            store.export(args.file)
-            _print_json({"exported": str(args.file), "labels": len(store.labels())})
         elif action == "import":
             labels = store.import_(args.file, replace=args.replace)
             _print_json({"imported": str(args.file), "labels": labels, "replace": args.replace})
-        elif action == "learn":
-            vectors = _describe_views(store, config, args.images, _parse_box(args.box), args.mask)
-            for path, vector in zip(args.images, vectors, strict=True):
-                seq = store.learn_one(vector, args.label)
+        elif action == "learn" and label is not None and vectors is not None:
+            for image, vector in zip(args.images, vectors, strict=True):
+                seq = store.learn_one(vector, label)
                 _print_json(
                     {
-                        "image": path,
-                        "label": args.label,
+                        "image": image,
+                        "label": label,
                         "seq": seq,
-                        "vectors": store.stats().per_label[args.label.strip()],
+                        "vectors": store.stats().per_label[label],
                     }
                 )
-        elif action == "recognize":
-            vectors = _describe_views(store, config, args.images, _parse_box(args.box), args.mask)
-            for path, vector in zip(args.images, vectors, strict=True):
-                rec = store.recognize(vector)
-                _print_json(
-                    {
-                        "image": path,
-                        "label": None if rec.unknown else rec.label,
-                        "best": rec.label,
-                        "confidence": round(rec.confidence, 4),
-                        "distance": None
-                        if not np.isfinite(rec.distance)
-                        else round(rec.distance, 6),
-                        "unknown": rec.unknown,
-                        "threshold": rec.threshold,
-                    }
-                )
-    finally:
-        store.close()
     return 0
+
+
+def _memory_read(args: argparse.Namespace, store: Any, vectors: np.ndarray | None) -> None:
+    from memory.base import LabelError, check_label
+
+    action = args.action
+    if action == "list":
+        for label, size in store.stats().per_label.items():
+            _print_json({"label": label, "vectors": size})
+    elif action == "show" and args.label is None:
+        stats = store.stats()
+        _print_json(
+            {
+                "path": str(store.path),
+                "learner": store.learner_name,
+                "params": store.learner.params(),
+                "descriptor": store.descriptor,
+                "dim": store.dim,
+                "labels": stats.n_labels,
+                "stored_vectors": stats.stored_vectors,
+                "updates": stats.n_updates,
+                "integrity": store.integrity_check(),
+            }
+        )
+    elif action == "show":
+        label = check_label(args.label)
+        if label not in store.labels():
+            raise LabelError(f"unknown label {label!r}")
+        _print_json(
+            {
+                "label": label,
+                "vectors": store.stats().per_label[label],
+                "state": _summarise_state(store.learner.label_state(label)),
+                "events": [
+                    {"seq": e.seq, "time": e.time, "op": e.op, **e.detail}
+                    for e in store.events(label=label, limit=20)
+                ],
+            }
+        )
+    elif action == "export":
+        store.export(args.file)
+        _print_json({"exported": str(args.file), "labels": len(store.labels())})
+    elif action == "recognize" and vectors is not None:
+        for image, vector in zip(args.images, vectors, strict=True):
+            rec = store.recognize(vector)
+            _print_json(
+                {
+                    "image": image,
+                    "label": None if rec.unknown else rec.label,
+                    "best": rec.label,
+                    "confidence": round(rec.confidence, 4),
+                    "distance": None if not np.isfinite(rec.distance) else round(rec.distance, 6),
+                    "unknown": rec.unknown,
+                    "threshold": rec.threshold,
+                }
+            )
 
 
 # -- the parser -----------------------------------------------------------------------------

@@ -55,15 +55,15 @@ class MemoryConfig:
     """The SQLite file; None: ``$XDG_DATA_HOME/teachbot/memory.sqlite``."""
     learner: str = field(default="incremental", metadata={"choices": tuple(LEARNERS)})
     """Which learner a new memory uses (see ``memory.LEARNERS``)."""
-    cap: int | None = 20
+    cap: int | None = field(default=20, metadata={"min": 1})
     """Clusters kept per object by the incremental learners (None: unbounded)."""
-    n: int = 3
+    n: int = field(default=3, metadata={"min": 1})
     """The paper's schedule: merge on n updates, replace on the (n+1)-th."""
-    k: int = 3
+    k: int = field(default=3, metadata={"min": 1})
     """Neighbours that vote in recognition."""
     distance: str = field(default="auto", metadata={"choices": ("auto", *DISTANCES)})
     """euclidean | cosine | hellinger | chi2 | auto (hellinger for histograms, else cosine)."""
-    unknown_threshold: float | None = None
+    unknown_threshold: float | None = field(default=None, metadata={"min": 0.0})
     """Fixed open-set distance threshold; None calibrates it from the data."""
     synchronous: str = field(default="FULL", metadata={"choices": ("FULL", "NORMAL", "EXTRA")})
     """SQLite synchronous mode: FULL survives power loss, NORMAL only process crashes."""
@@ -179,6 +179,9 @@ def _build(cls: type[T], data: Any, source: str, section: str, line: int) -> T:
             choices = fields[key].metadata.get("choices")
             if choices is not None and values[key] not in choices:
                 raise ConfigError(f"{where}: {value!r} is not one of {', '.join(choices)}")
+            low = fields[key].metadata.get("min")
+            if low is not None and values[key] is not None and values[key] < low:
+                raise ConfigError(f"{where}: must be at least {low}, got {value!r}")
     return cls(**values)
 
 

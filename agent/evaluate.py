@@ -62,6 +62,8 @@ class EvalSettings:
     """Stream fractions at which accuracy is measured."""
     jobs: int = 1
     """Folds run in this many processes (times are then measured under that load)."""
+    skip_incompatible: bool = False
+    """Leave out (with a note) methods that refuse these settings, instead of failing."""
 
 
 def auto_distance(descriptor: str) -> str:
@@ -73,6 +75,10 @@ def method_factories(settings: EvalSettings) -> dict[str, Callable[[], ObjectLea
     distance = (
         auto_distance(settings.descriptor) if settings.distance == "auto" else settings.distance
     )
+    if not settings.methods:
+        raise EvalError("no method to evaluate")
+    if settings.jobs < 1:
+        raise EvalError(f"--jobs must be at least 1, got {settings.jobs}")
     unknown = [m for m in settings.methods if m not in LEARNERS]
     if unknown:
         raise EvalError(
@@ -98,8 +104,16 @@ def method_factories(settings: EvalSettings) -> dict[str, Callable[[], ObjectLea
 
     factories: dict[str, Callable[[], ObjectLearner]] = {}
     for name in settings.methods:
-        make_learner(name, **params(name))  # bad parameters fail before any work
+        try:
+            make_learner(name, **params(name))  # bad parameters fail before any work
+        except ValueError as exc:
+            if not settings.skip_incompatible:
+                raise
+            sys.stderr.write(f"teachbot: note: skipping {name}: {exc}\n")
+            continue
         factories[name] = functools.partial(make_learner, name, **params(name))
+    if not factories:
+        raise EvalError("no method can run with these settings")
     return factories
 
 

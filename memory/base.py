@@ -273,6 +273,16 @@ class ObjectLearner:
         self.dim = None if dim < 0 else dim
         self._set_extra_global_state(state)
 
+    def merge_global_state(self, state: State) -> None:
+        """Fold in the global state of another memory whose labels are joining this one."""
+        self.n_updates += int(state["n_updates"])
+        if self.dim is None and int(state["dim"]) >= 0:
+            self.dim = int(state["dim"])
+        self._merge_extra_global_state(state)
+
+    def _merge_extra_global_state(self, state: State) -> None:
+        return None
+
     def save(self, path: str | os.PathLike[str], extra: Mapping[str, Any] | None = None) -> None:
         """Write the whole learner to one portable file (an npz archive, no pickle).
 
@@ -295,6 +305,8 @@ class ObjectLearner:
             blob = pack_state(self.label_state(label))
             arrays[f"label_{i}"] = np.frombuffer(blob, dtype=np.uint8)
         target = Path(path)
+        if target.is_dir():
+            raise MemoryInputError(f"{target}: is a folder, not a file to export to")
         tmp = target.with_name(target.name + ".tmp")
         with open(tmp, "wb") as handle:
             np.savez(handle, **arrays)
@@ -351,7 +363,15 @@ def read_portable(path: str | os.PathLike[str]) -> tuple[dict[str, Any], State, 
     except (OSError, ValueError, KeyError, TypeError, EOFError, zipfile.BadZipFile) as exc:
         raise MemoryInputError(f"{path}: not a teachbot memory export ({exc})") from None
     if not isinstance(meta, dict) or meta.get("format") != FORMAT_VERSION:
-        raise MemoryInputError(f"{path}: unsupported memory export format {meta.get('format')!r}")
+        found = meta.get("format") if isinstance(meta, dict) else type(meta).__name__
+        raise MemoryInputError(f"{path}: unsupported memory export format {found!r}")
+    if (
+        not isinstance(meta.get("learner"), str)
+        or not isinstance(meta.get("params"), dict)
+        or not isinstance(meta.get("labels"), list)
+        or not all(isinstance(label, str) for label in meta["labels"])
+    ):
+        raise MemoryInputError(f"{path}: memory export with a damaged header")
     return meta, global_state, states
 
 

@@ -75,7 +75,7 @@ def load_manifest(folder: str | os.PathLike[str], check_files: bool = True) -> M
     if not manifest.is_file():
         raise DatasetError(f"{root}: no manifest.csv in the dataset folder")
     try:
-        with open(manifest, newline="", encoding="utf-8") as handle:
+        with open(manifest, newline="", encoding="utf-8-sig") as handle:
             reader = csv.DictReader(handle)
             columns = reader.fieldnames or []
             missing = [c for c in _REQUIRED if c not in columns]
@@ -107,7 +107,8 @@ def load_manifest(folder: str | os.PathLike[str], check_files: bool = True) -> M
 def _entry(
     root: Path, manifest: Path, row: dict[str, str], line: int, has_box: bool
 ) -> ManifestEntry:
-    path, label, group = ((row.get(c) or "").strip() for c in _REQUIRED)
+    # whitespace folded as the memory folds labels, so scoring compares like with like
+    path, label, group = (" ".join((row.get(c) or "").split()) for c in _REQUIRED)
     if not path or not label or not group:
         raise DatasetError(f"{manifest}:{line}: empty path, label or group")
     mask_text = (row.get("mask") or "").strip()
@@ -115,8 +116,8 @@ def _entry(
     if has_box and all((row.get(c) or "").strip() for c in _BOX):
         try:
             x, y, w, h = (int(float(row[c])) for c in _BOX)
-        except ValueError:
-            raise DatasetError(f"{manifest}:{line}: box values must be numbers") from None
+        except (ValueError, OverflowError):
+            raise DatasetError(f"{manifest}:{line}: box values must be finite numbers") from None
         if w <= 0 or h <= 0:
             raise DatasetError(f"{manifest}:{line}: box width and height must be positive")
         box = (x, y, w, h)

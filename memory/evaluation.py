@@ -13,6 +13,7 @@ far at each checkpoint, which is what learn_one followed by a prediction does fo
 from __future__ import annotations
 
 import math
+import os
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -214,7 +215,8 @@ def run_protocol(
     else:
         from concurrent.futures import ProcessPoolExecutor
 
-        with ProcessPoolExecutor(max_workers=jobs, initializer=_one_blas_thread) as pool:
+        workers = min(jobs, len(unique_groups), os.cpu_count() or 1)
+        with ProcessPoolExecutor(max_workers=workers, initializer=_one_blas_thread) as pool:
             futures = [pool.submit(_run_fold, fold, *args) for fold in range(len(unique_groups))]
             for fold, future in enumerate(futures):
                 per_fold.append(future.result())

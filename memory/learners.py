@@ -200,6 +200,9 @@ class _TableLearner(ObjectLearner):
     def _set_extra_global_state(self, state: State) -> None:
         self._calibration.reset(state["calibration"].tolist())
 
+    def _merge_extra_global_state(self, state: State) -> None:
+        self._calibration.reset([*self._calibration.samples, *state["calibration"].tolist()])
+
 
 @dataclass
 class _Cluster:
@@ -664,6 +667,14 @@ class IncrementalLDA(IncrementalClusterMemory):
         self._whitener = None
         self._packed = None
 
+    def _merge_extra_global_state(self, state: State) -> None:
+        super()._merge_extra_global_state(state)
+        self._cov, self._n_seen = _pool_covariances(
+            self._cov, self._n_seen, np.asarray(state["cov"]), int(state["n_seen"])
+        )
+        self._whitener = None
+        self._packed = None
+
 
 class OfflineKNN(IncrementalClusterMemory):
     """Baseline: keep every view and answer by k-NN over all of them."""
@@ -1001,6 +1012,24 @@ class StreamingLDA(ObjectLearner):
         self._cov = None if cov.size == 0 else cov
         self._n_seen = int(state["n_seen"])
         self._precision = None
+
+    def _merge_extra_global_state(self, state: State) -> None:
+        self._cov, self._n_seen = _pool_covariances(
+            self._cov, self._n_seen, np.asarray(state["cov"]), int(state["n_seen"])
+        )
+        self._precision = None
+
+
+def _pool_covariances(
+    mine: np.ndarray | None, n_mine: int, theirs: np.ndarray, n_theirs: int
+) -> tuple[np.ndarray | None, int]:
+    """Within-class covariances of two memories with disjoint objects, pooled."""
+    if theirs.size == 0 or n_theirs == 0:
+        return mine, n_mine
+    if mine is None or n_mine == 0:
+        return theirs.astype(np.float64).copy(), n_theirs
+    total = n_mine + n_theirs
+    return (n_mine * mine + n_theirs * theirs) / total, total
 
 
 def _incremental_random(**kwargs: Any) -> IncrementalClusterMemory:

@@ -114,6 +114,11 @@ class MemoryStore:
         self.learner_name = learner_name
         self.descriptor = descriptor
         self.read_only = read_only
+        self._data_version = (
+            -1
+            if connection is None
+            else int(connection.execute("PRAGMA data_version").fetchone()[0])
+        )
 
     # -- opening ------------------------------------------------------------------------
 
@@ -142,9 +147,11 @@ class MemoryStore:
             raise ValueError(f"unknown learner {learner!r}; choose one of {', '.join(LEARNERS)}")
         if target.is_dir():
             raise MemoryStoreError(f"{target}: is a folder, not a memory file")
+        name = learner or "incremental"
+        fresh = make_learner(name, **(params or {}))  # bad settings fail before any file exists
         if read_only and not target.exists():
-            name = learner or "incremental"
-            return cls(target, None, make_learner(name, **(params or {})), name, descriptor, True)
+            return cls(target, None, fresh, name, descriptor, True)
+        created = not target.exists() or target.stat().st_size == 0
         if not read_only:
             target.parent.mkdir(parents=True, exist_ok=True)
         try:
@@ -173,6 +180,10 @@ class MemoryStore:
             raise
         except (sqlite3.DatabaseError, KeyError, ValueError, TypeError) as exc:
             db.close()
+            if created and not read_only:
+                for leftover in (target, Path(f"{target}-wal"), Path(f"{target}-shm")):
+                    leftover.unlink(missing_ok=True)
+                raise MemoryStoreError(f"{target}: cannot create the memory ({exc})") from None
             raise MemoryStoreError(f"{target}: damaged teachbot memory ({exc})") from None
         if learner is not None and learner != store.learner_name:
             store.close()
@@ -237,7 +248,8 @@ class MemoryStore:
 
     def _reload(self) -> None:
         if self._db is not None:
-            self.learner = self._load(self.path, self._db, self.read_only).learner
+            fresh = self._load(self.path, self._db, self.read_only)
+            self.learner, self.descriptor = fresh.learner, fresh.descriptor
 
     # -- transactions -------------------------------------------------------------------
 
@@ -252,6 +264,10 @@ class MemoryStore:
         db = self._writable()
         try:
             db.execute("BEGIN IMMEDIATE")
+            version = int(db.execute("PRAGMA data_version").fetchone()[0])
+            if version != self._data_version:  # another process committed since we read
+                self._reload()
+                self._data_version = version
             yield db
             db.execute("COMMIT")
         except BaseException as exc:
@@ -363,47 +379,74 @@ class MemoryStore:
 
     def export(self, path: str | os.PathLike[str]) -> None:
         """Write the whole memory to one portable file (``ObjectLearner.save`` format)."""
+        if Path(path).resolve() == self.path.resolve():
+            raise MemoryStoreError(f"{path}: that is the memory file itself")
         self.learner.save(path, extra={"descriptor": self.descriptor})
 
     def import_(self, path: str | os.PathLike[str], replace: bool = False) -> list[str]:
-        """Add the objects of an export file; ``replace`` first empties this memory.
+        """Add the objects of an export file; ``replace`` makes this memory the file's.
 
-        Without ``replace``, labels already known here are a conflict and nothing changes.
+        Without ``replace`` the file must hold the same learner with the same settings, and
+        labels already known here are a conflict: nothing changes. An empty memory takes
+        the file's global state (covariance, calibration); a non-empty one merges it.
+        With ``replace`` the memory takes the file's learner and settings too.
         """
         meta, global_state, states = read_portable(path)
-        if meta["learner"] != self.learner.name:
-            raise MemoryStoreError(
-                f"{path}: holds a {meta['learner']!r} memory; this one is {self.learner.name!r}"
-            )
         descriptor = meta.get("descriptor")
         if descriptor and self.descriptor and descriptor != self.descriptor:
             raise MemoryStoreError(
                 f"{path}: made with descriptor {descriptor!r}, this memory uses {self.descriptor!r}"
             )
         file_dim = int(global_state["dim"])
-        if file_dim >= 0 and self.learner.dim is not None and file_dim != self.learner.dim:
+        if (
+            not replace
+            and file_dim >= 0
+            and self.learner.dim is not None
+            and file_dim != self.learner.dim
+        ):
             raise MemoryStoreError(
                 f"{path}: vectors of length {file_dim}, this memory holds {self.learner.dim}"
             )
         labels: Sequence[str] = meta["labels"]
-        conflicts = sorted(set(labels) & set(self.labels()))
-        if conflicts and not replace:
-            raise MemoryStoreError(
-                f"{path}: already known here: {', '.join(conflicts[:10])} (use --replace)"
-            )
+        incoming = make_learner(meta["learner"], **meta["params"])
+        if not replace:
+            if incoming.name != self.learner.name:
+                raise MemoryStoreError(
+                    f"{path}: holds a {meta['learner']!r} memory; this one is "
+                    f"{self.learner.name!r} (use --replace)"
+                )
+            mine = self.learner.params()
+            differ = sorted(k for k in mine if incoming.params().get(k) != mine[k])
+            if differ:
+                raise MemoryStoreError(
+                    f"{path}: made with other settings ({', '.join(differ)}) (use --replace)"
+                )
+            conflicts = sorted(set(labels) & set(self.labels()))
+            if conflicts:
+                raise MemoryStoreError(
+                    f"{path}: already known here: {', '.join(conflicts[:10])} (use --replace)"
+                )
         with self._transaction() as db:
-            if replace:
-                for label in self.labels():
-                    self.learner.forget(label)
-                db.execute("DELETE FROM labels")
+            if replace or not self.labels():
+                if replace:
+                    self.learner = incoming
+                    self.learner_name = str(meta["learner"])
+                    db.execute("DELETE FROM labels")
+                    db.execute(
+                        "UPDATE meta SET value = ? WHERE key = 'learner'", (self.learner_name,)
+                    )
+                    db.execute(
+                        "UPDATE meta SET value = ? WHERE key = 'params'",
+                        (json.dumps(incoming.params()),),
+                    )
                 self.learner.set_global_state(global_state)
-            elif self.learner.dim is None and file_dim >= 0:
-                self.learner.dim = file_dim
+            else:
+                self.learner.merge_global_state(global_state)
             for label, state in zip(labels, states, strict=True):
                 self.learner.set_label_state(label, state)
                 self._write_label(db, label)
             self._write_global(db)
-            if descriptor and not self.descriptor:
+            if descriptor and (replace or not self.descriptor):
                 db.execute("UPDATE meta SET value = ? WHERE key = 'descriptor'", (descriptor,))
                 self.descriptor = descriptor
             self._event(db, "import", None, file=str(path), labels=list(labels), replace=replace)

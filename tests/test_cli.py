@@ -219,3 +219,40 @@ def test_eval_json_on_real_data(env: Path, capsys) -> None:
         assert len(result["per_fold"]) == 9
     assert len(report["methods"]["incremental"]["accuracy"]) == 10
     assert plot_path.stat().st_size > 1000 and "incremental" in out
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["learn", "{image}", "--label", "x", "--box", "500,500,10,10"],
+        ["learn", "missing.png", "--label", "x"],
+        ["learn", "{image}", "--label", "  "],
+        ["forget", "pear"],
+        ["import", "{image}"],
+    ],
+)
+def test_failed_commands_create_no_memory(env: Path, capsys, argv: list[str]) -> None:
+    memory = env / "fresh.sqlite"
+    image = write_image(env / "img.png", (120, 120, 0))
+    argv = [a.format(image=image) for a in argv]
+    code, _, err = run(capsys, "memory", "--memory", str(memory), *argv)
+    assert code == 2 and len(err.strip().splitlines()) == 1
+    assert not memory.exists()
+
+
+def test_label_whitespace_is_folded(env: Path, capsys) -> None:
+    memory = str(env / "m.sqlite")
+    image = write_image(env / "img.png", (120, 120, 0))
+    code, out, err = run(
+        capsys,
+        "memory",
+        "--memory",
+        memory,
+        "learn",
+        str(image),
+        str(image),
+        "--label",
+        "red   mug ",
+    )
+    assert code == 0, err
+    assert [json.loads(line)["label"] for line in out.splitlines()] == ["red mug", "red mug"]

@@ -224,3 +224,73 @@ def test_sigkill_at_random_points_loses_no_committed_update(tmp_path) -> None:
             assert store.stats().n_updates == len(committed) >= last_updates
             assert store.stats().max_vectors_per_class <= 4
     assert len(reported) > 100  # the children really did work between the kills
+
+
+def test_two_open_stores_lose_nothing(tmp_path, blob_stream) -> None:
+    """The agent and a CLI command may hold the same file; each write starts from the file."""
+    xs, _ys = blob_stream
+    path = tmp_path / "m.sqlite"
+    a = MemoryStore.open(path)
+    b = MemoryStore.open(path)
+    a.learn_one(xs[0], "cup")
+    b.learn_one(xs[1], "cup")
+    b.learn_one(xs[2], "ball")
+    a.learn_one(xs[3], "cup")
+    a.close()
+    b.close()
+    with MemoryStore.open(path) as store:
+        assert store.stats().per_label == {"ball": 1, "cup": 3}
+        assert store.stats().n_updates == len(store.events()) == 4
+
+
+def test_failed_creation_leaves_no_file(tmp_path) -> None:
+    path = tmp_path / "m.sqlite"
+    with pytest.raises(ValueError):
+        MemoryStore.open(path, learner="incremental-lda", params={"cap": 0})
+    with pytest.raises(ValueError):
+        MemoryStore.open(path, learner="no-such-learner")
+    assert not path.exists()
+
+
+def test_export_onto_itself_refused(tmp_path, blob_stream) -> None:
+    xs, ys = blob_stream
+    path = tmp_path / "m.sqlite"
+    with MemoryStore.open(path) as store:
+        fill(store, xs[:10], ys[:10])
+        with pytest.raises(MemoryStoreError, match="memory file itself"):
+            store.export(path)
+    with MemoryStore.open(path) as store:
+        assert store.stats().n_updates == 10
+
+
+def test_import_checks_settings_and_merges_global_state(tmp_path, blob_stream) -> None:
+    xs, ys = blob_stream
+    with MemoryStore.open(tmp_path / "a.sqlite", learner="incremental-lda", params={"cap": 6}) as a:
+        fill(a, xs[:120], ys[:120])
+        a.export(tmp_path / "a.npz")
+        expected = a.learner.predict_many(xs[200:])
+    with MemoryStore.open(tmp_path / "b.sqlite", learner="incremental-lda", params={"cap": 6}) as b:
+        b.import_(tmp_path / "a.npz")  # an empty memory takes the file's covariance too
+        assert b.learner.predict_many(xs[200:]) == expected
+    with MemoryStore.open(tmp_path / "c.sqlite", params={"cap": 3}) as c:
+        fill(c, xs[:10], ["other"] * 10)
+        with pytest.raises(MemoryStoreError, match="incremental-lda"):
+            c.import_(tmp_path / "a.npz")
+        assert c.labels() == ["other"]
+    with MemoryStore.open(tmp_path / "d.sqlite", learner="incremental-lda", params={"cap": 3}) as d:
+        with pytest.raises(MemoryStoreError, match=r"other settings \(cap\)"):
+            d.import_(tmp_path / "a.npz")
+        d.import_(tmp_path / "a.npz", replace=True)
+        assert d.learner.params()["cap"] == 6
+        assert d.learner.predict_many(xs[200:]) == expected
+    with MemoryStore.open(tmp_path / "d.sqlite") as d:  # the replaced settings persisted
+        assert d.learner.params()["cap"] == 6
+
+
+@pytest.mark.parametrize("meta", [b"[1, 2]", b'{"format": 1}'])
+def test_damaged_export_header(tmp_path, meta: bytes) -> None:
+    np.savez(
+        tmp_path / "bad.npz", meta=np.array(meta.decode()), **{"global": np.zeros(3, np.uint8)}
+    )
+    with MemoryStore.open(tmp_path / "m.sqlite") as store, pytest.raises(MemoryInputError):
+        store.import_(tmp_path / "bad.npz")
