@@ -91,22 +91,24 @@ def main() -> int:
     parser.add_argument("--sweep-descriptors", nargs="+", default=["hcrgb", "cnn"])
     parser.add_argument("--jobs", type=int, default=1)
     parser.add_argument("--skip-sweep", action="store_true")
+    parser.add_argument("--sweep-only", action="store_true")
     args = parser.parse_args()
     if not DATA.is_dir():
         print(f"needs the real data in {DATA}", file=sys.stderr)
         return 2
     OUT.mkdir(parents=True, exist_ok=True)
     reports = []
-    for dataset in args.datasets:
+    for dataset in [] if args.sweep_only else args.datasets:
         for descriptor in args.descriptors:
             report = run(dataset, descriptor, "manual", args.jobs)
             (OUT / f"{dataset}-{descriptor}-manual.json").write_text(json.dumps(report, indent=1))
             reports.append(report)
             print(f"done {dataset} {descriptor}", file=sys.stderr, flush=True)
-    print("## accuracy at 50% / 100% of the stream (mean over leave-one-group-out folds)\n")
-    print(main_table(reports))
-    print("\n## memory and time\n")
-    print(cost_table(reports))
+    if reports:
+        print("## accuracy at 50% / 100% of the stream (mean over leave-one-group-out folds)\n")
+        print(main_table(reports))
+        print("\n## memory and time\n")
+        print(cost_table(reports))
     if args.skip_sweep:
         return 0
     print("\n## cap sweep (incremental, paper schedule), accuracy at 100%\n")

@@ -173,10 +173,13 @@ class _TableLearner(ObjectLearner):
             distance=nearest,
             unknown=threshold is not None and float(dists[0]) > threshold,
             threshold=threshold,
-            neighbours=tuple(
-                (self._label_of[o], float(d))
-                for o, d in zip(owners.tolist(), dists.tolist(), strict=True)
-            ),
+            neighbours=self._neighbours(owners, dists),
+        )
+
+    def _neighbours(self, owners: np.ndarray, dists: np.ndarray) -> tuple[tuple[str, float], ...]:
+        return tuple(
+            (self._label_of[o], float(d))
+            for o, d in zip(owners.tolist(), dists.tolist(), strict=True)
         )
 
     def _proba(self, x: np.ndarray) -> dict[str, float]:
@@ -626,10 +629,7 @@ class IncrementalLDA(IncrementalClusterMemory):
             distance=float(np.min(self._table.distances_to(e, rows))),
             unknown=threshold is not None and float(dists[0]) > threshold,
             threshold=threshold,
-            neighbours=tuple(
-                (self._label_of[o], float(d))
-                for o, d in zip(owners.tolist(), dists.tolist(), strict=True)
-            ),
+            neighbours=self._neighbours(owners, dists),
         )
 
     def _proba(self, x: np.ndarray) -> dict[str, float]:
