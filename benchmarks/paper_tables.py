@@ -18,20 +18,12 @@ from typing import Any
 from agent.config import default_cache_dir
 from agent.evaluate import EvalSettings, dataset_features, evaluate
 from memory.dataset import load_manifest
+from memory.learners import LEARNERS
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT.parent / "shared" / "data"
 OUT = ROOT / "results" / "eval"
-METHOD_ORDER = (
-    "incremental",
-    "incremental-random",
-    "incremental-mindist",
-    "incremental-lda",
-    "offline-knn",
-    "offline-svm",
-    "ncm",
-    "slda",
-)
+METHOD_ORDER = tuple(LEARNERS)
 
 
 def run(dataset: str, descriptor: str, patches: str, jobs: int, **kwargs: Any) -> dict[str, Any]:

@@ -9,6 +9,7 @@ Tie rules (so that runs are reproducible to the bit):
 - Closest / furthest pair: the pair (i, j), i < j, with the smallest / largest centroid
   distance; equal distances go to the lexicographically smallest (i, j).
 - Worst cluster: most negative votes; then fewest positive votes; then the oldest.
+- Score-based learners (SVM, SLDA): equal scores go to the first label in sorted order.
 - A merge keeps the place (and age) of the older cluster of the pair; its positive votes are
   the sum + 1, its negative votes the smaller of the two (a sum would make the cluster that
   most views support the next to be replaced).
@@ -32,7 +33,6 @@ from memory.base import (
     ObjectLearner,
     Recognition,
     State,
-    check_vector,
 )
 from memory.distances import VectorTable, check_distance, embed, pair_distances
 
@@ -512,10 +512,8 @@ class IncrementalLDA(IncrementalClusterMemory):
 
     # -- learning: clusters (parent, in the embedding), class mean and shared covariance --
 
-    def learn_one(self, x: np.ndarray, label: str) -> None:
-        super().learn_one(embed(check_vector(x, self.dim), self.metric), label)
-
     def _learn(self, x: np.ndarray, label: str) -> None:
+        x = embed(x, self.metric)
         if self._cov is None:
             self._cov = np.zeros((x.size, x.size))
         mean, count = self._class_means.get(label, (x, 0))
@@ -540,9 +538,7 @@ class IncrementalLDA(IncrementalClusterMemory):
         super()._merge_labels(old, new)
         mean_o, count_o = self._class_means.pop(old)
         if new in self._class_means:
-            mean_n, count_n = self._class_means[new]
-            total = count_o + count_n
-            self._class_means[new] = ((mean_o * count_o + mean_n * count_n) / total, total)
+            self._class_means[new] = _pool_means(mean_o, count_o, *self._class_means[new])
         else:
             self._class_means[new] = (mean_o, count_o)
         self._packed = None
@@ -745,8 +741,7 @@ class NearestClassMean(_TableLearner):
         self._drop_owner(old)
         if new in self._means:
             mean_n, count_n, row_n = self._means[new]
-            total = count_o + count_n
-            merged = (mean_o * count_o + mean_n * count_n) / total
+            merged, total = _pool_means(mean_o, count_o, mean_n, count_n)
             self._table.set(row_n, merged)
             self._means[new] = (merged, total, row_n)
         else:
@@ -769,7 +764,40 @@ class NearestClassMean(_TableLearner):
         self.dim = mean.size
 
 
-class _StoredViews(ObjectLearner):
+class _ScoredLearner(ObjectLearner):
+    """Learners that answer from one score per class (``_scores_many``), not distances.
+
+    Probabilities are a softmax of the scores; equal scores go to the first label in
+    sorted order, the same in ``predict_one`` and ``predict_many``. Never "unknown".
+    """
+
+    def _scores_many(self, xs: np.ndarray) -> tuple[np.ndarray, list[str]]:
+        raise NotImplementedError
+
+    @staticmethod
+    def _softmax(row: np.ndarray) -> np.ndarray:
+        weights = np.exp(row - row.max())
+        return np.asarray(weights / weights.sum())
+
+    def _recognize(self, x: np.ndarray) -> Recognition:
+        scores, classes = self._scores_many(x[None, :])
+        best = int(np.argmax(scores[0]))
+        proba = self._softmax(scores[0])
+        return Recognition(classes[best], float(proba[best]), math.nan, False, None)
+
+    def _proba(self, x: np.ndarray) -> dict[str, float]:
+        scores, classes = self._scores_many(x[None, :])
+        proba = self._softmax(scores[0])
+        return {label: float(p) for label, p in zip(classes, proba, strict=True)}
+
+    def predict_many(self, xs: np.ndarray) -> list[str | None]:
+        if self._is_empty():
+            return [None] * len(xs)
+        scores, classes = self._scores_many(np.asarray(xs, dtype=np.float64))
+        return [classes[i] for i in np.argmax(scores, axis=1)]
+
+
+class _StoredViews(_ScoredLearner):
     """Learners that keep every view and fit a model over all of them when asked."""
 
     def __init__(self) -> None:
@@ -808,27 +836,6 @@ class _StoredViews(ObjectLearner):
         xs = np.vstack([np.stack(self._views[label]) for label in labels])
         ys = [label for label in labels for _ in self._views[label]]
         return xs, ys
-
-    def _scores_many(self, xs: np.ndarray) -> tuple[np.ndarray, list[str]]:
-        raise NotImplementedError
-
-    def _recognize(self, x: np.ndarray) -> Recognition:
-        proba = self._proba(x)
-        label = max(proba, key=lambda key: (proba[key], key))
-        return Recognition(label, proba[label], math.nan, False, None)
-
-    def _proba(self, x: np.ndarray) -> dict[str, float]:
-        scores, classes = self._scores_many(x[None, :])
-        row = scores[0] - scores[0].max()
-        weights = np.exp(row)
-        weights /= weights.sum()
-        return {label: float(w) for label, w in zip(classes, weights, strict=True)}
-
-    def predict_many(self, xs: np.ndarray) -> list[str | None]:
-        if not self._views:
-            return [None] * len(xs)
-        scores, classes = self._scores_many(np.asarray(xs, dtype=np.float64))
-        return [classes[i] for i in np.argmax(scores, axis=1)]
 
 
 class OfflineSVM(_StoredViews):
@@ -903,7 +910,7 @@ class OfflineSVM(_StoredViews):
         return decision, classes
 
 
-class StreamingLDA(ObjectLearner):
+class StreamingLDA(_ScoredLearner):
     """Baseline: streaming linear discriminant analysis (Hayes & Kanan, CVPR-W 2020).
 
     One running mean per class and one shared covariance, updated per view; prediction is
@@ -950,9 +957,7 @@ class StreamingLDA(ObjectLearner):
     def _merge_labels(self, old: str, new: str) -> None:
         mean_o, count_o = self._means.pop(old)
         if new in self._means:
-            mean_n, count_n = self._means[new]
-            total = count_o + count_n
-            self._means[new] = ((mean_o * count_o + mean_n * count_n) / total, total)
+            self._means[new] = _pool_means(mean_o, count_o, *self._means[new])
         else:
             self._means[new] = (mean_o, count_o)
 
@@ -971,25 +976,6 @@ class StreamingLDA(ObjectLearner):
         weights = self._precision @ means
         bias = 0.5 * np.sum(means * weights, axis=0)
         return embed(xs, self.distance) @ weights - bias, classes
-
-    def _recognize(self, x: np.ndarray) -> Recognition:
-        scores, classes = self._scores_many(x[None, :])
-        best = int(np.argmax(scores[0]))
-        row = scores[0] - scores[0].max()
-        proba = np.exp(row) / np.exp(row).sum()
-        return Recognition(classes[best], float(proba[best]), math.nan, False, None)
-
-    def _proba(self, x: np.ndarray) -> dict[str, float]:
-        scores, classes = self._scores_many(x[None, :])
-        row = scores[0] - scores[0].max()
-        proba = np.exp(row) / np.exp(row).sum()
-        return {c: float(p) for c, p in zip(classes, proba, strict=True)}
-
-    def predict_many(self, xs: np.ndarray) -> list[str | None]:
-        if not self._means:
-            return [None] * len(xs)
-        scores, classes = self._scores_many(np.asarray(xs, dtype=np.float64))
-        return [classes[i] for i in np.argmax(scores, axis=1)]
 
     def label_state(self, label: str) -> State:
         if label not in self._means:
@@ -1018,6 +1004,14 @@ class StreamingLDA(ObjectLearner):
             self._cov, self._n_seen, np.asarray(state["cov"]), int(state["n_seen"])
         )
         self._precision = None
+
+
+def _pool_means(
+    mean_a: np.ndarray, count_a: int, mean_b: np.ndarray, count_b: int
+) -> tuple[np.ndarray, int]:
+    """The mean (and count) of two objects' views joined under one label."""
+    total = count_a + count_b
+    return (mean_a * count_a + mean_b * count_b) / total, total
 
 
 def _pool_covariances(

@@ -317,8 +317,8 @@ class MemoryStore:
             self.learner.learn_one(vector, label)
             self._write_label(db, label)
             self._write_global(db)
-            return self._event(db, "learn", label, n_vectors=self.learner.stats().per_label[label])
-        raise AssertionError("unreachable")  # pragma: no cover  (mypy: with may swallow)
+            seq = self._event(db, "learn", label, n_vectors=self.learner.stats().per_label[label])
+        return seq
 
     def forget(self, label: str) -> int:
         label = check_label(label)
@@ -328,8 +328,8 @@ class MemoryStore:
             self.learner.forget(label)
             db.execute("DELETE FROM labels WHERE label = ?", (label,))
             self._write_global(db)
-            return self._event(db, "forget", label)
-        raise AssertionError("unreachable")  # pragma: no cover
+            seq = self._event(db, "forget", label)
+        return seq
 
     def relabel(self, old: str, new: str) -> int:
         old, new = check_label(old), check_label(new)
@@ -341,8 +341,8 @@ class MemoryStore:
                 db.execute("DELETE FROM labels WHERE label = ?", (old,))
                 self._write_label(db, new)
             self._write_global(db)
-            return self._event(db, "relabel", new, old=old)
-        raise AssertionError("unreachable")  # pragma: no cover
+            seq = self._event(db, "relabel", new, old=old)
+        return seq
 
     def predict_one(self, x: np.ndarray) -> str | None:
         return self.learner.predict_one(x)

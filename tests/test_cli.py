@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from agent.cli import main
+from memory import LEARNERS
 from tests.conftest import shared_dataset
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -195,16 +196,7 @@ def test_eval_json_on_real_data(env: Path, capsys) -> None:
     report = json.loads(report_path.read_text())
     assert report["dataset"] == "core50" and report["patches"] == "manual"
     assert report["folds"] == 9 and report["descriptor"] == "hcrgb"
-    assert set(report["methods"]) == {
-        "incremental",
-        "incremental-random",
-        "incremental-mindist",
-        "incremental-lda",
-        "offline-knn",
-        "offline-svm",
-        "ncm",
-        "slda",
-    }
+    assert set(report["methods"]) == set(LEARNERS)  # every learner by default
     for name, result in report["methods"].items():
         assert {
             "accuracy",
