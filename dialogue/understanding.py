@@ -1,0 +1,375 @@
+"""Utterance understanding: text -> intent and object name, from a YAML grammar (hassil).
+
+The grammar is data (``dialogue/data/grammar_<language>.yaml``): hassil templates for the
+intents plus a ``normalize`` section (contractions, fillers, determiners, words that are never
+an object name). Code here only normalises the text, asks hassil for the best-ranked match and
+cleans the captured name. hassil was chosen over hand-written regexes because its templates
+(optional words, alternatives, reusable rules, wildcard slots) say the same thing in a tenth of
+the space and its ranking prefers the template with the most literal words.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from dataclasses import dataclass
+from enum import StrEnum
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+__all__ = [
+    "MAX_UTTERANCE_CHARS",
+    "GrammarError",
+    "Intent",
+    "Parse",
+    "UtteranceParser",
+    "parse",
+]
+
+#: Longer texts are not matched (a runaway ASR result or a pasted document): they are `other`.
+MAX_UTTERANCE_CHARS = 300
+
+
+class Intent(StrEnum):
+    """What the person wants, as DESIGN.md lists them."""
+
+    TEACH = "teach"
+    QUERY = "query"
+    VERIFY = "verify"
+    CORRECT = "correct"
+    CONFIRM = "confirm"
+    DENY = "deny"
+    FORGET = "forget"
+    LIST = "list"
+    OTHER = "other"
+
+
+#: Intents whose parse carries an object name.
+NAMED_INTENTS = frozenset({Intent.TEACH, Intent.VERIFY, Intent.CORRECT, Intent.FORGET})
+
+
+class GrammarError(ValueError):
+    """A grammar file that cannot be used."""
+
+
+@dataclass(frozen=True)
+class Parse:
+    """One utterance understood."""
+
+    text: str
+    """The text as heard."""
+    intent: Intent
+    """The best-matching intent; `other` when no template matched."""
+    label: str | None
+    """The object name as said, without articles, possessives or fillers; None if the intent
+    names no object (or the name was rejected as chatter)."""
+    confidence: float
+    """How well a template fitted, in [0, 1]: 1 for a template without a wildcard, less the
+    longer the wildcard's name; 0.5 when nothing matched (`other` by default)."""
+    kind: str | None = None
+    """A finer tag from the template's metadata (`greeting`, `thanks`, `goodbye`)."""
+    wrong_label: str | None = None
+    """For a correction that names the wrong object too ("it's not a cup, it's a glass")."""
+
+    def as_dict(self) -> dict[str, Any]:
+        """The ``teachbot parse`` JSON line."""
+        return {
+            "text": self.text,
+            "intent": str(self.intent),
+            "label": self.label,
+            "confidence": round(self.confidence, 3),
+        }
+
+
+_PUNCTUATION = re.compile(r"[^\w\s'-]+|(?<!\w)['-]|['-](?!\w)")
+_APOSTROPHES = str.maketrans({"’": "'", "‘": "'", "`": "'", "´": "'"})
+
+
+class UtteranceParser:
+    """Text -> :class:`Parse` for one language.
+
+    ``__init__`` only records where the grammar is; :meth:`setup` reads and compiles it (about
+    50 ms); :meth:`parse` then takes well under a millisecond.
+    """
+
+    def __init__(self, language: str = "en", grammar: str | Path | None = None) -> None:
+        self.language = language
+        self.grammar_path = Path(grammar) if grammar is not None else None
+        self._ready = False
+
+    # -- loading ----------------------------------------------------------------------------
+
+    def setup(self) -> None:
+        """Read and compile the grammar; raises GrammarError naming the file."""
+        from hassil import Intents
+
+        source, data = self._read()
+        _check_word_lists(source, data.get("normalize"))
+        try:
+            norm = data["normalize"]
+            self._contractions: dict[str, str] = {
+                str(k).lower(): str(v).lower() for k, v in norm.get("contractions", {}).items()
+            }
+            self._rewrites = sorted(
+                (
+                    (tuple(str(k).lower().split()), str(v).lower().split())
+                    for k, v in norm.get("rewrite", {}).items()
+                ),
+                key=lambda kv: len(kv[0]),
+                reverse=True,
+            )
+            self._fillers = frozenset(str(w).lower() for w in norm.get("fillers", []))
+            self._determiners = sorted(
+                (tuple(str(d).lower().split()) for d in norm.get("determiners", [])),
+                key=len,
+                reverse=True,
+            )
+            self._trailing = sorted(
+                (tuple(str(d).lower().split()) for d in norm.get("trailing", [])),
+                key=len,
+                reverse=True,
+            )
+            self._openers = sorted(
+                (tuple(str(d).lower().split()) for d in norm.get("openers", [])),
+                key=len,
+                reverse=True,
+            )
+            self._not_names = frozenset(str(w).lower() for w in norm.get("not_names", []))
+            self._not_name_ends = frozenset(str(w).lower() for w in norm.get("not_name_ends", []))
+            self._not_name_starts = frozenset(
+                str(w).lower() for w in norm.get("not_name_starts", [])
+            )
+            self.max_name_words = int(norm.get("max_name_words", 5))
+            # Templates without a {slot} go into an exact-match table, the rest to hassil.
+            self._exact = self._expand_closed_templates(
+                Intents.from_dict(_split_templates(data, with_slots=False))
+            )
+            self._intents = Intents.from_dict(_split_templates(data, with_slots=True))
+        except (KeyError, TypeError, AttributeError, ValueError) as exc:
+            raise GrammarError(f"{source}: not a usable grammar ({type(exc).__name__}: {exc})") from None
+        unknown = set(self._intents.intents) - {str(i) for i in Intent}
+        if unknown:
+            raise GrammarError(f"{source}: unknown intents {sorted(unknown)}")
+        self._ready = True
+
+    @staticmethod
+    def _expand_closed_templates(closed: Any) -> dict[str, tuple[Intent, str | None]]:
+        """Every text a template without a wildcard accepts -> (intent, kind).
+
+        hassil ranks a match without wildcards first anyway, so looking such texts up in a
+        dict gives the same answer as matching, in microseconds instead of milliseconds.
+        """
+        from hassil.sample import sample_sentence
+
+        exact: dict[str, tuple[Intent, str | None]] = {}
+        rules = closed.expansion_rules
+        for name, intent in closed.intents.items():
+            for data in intent.data:
+                kind = (data.metadata or {}).get("kind")
+                for sentence in data.sentences:
+                    for text in sample_sentence(sentence, {}, rules, expand_lists=False):
+                        exact.setdefault(" ".join(text.split()), (Intent(name), kind))
+                        if len(exact) > 1_000_000:
+                            raise ValueError("closed templates expand to over a million texts")
+        return exact
+
+    def _read(self) -> tuple[str, dict[str, Any]]:
+        if self.grammar_path is not None:
+            source = str(self.grammar_path)
+            try:
+                text = self.grammar_path.read_text(encoding="utf-8")
+            except OSError as exc:
+                raise GrammarError(f"{source}: cannot read the grammar ({exc})") from None
+        else:
+            name = f"grammar_{self.language}.yaml"
+            source = f"dialogue/data/{name}"
+            try:
+                text = resources.files("dialogue").joinpath("data", name).read_text("utf-8")
+            except FileNotFoundError:
+                raise GrammarError(f"no grammar for language {self.language!r}") from None
+        try:
+            data = yaml.safe_load(text)
+        except yaml.YAMLError as exc:
+            raise GrammarError(f"{source}: not valid YAML ({exc})") from None
+        if not isinstance(data, dict):
+            raise GrammarError(f"{source}: a grammar is a mapping")
+        return source, data
+
+    # -- text -------------------------------------------------------------------------------
+
+    def normalize(self, text: str) -> str:
+        """Lower case, no punctuation, contractions spelled out, fillers removed."""
+        self._require_setup()
+        text = unicodedata.normalize("NFKC", text).translate(_APOSTROPHES).lower()
+        text = _PUNCTUATION.sub(" ", text)
+        words = []
+        for word in text.split():
+            if word in self._fillers:
+                continue
+            words.extend(self._contractions.get(word, word).split())
+        return " ".join(self._rewrite(words))
+
+    def _rewrite(self, words: list[str]) -> list[str]:
+        if not self._rewrites:
+            return words
+        out: list[str] = []
+        i = 0
+        while i < len(words):
+            for phrase, replacement in self._rewrites:
+                n = len(phrase)
+                if tuple(words[i : i + n]) == phrase:
+                    out.extend(replacement)
+                    i += n
+                    break
+            else:
+                out.append(words[i])
+                i += 1
+        return out
+
+    def strip_openers(self, text: str) -> str:
+        """Drop discourse openers ("ok so", "look", "please remember that") from the front."""
+        words = text.split()
+        changed = True
+        while changed:
+            changed = False
+            for opener in self._openers:
+                n = len(opener)
+                if len(words) >= n + 2 and tuple(words[:n]) == opener:
+                    words, changed = words[n:], True
+                    break
+        return " ".join(words)
+
+    def clean_name(self, name: str) -> str | None:
+        """The object name from a captured phrase, or None if it is not an object name."""
+        self._require_setup()
+        words = [w for w in self.normalize(name).split() if w not in self._fillers]
+        changed = True
+        while words and changed:
+            changed = False
+            for det in self._determiners:
+                if len(words) > len(det) and tuple(words[: len(det)]) == det:
+                    words, changed = words[len(det) :], True
+                    break
+            for tail in self._trailing:
+                if len(words) > len(tail) and tuple(words[-len(tail) :]) == tail:
+                    words, changed = words[: -len(tail)], True
+                    break
+        if not words or len(words) > self.max_name_words:
+            return None
+        if words[-1] in self._not_name_ends:
+            return None
+        if words[0] in self._not_name_starts or all(w in self._not_names for w in words):
+            return None
+        if len(words) == 1 and (words[0].endswith("ing") or words[0].endswith("ly")):
+            return None  # "this is amazing", "it's raining", "that's lovely"
+        return " ".join(words)
+
+    # -- parsing ----------------------------------------------------------------------------
+
+    def parse(self, text: str) -> Parse:
+        """The best parse of one utterance; never raises for any string."""
+        self._require_setup()
+        if not isinstance(text, str):
+            raise TypeError(f"parse() takes a string, got {type(text).__name__}")
+        normal = self.normalize(text) if len(text) <= MAX_UTTERANCE_CHARS else ""
+        normal = self.strip_openers(normal)
+        if not normal:
+            return Parse(text, Intent.OTHER, None, 0.5)
+        if normal in self._exact:
+            intent, kind = self._exact[normal]
+            return Parse(text, intent, None, 1.0, kind=kind)
+        from hassil import recognize_ranked
+
+        chosen: Parse | None = None
+        for result in recognize_ranked(normal, self._intents, language=self.language):
+            intent = Intent(result.intent.name)
+            entities = {name: e.text or str(e.value or "") for name, e in result.entities.items()}
+            label = None
+            if intent in NAMED_INTENTS:
+                label = self.clean_name(entities.get("name", ""))
+                if label is None:
+                    continue  # "this is great": the name is chatter, try the next template
+            wrong = self.clean_name(entities["wrong"]) if "wrong" in entities else None
+            if intent is Intent.DENY and "wrong" in entities and wrong is None:
+                continue  # "it is not raining" is not a denial of an object
+            metadata = result.intent_metadata or {}
+            candidate = Parse(
+                text,
+                intent,
+                label,
+                self._confidence(label),
+                kind=metadata.get("kind"),
+                wrong_label=wrong,
+            )
+            if chosen is None:
+                chosen = candidate
+                if not (intent is Intent.DENY and wrong is not None):
+                    break
+            elif intent is Intent.CORRECT:
+                # "it's not a cup, it's a glass": hassil prefers the one-wildcard denial,
+                # but a correction that also names the right object says more.
+                chosen = candidate
+                break
+        return chosen or Parse(text, Intent.OTHER, None, 0.5)
+
+    def _confidence(self, label: str | None) -> float:
+        if label is None:
+            return 1.0
+        extra_words = max(0, len(label.split()) - 2)
+        return max(0.5, 0.9 - 0.1 * extra_words)
+
+    def _require_setup(self) -> None:
+        if not self._ready:
+            raise RuntimeError("UtteranceParser.setup() has not been called")
+
+
+def _check_word_lists(source: str, normalize: Any) -> None:
+    """YAML reads a bare yes/no/true/on as a boolean: insist on strings in the word lists."""
+    if not isinstance(normalize, dict):
+        raise GrammarError(f"{source}: needs a 'normalize' mapping")
+    for key, value in normalize.items():
+        items = value.items() if isinstance(value, dict) else value
+        if not isinstance(items, list | type({}.items())):
+            continue
+        for item in items:
+            for word in item if isinstance(item, tuple) else (item,):
+                if not isinstance(word, str):
+                    raise GrammarError(
+                        f"{source}: normalize.{key}: {word!r} is not text (quote it: YAML "
+                        "reads bare yes, no, true and on as booleans)"
+                    )
+
+
+def _split_templates(grammar: dict[str, Any], with_slots: bool) -> dict[str, Any]:
+    """The hassil part of the grammar, keeping only the sentences with (or without) a slot."""
+    intents: dict[str, Any] = {}
+    for name, intent in grammar["intents"].items():
+        blocks = []
+        for block in intent["data"]:
+            sentences = [s for s in block["sentences"] if ("{" in s) == with_slots]
+            if sentences:
+                blocks.append({**block, "sentences": sentences})
+        if blocks:
+            intents[name] = {**intent, "data": blocks}
+    return {
+        "language": grammar["language"],
+        "intents": intents,
+        "lists": grammar.get("lists", {}),
+        "expansion_rules": grammar.get("expansion_rules", {}),
+    }
+
+
+@lru_cache(maxsize=4)
+def _default_parser(language: str) -> UtteranceParser:
+    parser = UtteranceParser(language)
+    parser.setup()
+    return parser
+
+
+def parse(text: str, language: str = "en") -> Parse:
+    """Parse with the bundled grammar (loaded once per process)."""
+    return _default_parser(language).parse(text)
