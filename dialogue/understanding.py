@@ -150,7 +150,8 @@ class UtteranceParser:
             )
             self._intents = Intents.from_dict(_split_templates(data, with_slots=True))
         except (KeyError, TypeError, AttributeError, ValueError) as exc:
-            raise GrammarError(f"{source}: not a usable grammar ({type(exc).__name__}: {exc})") from None
+            problem = f"{type(exc).__name__}: {exc}"
+            raise GrammarError(f"{source}: not a usable grammar ({problem})") from None
         unknown = set(self._intents.intents) - {str(i) for i in Intent}
         if unknown:
             raise GrammarError(f"{source}: unknown intents {sorted(unknown)}")
