@@ -23,10 +23,14 @@ __all__ = [
     "DESCRIPTOR_CHOICES",
     "ConfigError",
     "DescriptorConfig",
+    "DialogueConfig",
     "MemoryConfig",
+    "SessionConfig",
     "TeachbotConfig",
     "default_cache_dir",
+    "build_section",
     "load_config",
+    "read_yaml",
 ]
 
 
@@ -80,6 +84,41 @@ class DescriptorConfig:
 
 
 @dataclass(frozen=True)
+class DialogueConfig:
+    """Understanding, fusion and the conversation's timing."""
+
+    language: str = "en"
+    """Grammar and replies: ``dialogue/data/grammar_<language>.yaml`` and ``replies_...``."""
+    grammar: str | None = None
+    """A grammar file of your own instead of the bundled one."""
+    replies: str | None = None
+    """A reply file of your own instead of the bundled one."""
+    seed: int = 0
+    """Seed of the reply choice: the same seed says the same words."""
+    sure_at: float = field(default=0.66, metadata={"min": 0.0})
+    """Vote share from which the robot answers outright; below it asks "am I right?"..."""
+    sure_margin: float = field(default=1.5, metadata={"min": 1.0})
+    """...unless the nearest other object is this many times further than the answer's."""
+    gesture_before: float = field(default=3.0, metadata={"min": 0.0})
+    """Seconds before an utterance in which a point or show counts for it."""
+    gesture_after: float = field(default=2.0, metadata={"min": 0.0})
+    """Seconds after an utterance in which a point or show counts for it."""
+    view_timeout: float = field(default=5.0, metadata={"min": 0.0})
+    """After "this is X" with no object seen: seconds before asking, and again before giving
+    up."""
+    answer_timeout: float = field(default=20.0, metadata={"min": 0.0})
+    """How long "am I right?" and "what is it?" stay open."""
+
+
+@dataclass(frozen=True)
+class SessionConfig:
+    """What a session records."""
+
+    log: str | None = None
+    """A JSON-lines log of every event and decision (None: no log)."""
+
+
+@dataclass(frozen=True)
 class TeachbotConfig:
     """The whole configuration file."""
 
@@ -87,6 +126,10 @@ class TeachbotConfig:
     """The object memory."""
     descriptor: DescriptorConfig = field(default_factory=DescriptorConfig)
     """The view descriptor."""
+    dialogue: DialogueConfig = field(default_factory=DialogueConfig)
+    """Understanding and conversation."""
+    session: SessionConfig = field(default_factory=SessionConfig)
+    """Session logging."""
 
 
 T = TypeVar("T")
@@ -185,19 +228,22 @@ def _build(cls: type[T], data: Any, source: str, section: str, line: int) -> T:
     return cls(**values)
 
 
-def load_config(path: str | os.PathLike[str] | None = None) -> TeachbotConfig:
-    """Read a config file; None gives the defaults."""
-    if path is None:
-        return TeachbotConfig()
+def read_yaml(path: str | os.PathLike[str], what: str = "config file") -> Any:
+    """Parse a YAML file whose mappings remember their lines (``.lines``, ``.line``).
+
+    Errors are ConfigError starting with ``file:line:``.
+    """
     source = str(path)
     try:
         text = Path(path).read_text(encoding="utf-8")
     except FileNotFoundError:
-        raise ConfigError(f"{source}: no such config file") from None
+        raise ConfigError(f"{source}: no such {what}") from None
+    except IsADirectoryError:
+        raise ConfigError(f"{source}: is a folder, not a {what}") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise ConfigError(f"{source}: cannot read ({exc})") from None
     try:
-        data = yaml.load(text, Loader=_LineLoader)
+        return yaml.load(text, Loader=_LineLoader)
     except ConfigError as exc:
         raise ConfigError(f"{source}:{exc}") from None
     except yaml.YAMLError as exc:
@@ -205,4 +251,16 @@ def load_config(path: str | os.PathLike[str] | None = None) -> TeachbotConfig:
         where = f"{source}:{mark.line + 1}" if mark is not None else source
         problem = getattr(exc, "problem", None) or str(exc)
         raise ConfigError(f"{where}: not valid YAML ({problem})") from None
-    return _build(TeachbotConfig, data, source, "", 1)
+
+
+def build_section(cls: type[T], data: Any, source: str, section: str = "", line: int = 1) -> T:
+    """A frozen dataclass from a mapping read by :func:`read_yaml`, checked key by key."""
+    return _build(cls, data, source, section, line)
+
+
+def load_config(path: str | os.PathLike[str] | None = None) -> TeachbotConfig:
+    """Read a config file; None gives the defaults."""
+    if path is None:
+        return TeachbotConfig()
+    data = read_yaml(path)
+    return _build(TeachbotConfig, data, str(path), "", 1)

@@ -138,6 +138,11 @@ class UtteranceParser:
                 key=len,
                 reverse=True,
             )
+            self._answer_prefixes = sorted(
+                (tuple(str(d).lower().split()) for d in norm.get("answer_prefixes", [])),
+                key=len,
+                reverse=True,
+            )
             self._not_names = frozenset(str(w).lower() for w in norm.get("not_names", []))
             self._not_name_ends = frozenset(str(w).lower() for w in norm.get("not_name_ends", []))
             self._not_name_starts = frozenset(
@@ -268,6 +273,16 @@ class UtteranceParser:
         if len(words) == 1 and (words[0].endswith("ing") or words[0].endswith("ly")):
             return None  # "this is amazing", "it's raining", "that's lovely"
         return " ".join(words)
+
+    def parse_name(self, text: str) -> str | None:
+        """A bare answer to "what is it?" ("a pear", "it's called a pear") -> "pear"."""
+        self._require_setup()
+        words = self.strip_openers(self.normalize(text[:MAX_UTTERANCE_CHARS])).split()
+        for prefix in self._answer_prefixes:
+            if len(words) > len(prefix) and tuple(words[: len(prefix)]) == prefix:
+                words = words[len(prefix) :]
+                break
+        return self.clean_name(" ".join(words))
 
     # -- parsing ----------------------------------------------------------------------------
 

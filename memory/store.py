@@ -20,7 +20,7 @@ import json
 import os
 import sqlite3
 import time
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -44,6 +44,7 @@ from memory.learners import LEARNERS, make_learner
 
 __all__ = [
     "SCHEMA_VERSION",
+    "Checkpoint",
     "MemoryEvent",
     "MemoryStore",
     "MemoryStoreError",
@@ -83,6 +84,24 @@ class MemoryEvent:
     """The label it touched (relabel: the new name)."""
     detail: dict[str, Any]
     """Op-specific facts: vectors kept after a learn, the old name of a relabel, ..."""
+
+
+@dataclass(frozen=True, eq=False)
+class Checkpoint:
+    """One label's state before a teach, so the teach can be taken back."""
+
+    label: str
+    """The label about to be taught."""
+    label_state: dict[str, np.ndarray] | None
+    """Its stored state then (None: the label did not exist)."""
+    global_state: dict[str, np.ndarray]
+    """The learner's shared state then (counts, calibration, covariance)."""
+    last_seq: int
+    """The newest event then; a rollback is refused if anything but these learns followed."""
+
+
+def _copy_state(state: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
+    return {key: np.array(value, copy=True) for key, value in state.items()}
 
 
 def default_memory_path() -> Path:
@@ -342,6 +361,46 @@ class MemoryStore:
                 self._write_label(db, new)
             self._write_global(db)
             seq = self._event(db, "relabel", new, old=old)
+        return seq
+
+    def checkpoint(self, label: str) -> Checkpoint:
+        """Remember ``label``'s state now, so that the learns that follow can be taken back
+        ("no, it's a pear" right after "this is an apple")."""
+        label = check_label(label)
+        known = label in self.learner.labels()
+        db = self._writable()
+        row = db.execute("SELECT MAX(seq) FROM events").fetchone()
+        return Checkpoint(
+            label=label,
+            label_state=_copy_state(self.learner.label_state(label)) if known else None,
+            global_state=_copy_state(self.learner.global_state()),
+            last_seq=int(row[0] or 0),
+        )
+
+    def rollback(self, checkpoint: Checkpoint) -> int:
+        """Undo the learns of ``checkpoint.label`` since the checkpoint.
+
+        Refused (MemoryStoreError, nothing changed) if anything else happened to the memory
+        since, here or in another process: then the caller learns on top instead.
+        """
+        with self._transaction() as db:
+            later = db.execute(
+                "SELECT op, label FROM events WHERE seq > ?", (checkpoint.last_seq,)
+            ).fetchall()
+            if not later or any(op != "learn" or lab != checkpoint.label for op, lab in later):
+                raise MemoryStoreError(
+                    f"{self.path}: cannot take back {checkpoint.label!r}: the memory changed "
+                    "in between"
+                )
+            if checkpoint.label_state is None:
+                self.learner.forget(checkpoint.label)
+                db.execute("DELETE FROM labels WHERE label = ?", (checkpoint.label,))
+            else:
+                self.learner.set_label_state(checkpoint.label, checkpoint.label_state)
+                self._write_label(db, checkpoint.label)
+            self.learner.set_global_state(checkpoint.global_state)
+            self._write_global(db)
+            seq = self._event(db, "rollback", checkpoint.label, undone=len(later))
         return seq
 
     def predict_one(self, x: np.ndarray) -> str | None:

@@ -113,6 +113,10 @@ normalize:
             "got it", "excuse me", "listen up", "guess what", "you see", "oh", "wow",
             "ooh", "now then", "and then", "next", "next one", "here we go", "this time",
             "one more", "another one"]
+  # Dropped from the front of a bare answer to "what is it?" ("it's called a pear").
+  answer_prefixes: ["it is called", "it is", "that is", "this is", "it is a kind of", "i think",
+                    "i think it is", "it is named", "we call it", "i call it", "call it",
+                    "that is called", "this is called", "they are", "those are", "these are"]
   # Names longer than this are taken as chatter.
   max_name_words: 5
 

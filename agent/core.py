@@ -1,0 +1,330 @@
+"""The agent: wires understanding, fusion, the conversation and the object memory.
+
+Feed it events (what was said, what a detector saw) and it returns what it decided as a
+:class:`TurnResult`. ``__init__`` only configures; :meth:`Agent.setup` loads the grammar, opens
+the memory and the descriptor; :meth:`Agent.hear`, :meth:`Agent.see` and :meth:`Agent.tick`
+never block on a device. Every event and decision goes to the session log when one is set.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from agent.config import TeachbotConfig, default_cache_dir
+from agent.session_log import SessionLog
+from dialogue.conversation import Conversation, Decision, DialogueSettings, MemoryChange
+from dialogue.fusion import Fusion, GestureWindow, Mode, fuse
+from dialogue.replies import Replies, Reply
+from dialogue.understanding import Parse, UtteranceParser
+from perception.events import Interaction, ObjectView, Utterance
+
+__all__ = ["Agent", "AgentError", "TurnResult", "open_memory"]
+
+#: Interactions older than this (seconds, beyond the gesture window) are dropped.
+_KEEP_INTERACTIONS = 30.0
+
+
+class AgentError(RuntimeError):
+    """The agent was used before setup() or after close()."""
+
+
+@dataclass(frozen=True)
+class TurnResult:
+    """What one event did."""
+
+    event: str
+    """``utterance``, ``interaction`` or ``tick``."""
+    time: float
+    """Session time of the event (seconds)."""
+    parse: Parse | None = None
+    """What the utterance was understood as (utterances only)."""
+    mode: Mode | None = None
+    """What fusion decided (utterances only)."""
+    decisions: tuple[Decision, ...] = ()
+    """The machine's steps this event caused (a timeout, then the turn itself)."""
+    errors: tuple[str, ...] = ()
+    """Bad input met on the way (a missing view file, an empty utterance); the agent goes on."""
+    timings_ms: dict[str, float] = field(default_factory=dict)
+    """parse, describe (descriptors), decide (fusion, machine and memory)."""
+
+    @property
+    def replies(self) -> tuple[Reply, ...]:
+        return tuple(r for d in self.decisions for r in d.replies)
+
+    @property
+    def changes(self) -> tuple[MemoryChange, ...]:
+        return tuple(c for d in self.decisions for c in d.changes)
+
+    @property
+    def answer(self) -> str | None:
+        """The recognition result the robot gave this turn, if any."""
+        for decision in reversed(self.decisions):
+            if decision.answer is not None:
+                return decision.answer
+        return None
+
+    @property
+    def state(self) -> str | None:
+        return self.decisions[-1].state if self.decisions else None
+
+    @property
+    def text(self) -> str:
+        """Everything the robot says, in order."""
+        return " ".join(r.text for r in self.replies)
+
+
+def open_memory(path: Path, config: TeachbotConfig, write: bool = True) -> Any:
+    """The memory at ``path``; a new file takes its learner and descriptor from the config."""
+    from agent.evaluate import auto_distance
+    from memory.store import MemoryStore
+
+    if not write:
+        return MemoryStore.open(path, read_only=True)
+    if path.exists() and path.stat().st_size > 0:
+        return MemoryStore.open(
+            path, descriptor=config.descriptor.name, synchronous=config.memory.synchronous
+        )
+    m = config.memory
+    descriptor = config.descriptor.name
+    params: dict[str, Any] = {
+        "distance": auto_distance(descriptor) if m.distance == "auto" else m.distance,
+    }
+    if m.learner not in ("offline-svm", "slda"):
+        params["unknown_threshold"] = m.unknown_threshold
+    if m.learner.startswith("incremental"):
+        params.update(cap=m.cap, n=m.n, k=m.k)
+    elif m.learner == "offline-knn":
+        params.update(k=m.k)
+    return MemoryStore.open(
+        path, learner=m.learner, params=params, descriptor=descriptor, synchronous=m.synchronous
+    )
+
+
+class Agent:
+    """The conversational teaching agent."""
+
+    def __init__(
+        self,
+        config: TeachbotConfig | None = None,
+        *,
+        memory_path: str | Path | None = None,
+        log_path: str | Path | None = None,
+        memory: Any | None = None,
+    ) -> None:
+        """``memory`` may be any object memory (a bare learner in tests); otherwise the SQLite
+        memory at ``memory_path`` (default: the config's) is opened by :meth:`setup`."""
+        self.config = config or TeachbotConfig()
+        d = self.config.dialogue
+        self.memory_path = (
+            Path(memory_path).expanduser()
+            if memory_path is not None
+            else Path(self.config.memory.path).expanduser()
+            if self.config.memory.path
+            else None
+        )
+        log = log_path if log_path is not None else self.config.session.log
+        self.log_path = Path(log).expanduser() if log is not None else None
+        self.window = GestureWindow(d.gesture_before, d.gesture_after)
+        self.settings = DialogueSettings(d.sure_at, d.sure_margin, d.view_timeout, d.answer_timeout)
+        self.parser = UtteranceParser(d.language, d.grammar)
+        self.replies = Replies(d.language, d.replies, d.seed)
+        self.memory: Any = memory
+        self._owns_memory = memory is None
+        self._descriptor: Any = None
+        self._cache: Any = None
+        self._conversation: Conversation | None = None
+        self._interactions: list[Interaction] = []
+        self._log: SessionLog | None = None
+        self._now = 0.0
+
+    # -- life cycle -----------------------------------------------------------------------
+
+    def setup(self) -> Agent:
+        """Load the grammar and replies, open the memory, the descriptor and the log."""
+        from perception.descriptors import DescriptorCache, make_descriptor
+
+        self.parser.setup()
+        self.replies.setup()
+        if self.memory is None:
+            from memory.store import default_memory_path
+
+            path = self.memory_path or default_memory_path()
+            self.memory = open_memory(path, self.config)
+            self.memory_path = path
+        self._descriptor = make_descriptor(self.config.descriptor.name)
+        self._descriptor.setup()
+        if self.config.descriptor.cache:
+            self._cache = DescriptorCache(default_cache_dir() / "descriptors.sqlite")
+        self._conversation = Conversation(self.memory, self.replies, self.parser, self.settings)
+        if self.log_path is not None:
+            self._log = SessionLog(self.log_path)
+            self._log.write_header(self.config, self.memory_path)
+        return self
+
+    def close(self) -> None:
+        """Close the log, the cache and the memory (the memory is already on disk)."""
+        if self._log is not None:
+            self._log.close()
+            self._log = None
+        if self._cache is not None:
+            self._cache.close()
+            self._cache = None
+        if self._owns_memory and self.memory is not None and hasattr(self.memory, "close"):
+            self.memory.close()
+            self.memory = None
+        self._conversation = None
+
+    def __enter__(self) -> Agent:
+        return self.setup()
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    @property
+    def conversation(self) -> Conversation:
+        if self._conversation is None:
+            raise AgentError("Agent.setup() has not been called (or the agent is closed)")
+        return self._conversation
+
+    @property
+    def state(self) -> str:
+        return self.conversation.state
+
+    # -- events ---------------------------------------------------------------------------
+
+    def hear(self, utterance: Utterance) -> TurnResult:
+        """One utterance: understand it, fuse it with the gestures around it, act."""
+        conversation = self.conversation
+        decisions: list[Decision] = []
+        now = max(utterance.end, utterance.start)
+        timeout = conversation.tick(utterance.start)
+        if timeout is not None:
+            decisions.append(timeout)
+        self._now = max(self._now, now)
+        t0 = time.perf_counter()
+        parse = self.parser.parse(utterance.text)
+        t1 = time.perf_counter()
+        errors: tuple[str, ...] = ()
+        if not utterance.text.strip():
+            errors = ("empty utterance",)
+        fusion = fuse(
+            parse.intent, self._interactions, utterance.start, utterance.end, self.window
+        )
+        decision = conversation.handle(parse, fusion, now)
+        decisions.append(decision)
+        if fusion.views and decision.action not in ("wait_for_view", "ask_which"):
+            self._consume(fusion)
+        t2 = time.perf_counter()
+        result = TurnResult(
+            "utterance",
+            now,
+            parse,
+            fusion.mode,
+            tuple(decisions),
+            errors,
+            {"parse": (t1 - t0) * 1e3, "decide": (t2 - t1) * 1e3},
+        )
+        self._write(utterance, result)
+        return result
+
+    def see(self, interaction: Interaction) -> TurnResult:
+        """One detector report: describe its views; finish a teach or query that waited."""
+        conversation = self.conversation
+        decisions: list[Decision] = []
+        timeout = conversation.tick(interaction.time)
+        if timeout is not None:
+            decisions.append(timeout)
+        self._now = max(self._now, interaction.time)
+        t0 = time.perf_counter()
+        described, errors = self._describe(interaction)
+        t1 = time.perf_counter()
+        self._interactions = [
+            i
+            for i in self._interactions
+            if i.time >= interaction.time - self.window.before - _KEEP_INTERACTIONS
+        ]
+        self._interactions.append(described)
+        if conversation.state == "awaiting_view":
+            views = _selected_views(described)
+            if views:
+                resumed = conversation.resume_with_views(views, interaction.time)
+                if resumed is not None:
+                    decisions.append(resumed)
+                    self._interactions.remove(described)
+        t2 = time.perf_counter()
+        result = TurnResult(
+            "interaction",
+            interaction.time,
+            decisions=tuple(decisions),
+            errors=errors,
+            timings_ms={"describe": (t1 - t0) * 1e3, "decide": (t2 - t1) * 1e3},
+        )
+        self._write(described, result)
+        return result
+
+    def tick(self, now: float) -> TurnResult | None:
+        """Let time pass: fires the timeouts that are due (call it from the robot's loop)."""
+        self._now = max(self._now, now)
+        decision = self.conversation.tick(now)
+        if decision is None:
+            return None
+        result = TurnResult("tick", now, decisions=(decision,))
+        self._write(None, result)
+        return result
+
+    def reset_conversation(self) -> None:
+        """Forget the dialogue context (not the memory): a new person, a new session."""
+        self.conversation.reset()
+        self._interactions.clear()
+
+    # -- helpers --------------------------------------------------------------------------
+
+    def _consume(self, fusion: Fusion) -> None:
+        """A gesture selects its object for one utterance only."""
+        used = fusion.views
+        self._interactions = [
+            i for i in self._interactions if not any(v is u for v in i.views for u in used)
+        ]
+
+    def _describe(self, interaction: Interaction) -> tuple[Interaction, tuple[str, ...]]:
+        views: list[ObjectView] = []
+        errors: list[str] = []
+        for view in interaction.views:
+            try:
+                views.append(self.describe_view(view))
+            except (OSError, ValueError) as exc:
+                errors.append(f"{view.source}: {exc}")
+        return replace(interaction, views=tuple(views)), tuple(errors)
+
+    def describe_view(self, view: ObjectView) -> ObjectView:
+        """The view with its descriptor (loading the image from ``view.source`` if needed)."""
+        from perception.images import crop_view, load_image
+
+        if view.vector is not None:
+            return view
+        image, mask = view.image, view.mask
+        if image is None:
+            image = load_image(view.source.split("@", 1)[0])
+            if view.box is not None:
+                image, mask = crop_view(image, view.box, mask)
+        if self._cache is not None:
+            vector = self._cache.describe(self._descriptor, image, mask)
+        else:
+            vector = self._descriptor.describe(image, mask)
+        return ObjectView(view.source, None, None, np.asarray(vector), view.box)
+
+    def _write(self, event: Utterance | Interaction | None, result: TurnResult) -> None:
+        if self._log is not None:
+            self._log.write_turn(event, result)
+
+
+def _selected_views(interaction: Interaction) -> Sequence[ObjectView]:
+    if interaction.is_gesture:
+        return interaction.views
+    return interaction.views if len(interaction.views) == 1 else ()

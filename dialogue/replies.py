@@ -1,0 +1,100 @@
+"""Reply templates from a data file, varied but deterministic under a seed."""
+
+from __future__ import annotations
+
+import random
+import string
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+__all__ = ["Replies", "Reply", "ReplyError"]
+
+
+_PLACEHOLDERS = {"label", "a_label", "guess", "a_guess", "labels", "count", "problem"}
+
+
+class ReplyError(ValueError):
+    """A reply file that cannot be used, or a reply key it lacks."""
+
+
+@dataclass(frozen=True)
+class Reply:
+    """One thing the robot says."""
+
+    key: str
+    """The situation (``answer``, ``learned_new``, ...): stable for tests and logs."""
+    text: str
+    """The sentence, filled in."""
+
+
+class Replies:
+    """Chooses and fills reply templates; the same seed gives the same choices."""
+
+    def __init__(self, language: str = "en", path: str | Path | None = None, seed: int = 0):
+        self.language = language
+        self.path = Path(path) if path is not None else None
+        self.seed = seed
+        self._templates: dict[str, list[str]] = {}
+        self._rng = random.Random(seed)
+
+    def setup(self) -> None:
+        if self.path is not None:
+            source = str(self.path)
+            try:
+                text = self.path.read_text(encoding="utf-8")
+            except OSError as exc:
+                raise ReplyError(f"{source}: cannot read replies ({exc})") from None
+        else:
+            source = f"dialogue/data/replies_{self.language}.yaml"
+            try:
+                text = (
+                    resources.files("dialogue")
+                    .joinpath("data", f"replies_{self.language}.yaml")
+                    .read_text("utf-8")
+                )
+            except FileNotFoundError:
+                raise ReplyError(f"no replies for language {self.language!r}") from None
+        try:
+            data: Any = yaml.safe_load(text)
+        except yaml.YAMLError as exc:
+            raise ReplyError(f"{source}: not valid YAML ({exc})") from None
+        if not isinstance(data, dict):
+            raise ReplyError(f"{source}: replies are a mapping of key -> list of texts")
+        for key, variants in data.items():
+            if not (
+                isinstance(variants, list)
+                and variants
+                and all(isinstance(v, str) for v in variants)
+            ):
+                raise ReplyError(f"{source}: {key!r} must be a non-empty list of texts")
+            for variant in variants:
+                for _, field_name, _, _ in string.Formatter().parse(variant):
+                    if field_name is not None and field_name not in _PLACEHOLDERS:
+                        raise ReplyError(f"{source}: {key!r}: unknown placeholder {field_name!r}")
+        self._templates = {str(k): list(v) for k, v in data.items()}
+
+    def reset(self, seed: int | None = None) -> None:
+        """Start the choices over (a replayed session says the same words)."""
+        if seed is not None:
+            self.seed = seed
+        self._rng = random.Random(self.seed)
+
+    def say(self, key: str, **values: Any) -> Reply:
+        variants = self._templates.get(key)
+        if not variants:
+            raise ReplyError(f"no reply template {key!r}")
+        template = variants[self._rng.randrange(len(variants))]
+        return Reply(key, template.format_map(_Blank(values)))
+
+    @property
+    def keys(self) -> list[str]:
+        return sorted(self._templates)
+
+
+class _Blank(dict[str, Any]):
+    def __missing__(self, key: str) -> str:
+        return ""

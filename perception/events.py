@@ -1,0 +1,99 @@
+"""The messages the sensing stages produce: what was said, and what the person did.
+
+They are plain dataclasses (numpy arrays inside, no engines), so the dialogue, the scenario
+runner and the tests can build them without a camera, a microphone or a model.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import StrEnum
+
+import numpy as np
+
+__all__ = ["Interaction", "InteractionKind", "ObjectView", "Utterance", "Word"]
+
+
+@dataclass(frozen=True)
+class Word:
+    """One recognised word with its time in the session (seconds)."""
+
+    word: str
+    """The word as the recogniser spelled it."""
+    start: float
+    """Start time."""
+    end: float
+    """End time."""
+    conf: float = 1.0
+    """The recogniser's confidence in [0, 1] (1 for typed text)."""
+
+
+@dataclass(frozen=True)
+class Utterance:
+    """One thing the person said."""
+
+    text: str
+    """The whole transcript."""
+    start: float = 0.0
+    """When speech started (session seconds)."""
+    end: float = 0.0
+    """When speech ended (session seconds)."""
+    words: tuple[Word, ...] = ()
+    """Per-word times and confidences, when the recogniser gives them."""
+    source: str = "text"
+    """Which engine produced it (``text``, ``pocketsphinx``, ``vosk``)."""
+
+
+class InteractionKind(StrEnum):
+    """The paper's interaction types, plus "nothing seen"."""
+
+    POINT = "point"
+    SHOW = "show"
+    SPEAK = "speak"
+    NONE = "none"
+
+
+@dataclass(frozen=True, eq=False)
+class ObjectView:
+    """One patch of one object, as a gesture or the scene offers it."""
+
+    source: str
+    """Where it came from (an image path, or ``frame@x,y,w,h``): for logs and replies."""
+    image: np.ndarray | None = None
+    """The RGB patch (H x W x 3, uint8), when it has not been described yet."""
+    mask: np.ndarray | None = None
+    """Optional object mask for the patch."""
+    vector: np.ndarray | None = None
+    """Its descriptor, once computed (the agent fills it in)."""
+    box: tuple[int, int, int, int] | None = None
+    """The patch's box in the frame it was cut from (x, y, w, h)."""
+
+    def with_vector(self, vector: np.ndarray) -> ObjectView:
+        return ObjectView(self.source, None, None, vector, self.box)
+
+
+@dataclass(frozen=True, eq=False)
+class Interaction:
+    """What a detector reports about the person at one moment.
+
+    For ``point`` and ``show`` the views are the target the gesture selects (possibly several
+    frames of it); for ``speak`` and ``none`` they are the candidate objects in view.
+    """
+
+    kind: InteractionKind
+    """point | show | speak | none."""
+    time: float = 0.0
+    """When it was seen (session seconds)."""
+    views: tuple[ObjectView, ...] = ()
+    """The target views, or the candidates in view (see above)."""
+    hand: str | None = None
+    """``left`` or ``right`` when the detector knows."""
+    score: float = 1.0
+    """The detector's confidence in the kind."""
+    extra: dict[str, object] = field(default_factory=dict)
+    """Detector-specific details for the session log."""
+
+    @property
+    def is_gesture(self) -> bool:
+        """True for the interactions that select an object by themselves."""
+        return self.kind in (InteractionKind.POINT, InteractionKind.SHOW)
