@@ -120,27 +120,9 @@ def _memory_path(args: argparse.Namespace, config: TeachbotConfig) -> Path:
 
 def _open_store(path: Path, config: TeachbotConfig, write: bool) -> Any:
     """The memory at ``path``; a new file takes its learner and descriptor from the config."""
-    from agent.evaluate import auto_distance
-    from memory.store import MemoryStore
+    from agent.core import open_memory
 
-    if not write:
-        return MemoryStore.open(path, read_only=True)
-    if path.exists() and path.stat().st_size > 0:
-        return MemoryStore.open(path, synchronous=config.memory.synchronous)
-    m = config.memory
-    descriptor = config.descriptor.name
-    params: dict[str, Any] = {
-        "distance": auto_distance(descriptor) if m.distance == "auto" else m.distance,
-    }
-    if m.learner not in ("offline-svm", "slda"):
-        params["unknown_threshold"] = m.unknown_threshold
-    if m.learner.startswith("incremental"):
-        params.update(cap=m.cap, n=m.n, k=m.k)
-    elif m.learner == "offline-knn":
-        params.update(k=m.k)
-    return MemoryStore.open(
-        path, learner=m.learner, params=params, descriptor=descriptor, synchronous=m.synchronous
-    )
+    return open_memory(path, config, write, check_descriptor=False)
 
 
 def _describe_views(
@@ -303,6 +285,70 @@ def _memory_read(args: argparse.Namespace, store: Any, vectors: np.ndarray | Non
             )
 
 
+# -- dialogue -------------------------------------------------------------------------------
+
+
+def _cmd_parse(args: argparse.Namespace, config: TeachbotConfig) -> int:
+    from dialogue.understanding import UtteranceParser
+
+    d = config.dialogue
+    parser = UtteranceParser(d.language, d.grammar)
+    parser.setup()
+    texts = args.texts if args.texts != ["-"] else [line.rstrip("\n") for line in sys.stdin]
+    for text in texts:
+        _print_json(parser.parse(text).as_dict())
+    return 0
+
+
+def _cmd_scenario(args: argparse.Namespace, config: TeachbotConfig) -> int:
+    from agent.scenario import load_scenario, run_scenario
+
+    files: list[Path] = []
+    for name in args.files:
+        path = Path(name)
+        files.extend(sorted(path.glob("*.yaml")) if path.is_dir() else [path])
+    if not files:
+        raise UsageError(f"no scenario files in {', '.join(args.files)}")
+    scenarios = [load_scenario(f) for f in files]  # every file is checked before any runs
+    base = config if args.config else None
+    results = []
+    for scenario in scenarios:
+        result = run_scenario(scenario, config=base, log_dir=args.log_dir)
+        results.append(result)
+        if result.status == "skipped":
+            print(f"SKIP {scenario.name} ({scenario.path}): {result.reason}")
+        elif result.status == "passed":
+            print(f"PASS {scenario.name} ({scenario.path})")
+        else:
+            print(f"FAIL {scenario.name} ({scenario.path})")
+            for failure in result.failures:
+                print(f"     {failure}")
+    passed = sum(r.status == "passed" for r in results)
+    failed = sum(r.status == "failed" for r in results)
+    skipped = sum(r.status == "skipped" for r in results)
+    print(f"{passed} passed, {failed} failed" + (f", {skipped} skipped" if skipped else ""))
+    if args.json:
+        report = {
+            "passed": passed,
+            "failed": failed,
+            "skipped": skipped,
+            "scenarios": [r.as_dict() for r in results],
+        }
+        Path(args.json).write_text(json.dumps(report, indent=2) + "\n", encoding="utf-8")
+    return 0 if failed == 0 else 1
+
+
+def _cmd_diagram(args: argparse.Namespace, config: TeachbotConfig) -> int:
+    from dialogue.conversation import mermaid_diagram
+
+    text = mermaid_diagram()
+    if args.out:
+        Path(args.out).write_text(f"```mermaid\n{text}\n```\n", encoding="utf-8")
+    else:
+        print(text)
+    return 0
+
+
 # -- the parser -----------------------------------------------------------------------------
 
 
@@ -333,6 +379,22 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--no-cache", action="store_true", help="do not use the descriptor cache")
     ev.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")
     ev.set_defaults(handler=_cmd_eval)
+
+    pa = sub.add_parser("parse", help="what an utterance means: one JSON line per text")
+    pa.add_argument("texts", nargs="+", help="utterances (- reads one per line from stdin)")
+    pa.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")
+    pa.set_defaults(handler=_cmd_parse)
+
+    sc = sub.add_parser("scenario", help="run scripted scenario files (or folders of them)")
+    sc.add_argument("files", nargs="+")
+    sc.add_argument("--json", help="write the per-turn report here")
+    sc.add_argument("--log-dir", help="write each scenario's session log (JSON lines) here")
+    sc.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")
+    sc.set_defaults(handler=_cmd_scenario)
+
+    dg = sub.add_parser("diagram", help="the dialogue state machine as a Mermaid diagram")
+    dg.add_argument("--out", help="write a Markdown file with the diagram")
+    dg.set_defaults(handler=_cmd_diagram)
 
     mem = sub.add_parser("memory", help="the persistent object memory")
     mem.add_argument("--memory", help="the memory file (default from the config)")
@@ -366,6 +428,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    from agent.scenario import ScenarioError
     from memory.base import MemoryInputError
     from memory.dataset import DatasetError
 
@@ -376,7 +439,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         sys.stderr.write("teachbot: interrupted\n")
         return 130
-    except (UsageError, ConfigError, MemoryInputError, DatasetError) as exc:
+    except (UsageError, ConfigError, MemoryInputError, DatasetError, ScenarioError) as exc:
         return _fail(str(exc))
     except (ValueError, OSError, RuntimeError, sqlite3.Error) as exc:
         return _fail(f"{type(exc).__name__}: {exc}" if not str(exc) else str(exc))

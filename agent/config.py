@@ -95,7 +95,7 @@ class DialogueConfig:
     """A reply file of your own instead of the bundled one."""
     seed: int = 0
     """Seed of the reply choice: the same seed says the same words."""
-    sure_at: float = field(default=0.66, metadata={"min": 0.0})
+    sure_at: float = field(default=0.67, metadata={"min": 0.0})
     """Vote share from which the robot answers outright; below it asks "am I right?"..."""
     sure_margin: float = field(default=1.5, metadata={"min": 1.0})
     """...unless the nearest other object is this many times further than the answer's."""

@@ -79,8 +79,13 @@ class TurnResult:
         return " ".join(r.text for r in self.replies)
 
 
-def open_memory(path: Path, config: TeachbotConfig, write: bool = True) -> Any:
-    """The memory at ``path``; a new file takes its learner and descriptor from the config."""
+def open_memory(
+    path: Path, config: TeachbotConfig, write: bool = True, check_descriptor: bool = True
+) -> Any:
+    """The memory at ``path``; a new file takes its learner and descriptor from the config.
+
+    ``check_descriptor`` refuses an existing memory made with another descriptor than the
+    config's (the agent needs that; ``teachbot memory list`` does not)."""
     from agent.evaluate import auto_distance
     from memory.store import MemoryStore
 
@@ -88,7 +93,9 @@ def open_memory(path: Path, config: TeachbotConfig, write: bool = True) -> Any:
         return MemoryStore.open(path, read_only=True)
     if path.exists() and path.stat().st_size > 0:
         return MemoryStore.open(
-            path, descriptor=config.descriptor.name, synchronous=config.memory.synchronous
+            path,
+            descriptor=config.descriptor.name if check_descriptor else None,
+            synchronous=config.memory.synchronous,
         )
     m = config.memory
     descriptor = config.descriptor.name

@@ -112,7 +112,7 @@ class RevertibleMemory(Protocol):
 class DialogueSettings:
     """The conversation's thresholds."""
 
-    sure_at: float = 0.66
+    sure_at: float = 0.67
     """Vote share from which an answer is given outright; below it the robot asks..."""
     sure_margin: float = 1.5
     """...unless the nearest other object is this many times further than the answer's
@@ -259,7 +259,7 @@ class Conversation:
         if fusion.mode is Mode.TEACH and parse.intent is Intent.CORRECT:
             trigger = "correct"
         if parse.intent is Intent.OTHER and self.state in _WAITING:
-            name = self._bare_name
+            name = self.parser.parse_name(parse.text)
             if name is not None:
                 trigger = "named"
         return self._fire(trigger, _Turn(parse, fusion, name, now))
@@ -330,11 +330,6 @@ class Conversation:
     def _views(self) -> tuple[ObjectView, ...]:
         fusion = self._turn.fusion
         return fusion.views if fusion is not None else ()
-
-    @property
-    def _bare_name(self) -> str | None:
-        parse = self._turn.parse
-        return None if parse is None else self.parser.parse_name(parse.text)
 
     def has_views(self) -> bool:
         return bool(self._views)

@@ -30,21 +30,21 @@ def draw(colour: tuple[int, int, int], shape: str, view: int, rng: np.random.Gen
     size = 96
     image = np.full((size, size, 3), (120, 118, 115), np.uint8)
     centre = (48 + (view - 1) * 6, 50 - (view - 1) * 4)
-    light = 1.0 + 0.12 * (view - 1)
+    light = 1.0 + 0.04 * (view - 1)
     c = tuple(int(min(255, v * light)) for v in colour)
     if shape == "circle":
-        cv2.circle(image, centre, 26, c, -1)
+        cv2.circle(image, centre, 38, c, -1)
     elif shape == "pear":
-        cv2.circle(image, (centre[0], centre[1] + 10), 22, c, -1)
-        cv2.circle(image, (centre[0], centre[1] - 14), 14, c, -1)
+        cv2.circle(image, (centre[0], centre[1] + 12), 32, c, -1)
+        cv2.circle(image, (centre[0], centre[1] - 20), 20, c, -1)
     elif shape == "ellipse":
-        cv2.ellipse(image, centre, (36, 14), 20 + 25 * view, 0, 360, c, -1)
+        cv2.ellipse(image, centre, (46, 24), 20 + 25 * view, 0, 360, c, -1)
     elif shape == "rect":
-        cv2.rectangle(image, (centre[0] - 28, centre[1] - 20), (centre[0] + 28, centre[1] + 20), c, -1)
+        cv2.rectangle(image, (centre[0] - 40, centre[1] - 32), (centre[0] + 40, centre[1] + 32), c, -1)
     elif shape == "mug":
-        cv2.rectangle(image, (centre[0] - 20, centre[1] - 24), (centre[0] + 16, centre[1] + 24), c, -1)
-        cv2.ellipse(image, (centre[0] + 18, centre[1]), (10, 12), 0, -90, 90, c, 5)
-    noise = rng.normal(0, 6, image.shape)
+        cv2.rectangle(image, (centre[0] - 30, centre[1] - 36), (centre[0] + 22, centre[1] + 36), c, -1)
+        cv2.ellipse(image, (centre[0] + 24, centre[1]), (14, 18), 0, -90, 90, c, 7)
+    noise = rng.normal(0, 3, image.shape)
     return np.clip(image.astype(np.float64) + noise, 0, 255).astype(np.uint8)
 
 
