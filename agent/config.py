@@ -27,8 +27,8 @@ __all__ = [
     "MemoryConfig",
     "SessionConfig",
     "TeachbotConfig",
-    "default_cache_dir",
     "build_section",
+    "default_cache_dir",
     "load_config",
     "read_yaml",
 ]

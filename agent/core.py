@@ -220,9 +220,7 @@ class Agent:
         errors: tuple[str, ...] = ()
         if not utterance.text.strip():
             errors = ("empty utterance",)
-        fusion = fuse(
-            parse.intent, self._interactions, utterance.start, utterance.end, self.window
-        )
+        fusion = fuse(parse.intent, self._interactions, utterance.start, utterance.end, self.window)
         decision = conversation.handle(parse, fusion, now)
         decisions.append(decision)
         if fusion.views and decision.action not in ("wait_for_view", "ask_which"):

@@ -243,7 +243,7 @@ class Conversation:
         for trigger, sources, dest, guards, action in TRANSITIONS:
             self.machine.add_transition(
                 trigger,
-                sources,
+                list[Any](sources),
                 dest,
                 conditions=[g for g in guards if not g.startswith("!")],
                 unless=[g[1:] for g in guards if g.startswith("!")],
@@ -624,7 +624,7 @@ def mermaid_diagram(title: str = "teachbot dialogue") -> str:
     for trigger, sources, dest, guards, _ in TRANSITIONS:
         machine.add_transition(
             trigger,
-            sources,
+            list[Any](sources),
             dest,
             conditions=[g for g in guards if not g.startswith("!")],
             unless=[g[1:] for g in guards if g.startswith("!")],

@@ -109,6 +109,12 @@ class UtteranceParser:
 
         source, data = self._read()
         _check_word_lists(source, data.get("normalize"))
+        intents = data.get("intents")
+        if not isinstance(intents, dict):
+            raise GrammarError(f"{source}: needs an 'intents' mapping")
+        unknown = set(intents) - {str(i) for i in Intent}
+        if unknown:
+            raise GrammarError(f"{source}: unknown intents {sorted(unknown)}")
         try:
             norm = data["normalize"]
             self._contractions: dict[str, str] = {
@@ -157,9 +163,6 @@ class UtteranceParser:
         except (KeyError, TypeError, AttributeError, ValueError) as exc:
             problem = f"{type(exc).__name__}: {exc}"
             raise GrammarError(f"{source}: not a usable grammar ({problem})") from None
-        unknown = set(self._intents.intents) - {str(i) for i in Intent}
-        if unknown:
-            raise GrammarError(f"{source}: unknown intents {sorted(unknown)}")
         self._ready = True
 
     @staticmethod
@@ -264,7 +267,7 @@ class UtteranceParser:
                 if len(words) > len(tail) and tuple(words[-len(tail) :]) == tail:
                     words, changed = words[: -len(tail)], True
                     break
-        if not words or len(words) > self.max_name_words:
+        if not words or len(words) > self.max_name_words or tuple(words) in self._determiners:
             return None
         if words[-1] in self._not_name_ends:
             return None
@@ -348,16 +351,19 @@ def _check_word_lists(source: str, normalize: Any) -> None:
     if not isinstance(normalize, dict):
         raise GrammarError(f"{source}: needs a 'normalize' mapping")
     for key, value in normalize.items():
-        items = value.items() if isinstance(value, dict) else value
-        if not isinstance(items, list | type({}.items())):
+        words: list[Any]
+        if isinstance(value, dict):
+            words = [w for pair in value.items() for w in pair]
+        elif isinstance(value, list):
+            words = value
+        else:
             continue
-        for item in items:
-            for word in item if isinstance(item, tuple) else (item,):
-                if not isinstance(word, str):
-                    raise GrammarError(
-                        f"{source}: normalize.{key}: {word!r} is not text (quote it: YAML "
-                        "reads bare yes, no, true and on as booleans)"
-                    )
+        for word in words:
+            if not isinstance(word, str):
+                raise GrammarError(
+                    f"{source}: normalize.{key}: {word!r} is not text (quote it: YAML "
+                    "reads bare yes, no, true and on as booleans)"
+                )
 
 
 def _split_templates(grammar: dict[str, Any], with_slots: bool) -> dict[str, Any]:

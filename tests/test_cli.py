@@ -248,3 +248,64 @@ def test_label_whitespace_is_folded(env: Path, capsys) -> None:
     )
     assert code == 0, err
     assert [json.loads(line)["label"] for line in out.splitlines()] == ["red mug", "red mug"]
+
+
+# -- dialogue commands -----------------------------------------------------------------------
+
+SCENARIO_DIR = Path(__file__).resolve().parents[1] / "scenarios"
+
+
+def test_parse_prints_one_json_line_per_text(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(capsys, "parse", "this is my red mug", "what's this?", "")
+    lines = [json.loads(line) for line in out.splitlines()]
+    assert code == 0 and len(lines) == 3
+    assert lines[0] == {
+        "text": "this is my red mug",
+        "intent": "teach",
+        "label": "red mug",
+        "confidence": lines[0]["confidence"],
+    }
+    assert lines[1]["intent"] == "query" and lines[1]["label"] is None
+    assert lines[2]["intent"] == "other"
+
+
+def test_scenario_command(capsys: pytest.CaptureFixture[str], env: Path, tmp_path: Path) -> None:
+    report = tmp_path / "report.json"
+    code, out, _ = run(
+        capsys,
+        "scenario",
+        str(SCENARIO_DIR / "teach_then_ask.yaml"),
+        str(SCENARIO_DIR / "forget.yaml"),
+        "--json",
+        str(report),
+        "--log-dir",
+        str(tmp_path),
+    )
+    assert code == 0 and out.splitlines()[-1] == "2 passed, 0 failed"
+    data = json.loads(report.read_text())
+    assert data["passed"] == 2 and data["scenarios"][0]["turns"][0]["learned"] == ["apple"]
+    assert (tmp_path / "teach_then_ask.jsonl").is_file()
+
+
+def test_failing_scenario_exits_1(
+    capsys: pytest.CaptureFixture[str], env: Path, tmp_path: Path
+) -> None:
+    path = tmp_path / "s.yaml"
+    path.write_text("name: x\nturns:\n  - say: hello\n    expect: {intent: teach}\n", "utf-8")
+    code, out, _ = run(capsys, "scenario", str(path))
+    assert code == 1 and "FAIL x" in out and out.splitlines()[-1] == "0 passed, 1 failed"
+
+
+def test_bad_scenario_file_exits_2_with_file_and_line(
+    capsys: pytest.CaptureFixture[str], env: Path, tmp_path: Path
+) -> None:
+    path = tmp_path / "s.yaml"
+    path.write_text("name: x\nturns:\n  - say: hi\n    colour: red\n", "utf-8")
+    code, out, err = run(capsys, "scenario", str(path))
+    assert code == 2 and not out
+    assert err.startswith(f"teachbot: error: {path}:4: unknown turn key") and err.count("\n") == 1
+
+
+def test_diagram_command(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(capsys, "diagram")
+    assert code == 0 and "stateDiagram-v2" in out and "awaiting_view" in out

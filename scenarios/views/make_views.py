@@ -26,7 +26,9 @@ OBJECTS = {
 }
 
 
-def draw(colour: tuple[int, int, int], shape: str, view: int, rng: np.random.Generator) -> np.ndarray:
+def draw(
+    colour: tuple[int, int, int], shape: str, view: int, rng: np.random.Generator
+) -> np.ndarray:
     size = 96
     image = np.full((size, size, 3), (120, 118, 115), np.uint8)
     centre = (48 + (view - 1) * 6, 50 - (view - 1) * 4)
@@ -40,9 +42,13 @@ def draw(colour: tuple[int, int, int], shape: str, view: int, rng: np.random.Gen
     elif shape == "ellipse":
         cv2.ellipse(image, centre, (46, 24), 20 + 25 * view, 0, 360, c, -1)
     elif shape == "rect":
-        cv2.rectangle(image, (centre[0] - 40, centre[1] - 32), (centre[0] + 40, centre[1] + 32), c, -1)
+        cv2.rectangle(
+            image, (centre[0] - 40, centre[1] - 32), (centre[0] + 40, centre[1] + 32), c, -1
+        )
     elif shape == "mug":
-        cv2.rectangle(image, (centre[0] - 30, centre[1] - 36), (centre[0] + 22, centre[1] + 36), c, -1)
+        cv2.rectangle(
+            image, (centre[0] - 30, centre[1] - 36), (centre[0] + 22, centre[1] + 36), c, -1
+        )
         cv2.ellipse(image, (centre[0] + 24, centre[1]), (14, 18), 0, -90, 90, c, 7)
     noise = rng.normal(0, 3, image.shape)
     return np.clip(image.astype(np.float64) + noise, 0, 255).astype(np.uint8)

@@ -1,0 +1,117 @@
+"""Dialogue latency: parsing one utterance, and one whole turn without the descriptor.
+
+    python benchmarks/bench_dialogue.py [--repeats 5]
+
+Parse: every phrasing of both test sets (398), each parsed `repeats` times; the median per
+utterance. Turn: utterance + object view -> reply through the real Agent (parse, fusion, the
+state machine, the memory, the reply, the session log), with the view's HCRGB descriptor
+computed beforehand (the descriptor is perception's cost, measured in bench_memory.py and the
+perception benchmarks). Memory is the SQLite store, as a robot runs it: synchronous FULL
+(fsync per change) and NORMAL side by side. Prints a table of medians.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import tempfile
+import time
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from agent.config import TeachbotConfig  # noqa: E402
+from agent.core import Agent  # noqa: E402
+from dialogue.understanding import UtteranceParser  # noqa: E402
+from perception.events import Interaction, InteractionKind, ObjectView, Utterance  # noqa: E402
+
+
+def bench_parse(repeats: int) -> dict[str, float]:
+    parser = UtteranceParser()
+    t0 = time.perf_counter()
+    parser.setup()
+    setup_ms = (time.perf_counter() - t0) * 1e3
+    texts = []
+    for name in ("phrasings_en.yaml", "phrasings_en_blind.yaml"):
+        data = yaml.safe_load((ROOT / "tests" / "data" / name).read_text(encoding="utf-8"))
+        texts += [e["text"] for e in data["phrasings"]]
+    per_text = []
+    for text in texts:
+        times = []
+        for _ in range(repeats):
+            t = time.perf_counter()
+            parser.parse(text)
+            times.append((time.perf_counter() - t) * 1e3)
+        per_text.append(statistics.median(times))
+    per_text.sort()
+    return {
+        "n": len(texts),
+        "setup_ms": setup_ms,
+        "median": statistics.median(per_text),
+        "p90": per_text[int(0.9 * len(per_text))],
+        "max": per_text[-1],
+    }
+
+
+def bench_turns(synchronous: str, n_objects: int, rounds: int) -> dict[str, float]:
+    rng = np.random.default_rng(0)
+    prototypes = rng.dirichlet(np.ones(512) * 0.05, size=n_objects)
+    config = TeachbotConfig()
+    config = replace(
+        config,
+        memory=replace(config.memory, synchronous=synchronous),
+        descriptor=replace(config.descriptor, cache=False),
+    )
+    teach, query = [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        agent = Agent(config, memory_path=Path(tmp) / "m.sqlite", log_path=Path(tmp) / "s.jsonl")
+        agent.setup()
+        now = 0.0
+        for r in range(rounds):
+            for i in range(n_objects):
+                x = np.abs(prototypes[i] + rng.normal(scale=0.002, size=512))
+                view = ObjectView(f"object{i}_{r}", vector=x / x.sum())
+                for kind, text, sink in (
+                    ("teach", f"this is object number {i}", teach),
+                    ("query", "what is this?", query),
+                ):
+                    now += 10.0
+                    t = time.perf_counter()
+                    agent.see(Interaction(InteractionKind.SHOW, now, (view,)))
+                    result = agent.hear(Utterance(text, now + 0.1, now + 1.0))
+                    sink.append((time.perf_counter() - t) * 1e3)
+                    if kind == "query" and agent.state != "idle":
+                        agent.hear(Utterance("yes", now + 2, now + 2.5))
+                    del result
+        agent.close()
+    return {"teach": statistics.median(teach), "query": statistics.median(query)}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--objects", type=int, default=50)
+    ap.add_argument("--rounds", type=int, default=3)
+    args = ap.parse_args()
+    p = bench_parse(args.repeats)
+    print(f"parse: {p['n']} utterances, grammar setup {p['setup_ms']:.0f} ms")
+    print("| measure | median ms | p90 ms | max ms |")
+    print("|---|---|---|---|")
+    print(f"| parse one utterance | {p['median']:.3f} | {p['p90']:.3f} | {p['max']:.3f} |")
+    print()
+    print(f"turns: {args.objects} objects x {args.rounds} rounds, 512-d views, session log on")
+    print("| memory | teach turn median ms | query turn median ms |")
+    print("|---|---|---|")
+    for mode in ("FULL", "NORMAL"):
+        t = bench_turns(mode, args.objects, args.rounds)
+        print(f"| SQLite synchronous={mode} | {t['teach']:.2f} | {t['query']:.2f} |")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,184 @@
+# Blind phrasings for teachbot's parser: written without seeing the grammar or the other set.
+phrasings:
+  # --- teach ---
+  - {text: "this is an apple", intent: teach, label: apple}
+  - {text: "This is my red mug.", intent: teach, label: red mug}
+  - {text: "um this is a stapler", intent: teach, label: stapler}
+  - {text: "okay so this is the remote control", intent: teach, label: remote control}
+  - {text: "Look, this is a banana!", intent: teach, label: banana}
+  - {text: "this one is a screwdriver", intent: teach, label: screwdriver}
+  - {text: "that's a spoon", intent: teach, label: spoon}
+  - {text: "this is called a spatula", intent: teach, label: spatula}
+  - {text: "this thing is a hole punch", intent: teach, label: hole punch}
+  - {text: "here's a glue stick", intent: teach, label: glue stick}
+  - {text: "these are my car keys", intent: teach, label: car keys}
+  - {text: "these are grapes", intent: teach, label: grapes}
+  - {text: "those are chopsticks", intent: teach, label: chopsticks}
+  - {text: "this is a blue plastic cup", intent: teach, label: blue plastic cup}
+  - {text: "uh this is er a cutting board", intent: teach, label: cutting board}
+  - {text: "hey robot this is a wooden spoon", intent: teach, label: wooden spoon}
+  - {text: "Robot, this is an orange.", intent: teach, label: orange}
+  - {text: "so this here is a tape measure", intent: teach, label: tape measure}
+  - {text: "we call this a colander", intent: teach, label: colander}
+  - {text: "it's called a potato peeler", intent: teach, label: potato peeler}
+  - {text: "this is my laptop charger", intent: teach, label: laptop charger}
+  - {text: "that is a pencil sharpener", intent: teach, label: pencil sharpener}
+  - {text: "please remember, this is a frying pan", intent: teach, label: frying pan}
+  - {text: "this is a um soup bowl", intent: teach, label: soup bowl}
+  - {text: "this is a yellow highlighter", intent: teach, label: yellow highlighter}
+  - {text: "this is apple", intent: teach, label: apple}
+  - {text: "It is a knife.", intent: teach, label: knife}
+  - {text: "this is my teddy bear", intent: teach, label: teddy bear}
+  - {text: "look robot its my dinosaur", intent: teach, label: dinosaur}
+  - {text: "Now then, this is a teapot.", intent: teach, label: teapot}
+  - {text: "these are my reading glasses", intent: teach, label: reading glasses}
+  - {text: "this is an allen key", intent: teach, label: allen key}
+  - {text: "that's an hdmi cable", intent: teach, label: hdmi cable}
+  - {text: "this is a tennis ball", intent: teach, label: tennis ball}
+  - {text: "hmm this is a computer mouse", intent: teach, label: computer mouse}
+  # --- query ---
+  - {text: "what is this?", intent: query, label: null}
+  - {text: "what's this", intent: query, label: null}
+  - {text: "What is that?", intent: query, label: null}
+  - {text: "um what's this thing?", intent: query, label: null}
+  - {text: "do you know what this is?", intent: query, label: null}
+  - {text: "Can you tell me what this is?", intent: query, label: null}
+  - {text: "what am I holding?", intent: query, label: null}
+  - {text: "what do you call this?", intent: query, label: null}
+  - {text: "what is it", intent: query, label: null}
+  - {text: "robot what is this", intent: query, label: null}
+  - {text: "what's this called?", intent: query, label: null}
+  - {text: "any idea what this is?", intent: query, label: null}
+  - {text: "what are these?", intent: query, label: null}
+  - {text: "tell me what this is", intent: query, label: null}
+  - {text: "hmm what is this one", intent: query, label: null}
+  - {text: "whats that thing", intent: query, label: null}
+  - {text: "do you remember what this is?", intent: query, label: null}
+  # --- verify ---
+  - {text: "is this an apple?", intent: verify, label: apple}
+  - {text: "is this a spoon", intent: verify, label: spoon}
+  - {text: "Is that a fork?", intent: verify, label: fork}
+  - {text: "is it a pear", intent: verify, label: pear}
+  - {text: "is this my red mug?", intent: verify, label: red mug}
+  - {text: "are these grapes?", intent: verify, label: grapes}
+  - {text: "do you think this is a lemon?", intent: verify, label: lemon}
+  - {text: "is this the remote control?", intent: verify, label: remote control}
+  - {text: "um is this a stapler", intent: verify, label: stapler}
+  - {text: "is this thing a calculator?", intent: verify, label: calculator}
+  - {text: "is this one a whisk", intent: verify, label: whisk}
+  - {text: "are those scissors?", intent: verify, label: scissors}
+  - {text: "is this a blue plastic cup", intent: verify, label: blue plastic cup}
+  - {text: "robot is this a tennis ball", intent: verify, label: tennis ball}
+  - {text: "Is this a pen?", intent: verify, label: pen}
+  - {text: "is it a toy car?", intent: verify, label: toy car}
+  - {text: "is this my phone charger?", intent: verify, label: phone charger}
+  # --- correct ---
+  - {text: "no, it's a pear", intent: correct, label: pear}
+  - {text: "no this is a fork", intent: correct, label: fork}
+  - {text: "No, that's a spoon.", intent: correct, label: spoon}
+  - {text: "wrong, it's a lemon", intent: correct, label: lemon}
+  - {text: "nope, it's a tangerine", intent: correct, label: tangerine}
+  - {text: "no, it's actually a peach", intent: correct, label: peach}
+  - {text: "that's not an apple, it's a tomato", intent: correct, label: tomato}
+  - {text: "it's not a cup, it's a bowl", intent: correct, label: bowl}
+  - {text: "no no, this is a stapler", intent: correct, label: stapler}
+  - {text: "not quite, it's a hole punch", intent: correct, label: hole punch}
+  - {text: "uh no, that's my blue plastic cup", intent: correct, label: blue plastic cup}
+  - {text: "incorrect, this is a highlighter", intent: correct, label: highlighter}
+  - {text: "no it is a knife", intent: correct, label: knife}
+  - {text: "nah that's the remote control", intent: correct, label: remote control}
+  - {text: "no, it's called a colander", intent: correct, label: colander}
+  - {text: "that's wrong, it's a tape measure", intent: correct, label: tape measure}
+  - {text: "no silly, it's a dinosaur!", intent: correct, label: dinosaur}
+  - {text: "No, dear, that's a teacup.", intent: correct, label: teacup}
+  - {text: "no, these are chopsticks", intent: correct, label: chopsticks}
+  - {text: "wrong that is a soldering iron", intent: correct, label: soldering iron}
+  # --- confirm ---
+  - {text: "yes", intent: confirm, label: null}
+  - {text: "yeah", intent: confirm, label: null}
+  - {text: "Yep!", intent: confirm, label: null}
+  - {text: "that's right", intent: confirm, label: null}
+  - {text: "correct", intent: confirm, label: null}
+  - {text: "exactly", intent: confirm, label: null}
+  - {text: "yes, that's correct", intent: confirm, label: null}
+  - {text: "you got it", intent: confirm, label: null}
+  - {text: "that's it", intent: confirm, label: null}
+  - {text: "yes it is", intent: confirm, label: null}
+  - {text: "absolutely", intent: confirm, label: null}
+  - {text: "uh yeah that's right", intent: confirm, label: null}
+  # --- deny ---
+  - {text: "no", intent: deny, label: null}
+  - {text: "nope", intent: deny, label: null}
+  - {text: "Wrong.", intent: deny, label: null}
+  - {text: "no, that's wrong", intent: deny, label: null}
+  - {text: "that's not right", intent: deny, label: null}
+  - {text: "incorrect", intent: deny, label: null}
+  - {text: "not quite", intent: deny, label: null}
+  - {text: "nah", intent: deny, label: null}
+  - {text: "no it isn't", intent: deny, label: null}
+  - {text: "that's not it", intent: deny, label: null}
+  - {text: "uh no", intent: deny, label: null}
+  - {text: "nope, not even close", intent: deny, label: null}
+  # --- forget ---
+  - {text: "forget the apple", intent: forget, label: apple}
+  - {text: "forget about the stapler", intent: forget, label: stapler}
+  - {text: "please forget the red mug", intent: forget, label: red mug}
+  - {text: "delete the banana", intent: forget, label: banana}
+  - {text: "forget what a whisk is", intent: forget, label: whisk}
+  - {text: "can you forget the tv remote?", intent: forget, label: tv remote}
+  - {text: "erase the blue plastic cup", intent: forget, label: blue plastic cup}
+  - {text: "forget my car keys", intent: forget, label: car keys}
+  - {text: "um forget the tennis ball", intent: forget, label: tennis ball}
+  - {text: "Forget the toy car, please.", intent: forget, label: toy car}
+  - {text: "forget everything you know about the kettle", intent: forget, label: kettle}
+  # --- list ---
+  - {text: "what do you know?", intent: list, label: null}
+  - {text: "what have you learned so far?", intent: list, label: null}
+  - {text: "what objects do you know", intent: list, label: null}
+  - {text: "list everything you know", intent: list, label: null}
+  - {text: "tell me what you've learned", intent: list, label: null}
+  - {text: "what things can you recognize?", intent: list, label: null}
+  - {text: "which objects have I taught you?", intent: list, label: null}
+  - {text: "what do you remember", intent: list, label: null}
+  - {text: "can you list all the objects you know", intent: list, label: null}
+  # --- other ---
+  - {text: "hello", intent: other, label: null}
+  - {text: "hi robot", intent: other, label: null}
+  - {text: "Good morning!", intent: other, label: null}
+  - {text: "hey there", intent: other, label: null}
+  - {text: "thanks", intent: other, label: null}
+  - {text: "thank you so much", intent: other, label: null}
+  - {text: "bye", intent: other, label: null}
+  - {text: "goodbye robot", intent: other, label: null}
+  - {text: "see you tomorrow", intent: other, label: null}
+  - {text: "how are you?", intent: other, label: null}
+  - {text: "this is lovely", intent: other, label: null}
+  - {text: "this is so much fun", intent: other, label: null}
+  - {text: "this is boring", intent: other, label: null}
+  - {text: "this is taking forever", intent: other, label: null}
+  - {text: "ugh this is annoying", intent: other, label: null}
+  - {text: "this is great", intent: other, label: null}
+  - {text: "that's hilarious", intent: other, label: null}
+  - {text: "That's amazing!", intent: other, label: null}
+  - {text: "that's cool", intent: other, label: null}
+  - {text: "that's weird", intent: other, label: null}
+  - {text: "that's interesting", intent: other, label: null}
+  - {text: "it's freezing in here", intent: other, label: null}
+  - {text: "it's raining again", intent: other, label: null}
+  - {text: "it's so hot today", intent: other, label: null}
+  - {text: "it's getting dark", intent: other, label: null}
+  - {text: "it's nice to meet you", intent: other, label: null}
+  - {text: "what time is it?", intent: other, label: null}
+  - {text: "what's the weather like today", intent: other, label: null}
+  - {text: "what's your name?", intent: other, label: null}
+  - {text: "who made you", intent: other, label: null}
+  - {text: "can you dance?", intent: other, label: null}
+  - {text: "turn on the lights", intent: other, label: null}
+  - {text: "play some music", intent: other, label: null}
+  - {text: "tell me a joke", intent: other, label: null}
+  - {text: "I'm tired", intent: other, label: null}
+  - {text: "hold on a second", intent: other, label: null}
+  - {text: "let me find something else", intent: other, label: null}
+  - {text: "oops I dropped it", intent: other, label: null}
+  - {text: "sorry", intent: other, label: null}
+  - {text: "let's stop for today", intent: other, label: null}

@@ -1,0 +1,202 @@
+"""The agent: events in, decisions out, a replayable log, and inputs that must not break it."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from agent.config import TeachbotConfig
+from agent.core import Agent, AgentError
+from agent.session_log import SessionLogError, read_events, read_log
+from perception.events import Interaction, InteractionKind, ObjectView, Utterance
+
+VIEWS = Path(__file__).resolve().parents[1] / "scenarios" / "views"
+SHOW = InteractionKind.SHOW
+
+
+def config(tmp_path: Path, **dialogue: object) -> TeachbotConfig:
+    base = TeachbotConfig()
+    return replace(
+        base,
+        descriptor=replace(base.descriptor, cache=False),
+        dialogue=replace(base.dialogue, **dialogue),  # type: ignore[arg-type]
+    )
+
+
+def shown(t: float, *names: str) -> Interaction:
+    return Interaction(SHOW, t, tuple(ObjectView(str(VIEWS / n)) for n in names))
+
+
+def test_turns_and_persistence(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    with Agent(config(tmp_path), memory_path=memory) as agent:
+        agent.see(shown(0.0, "apple_1.png"))
+        r = agent.hear(Utterance("this is an apple", 0.1, 1.0))
+        assert r.parse is not None and r.parse.label == "apple"
+        assert [c.label for c in r.changes] == ["apple"] and "apple" in r.text
+        assert set(r.timings_ms) == {"parse", "decide"}
+    with Agent(config(tmp_path), memory_path=memory) as agent:
+        agent.see(shown(0.0, "apple_2.png"))
+        assert agent.hear(Utterance("what is this?", 0.1, 1.0)).answer == "apple"
+
+
+def test_a_gesture_counts_for_one_utterance_only(tmp_path: Path) -> None:
+    with Agent(config(tmp_path), memory_path=tmp_path / "m.sqlite") as agent:
+        agent.see(shown(0.0, "apple_1.png"))
+        agent.hear(Utterance("this is an apple", 0.1, 1.0))
+        r = agent.hear(Utterance("what is this?", 1.5, 2.0))
+        assert r.answer is None and agent.state == "awaiting_view"
+
+
+def test_used_before_setup(tmp_path: Path) -> None:
+    with pytest.raises(AgentError, match="setup"):
+        Agent(config(tmp_path), memory_path=tmp_path / "m.sqlite").hear(Utterance("hi"))
+
+
+def test_bad_inputs_keep_the_agent_running(tmp_path: Path) -> None:
+    memory = tmp_path / "m.sqlite"
+    with Agent(config(tmp_path), memory_path=memory) as agent:
+        agent.see(shown(0.0, "apple_1.png"))
+        agent.hear(Utterance("this is an apple", 0.1, 1.0))
+        for text in ["", "   ", "x" * 10_000, "ℌ𝔢𝔩𝔩𝔬 ☃ 你好 🙂 \u202e\x00", "\n" * 50]:
+            r = agent.hear(Utterance(text, 2.0, 2.5))
+            assert r.parse is not None and str(r.parse.intent) == "other"
+            assert not r.changes
+        r = agent.see(shown(3.0, "does_not_exist.png"))
+        assert r.errors and "does_not_exist.png" in r.errors[0]
+        broken = tmp_path / "broken.png"
+        broken.write_bytes(b"not a png")
+        r = agent.see(Interaction(SHOW, 3.5, (ObjectView(str(broken)),)))
+        assert r.errors
+        agent.see(shown(4.0, "apple_2.png"))
+        assert agent.hear(Utterance("what is this?", 4.1, 5.0)).answer == "apple"
+        assert agent.memory.labels() == ["apple"]
+
+
+def test_session_log_replays_to_the_same_decisions(tmp_path: Path) -> None:
+    log = tmp_path / "session.jsonl"
+    script: list[Utterance | Interaction | float] = [
+        shown(0.0, "apple_1.png"),
+        Utterance("this is an apple", 0.1, 1.0),
+        Utterance("this is a pear", 2.0, 3.0),
+        shown(3.5, "pear_1.png"),
+        shown(6.0, "pear_3.png"),
+        Utterance("what is this?", 6.1, 7.0),
+        Utterance("yes", 8.0, 8.5),
+        Utterance("forget the apple", 9.0, 10.0),
+        20.0,
+    ]
+
+    def run(agent: Agent, events: list[Utterance | Interaction | float]) -> list[tuple]:
+        out = []
+        for event in events:
+            if isinstance(event, Utterance):
+                r = agent.hear(event)
+            elif isinstance(event, Interaction):
+                r = agent.see(event)
+            else:
+                r = agent.tick(event)
+            if r is not None:
+                out.append(
+                    [
+                        (d.action, d.answer, d.state, [x.text for x in d.replies])
+                        for d in r.decisions
+                    ]
+                )
+        return out
+
+    with Agent(config(tmp_path), memory_path=tmp_path / "a.sqlite", log_path=log) as agent:
+        first = run(agent, script)
+    records = read_log(log)
+    assert records[0]["type"] == "session" and records[0]["config"]["dialogue"]["seed"] == 0
+    assert {r["type"] for r in records[1:]} <= {"utterance", "interaction", "tick"}
+    with Agent(config(tmp_path), memory_path=tmp_path / "b.sqlite") as agent:
+        again = run(agent, read_events(log))
+    assert [x for x in first if x] == [x for x in again if x]
+
+
+def test_damaged_log_line_names_its_line(tmp_path: Path) -> None:
+    log = tmp_path / "bad.jsonl"
+    log.write_text('{"type": "session"}\n{not json\n', encoding="utf-8")
+    with pytest.raises(SessionLogError, match=r"bad.jsonl:2"):
+        read_log(log)
+
+
+_WORDS = [
+    "this",
+    "is",
+    "an",
+    "apple",
+    "pear",
+    "what",
+    "no",
+    "yes",
+    "it's",
+    "forget",
+    "the",
+    "um",
+    "a",
+    "mug",
+    "do",
+    "you",
+    "know",
+    "?",
+    "not",
+    "wrong",
+    "these",
+    "are",
+]
+
+
+@settings(
+    max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(
+    st.lists(
+        st.one_of(
+            st.tuples(st.just("say"), st.lists(st.sampled_from(_WORDS), max_size=8)),
+            st.tuples(st.just("say_raw"), st.text(max_size=40)),
+            st.tuples(
+                st.just("see"),
+                st.sampled_from(list(InteractionKind)),
+                st.lists(st.sampled_from(["apple", "pear", "mug", "nothing"]), max_size=3),
+            ),
+            st.tuples(st.just("wait"), st.floats(0.0, 30.0)),
+        ),
+        max_size=25,
+    )
+)
+def test_fuzz_agent_never_crashes(tmp_path: Path, steps: list[tuple]) -> None:
+    rng = np.random.default_rng(0)
+    vectors = {n: np.abs(rng.normal(size=512)) for n in ["apple", "pear", "mug"]}
+    with Agent(config(tmp_path), memory_path=tmp_path / f"f{rng.integers(1e9)}.sqlite") as agent:
+        now = 0.0
+        for step in steps:
+            now += 1.0
+            if step[0] == "say":
+                agent.hear(Utterance(" ".join(step[1]), now, now + 0.5))
+            elif step[0] == "say_raw":
+                agent.hear(Utterance(step[1], now, now + 0.5))
+            elif step[0] == "see":
+                views = tuple(
+                    ObjectView(n, vector=vectors[n]) if n in vectors else ObjectView(n)
+                    for n in step[2]
+                )
+                agent.see(Interaction(step[1], now, views))
+            else:
+                now += step[1]
+                agent.tick(now)
+            assert agent.state in {
+                "idle",
+                "awaiting_view",
+                "awaiting_confirmation",
+                "awaiting_label",
+            }
+        assert agent.memory.integrity_check() == "ok"
+        for label in agent.memory.labels():
+            assert label == label.strip() and label and label.split()[0] not in {"a", "the"}

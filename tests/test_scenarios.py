@@ -1,0 +1,86 @@
+"""Every scenario in scenarios/ runs as a test; the loader rejects bad files with file:line."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from agent.scenario import ScenarioError, load_scenario, run_scenario
+
+SCENARIOS = sorted((Path(__file__).resolve().parents[1] / "scenarios").glob("*.yaml"))
+
+
+def test_there_are_enough_scenarios() -> None:
+    assert len(SCENARIOS) >= 12
+
+
+@pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
+def test_scenario(path: Path) -> None:
+    scenario = load_scenario(path)
+    if scenario.missing:
+        pytest.skip(f"needs {scenario.missing[0]} (../shared/data is absent here)")
+    result = run_scenario(scenario)
+    assert result.status == "passed", "\n".join(result.failures)
+
+
+@pytest.mark.parametrize(
+    ("text", "error"),
+    [
+        ("name: x\nturns:\n  - say: hi\n    colour: red\n", r"s.yaml:4: unknown turn key 'colour'"),
+        ("name: x\nturns:\n  - say: hi\n    interaction: wave\n", r"s.yaml:4: interaction 'wave'"),
+        ("name: x\nturns:\n  - say: hi\n    expect: {answr: x}\n", r"s.yaml:4: unknown expect key"),
+        ("name: x\nturns:\n  - say: hi\n    expect: {intent: teaching}\n", r"intent 'teaching'"),
+        ("name: x\nturns:\n  - say: hi\n    expect: {reply: '('}\n", r"bad regular expression"),
+        ("name: x\nturns:\n  - audio: a.wav\n", r"s.yaml:3: audio turns need a speech"),
+        ("name: x\nturns:\n  - frame: f.png\n", r"s.yaml:3: frame turns need target"),
+        ("name: x\nturns:\n  - expect: {intent: teach}\n", r"turn 1 does nothing"),
+        ("name: x\nturns: []\n", r"turns must be a non-empty list"),
+        ("turns:\n  - say: hi\n", r"needs 'name'"),
+        ("name: x\nturnz: []\n", r"s.yaml:2: unknown scenario key 'turnz'"),
+        ("name: x\nturns:\n  - say: [hi\n", r"s.yaml:\d+: not valid YAML"),
+        ("name: x\nturns:\n  - say: hi\n    view: a.png\n    candidates: [b.png]\n", "one of"),
+    ],
+)
+def test_bad_scenario_files(tmp_path: Path, text: str, error: str) -> None:
+    path = tmp_path / "s.yaml"
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(ScenarioError, match=error):
+        load_scenario(path)
+
+
+def test_a_failing_expectation_is_reported_with_its_line(tmp_path: Path) -> None:
+    path = tmp_path / "s.yaml"
+    path.write_text("name: x\nturns:\n  - say: hello\n    expect: {intent: teach}\n", "utf-8")
+    result = run_scenario(load_scenario(path))
+    assert result.status == "failed"
+    assert result.failures == [f"{path}:3: turn 1: expected intent teach, got other"]
+
+
+def test_missing_requirement_skips(tmp_path: Path) -> None:
+    path = tmp_path / "s.yaml"
+    path.write_text("name: x\nrequires: [nowhere]\nturns:\n  - say: hi\n", "utf-8")
+    result = run_scenario(load_scenario(path))
+    assert result.status == "skipped" and "nowhere" in (result.reason or "")
+
+
+def test_named_memory_is_copied_not_changed(tmp_path: Path) -> None:
+    from memory.store import MemoryStore
+
+    views = Path(__file__).resolve().parents[1] / "scenarios" / "views"
+    start = tmp_path / "start.sqlite"
+    path = tmp_path / "s.yaml"
+    path.write_text(
+        f"name: x\nturns:\n  - say: this is an apple\n    view: {views}/apple_1.png\n", "utf-8"
+    )
+    run_scenario(load_scenario(path))  # empty memory: fine
+    with MemoryStore.open(start, descriptor="hcrgb"):
+        pass
+    path.write_text(
+        f"name: x\nmemory: {start}\nturns:\n  - say: this is an apple\n"
+        f"    view: {views}/apple_1.png\n    expect: {{knows: [apple]}}\n",
+        "utf-8",
+    )
+    assert run_scenario(load_scenario(path)).status == "passed"
+    with MemoryStore.open(start, read_only=True) as store:
+        assert store.labels() == []

@@ -1,0 +1,208 @@
+"""The utterance parser: intents, the open-vocabulary name, and inputs that must not break it."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from dialogue.understanding import (
+    MAX_UTTERANCE_CHARS,
+    NAMED_INTENTS,
+    GrammarError,
+    Intent,
+    UtteranceParser,
+    parse,
+)
+
+DATA = Path(__file__).parent / "data"
+
+
+def _acceptance(name: str) -> tuple[float, list[str]]:
+    entries = yaml.safe_load((DATA / name).read_text(encoding="utf-8"))["phrasings"]
+    wrong = []
+    for e in entries:
+        p = parse(e["text"])
+        if str(p.intent) != e["intent"] or p.label != e["label"]:
+            wrong.append(
+                f"{e['text']!r}: want {e['intent']}/{e['label']}, got {p.intent}/{p.label}"
+            )
+    return 1 - len(wrong) / len(entries), wrong
+
+
+def test_acceptance_on_the_development_set() -> None:
+    # 225 phrasings written by a helper who never saw the grammar; the grammar was then tuned
+    # on them (first run before tuning: 0.956), so this mostly guards against regressions.
+    accuracy, wrong = _acceptance("phrasings_en.yaml")
+    assert accuracy >= 0.98, "\n".join(wrong)
+
+
+def test_acceptance_on_the_blind_set() -> None:
+    # 173 phrasings written by another helper who saw neither the grammar nor the other set.
+    # Measured once before any change for it: 0.960 (166/173).
+    accuracy, wrong = _acceptance("phrasings_en_blind.yaml")
+    assert accuracy >= 0.93, "\n".join(wrong)
+
+
+@pytest.mark.parametrize(
+    ("text", "intent", "label"),
+    [
+        ("this is an apple", "teach", "apple"),
+        ("This is an Apple!", "teach", "apple"),
+        ("this is my red mug", "teach", "red mug"),
+        ("this is the remote control", "teach", "remote control"),
+        ("these are my glasses", "teach", "glasses"),
+        ("um, this is an uh pencil", "teach", "pencil"),
+        ("ok so this is a water bottle", "teach", "water bottle"),
+        ("look, this thing here is a stapler", "teach", "stapler"),
+        ("please remember that this is a kettle", "teach", "kettle"),
+        ("this one is called a tennis ball", "teach", "tennis ball"),
+        ("I'm holding a toy car", "teach", "toy car"),
+        ("what is this?", "query", None),
+        ("what's this?", "query", None),
+        ("WHAT IS THIS", "query", None),
+        ("is this an apple?", "verify", "apple"),
+        ("no, it's a pear", "correct", "pear"),
+        ("it's not a cup, it's a glass", "correct", "glass"),
+        ("yes", "confirm", None),
+        ("that's right", "confirm", None),
+        ("no", "deny", None),
+        ("wrong", "deny", None),
+        ("forget the apple", "forget", "apple"),
+        ("what do you know?", "list", None),
+        ("hello", "other", None),
+        ("thanks", "other", None),
+    ],
+)
+def test_examples_from_the_issue(text: str, intent: str, label: str | None) -> None:
+    p = parse(text)
+    assert (str(p.intent), p.label) == (intent, label)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "the weather is nice today",
+        "this is great",
+        "this is so cool",
+        "it's raining",
+        "that's interesting",
+        "this is taking forever",
+        "it is what it is",
+        "it's cold in here",
+    ],
+)
+def test_chatter_never_teaches(text: str) -> None:
+    assert parse(text).intent is Intent.OTHER
+
+
+def test_parse_json_shape() -> None:
+    d = parse("this is my red mug").as_dict()
+    assert d == {
+        "text": "this is my red mug",
+        "intent": "teach",
+        "label": "red mug",
+        "confidence": d["confidence"],
+    }
+    assert 0.0 < d["confidence"] <= 1.0
+
+
+def test_bare_answer_names() -> None:
+    parser = UtteranceParser()
+    parser.setup()
+    assert parser.parse_name("a pear") == "pear"
+    assert parser.parse_name("it's called a garlic press") == "garlic press"
+    assert parser.parse_name("great") is None
+    assert parser.parse_name("") is None
+
+
+def test_parse_before_setup_is_an_error() -> None:
+    with pytest.raises(RuntimeError, match="setup"):
+        UtteranceParser().parse("this is an apple")
+
+
+def test_unknown_language_is_a_clear_error() -> None:
+    with pytest.raises(GrammarError, match="no grammar for language 'xx'"):
+        UtteranceParser("xx").setup()
+
+
+def test_grammar_file_errors(tmp_path: Path) -> None:
+    bad = tmp_path / "g.yaml"
+    bad.write_text("language: en\nnormalize: [\n", encoding="utf-8")
+    with pytest.raises(GrammarError, match="not valid YAML"):
+        UtteranceParser(grammar=bad).setup()
+    bad.write_text("language: en\nnormalize: {fillers: [um, no]}\nintents: {}\n", encoding="utf-8")
+    with pytest.raises(GrammarError, match="quote it"):
+        UtteranceParser(grammar=bad).setup()
+    bad.write_text(
+        "language: en\nnormalize: {}\nintents: {greet: {data: [{sentences: [hi]}]}}\n",
+        encoding="utf-8",
+    )
+    with pytest.raises(GrammarError, match="unknown intents"):
+        UtteranceParser(grammar=bad).setup()
+    with pytest.raises(GrammarError, match="cannot read"):
+        UtteranceParser(grammar=tmp_path / "missing.yaml").setup()
+
+
+@pytest.mark.parametrize("text", ["", "   ", "\n\t", "x" * 10_000, "🙂" * 50, "\u202e\u0000"])
+def test_odd_inputs_are_other(text: str) -> None:
+    p = parse(text)
+    assert p.intent is Intent.OTHER and p.label is None
+
+
+def test_overlong_text_is_not_matched() -> None:
+    text = "this is an apple " + "and more " * (MAX_UTTERANCE_CHARS // 8)
+    assert parse(text).intent is Intent.OTHER
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.text(max_size=200))
+def test_fuzz_parse_never_raises(text: str) -> None:
+    p = parse(text)
+    assert p.intent in set(Intent)
+    assert 0.0 <= p.confidence <= 1.0
+    if p.intent not in NAMED_INTENTS:
+        assert p.label is None
+    else:
+        assert p.label and p.label == p.label.strip()
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.lists(
+        st.sampled_from(
+            [
+                "this",
+                "is",
+                "a",
+                "an",
+                "the",
+                "my",
+                "no",
+                "yes",
+                "what",
+                "not",
+                "it's",
+                "um",
+                "forget",
+                "apple",
+                "red",
+                "mug",
+                "these",
+                "are",
+                "that's",
+                "right",
+                ",",
+                "?",
+            ]
+        ),
+        max_size=12,
+    )
+)
+def test_fuzz_grammar_words(words: list[str]) -> None:
+    p = parse(" ".join(words))
+    if p.label is not None:
+        assert p.label.split()[0] not in {"a", "an", "the", "my", "um"}
