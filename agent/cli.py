@@ -349,6 +349,32 @@ def _cmd_diagram(args: argparse.Namespace, config: TeachbotConfig) -> int:
     return 0
 
 
+# -- perception -----------------------------------------------------------------------------
+
+
+def _cmd_perceive(args: argparse.Namespace, config: TeachbotConfig) -> int:
+    from perception.frames import is_video, read_frames
+    from perception.perceiver import Perceiver, draw_overlay
+
+    source = args.source
+    video = is_video(source)
+    frames = read_frames(source, every=args.every, max_frames=args.max_frames)
+    last = None
+    with Perceiver(video=video, process_size=args.process_size, targets=not args.no_target) as p:
+        for frame in frames:
+            result = p.process(frame.image, frame.time, frame.index)
+            _print_json(result.as_dict())
+            if args.overlay and (last is None or not video or result.target is not None):
+                last = (frame.image, result)
+    if args.overlay and last is not None:
+        import cv2
+
+        image = draw_overlay(*last)
+        if not cv2.imwrite(args.overlay, cv2.cvtColor(image, cv2.COLOR_RGB2BGR)):
+            raise UsageError(f"{args.overlay}: cannot write the overlay image")
+    return 0
+
+
 # -- the parser -----------------------------------------------------------------------------
 
 
@@ -395,6 +421,16 @@ def build_parser() -> argparse.ArgumentParser:
     dg = sub.add_parser("diagram", help="the dialogue state machine as a Mermaid diagram")
     dg.add_argument("--out", help="write a Markdown file with the diagram")
     dg.set_defaults(handler=_cmd_diagram)
+
+    pe = sub.add_parser("perceive", help="interaction type and target per frame (JSON lines)")
+    pe.add_argument("source", help="an image, a video file, or camera:N")
+    pe.add_argument("--overlay", help="write a PNG with skeleton, hands, ray and target drawn")
+    pe.add_argument("--every", type=int, default=1, help="process every N-th video frame")
+    pe.add_argument("--max-frames", type=int, help="stop after this many processed frames")
+    pe.add_argument("--process-size", type=int, default=480, help="longer side for the models")
+    pe.add_argument("--no-target", action="store_true", help="interaction type only")
+    pe.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")
+    pe.set_defaults(handler=_cmd_perceive)
 
     mem = sub.add_parser("memory", help="the persistent object memory")
     mem.add_argument("--memory", help="the memory file (default from the config)")
