@@ -22,7 +22,7 @@ from dialogue.conversation import Conversation, Decision, DialogueSettings, Memo
 from dialogue.fusion import Fusion, GestureWindow, Mode, fuse
 from dialogue.replies import Replies, Reply
 from dialogue.understanding import Parse, UtteranceParser
-from perception.events import Interaction, ObjectView, Utterance
+from perception.events import Interaction, InteractionKind, ObjectView, Utterance
 
 __all__ = ["Agent", "AgentError", "TurnResult", "open_memory"]
 
@@ -51,7 +51,9 @@ class TurnResult:
     errors: tuple[str, ...] = ()
     """Bad input met on the way (a missing view file, an empty utterance); the agent goes on."""
     timings_ms: dict[str, float] = field(default_factory=dict)
-    """parse, describe (descriptors), decide (fusion, machine and memory)."""
+    """parse, describe (descriptors), decide (fusion, machine and memory), perceive."""
+    interaction: InteractionKind | None = None
+    """The interaction reported (interaction events only)."""
 
     @property
     def replies(self) -> tuple[Reply, ...]:
@@ -149,6 +151,7 @@ class Agent:
         self._interactions: list[Interaction] = []
         self._log: SessionLog | None = None
         self._now = 0.0
+        self._perceiver: Any = None
 
     # -- life cycle -----------------------------------------------------------------------
 
@@ -175,7 +178,10 @@ class Agent:
         return self
 
     def close(self) -> None:
-        """Close the log, the cache and the memory (the memory is already on disk)."""
+        """Close the log, the cache, the camera models and the memory (already on disk)."""
+        if self._perceiver is not None:
+            self._perceiver.close()
+            self._perceiver = None
         if self._log is not None:
             self._log.close()
             self._log = None
@@ -269,9 +275,24 @@ class Agent:
             decisions=tuple(decisions),
             errors=errors,
             timings_ms={"describe": (t1 - t0) * 1e3, "decide": (t2 - t1) * 1e3},
+            interaction=interaction.kind,
         )
         self._write(described, result)
         return result
+
+    def see_frame(self, frame: np.ndarray, timestamp: float, source: str = "frame") -> TurnResult:
+        """A whole camera frame: perception finds the interaction and the target, then as
+        :meth:`see`. The body and hand models load on the first frame."""
+        from perception.perceiver import Perceiver
+
+        if self._perceiver is None:
+            self._perceiver = Perceiver(video=False).setup()
+        t0 = time.perf_counter()
+        perception = self._perceiver.process(frame, timestamp)
+        event = self._perceiver.interaction_event(perception, frame, source)
+        ms = (time.perf_counter() - t0) * 1e3
+        result = self.see(event)
+        return replace(result, timings_ms={**result.timings_ms, "perceive": ms})
 
     def tick(self, now: float) -> TurnResult | None:
         """Let time pass: fires the timeouts that are due (call it from the robot's loop)."""

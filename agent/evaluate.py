@@ -149,14 +149,16 @@ def dataset_features(
     """One descriptor per manifest entry (rows in manifest order), cached by image content,
     and how many manual patches fell back to the whole frame (an empty mask)."""
     from perception.descriptors import DescriptorCache, make_descriptor
+    from perception.images import load_image
 
     if patches not in PATCHES:
         raise EvalError(f"unknown patches {patches!r}; choose one of {', '.join(PATCHES)}")
+    patcher = None
     if patches == "auto":
-        raise EvalError(
-            "--patches auto needs perception's target extractor, which is not built yet "
-            "(issue 4); use --patches manual or full"
-        )
+        from perception.autopatch import AutoPatcher
+
+        cache_dir = cache_path.parent if cache_path is not None else None
+        patcher = AutoPatcher(cache_dir / "auto_patches.sqlite" if cache_dir else None).setup()
     descriptor = make_descriptor(descriptor_name)
     descriptor.setup()
     entries = dataset.entries
@@ -166,7 +168,10 @@ def dataset_features(
     cache = DescriptorCache(cache_path) if cache_path is not None else None
     try:
         for start in range(0, len(entries), chunk):
-            views = [_view(e, patches) for e in entries[start : start + chunk]]
+            views = [
+                _view(e, patches) if patcher is None else patcher.patch(load_image(e.path))
+                for e in entries[start : start + chunk]
+            ]
             images = [v[0] for v in views]
             masks = [v[1] for v in views]
             fallbacks += sum(v[2] for v in views)
@@ -178,6 +183,8 @@ def dataset_features(
     finally:
         if cache is not None:
             cache.close()
+        if patcher is not None:
+            patcher.close()
         bar(0, close=True)
     return np.vstack(rows).astype(np.float64), fallbacks
 

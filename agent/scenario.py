@@ -8,10 +8,12 @@ The format is DESIGN.md's (``name``, ``turns`` with ``say``, ``interaction``, ``
   turns, default 2), ``description``;
 - turns: ``views`` (several views of the target), ``candidates`` (objects in view with no
   gesture: speak-only teaching), ``wait`` (let seconds pass: timeouts), ``restart`` (stop the
-  agent and start a new one on the same memory), ``note``;
+  agent and start a new one on the same memory), ``note``; ``frame`` goes through perception
+  (body, hands, interaction type, target patch), so it takes no ``interaction``;
 - expect: ``label`` (the parsed name), ``state`` (the machine's state after the turn),
   ``mode`` (fusion's decision), ``learned`` (labels learned this turn), ``error`` (a regex
-  the turn's input error must match), ``no_reply`` (true: the robot stays silent).
+  the turn's input error must match), ``no_reply`` (true: the robot stays silent),
+  ``interaction`` (what perception reported for a frame).
 
 Every key is checked when the file is read; errors name the file and line.
 """
@@ -65,6 +67,7 @@ _EXPECT_KEYS = {
     "learned",
     "error",
     "no_reply",
+    "interaction",
 }
 _MISSING = object()
 
@@ -91,6 +94,8 @@ class Turn:
     """Stop the agent and start a new one on the same memory before the turn."""
     expect: dict[str, Any] = field(default_factory=dict)
     """What must hold after the turn."""
+    frame: str | None = None
+    """A whole camera frame: perception finds the interaction and the target."""
 
 
 @dataclass(frozen=True)
@@ -228,6 +233,7 @@ def _expect(path: Path, data: Any) -> dict[str, Any]:
     from dialogue.understanding import Intent
 
     for key, allowed in (
+        ("interaction", [str(k) for k in InteractionKind]),
         ("intent", [str(i) for i in Intent]),
         ("state", STATES),
         ("mode", [str(m) for m in Mode]),
@@ -249,18 +255,19 @@ def _turn(path: Path, data: Any, number: int) -> Turn:
             f"{_where(path, data, 'audio')}: audio turns need a speech recogniser, which "
             "teachbot does not have yet (use say:)"
         )
-    if "frame" in data:
-        raise ScenarioError(
-            f"{_where(path, data, 'frame')}: frame turns need target extraction from camera "
-            "frames, which teachbot does not have yet (use view:)"
-        )
     say = _text(path, data, "say") if "say" in data else None
     views: tuple[str, ...] = ()
-    given = [k for k in ("view", "views", "candidates") if k in data]
+    given = [k for k in ("view", "views", "candidates", "frame") if k in data]
     if len(given) > 1:
         raise ScenarioError(f"{_where(path, data, given[1])}: give one of view, views, candidates")
     if given:
         views = _paths(path, data, given[0])
+    frame = _paths(path, data, "frame")[0] if "frame" in data else None
+    if frame is not None and "interaction" in data:
+        raise ScenarioError(
+            f"{_where(path, data, 'interaction')}: with a frame, perception decides the "
+            "interaction (check it with expect: {interaction: ...})"
+        )
     kind: InteractionKind | None = None
     if "interaction" in data:
         value = data["interaction"]
@@ -271,7 +278,7 @@ def _turn(path: Path, data: Any, number: int) -> Turn:
                 f"{_where(path, data, 'interaction')}: interaction {value!r} is not one of "
                 "point, show, speak, none"
             ) from None
-    elif given:
+    elif given and frame is None:
         kind = InteractionKind.SPEAK if given[0] == "candidates" else InteractionKind.SHOW
     if given and given[0] == "candidates" and kind not in (InteractionKind.SPEAK, None):
         raise ScenarioError(
@@ -281,12 +288,14 @@ def _turn(path: Path, data: Any, number: int) -> Turn:
     restart = bool(data.get("restart", False))
     if "restart" in data and not isinstance(data["restart"], bool):
         raise ScenarioError(f"{_where(path, data, 'restart')}: restart must be true or false")
-    if say is None and kind is None and wait is None and not restart:
+    if say is None and kind is None and frame is None and wait is None and not restart:
         raise ScenarioError(
             f"{path}:{line}: turn {number} does nothing (give say, view, wait or restart)"
         )
     expect = _expect(path, data["expect"]) if "expect" in data else {}
-    return Turn(line, say, kind, views, wait, restart, expect)
+    if frame is not None:
+        views = ()
+    return Turn(line, say, kind, views, wait, restart, expect, frame)
 
 
 def load_scenario(path: str | Path) -> Scenario:
@@ -366,7 +375,9 @@ def run_scenario(
                     ticked = agent.tick(now)
                     if ticked is not None:
                         results.append(ticked)
-                if turn.interaction is not None:
+                if turn.frame is not None:
+                    results.append(_see_frame(agent, turn.frame, now))
+                elif turn.interaction is not None:
                     views = tuple(ObjectView(v) for v in turn.views)
                     results.append(agent.see(Interaction(turn.interaction, now, views)))
                 if turn.say is not None:
@@ -379,6 +390,16 @@ def run_scenario(
     if result.failures:
         result.status = "failed"
     return result
+
+
+def _see_frame(agent: Agent, path: str, now: float) -> TurnResult:
+    from perception.images import ImageError, load_image
+
+    try:
+        frame = load_image(path)
+    except ImageError as exc:
+        return TurnResult("interaction", now, errors=(str(exc),))
+    return agent.see_frame(frame, now, path)
 
 
 def _with_seed(config: TeachbotConfig, seed: int) -> TeachbotConfig:
@@ -401,6 +422,7 @@ def _check_turn(
     answer = next((r.answer for r in reversed(results) if r.answer is not None), None)
     errors = [e for r in results for e in r.errors]
     learned = [c.label for r in results for c in r.changes if c.op == "learn"]
+    seen = next((r.interaction for r in results if r.interaction is not None), None)
     labels = set(agent.memory.labels())
     record = {
         "turn": number,
@@ -413,6 +435,7 @@ def _check_turn(
         "state": agent.state,
         "learned": learned,
         "errors": errors,
+        "interaction": str(seen) if seen is not None else None,
     }
     out.turns.append(record)
 
@@ -422,7 +445,11 @@ def _check_turn(
     e = turn.expect
     if errors and "error" not in e:
         fail(f"input error: {errors[0]}")
-    for key, got in (("intent", record["intent"]), ("mode", record["mode"])):
+    for key, got in (
+        ("intent", record["intent"]),
+        ("mode", record["mode"]),
+        ("interaction", record["interaction"]),
+    ):
         if key in e and e[key] != got:
             fail(f"expected {key} {e[key]}, got {got}")
     if "label" in e and e["label"] != record["label"]:

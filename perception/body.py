@@ -9,6 +9,7 @@ frames (700x950) the hand model finds a hand at 475 px that it misses at full si
 
 from __future__ import annotations
 
+import os
 import time
 from dataclasses import dataclass
 from typing import Any, Protocol, runtime_checkable
@@ -146,6 +147,9 @@ class MediaPipeBody:
         self._pose: Any = None
 
     def setup(self) -> None:
+        # MediaPipe's C++ side logs warnings for every graph it starts: keep stderr readable.
+        os.environ.setdefault("GLOG_minloglevel", "2")
+        os.environ.setdefault("TF_CPP_MIN_LOG_LEVEL", "2")
         try:
             import mediapipe as mp
         except ImportError as exc:

@@ -33,7 +33,7 @@ def test_scenario(path: Path) -> None:
         ("name: x\nturns:\n  - say: hi\n    expect: {intent: teaching}\n", r"intent 'teaching'"),
         ("name: x\nturns:\n  - say: hi\n    expect: {reply: '('}\n", r"bad regular expression"),
         ("name: x\nturns:\n  - audio: a.wav\n", r"s.yaml:3: audio turns need a speech"),
-        ("name: x\nturns:\n  - frame: f.png\n", r"s.yaml:3: frame turns need target"),
+        ("name: x\nturns:\n  - frame: f.png\n    interaction: point\n", r"s.yaml:4: with a frame"),
         ("name: x\nturns:\n  - expect: {intent: teach}\n", r"turn 1 does nothing"),
         ("name: x\nturns: []\n", r"turns must be a non-empty list"),
         ("turns:\n  - say: hi\n", r"needs 'name'"),
