@@ -44,7 +44,9 @@ def block_colour(patch: np.ndarray, mask: np.ndarray) -> str:
     if len(hsv) == 0:
         return "none"
     hue = float(np.median(hsv[:, 0]))
-    return "red" if hue < 12 or hue > 165 else "yellow" if hue < 35 else "green" if hue < 90 else "other"
+    if hue < 12 or hue > 165:
+        return "red"
+    return "yellow" if hue < 35 else "green" if hue < 90 else "other"
 
 
 def nico() -> tuple[int, int, int, list[float]]:
@@ -62,7 +64,9 @@ def nico() -> tuple[int, int, int, list[float]]:
         target = extract_target(frame, obs, raw) if raw.kind is not InteractionKind.NONE else None
         if raw.kind is not InteractionKind.NONE:
             target_ms.append((time.perf_counter() - t0) * 1e3)
-        kind = raw.kind if (raw.kind is not InteractionKind.POINT or target) else InteractionKind.NONE
+        kind = raw.kind
+        if kind is InteractionKind.POINT and target is None:
+            kind = InteractionKind.NONE  # pointing at nothing in reach (as Perceiver does)
         types += str(kind) == row["interaction"]
         if row["interaction"] == "point" and target is not None:
             targets += block_colour(*target.patch(frame)) == row["target"]
@@ -109,7 +113,7 @@ def timing(every: int) -> dict[str, float]:
     ours.setup()
     raw_ms, our_ms = [], []
     for i, frame in enumerate(frames):
-        for which in ((0, 1) if i % 2 == 0 else (1, 0)):
+        for which in (0, 1) if i % 2 == 0 else (1, 0):
             t0 = time.perf_counter()
             if which == 0:
                 raw_hands.process(frame)
@@ -154,8 +158,10 @@ def main() -> None:
     print(f"| pointing_nico target = labelled block | {targets}/15 |")
     m, shares = no_pointing(args.every)
     fp = shares.get("point", 0.0) + shares.get("show", 0.0)
-    print(f"| no_pointing_gestures.avi wrongly point or show ({m} frames) | {fp:.2f} "
-          f"(point {shares.get('point', 0):.2f}, show {shares.get('show', 0):.2f}) |")
+    print(
+        f"| no_pointing_gestures.avi wrongly point or show ({m} frames) | {fp:.2f} "
+        f"(point {shares.get('point', 0):.2f}, show {shares.get('show', 0):.2f}) |"
+    )
     clips = DATA / "gestureimt" / "clips"
     m, shares = clip_shares(clips / "show_tissue_box.mp4", args.every, held=False)
     print(f"| show_tissue_box.mp4 show share ({m} frames) | {shares.get('show', 0):.2f} |")
@@ -166,7 +172,8 @@ def main() -> None:
     print(f"| per 640x480 frame: raw MediaPipe pose+hands, median ms | {t['raw']:.1f} |")
     print(f"| per 640x480 frame: body+hands+interaction, median ms | {t['ours']:.1f} |")
     print(f"| ratio (target ≤ 1.3) | {t['ratio']:.2f} |")
-    print(f"| point target extraction (NICO 700x950), median ms | {statistics.median(point_ms):.1f} |")
+    point = statistics.median(point_ms)
+    print(f"| point target extraction (NICO 700x950), median ms | {point:.1f} |")
     show_ms = show_target_ms(args.every)
     print(f"| show target extraction (640x480), median ms | {statistics.median(show_ms):.1f} |")
 

@@ -21,7 +21,7 @@ from perception.perceiver import Perceiver
 __all__ = ["AUTOPATCH_VERSION", "AutoPatcher"]
 
 #: Bump when the method changes, so that cached patches are recomputed.
-AUTOPATCH_VERSION = "1"
+AUTOPATCH_VERSION = "2"
 
 
 class AutoPatcher:
@@ -72,7 +72,9 @@ class AutoPatcher:
                 if box is None:
                     return None
                 mask = cv2.imdecode(np.frombuffer(row[1], np.uint8), cv2.IMREAD_GRAYSCALE)
-                return tuple(box), mask.astype(bool)  # type: ignore[return-value]
+                if mask is not None:
+                    x, y, w, h = (int(v) for v in box)
+                    return (x, y, w, h), mask.astype(bool)
         found = self._find(image)
         if self._db is not None:
             blob = b"" if found is None else cv2.imencode(".png", found[1].astype(np.uint8))[1]

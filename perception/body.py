@@ -178,12 +178,14 @@ class MediaPipeBody:
 
         frame = check_frame(frame)
         height, width = frame.shape[:2]
-        scale = min(1.0, self.process_size / max(height, width))
-        small = (
-            cv2.resize(frame, None, fx=scale, fy=scale, interpolation=cv2.INTER_AREA)
-            if scale < 1.0
-            else frame
-        )
+        # Large frames are shrunk to process_size; small ones (CORe50's 128 px) are enlarged
+        # up to it, since the palm detector misses hands that fill only a few of its pixels.
+        scale = self.process_size / max(height, width)
+        if abs(scale - 1.0) < 0.05:
+            small = frame
+        else:
+            method = cv2.INTER_AREA if scale < 1.0 else cv2.INTER_LINEAR
+            small = cv2.resize(frame, None, fx=scale, fy=scale, interpolation=method)
         t0 = time.perf_counter()
         found = self._hands.process(small)
         pose_result = self._pose.process(small) if self._pose is not None else None

@@ -19,7 +19,6 @@ Measured on ../shared/data (README): 17/17 NICO frames; see benchmarks/perceptio
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -230,8 +229,3 @@ class InteractionSmoother:
 
     def reset(self) -> None:
         self._recent.clear()
-
-
-def kinds(frames: Sequence[FrameInteraction]) -> list[str]:
-    """The kinds as strings (for reports)."""
-    return [str(f.kind) for f in frames]

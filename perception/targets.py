@@ -227,13 +227,40 @@ def show_target(
     return Target(InteractionKind.SHOW, candidate.box, candidate.mask, candidate.score)
 
 
+def _inside(inner: tuple[int, int, int, int], outer: tuple[int, int, int, int]) -> float:
+    """Share of ``inner``'s box area that lies inside ``outer``'s box."""
+    ix, iy, iw, ih = inner
+    ox, oy, ow, oh = outer
+    w = max(0, min(ix + iw, ox + ow) - max(ix, ox))
+    h = max(0, min(iy + ih, oy + oh) - max(iy, oy))
+    return w * h / max(1, iw * ih)
+
+
 def speak_targets(frame: np.ndarray, body: BodyObservation, limit: int = 5) -> list[Target]:
-    """The object candidates in view, best first, the person masked out."""
+    """The distinct object candidates in view, best first, the person masked out.
+
+    The dialogue takes the only one or asks which, so near-duplicates must not count: a region
+    that groups two or more other candidates (a row of touching blocks), a region lying inside
+    a better one (a highlight on a ball), and regions scoring under half the best are dropped.
+    """
     exclude = person_mask(frame, body)
-    return [
-        Target(InteractionKind.SPEAK, c.box, c.mask, c.score)
-        for c in _candidates(frame, exclude, limit)
-    ]
+    found = _candidates(frame, exclude, 2 * limit)
+    if not found:
+        return []
+    best = max(c.score for c in found)
+    groups = {
+        i
+        for i, c in enumerate(found)
+        if sum(_inside(o.box, c.box) > 0.8 for j, o in enumerate(found) if j != i) >= 2
+    }
+    kept: list[Any] = []
+    for i, c in enumerate(found):
+        if i in groups or c.score < 0.5 * best:
+            continue
+        if any(_inside(c.box, k.box) > 0.7 for k in kept):
+            continue
+        kept.append(c)
+    return [Target(InteractionKind.SPEAK, c.box, c.mask, c.score) for c in kept[:limit]]
 
 
 def extract_target(
