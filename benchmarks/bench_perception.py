@@ -166,8 +166,8 @@ def main() -> None:
     m, shares = clip_shares(clips / "show_tissue_box.mp4", args.every, held=False)
     print(f"| show_tissue_box.mp4 show share ({m} frames) | {shares.get('show', 0):.2f} |")
     for i in range(1, 13):
-        m, shares = clip_shares(clips / f"{i:02d}.mp4", args.every, held=True)
-        print(f"| clip {i:02d} show share while held ({m} frames) | {shares.get('show', 0):.2f} |")
+        m, shares = clip_shares(clips / f"{i:02d}.mp4", args.every, held=False)
+        print(f"| clip {i:02d} show share ({m} frames) | {shares.get('show', 0):.2f} |")
     t = timing(args.every)
     print(f"| per 640x480 frame: raw MediaPipe pose+hands, median ms | {t['raw']:.1f} |")
     print(f"| per 640x480 frame: body+hands+interaction, median ms | {t['ours']:.1f} |")

@@ -21,7 +21,7 @@ from perception.perceiver import Perceiver
 __all__ = ["AUTOPATCH_VERSION", "AutoPatcher"]
 
 #: Bump when the method changes, so that cached patches are recomputed.
-AUTOPATCH_VERSION = "2"
+AUTOPATCH_VERSION = "3"
 
 
 class AutoPatcher:

@@ -109,42 +109,62 @@ def _candidates(frame: np.ndarray, exclude: np.ndarray, limit: int = 8) -> list[
     return find_candidates(frame, exclude=exclude, max_candidates=limit)
 
 
-def _box_of(mask: np.ndarray) -> tuple[int, int, int, int]:
-    ys, xs = np.nonzero(mask)
+def _box_of(
+    mask: np.ndarray, within: tuple[int, int, int, int] | None = None
+) -> tuple[int, int, int, int]:
+    """The bounding box of a mask (searched inside ``within`` when given, for speed)."""
+    if within is not None:
+        x, y, w, h = within
+        ys, xs = np.nonzero(mask[y : y + h, x : x + w])
+        if xs.size:
+            xs, ys = xs + x, ys + y
+        else:
+            ys, xs = np.nonzero(mask)
+    else:
+        ys, xs = np.nonzero(mask)
     x0, y0, x1, y1 = int(xs.min()), int(ys.min()), int(xs.max()), int(ys.max())
     return x0, y0, x1 - x0 + 1, y1 - y0 + 1
 
 
 def _colour_region(
-    frame: np.ndarray, within: np.ndarray, seed: tuple[int, int], radius: int
+    frame: np.ndarray,
+    within: np.ndarray,
+    box: tuple[int, int, int, int],
+    seed: tuple[int, int],
+    radius: int,
 ) -> np.ndarray:
     """The part of ``within`` that has the seed's colour and is connected to the seed.
 
     The colour is the mean Lab over a small disc at the seed; lightness counts half, so that
     one object's lit and shaded faces stay together while a neighbour of another hue does not.
     """
-    lab = cv2.cvtColor(frame, cv2.COLOR_RGB2Lab).astype(np.float32)
-    disc = np.zeros(within.shape, np.uint8)
-    cv2.circle(disc, seed, max(2, radius), 1, -1)
-    pick = disc.astype(bool) & within
+    bx, by, bw, bh = box
+    crop = within[by : by + bh, bx : bx + bw]
+    sx, sy = seed[0] - bx, seed[1] - by
+    lab = cv2.cvtColor(frame[by : by + bh, bx : bx + bw], cv2.COLOR_RGB2Lab).astype(np.float32)
+    disc = np.zeros(crop.shape, np.uint8)
+    cv2.circle(disc, (sx, sy), max(2, radius), 1, -1)
+    pick = disc.astype(bool) & crop
     if not pick.any():
         return within
     reference = lab[pick].mean(axis=0)
     diff = lab - reference
     distance = np.sqrt(0.25 * diff[..., 0] ** 2 + diff[..., 1] ** 2 + diff[..., 2] ** 2)
-    similar = ((distance < 18.0) & within).astype(np.uint8)
+    similar = ((distance < 18.0) & crop).astype(np.uint8)
     similar = cv2.morphologyEx(similar, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
     count, labels = cv2.connectedComponents(similar)
     if count <= 1:
         return within
-    at_seed = labels[seed[1], seed[0]]
+    at_seed = labels[sy, sx] if 0 <= sy < bh and 0 <= sx < bw else 0
     if at_seed == 0:  # the seed pixel itself was opened away: the largest part under the disc
         under = labels[pick]
         under = under[under > 0]
         if under.size == 0:
             return within
         at_seed = int(np.bincount(under).argmax())
-    return labels == at_seed
+    out = np.zeros_like(within)
+    out[by : by + bh, bx : bx + bw] = labels == at_seed
+    return out
 
 
 def point_target(
@@ -161,11 +181,14 @@ def point_target(
     direction = np.array(ray.direction)
     tolerance = max(6.0, 0.15 * size)
     min_area = (0.3 * size) ** 2
-    hits: list[tuple[float, float, int, np.ndarray, tuple[int, int]]] = []
+    hits: list[tuple[float, float, int, np.ndarray, tuple[int, int], tuple[int, int, int, int]]]
+    hits = []
     for candidate in _candidates(frame, exclude):
-        ys, xs = np.nonzero(candidate.mask)
+        bx, by, bw, bh = candidate.box
+        ys, xs = np.nonzero(candidate.mask[by : by + bh, bx : bx + bw])
         if xs.size < min_area:
             continue
+        xs, ys = xs + bx, ys + by
         step = max(1, xs.size // 4000)
         pts = np.stack([xs[::step], ys[::step]], axis=1).astype(np.float64) - origin
         along = pts @ direction
@@ -175,25 +198,37 @@ def point_target(
             continue
         first = int(np.argmin(np.where(hit, along, np.inf)))
         seed = (int(xs[::step][first]), int(ys[::step][first]))
-        hits.append((float(along[first]), float(candidate.score), xs.size, candidate.mask, seed))
+        hits.append(
+            (
+                float(along[first]),
+                float(candidate.score),
+                xs.size,
+                candidate.mask,
+                seed,
+                candidate.box,
+            )
+        )
     if not hits:
         return None
     # The region reached first; among regions reached about as early (nested or touching
     # candidates), the most object-like, then the smallest.
     first_t = min(h[0] for h in hits)
     early = [h for h in hits if h[0] <= first_t + 0.5 * size]
-    t_hit, score, _, mask, seed = max(early, key=lambda h: (round(h[1], 1), -h[2]))
+    t_hit, score, _, mask, seed, box = max(early, key=lambda h: (round(h[1], 1), -h[2]))
     inside = origin + direction * (t_hit + 0.25 * size)
     ix, iy = round(float(inside[0])), round(float(inside[1]))
-    if 0 <= iy < mask.shape[0] and 0 <= ix < mask.shape[1] and mask[iy, ix]:
+    bx, by, bw, bh = box
+    if bx <= ix < bx + bw and by <= iy < by + bh and mask[iy, ix]:
         seed = (ix, iy)
     # Touching objects can come out as one region: keep the colour-coherent part that the
     # ray enters (the whole region when that part is a speck: a highlight, a shadow).
-    narrowed = _colour_region(frame, mask, seed, int(0.1 * size))
-    if narrowed.sum() >= max(min_area, 0.1 * mask.sum()):
+    narrowed = _colour_region(frame, mask, box, seed, int(0.1 * size))
+    bx, by, bw, bh = box
+    kept, whole = narrowed[by : by + bh, bx : bx + bw].sum(), mask[by : by + bh, bx : bx + bw].sum()
+    if kept >= max(min_area, 0.1 * whole):
         mask = narrowed
     closeness = 1.0 - min(1.0, max(0.0, t_hit) / (max_reach * size))
-    return Target(InteractionKind.POINT, _box_of(mask), mask, 0.5 * score + 0.5 * closeness)
+    return Target(InteractionKind.POINT, _box_of(mask, box), mask, 0.5 * score + 0.5 * closeness)
 
 
 def show_target(
@@ -248,18 +283,19 @@ def speak_targets(frame: np.ndarray, body: BodyObservation, limit: int = 5) -> l
     if not found:
         return []
     best = max(c.score for c in found)
+    strong = [c for c in found if c.score >= 0.5 * best]
     groups = {
         i
-        for i, c in enumerate(found)
-        if sum(_inside(o.box, c.box) > 0.8 for j, o in enumerate(found) if j != i) >= 2
+        for i, c in enumerate(strong)
+        if sum(_inside(o.box, c.box) > 0.8 for j, o in enumerate(strong) if j != i) >= 2
     }
     kept: list[Any] = []
-    for i, c in enumerate(found):
-        if i in groups or c.score < 0.5 * best:
-            continue
-        if any(_inside(c.box, k.box) > 0.7 for k in kept):
+    for i, c in enumerate(strong):
+        if i in groups or any(_inside(c.box, k.box) > 0.7 for k in kept):
             continue
         kept.append(c)
+    if not kept:  # everything strong was a group: the best region still is an object
+        kept = [max(found, key=lambda c: c.score)]
     return [Target(InteractionKind.SPEAK, c.box, c.mask, c.score) for c in kept[:limit]]
 
 
