@@ -360,7 +360,17 @@ def _cmd_perceive(args: argparse.Namespace, config: TeachbotConfig) -> int:
     video = is_video(source)
     frames = read_frames(source, every=args.every, max_frames=args.max_frames)
     last = None
-    with Perceiver(video=video, process_size=args.process_size, targets=not args.no_target) as p:
+    pc = config.perception
+    size = args.process_size or pc.process_size
+    if size < 64:
+        raise UsageError(f"--process-size must be at least 64, got {size}")
+    with Perceiver(
+        video=video,
+        process_size=size,
+        smooth_window=pc.smooth_window,
+        max_reach=pc.max_reach,
+        targets=not args.no_target,
+    ) as p:
         for frame in frames:
             result = p.process(frame.image, frame.time, frame.index)
             _print_json(result.as_dict())
@@ -427,7 +437,7 @@ def build_parser() -> argparse.ArgumentParser:
     pe.add_argument("--overlay", help="write a PNG with skeleton, hands, ray and target drawn")
     pe.add_argument("--every", type=int, default=1, help="process every N-th video frame")
     pe.add_argument("--max-frames", type=int, help="stop after this many processed frames")
-    pe.add_argument("--process-size", type=int, default=480, help="longer side for the models")
+    pe.add_argument("--process-size", type=int, help="longer side for the models (config: 480)")
     pe.add_argument("--no-target", action="store_true", help="interaction type only")
     pe.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")
     pe.set_defaults(handler=_cmd_perceive)

@@ -25,6 +25,7 @@ __all__ = [
     "DescriptorConfig",
     "DialogueConfig",
     "MemoryConfig",
+    "PerceptionConfig",
     "SessionConfig",
     "TeachbotConfig",
     "build_section",
@@ -111,6 +112,20 @@ class DialogueConfig:
 
 
 @dataclass(frozen=True)
+class PerceptionConfig:
+    """Camera frames: body and hands, interaction type, target patch."""
+
+    tracker: str = field(default="mediapipe", metadata={"choices": ("mediapipe",)})
+    """The body and hand tracker engine."""
+    process_size: int = field(default=480, metadata={"min": 64})
+    """Longer side (px) the frames are scaled to for the models."""
+    smooth_window: float = field(default=0.5, metadata={"min": 0.0})
+    """Seconds of video over which the interaction type is voted."""
+    max_reach: float = field(default=4.0, metadata={"min": 0.5})
+    """A point must reach an object within this many hand sizes, else it is no interaction."""
+
+
+@dataclass(frozen=True)
 class SessionConfig:
     """What a session records."""
 
@@ -128,6 +143,8 @@ class TeachbotConfig:
     """The view descriptor."""
     dialogue: DialogueConfig = field(default_factory=DialogueConfig)
     """Understanding and conversation."""
+    perception: PerceptionConfig = field(default_factory=PerceptionConfig)
+    """Camera frames."""
     session: SessionConfig = field(default_factory=SessionConfig)
     """Session logging."""
 

@@ -286,7 +286,13 @@ class Agent:
         from perception.perceiver import Perceiver
 
         if self._perceiver is None:
-            self._perceiver = Perceiver(video=False).setup()
+            pc = self.config.perception
+            self._perceiver = Perceiver(
+                video=False,
+                process_size=pc.process_size,
+                smooth_window=pc.smooth_window,
+                max_reach=pc.max_reach,
+            ).setup()
         t0 = time.perf_counter()
         perception = self._perceiver.process(frame, timestamp)
         event = self._perceiver.interaction_event(perception, frame, source)

@@ -101,7 +101,7 @@ class Perceiver:
         raw = classify_frame(body)
         target: Target | None = None
         if self.want_targets and raw.kind is not InteractionKind.NONE:
-            target = extract_target(frame, body, raw)
+            target = extract_target(frame, body, raw, self.max_reach)
             if raw.kind is InteractionKind.POINT and target is None:
                 raw = FrameInteraction(
                     InteractionKind.NONE, 0.6, reason="index extended, but nothing in reach"

@@ -300,11 +300,14 @@ def speak_targets(frame: np.ndarray, body: BodyObservation, limit: int = 5) -> l
 
 
 def extract_target(
-    frame: np.ndarray, body: BodyObservation, interaction: FrameInteraction
+    frame: np.ndarray,
+    body: BodyObservation,
+    interaction: FrameInteraction,
+    max_reach: float = 4.0,
 ) -> Target | None:
     """The target of a point or show (None for none, or when nothing is found)."""
     if interaction.kind is InteractionKind.POINT and interaction.ray and interaction.hand:
-        return point_target(frame, body, interaction.ray, interaction.hand)
+        return point_target(frame, body, interaction.ray, interaction.hand, max_reach)
     if interaction.kind is InteractionKind.SHOW:
         return show_target(frame, body, interaction.hands or (interaction.hand,))  # type: ignore[arg-type]
     return None
