@@ -27,6 +27,7 @@ __all__ = [
     "MemoryConfig",
     "PerceptionConfig",
     "SessionConfig",
+    "SpeechConfig",
     "TeachbotConfig",
     "build_section",
     "default_cache_dir",
@@ -126,6 +127,18 @@ class PerceptionConfig:
 
 
 @dataclass(frozen=True)
+class SpeechConfig:
+    """Speech recognition."""
+
+    asr: str = field(default="pocketsphinx", metadata={"choices": ("pocketsphinx", "vosk", "text")})
+    """The engine: pocketsphinx (English, bundled model) | vosk (needs asr_model) | text."""
+    asr_model: str | None = None
+    """A model folder (vosk's, or a pocketsphinx acoustic model); None: the engine's default."""
+    trailing_silence: float = field(default=0.3, metadata={"min": 0.05})
+    """Seconds of silence that end an utterance."""
+
+
+@dataclass(frozen=True)
 class SessionConfig:
     """What a session records."""
 
@@ -145,6 +158,8 @@ class TeachbotConfig:
     """Understanding and conversation."""
     perception: PerceptionConfig = field(default_factory=PerceptionConfig)
     """Camera frames."""
+    speech: SpeechConfig = field(default_factory=SpeechConfig)
+    """Speech recognition."""
     session: SessionConfig = field(default_factory=SessionConfig)
     """Session logging."""
 

@@ -362,3 +362,35 @@ def test_perceive_a_pointing_frame(capsys: pytest.CaptureFixture[str], tmp_path:
     x, y, w, h = line["target"]["box"]
     assert 400 < x + w / 2 < 560 and 450 < y + h / 2 < 620  # the green block
     assert cv2.imread(str(overlay)).shape == (950, 700, 3)
+
+
+# -- transcribe ------------------------------------------------------------------------------
+
+
+def test_transcribe_prints_words_and_rtf(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    import shutil
+
+    if not shutil.which("flite"):
+        pytest.skip("needs flite (apt install flite)")
+    wav = tmp_path / "q.wav"
+    subprocess.run(["flite", "-voice", "slt", "-t", "what is this", "-o", str(wav)], check=True)
+    code, out, _ = run(capsys, "transcribe", str(wav))
+    line = json.loads(out)
+    assert code == 0 and line["text"] == "what is this" and line["engine"] == "pocketsphinx"
+    assert [w["word"] for w in line["words"]] == ["what", "is", "this"] and line["rtf"] > 0
+
+
+def test_transcribe_bad_inputs_exit_2(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    notes = tmp_path / "notes.wav"
+    notes.write_text("not audio", encoding="utf-8")
+    for argv in (
+        ["transcribe", str(tmp_path / "missing.wav")],
+        ["transcribe", str(notes)],
+        ["transcribe", str(notes), "--engine", "vosk"],
+        ["transcribe", str(notes), "--engine", "vosk", "--model", str(tmp_path / "none")],
+    ):
+        code, out, err = run(capsys, *argv)
+        assert code == 2 and not out and err.count("\n") == 1, argv
+    assert "speech.asr_model" in err
