@@ -259,7 +259,8 @@ def _turn(path: Path, data: Any, number: int) -> Turn:
     views: tuple[str, ...] = ()
     given = [k for k in ("view", "views", "candidates", "frame") if k in data]
     if len(given) > 1:
-        raise ScenarioError(f"{_where(path, data, given[1])}: give one of view, views, candidates")
+        where = _where(path, data, given[1])
+        raise ScenarioError(f"{where}: give one of view, views, candidates, frame")
     if given:
         views = _paths(path, data, given[0])
     frame = _paths(path, data, "frame")[0] if "frame" in data else None
