@@ -36,17 +36,7 @@ from perception.frames import read_frames  # noqa: E402
 from perception.interaction import classify_frame  # noqa: E402
 from perception.perceiver import Perceiver  # noqa: E402
 from perception.targets import extract_target  # noqa: E402
-
-
-def block_colour(patch: np.ndarray, mask: np.ndarray) -> str:
-    hsv = cv2.cvtColor(patch, cv2.COLOR_RGB2HSV)[mask.astype(bool)]
-    hsv = hsv[hsv[:, 1] > 80]
-    if len(hsv) == 0:
-        return "none"
-    hue = float(np.median(hsv[:, 0]))
-    if hue < 12 or hue > 165:
-        return "red"
-    return "yellow" if hue < 35 else "green" if hue < 90 else "other"
+from tests.conftest import block_colour  # noqa: E402
 
 
 def nico() -> tuple[int, int, int, list[float]]:

@@ -30,21 +30,11 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from perception.candidates import Candidate, find_candidates, refine_region  # noqa: E402
+from perception.candidates import Candidate, box_iou, find_candidates, refine_region  # noqa: E402
 
 DATA = ROOT.parent / "shared" / "data"
 
 Box = tuple[int, int, int, int]
-
-
-def box_iou(a: Box, b: Box) -> float:
-    ax, ay, aw, ah = a
-    bx, by, bw, bh = b
-    iw = max(0, min(ax + aw, bx + bw) - max(ax, bx))
-    ih = max(0, min(ay + ah, by + bh) - max(ay, by))
-    inter = iw * ih
-    union = aw * ah + bw * bh - inter
-    return inter / union if union > 0 else 0.0
 
 
 def read_rgb(path: Path) -> np.ndarray:

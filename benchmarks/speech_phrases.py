@@ -24,7 +24,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from dialogue.understanding import parse  # noqa: E402
-from perception.speech import make_recognizer, read_audio, transcribe  # noqa: E402
+from perception.speech import make_recognizer, read_audio, transcribe, word_errors  # noqa: E402
 
 PHRASES = [
     ("this is an apple", "teach", "apple"),
@@ -70,17 +70,6 @@ def with_noise(audio: np.ndarray, snr_db: float | None, rng: np.random.Generator
     power = np.mean(signal[np.abs(signal) > 0.05 * np.abs(signal).max()] ** 2)
     noise = rng.normal(0, np.sqrt(power / 10 ** (snr_db / 10)), signal.size)
     return np.clip(signal + noise, -32768, 32767).astype(np.int16)
-
-
-def word_errors(ref: str, hyp: str) -> int:
-    r, h = ref.split(), hyp.split()
-    d = list(range(len(h) + 1))
-    for i in range(1, len(r) + 1):
-        prev, d[0] = d[0], i
-        for j in range(1, len(h) + 1):
-            cur = min(d[j] + 1, d[j - 1] + 1, prev + (r[i - 1] != h[j - 1]))
-            prev, d[j] = d[j], cur
-    return d[len(h)]
 
 
 def main() -> None:

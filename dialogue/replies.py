@@ -5,11 +5,8 @@ from __future__ import annotations
 import random
 import string
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 from typing import Any
-
-import yaml
 
 __all__ = ["Replies", "Reply", "ReplyError"]
 
@@ -42,28 +39,9 @@ class Replies:
         self._rng = random.Random(seed)
 
     def setup(self) -> None:
-        if self.path is not None:
-            source = str(self.path)
-            try:
-                text = self.path.read_text(encoding="utf-8")
-            except OSError as exc:
-                raise ReplyError(f"{source}: cannot read replies ({exc})") from None
-        else:
-            source = f"dialogue/data/replies_{self.language}.yaml"
-            try:
-                text = (
-                    resources.files("dialogue")
-                    .joinpath("data", f"replies_{self.language}.yaml")
-                    .read_text("utf-8")
-                )
-            except FileNotFoundError:
-                raise ReplyError(f"no replies for language {self.language!r}") from None
-        try:
-            data: Any = yaml.safe_load(text)
-        except yaml.YAMLError as exc:
-            raise ReplyError(f"{source}: not valid YAML ({exc})") from None
-        if not isinstance(data, dict):
-            raise ReplyError(f"{source}: replies are a mapping of key -> list of texts")
+        from dialogue.datafiles import read_mapping
+
+        source, data = read_mapping("replies", self.language, self.path, ReplyError)
         for key, variants in data.items():
             if not (
                 isinstance(variants, list)

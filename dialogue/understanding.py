@@ -15,11 +15,8 @@ import unicodedata
 from dataclasses import dataclass
 from enum import StrEnum
 from functools import lru_cache
-from importlib import resources
 from pathlib import Path
 from typing import Any
-
-import yaml
 
 __all__ = [
     "MAX_UTTERANCE_CHARS",
@@ -187,26 +184,9 @@ class UtteranceParser:
         return exact
 
     def _read(self) -> tuple[str, dict[str, Any]]:
-        if self.grammar_path is not None:
-            source = str(self.grammar_path)
-            try:
-                text = self.grammar_path.read_text(encoding="utf-8")
-            except OSError as exc:
-                raise GrammarError(f"{source}: cannot read the grammar ({exc})") from None
-        else:
-            name = f"grammar_{self.language}.yaml"
-            source = f"dialogue/data/{name}"
-            try:
-                text = resources.files("dialogue").joinpath("data", name).read_text("utf-8")
-            except FileNotFoundError:
-                raise GrammarError(f"no grammar for language {self.language!r}") from None
-        try:
-            data = yaml.safe_load(text)
-        except yaml.YAMLError as exc:
-            raise GrammarError(f"{source}: not valid YAML ({exc})") from None
-        if not isinstance(data, dict):
-            raise GrammarError(f"{source}: a grammar is a mapping")
-        return source, data
+        from dialogue.datafiles import read_mapping
+
+        return read_mapping("grammar", self.language, self.grammar_path, GrammarError)
 
     # -- text -------------------------------------------------------------------------------
 

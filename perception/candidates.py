@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-__all__ = ["MAX_PIXELS", "Candidate", "find_candidates", "refine_region"]
+__all__ = ["MAX_PIXELS", "Candidate", "box_iou", "find_candidates", "refine_region"]
 
 #: Frames above this many pixels are refused (a robot camera frame is ~0.3-2 Mpx).
 MAX_PIXELS = 50_000_000
@@ -273,7 +273,8 @@ def _regions(work: _Work) -> list[_Region]:
     return out
 
 
-def _box_iou(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> float:
+def box_iou(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> float:
+    """Intersection over union of two (x, y, w, h) boxes."""
     ax, ay, aw, ah = a
     bx, by, bw, bh = b
     iw = max(0, min(ax + aw, bx + bw) - max(ax, bx))
@@ -286,7 +287,7 @@ def _box_iou(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> floa
 def _nms(regions: list[_Region], limit: int, iou: float = 0.6) -> list[_Region]:
     kept: list[_Region] = []
     for r in sorted(regions, key=lambda r: -r.score):
-        if all(_box_iou(r.box, k.box) < iou for k in kept):
+        if all(box_iou(r.box, k.box) < iou for k in kept):
             kept.append(r)
             if len(kept) >= limit:
                 break
@@ -450,7 +451,7 @@ def find_candidates(
             cut = _grabcut(image, box, excl, seed=mask)
             if cut is not None:
                 cut_box = _mask_box(cut[0])
-                if cut_box is not None and _box_iou(cut_box, box) >= _REFINE_AGREE:
+                if cut_box is not None and box_iou(cut_box, box) >= _REFINE_AGREE:
                     mask, box = cut[0], cut_box
         out.append(Candidate(box=box, mask=mask, score=round(r.score, 4)))
     return out

@@ -42,6 +42,7 @@ __all__ = [
     "make_recognizer",
     "read_audio",
     "transcribe",
+    "word_errors",
 ]
 
 SAMPLE_RATE = 16_000
@@ -159,6 +160,18 @@ def read_audio(path: str | Path, max_seconds: float = MAX_FILE_SECONDS) -> np.nd
     data = data[: data.size - data.size % channels].reshape(-1, channels)
     mono = data.mean(axis=1).astype(np.int16) if channels > 1 else data[:, 0]
     return resample(mono, rate)
+
+
+def word_errors(reference: str, hypothesis: str) -> int:
+    """Word-level edit distance (substitutions + insertions + deletions): WER's numerator."""
+    ref, hyp = reference.split(), hypothesis.split()
+    row = list(range(len(hyp) + 1))
+    for i in range(1, len(ref) + 1):
+        diagonal, row[0] = row[0], i
+        for j in range(1, len(hyp) + 1):
+            best = min(row[j] + 1, row[j - 1] + 1, diagonal + (ref[i - 1] != hyp[j - 1]))
+            diagonal, row[j] = row[j], best
+    return row[len(hyp)]
 
 
 # -- engines ------------------------------------------------------------------------------

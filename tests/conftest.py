@@ -18,6 +18,21 @@ def shared_dataset(name: str) -> Path:
     return folder
 
 
+def block_colour(patch: np.ndarray, mask: np.ndarray) -> str:
+    """red | yellow | green | other | none: the median hue of a NICO block patch's saturated
+    pixels (the pointing_nico labels name the block by colour)."""
+    import cv2
+
+    hsv = cv2.cvtColor(patch, cv2.COLOR_RGB2HSV)[mask.astype(bool)]
+    hsv = hsv[hsv[:, 1] > 80]
+    if len(hsv) == 0:
+        return "none"
+    hue = float(np.median(hsv[:, 0]))
+    if hue < 12 or hue > 165:
+        return "red"
+    return "yellow" if hue < 35 else "green" if hue < 90 else "other"
+
+
 @pytest.fixture
 def blob_stream() -> tuple[np.ndarray, list[str]]:
     """Views of 8 objects as gaussian blobs in 16-d, interleaved, 40 views per object."""

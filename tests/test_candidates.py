@@ -8,19 +8,10 @@ import cv2
 import numpy as np
 import pytest
 
-from perception.candidates import Candidate, find_candidates, refine_region
+from perception.candidates import Candidate, box_iou, find_candidates, refine_region
 from tests.conftest import shared_dataset
 
 Box = tuple[int, int, int, int]
-
-
-def _iou(a: Box, b: Box) -> float:
-    ax, ay, aw, ah = a
-    bx, by, bw, bh = b
-    iw = max(0, min(ax + aw, bx + bw) - max(ax, bx))
-    ih = max(0, min(ay + ah, by + bh) - max(ay, by))
-    inter = iw * ih
-    return inter / (aw * ah + bw * bh - inter)
 
 
 def _table(h: int = 480, w: int = 640, textured: bool = False, seed: int = 0) -> np.ndarray:
@@ -56,7 +47,7 @@ def test_single_object_on_table_is_top_candidate(textured: bool) -> None:
     gt = _disc(img, (400, 260), 45, (230, 200, 20))
     cands = find_candidates(img)
     assert cands, "no candidate for a yellow ball on a green table"
-    assert _iou(cands[0].box, gt) >= 0.5, (cands[0].box, gt)
+    assert box_iou(cands[0].box, gt) >= 0.5, (cands[0].box, gt)
 
 
 def test_candidate_contract() -> None:
@@ -84,7 +75,7 @@ def test_three_objects_all_found() -> None:
     ]
     cands = find_candidates(img, max_candidates=5)
     for gt in boxes:
-        assert max(_iou(c.box, gt) for c in cands) >= 0.5, gt
+        assert max(box_iou(c.box, gt) for c in cands) >= 0.5, gt
 
 
 def test_touching_objects_of_different_colours_split() -> None:
@@ -93,7 +84,7 @@ def test_touching_objects_of_different_colours_split() -> None:
     yellow = _rect(img, (280, 200, 80, 80), (235, 215, 40))
     cands = find_candidates(img, max_candidates=5)
     for gt in (red, yellow):
-        assert max(_iou(c.box, gt) for c in cands) >= 0.5, gt
+        assert max(box_iou(c.box, gt) for c in cands) >= 0.5, gt
 
 
 def test_exclude_mask_is_honoured() -> None:
@@ -106,10 +97,10 @@ def test_exclude_mask_is_honoured() -> None:
     assert cands
     for c in cands:
         assert not (c.mask & exclude).any()
-        assert _iou(c.box, hand) < 0.1
-    assert _iou(cands[0].box, obj) >= 0.5
+        assert box_iou(c.box, hand) < 0.1
+    assert box_iou(cands[0].box, obj) >= 0.5
     # Without the exclusion the hand is a candidate too.
-    assert max(_iou(c.box, hand) for c in find_candidates(img)) >= 0.5
+    assert max(box_iou(c.box, hand) for c in find_candidates(img)) >= 0.5
 
 
 def test_plain_table_gives_nothing_or_weak() -> None:
@@ -135,7 +126,7 @@ def test_refine_region_from_rough_boxes() -> None:
     for seed in [(x + w // 4, y + h // 4, w // 2, h // 2), (x - w // 2, y - h // 2, 2 * w, 2 * h)]:
         c = refine_region(img, seed)
         assert c is not None, seed
-        assert _iou(c.box, gt) >= 0.5, (seed, c.box)
+        assert box_iou(c.box, gt) >= 0.5, (seed, c.box)
         assert c.mask.shape == img.shape[:2] and 0.0 <= c.score <= 1.0
 
 
@@ -166,7 +157,7 @@ def test_refine_region_box_partly_outside_is_clipped() -> None:
     img = _table()
     gt = _rect(img, (0, 0, 60, 60), (230, 200, 20))
     c = refine_region(img, (-20, -20, 70, 70))
-    assert c is not None and _iou(c.box, gt) >= 0.5
+    assert c is not None and box_iou(c.box, gt) >= 0.5
 
 
 # --- bad input -------------------------------------------------------------------------------
@@ -238,5 +229,5 @@ def test_icub_subsample_boxes() -> None:
         assert bgr is not None, r["path"]
         gt = (int(r["box_x"]), int(r["box_y"]), int(r["box_w"]), int(r["box_h"]))
         cands = find_candidates(cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB))
-        hits += bool(cands) and _iou(cands[0].box, gt) >= 0.5
+        hits += bool(cands) and box_iou(cands[0].box, gt) >= 0.5
     assert hits / len(rows) >= 0.88, f"{hits}/{len(rows)} frames with top-1 IoU >= 0.5"

@@ -20,7 +20,7 @@ from perception.interaction import (
     finger_states,
 )
 from perception.targets import point_target
-from tests.conftest import SHARED_DATA
+from tests.conftest import SHARED_DATA, block_colour
 
 FINGER_BASES = {"index": (-0.3, -1.0), "middle": (-0.1, -1.05), "ring": (0.1, -1.0),
                 "pinky": (0.3, -0.9)}  # fmt: skip
@@ -197,17 +197,6 @@ def _needs(path: Path) -> Path:
     return path
 
 
-def _colour(patch: np.ndarray, mask: np.ndarray) -> str:
-    hsv = cv2.cvtColor(patch, cv2.COLOR_RGB2HSV)[mask.astype(bool)]
-    hsv = hsv[hsv[:, 1] > 80]
-    if len(hsv) == 0:
-        return "none"
-    hue = float(np.median(hsv[:, 0]))
-    if hue < 12 or hue > 165:
-        return "red"
-    return "yellow" if hue < 35 else "green" if hue < 90 else "other"
-
-
 @pytest.mark.shared_data
 @pytest.mark.slow
 def test_nico_pointing_frames() -> None:
@@ -222,7 +211,7 @@ def test_nico_pointing_frames() -> None:
             result = perceiver.process(frame)
             types += str(result.interaction) == row["interaction"]
             if row["interaction"] == "point" and result.target is not None:
-                targets += _colour(*result.target.patch(frame)) == row["target"]
+                targets += block_colour(*result.target.patch(frame)) == row["target"]
     # Measured: 17/17 and 15/15. The bar: all 17 types, at least 14 of 15 targets.
     assert types == 17
     assert targets >= 14

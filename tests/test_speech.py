@@ -23,6 +23,7 @@ from perception.speech import (
     make_recognizer,
     read_audio,
     transcribe,
+    word_errors,
 )
 from tests.conftest import SHARED_DATA
 
@@ -57,17 +58,6 @@ def tone(seconds: float, rate: int) -> np.ndarray:
     return (8000 * np.sin(2 * np.pi * 440 * t)).astype(np.int16)
 
 
-def wer(ref: str, hyp: str) -> tuple[int, int]:
-    r, h = ref.split(), hyp.split()
-    d = list(range(len(h) + 1))
-    for i in range(1, len(r) + 1):
-        prev, d[0] = d[0], i
-        for j in range(1, len(h) + 1):
-            cur = min(d[j] + 1, d[j - 1] + 1, prev + (r[i - 1] != h[j - 1]))
-            prev, d[j] = d[j], cur
-    return d[len(h)], len(r)
-
-
 @pytest.mark.parametrize(
     ("rate", "channels", "width"), [(8000, 1, 2), (44100, 2, 2), (22050, 1, 3), (16000, 1, 1)]
 )
@@ -98,6 +88,13 @@ def test_bad_audio_files(tmp_path: Path) -> None:
     long = write_wav(tmp_path / "long.wav", tone(3.0, 8000), 8000)
     with pytest.raises(AudioError, match="longer than"):
         read_audio(long, max_seconds=2.0)
+
+
+def test_word_errors() -> None:
+    assert word_errors("this is an apple", "this is an apple") == 0
+    assert word_errors("this is an apple", "this is a apple") == 1
+    assert word_errors("this is an apple", "this an apple pie") == 2
+    assert word_errors("", "hello") == 1
 
 
 def test_engines_by_name() -> None:
@@ -131,8 +128,8 @@ def test_pocketsphinx_librivox_wer() -> None:
     errors = words = 0
     for key, ref in refs.items():
         result, rtf = transcribe(folder / f"{key}.wav", recognizer)
-        e, n = wer(ref, result.text.replace("mr", "mister"))
-        errors, words = errors + e, words + n
+        errors += word_errors(ref, result.text.replace("mr", "mister"))
+        words += len(ref.split())
         assert result.words and all(w.start < w.end for w in result.words)
         assert rtf > 0
     assert errors / words <= 0.32  # measured 0.254 on the 5 sentences
