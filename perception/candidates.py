@@ -17,6 +17,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from perception.images import check_rgb
+
 __all__ = ["MAX_PIXELS", "Candidate", "box_iou", "find_candidates", "refine_region"]
 
 #: Frames above this many pixels are refused (a robot camera frame is ~0.3-2 Mpx).
@@ -54,18 +56,7 @@ class Candidate:
 
 
 def _check_image(image: object) -> np.ndarray:
-    if not isinstance(image, np.ndarray):
-        raise ValueError(f"image must be a numpy array, got {type(image).__name__}")
-    if image.ndim != 3 or image.shape[2] != 3:
-        raise ValueError(f"image must be HxWx3 RGB, got shape {image.shape}")
-    if image.dtype != np.uint8:
-        raise ValueError(f"image must be uint8 RGB, got dtype {image.dtype}")
-    h, w = image.shape[:2]
-    if h == 0 or w == 0:
-        raise ValueError(f"image is empty (shape {image.shape})")
-    if h * w > MAX_PIXELS:
-        raise ValueError(f"image too large: {w}x{h} = {h * w} pixels (limit {MAX_PIXELS})")
-    return image
+    return check_rgb(image, MAX_PIXELS)
 
 
 def _check_exclude(exclude: object, shape: tuple[int, int]) -> np.ndarray | None:

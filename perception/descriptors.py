@@ -21,7 +21,7 @@ from typing import Any, Protocol, runtime_checkable
 import cv2
 import numpy as np
 
-from perception.images import image_digest
+from perception.images import check_rgb, image_digest
 
 __all__ = [
     "DESCRIPTOR_NAMES",
@@ -100,16 +100,8 @@ def validate_vector(x: Any, dim: int | None = None) -> np.ndarray:
 
 
 def _check_rgb(image: np.ndarray) -> np.ndarray:
-    """The descriptors' one input format; anything else is a caller bug worth naming."""
-    if not isinstance(image, np.ndarray):
-        raise ValueError(f"image must be a numpy array, got {type(image).__name__}")
-    if image.ndim != 3 or image.shape[2] != 3:
-        raise ValueError(f"image must be HxWx3 RGB, got shape {image.shape}")
-    if image.dtype != np.uint8:
-        raise ValueError(f"image must be uint8, got {image.dtype}")
-    if image.shape[0] == 0 or image.shape[1] == 0:
-        raise ValueError(f"image is empty (shape {image.shape})")
-    return np.ascontiguousarray(image)
+    """The descriptors' one input format (see perception.images.check_rgb)."""
+    return check_rgb(image)
 
 
 def _check_mask(mask: np.ndarray | None, image: np.ndarray) -> np.ndarray | None:

@@ -19,6 +19,7 @@ import numpy as np
 __all__ = [
     "DEFAULT_MAX_PIXELS",
     "ImageError",
+    "check_rgb",
     "crop_view",
     "image_digest",
     "load_image",
@@ -169,6 +170,26 @@ def load_mask(
     if not mask.any():
         raise ImageError(f"{p}: empty mask (no foreground pixel)")
     return np.ascontiguousarray(mask)
+
+
+def check_rgb(image: object, max_pixels: int | None = None) -> np.ndarray:
+    """An HxWx3 uint8 RGB array (contiguous), or ValueError naming what is wrong with it.
+
+    The one input format of the descriptors and the candidate finder; anything else is a
+    caller bug worth naming. ``max_pixels`` refuses huge arrays before any work on them.
+    """
+    if not isinstance(image, np.ndarray):
+        raise ValueError(f"image must be a numpy array, got {type(image).__name__}")
+    if image.ndim != 3 or image.shape[2] != 3:
+        raise ValueError(f"image must be HxWx3 RGB, got shape {image.shape}")
+    if image.dtype != np.uint8:
+        raise ValueError(f"image must be uint8 RGB, got dtype {image.dtype}")
+    h, w = image.shape[:2]
+    if h == 0 or w == 0:
+        raise ValueError(f"image is empty (shape {image.shape})")
+    if max_pixels is not None and h * w > max_pixels:
+        raise ValueError(f"image too large: {w}x{h} = {h * w} pixels (limit {max_pixels})")
+    return np.ascontiguousarray(image)
 
 
 def _check_image(image: np.ndarray) -> None:
