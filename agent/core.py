@@ -310,6 +310,16 @@ class Agent:
         self._write(None, result)
         return result
 
+    def make_transcriber(self) -> Any:
+        """A set-up :class:`~perception.speech.StreamingTranscriber` for this agent's speech
+        config (engine, model, trailing silence); sessions feed it audio and pass its final
+        utterances to :meth:`hear`."""
+        from perception.speech import StreamingTranscriber, make_recognizer
+
+        sc = self.config.speech
+        recognizer = make_recognizer(sc.asr, sc.asr_model)
+        return StreamingTranscriber(recognizer, trailing_silence=sc.trailing_silence).setup()
+
     def reset_conversation(self) -> None:
         """Forget the dialogue context (not the memory): a new person, a new session."""
         self.conversation.reset()
