@@ -136,14 +136,23 @@ class SpeechConfig:
     """A model folder (vosk's, or a pocketsphinx acoustic model); None: the engine's default."""
     trailing_silence: float = field(default=0.3, metadata={"min": 0.05})
     """Seconds of silence that end an utterance."""
+    tts: str = field(default="none", metadata={"choices": ("espeak", "none")})
+    """Spoken replies: espeak (Debian's espeak-ng, never blocking) | none (printed only)."""
+    voice: str = "en-us"
+    """The espeak-ng voice of the replies (``espeak-ng --voices`` lists them)."""
 
 
 @dataclass(frozen=True)
 class SessionConfig:
-    """What a session records."""
+    """What a session records, and the devices a live session uses."""
 
     log: str | None = None
     """A JSON-lines log of every event and decision (None: no log)."""
+    camera: int | str = 0
+    """The camera of ``teachbot live``: a device index, ``camera:N``, or a path (a device
+    node, or a video file played as a camera)."""
+    microphone: str | int | None = None
+    """The sounddevice input device (name or index); None: the system's default input."""
 
 
 @dataclass(frozen=True)
