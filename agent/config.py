@@ -110,6 +110,8 @@ class DialogueConfig:
     up."""
     answer_timeout: float = field(default=20.0, metadata={"min": 0.0})
     """How long "am I right?" and "what is it?" stay open."""
+    confirm_heard_below: float = field(default=0.6, metadata={"min": 0.0, "max": 1.0})
+    """A teach or forget heard with less speech confidence than this is checked first."""
 
 
 @dataclass(frozen=True)
@@ -136,6 +138,9 @@ class SpeechConfig:
     """A model folder (vosk's, or a pocketsphinx acoustic model); None: the engine's default."""
     trailing_silence: float = field(default=0.3, metadata={"min": 0.05})
     """Seconds of silence that end an utterance."""
+    second_pass: str = field(default="grammar", metadata={"choices": ("grammar", "none")})
+    """pocketsphinx only: when the open model's text is not a command, decode the utterance
+    again with the dialogue's own grammar (known names + the first pass's words); none: off."""
     tts: str = field(default="none", metadata={"choices": ("espeak", "none")})
     """Spoken replies: espeak (Debian's espeak-ng, never blocking) | none (printed only)."""
     voice: str = "en-us"
@@ -266,6 +271,9 @@ def _build(cls: type[T], data: Any, source: str, section: str, line: int) -> T:
             low = fields[key].metadata.get("min")
             if low is not None and values[key] is not None and values[key] < low:
                 raise ConfigError(f"{where}: must be at least {low}, got {value!r}")
+            high = fields[key].metadata.get("max")
+            if high is not None and values[key] is not None and values[key] > high:
+                raise ConfigError(f"{where}: must be at most {high}, got {value!r}")
     return cls(**values)
 
 

@@ -21,7 +21,7 @@ from agent.session_log import SessionLog
 from dialogue.conversation import Conversation, Decision, DialogueSettings, MemoryChange
 from dialogue.fusion import Fusion, GestureWindow, Mode, fuse
 from dialogue.replies import Replies, Reply
-from dialogue.understanding import Parse, UtteranceParser
+from dialogue.understanding import Intent, Parse, UtteranceParser
 from perception.events import Interaction, InteractionKind, ObjectView, Utterance
 
 __all__ = ["Agent", "AgentError", "TurnResult", "open_memory"]
@@ -140,7 +140,9 @@ class Agent:
         log = log_path if log_path is not None else self.config.session.log
         self.log_path = Path(log).expanduser() if log is not None else None
         self.window = GestureWindow(d.gesture_before, d.gesture_after)
-        self.settings = DialogueSettings(d.sure_at, d.sure_margin, d.view_timeout, d.answer_timeout)
+        self.settings = DialogueSettings(
+            d.sure_at, d.sure_margin, d.view_timeout, d.answer_timeout, d.confirm_heard_below
+        )
         self.parser = UtteranceParser(d.language, d.grammar)
         self.replies = Replies(d.language, d.replies, d.seed)
         self.memory: Any = memory
@@ -227,7 +229,8 @@ class Agent:
         if not utterance.text.strip():
             errors = ("empty utterance",)
         fusion = fuse(parse.intent, self._interactions, utterance.start, utterance.end, self.window)
-        decision = conversation.handle(parse, fusion, now)
+        heard = min((w.conf for w in utterance.words), default=1.0)
+        decision = conversation.handle(parse, fusion, now, heard)
         decisions.append(decision)
         if fusion.views and decision.action not in ("wait_for_view", "ask_which"):
             self._consume(fusion)
@@ -314,11 +317,41 @@ class Agent:
         """A set-up :class:`~perception.speech.StreamingTranscriber` for this agent's speech
         config (engine, model, trailing silence); sessions feed it audio and pass its final
         utterances to :meth:`hear`."""
-        from perception.speech import StreamingTranscriber, make_recognizer
+        from perception.speech import (
+            PocketSphinxRecognizer,
+            StreamingTranscriber,
+            make_recognizer,
+        )
 
         sc = self.config.speech
         recognizer = make_recognizer(sc.asr, sc.asr_model)
+        if isinstance(recognizer, PocketSphinxRecognizer) and sc.second_pass == "grammar":
+            recognizer = self._two_pass(recognizer)
         return StreamingTranscriber(recognizer, trailing_silence=sc.trailing_silence).setup()
+
+    def _two_pass(self, first: Any) -> Any:
+        """The open model, then the dialogue grammar with the names this memory knows."""
+        from dialogue.speech_grammar import carrier_words, dialogue_jsgf, name_candidates
+        from perception.speech import TwoPassRecognizer
+
+        grammar = self.parser.grammar
+        carrier = carrier_words(grammar)
+        recognizer: TwoPassRecognizer
+
+        def is_command(text: str) -> bool:
+            parsed = self.parser.parse(text)
+            return parsed.intent != Intent.OTHER or parsed.kind is not None
+
+        def grammar_for(text: str) -> str | None:
+            known = self.memory.labels() if hasattr(self.memory, "labels") else []
+            spell = recognizer.in_dictionary
+            names = name_candidates(text, carrier, spell, known)
+            if not names:
+                return None
+            return dialogue_jsgf(grammar, names, spell)
+
+        recognizer = TwoPassRecognizer(first, is_command, grammar_for)
+        return recognizer
 
     def reset_conversation(self) -> None:
         """Forget the dialogue context (not the memory): a new person, a new session."""

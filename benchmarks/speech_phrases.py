@@ -1,12 +1,18 @@
 """Spoken teaching phrases through the real ASR: WER, command acceptance, new-name match.
 
-    python benchmarks/speech_phrases.py [--engine pocketsphinx] [--phrases 24]
+    python benchmarks/speech_phrases.py [--second-pass grammar|none|both] [--names new|known|both]
+                                        [--sets dev,held] [--noise clean,20,10] [--voices ...]
 
 Speech is synthesised by Debian's espeak-ng (en-us) and flite (voices slt, rms, awb, kal), then
 mixed with white noise at 20 dB and 10 dB SNR (and clean), resampled to 16 kHz and decoded.
 Command acceptance = intent and label both right after `dialogue` parses the transcript;
 new-name exact match = the taught name comes out exactly (teach phrases only; the names are
-not in any grammar). Prints a markdown table; needs espeak-ng and flite.
+not in any grammar). The recogniser is the one sessions use (``Agent.make_transcriber``):
+pocketsphinx's open model, then, with ``--second-pass grammar``, the dialogue grammar when the
+first pass is not a command. ``--names known`` puts every label of the phrase set in memory
+first (names already taught); ``new`` starts from an empty memory. Two phrase sets: ``dev``
+(the first 24, looked at while designing the second pass) and ``held`` (40 more, written
+before any tuning and not tuned on). Prints a markdown table; needs espeak-ng and flite.
 """
 
 from __future__ import annotations
@@ -17,6 +23,7 @@ import subprocess
 import sys
 import tempfile
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -24,7 +31,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from dialogue.understanding import parse  # noqa: E402
-from perception.speech import make_recognizer, read_audio, transcribe, word_errors  # noqa: E402
+from perception.speech import read_audio, transcribe, word_errors  # noqa: E402
 
 PHRASES = [
     ("this is an apple", "teach", "apple"),
@@ -52,6 +59,49 @@ PHRASES = [
     ("this is a screwdriver", "teach", "screwdriver"),
     ("this is a teddy bear", "teach", "teddy bear"),
 ]
+HELDOUT = [
+    ("this is a hammer", "teach", "hammer"),
+    ("this is my wallet", "teach", "wallet"),
+    ("what is that", "query", None),
+    ("this is a candle", "teach", "candle"),
+    ("that is a frying pan", "teach", "frying pan"),
+    ("this is a toothbrush", "teach", "toothbrush"),
+    ("do you know what this is", "query", None),
+    ("this is a pair of scissors", "teach", "pair of scissors"),
+    ("look this is a spoon", "teach", "spoon"),
+    ("it is a lemon", "teach", "lemon"),
+    ("no it is a cup", "correct", "cup"),
+    ("this is a calculator", "teach", "calculator"),
+    ("this is my laptop", "teach", "laptop"),
+    ("is this a carrot", "verify", "carrot"),
+    ("this is a key", "teach", "key"),
+    ("this is called a stapler", "teach", "stapler"),
+    ("here is a blue marker", "teach", "blue marker"),
+    ("this is a pillow", "teach", "pillow"),
+    ("yes that is right", "confirm", None),
+    ("this is a lamp", "teach", "lamp"),
+    ("this is an orange", "teach", "orange"),
+    ("this is a plate", "teach", "plate"),
+    ("what do you see", "query", None),
+    ("this is a sock", "teach", "sock"),
+    ("this is a clock", "teach", "clock"),
+    ("this is a knife", "teach", "knife"),
+    ("no that is wrong", "deny", None),
+    ("this is a notebook", "teach", "notebook"),
+    ("this is a glass of water", "teach", "glass of water"),
+    ("this is a tomato", "teach", "tomato"),
+    ("this is a bowl", "teach", "bowl"),
+    ("this is my hat", "teach", "hat"),
+    ("this is a camera", "teach", "camera"),
+    ("this is a shoe", "teach", "shoe"),
+    ("this is a brush", "teach", "brush"),
+    ("this is a bottle of milk", "teach", "bottle of milk"),
+    ("this is a guitar", "teach", "guitar"),
+    ("this is a pineapple", "teach", "pineapple"),
+    ("this is an umbrella", "teach", "umbrella"),
+    ("this is a wooden box", "teach", "wooden box"),
+]
+SETS = {"dev": PHRASES, "held": HELDOUT}
 VOICES = ["espeak-ng:en-us", "flite:slt", "flite:rms", "flite:awb", "flite:kal"]
 
 
@@ -72,51 +122,116 @@ def with_noise(audio: np.ndarray, snr_db: float | None, rng: np.random.Generator
     return np.clip(signal + noise, -32768, 32767).astype(np.int16)
 
 
+class _Labels:
+    """A memory stand-in that only answers ``labels()`` (all the recogniser asks of it)."""
+
+    def __init__(self, labels: list[str]) -> None:
+        self._labels = labels
+
+    def labels(self) -> list[str]:
+        return list(self._labels)
+
+
+def _recogniser(second_pass: str, labels: list[str]) -> Any:
+    from agent.config import SpeechConfig, TeachbotConfig
+    from agent.core import Agent
+
+    config = TeachbotConfig(speech=SpeechConfig(second_pass=second_pass))
+    agent = Agent(config, memory=_Labels(labels))
+    agent.parser.setup()
+    return agent.make_transcriber().recognizer
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--engine", default="pocketsphinx")
-    ap.add_argument("--model")
-    ap.add_argument("--phrases", type=int, default=len(PHRASES))
+    ap.add_argument("--second-pass", default="both", choices=("grammar", "none", "both"))
+    ap.add_argument("--names", default="both", choices=("new", "known", "both"))
+    ap.add_argument("--sets", default="dev,held")
+    ap.add_argument("--noise", default="clean,20,10")
+    ap.add_argument("--voices", default=",".join(VOICES))
     args = ap.parse_args()
     for tool in ("espeak-ng", "flite"):
         if not shutil.which(tool):
             sys.exit(f"needs {tool} (apt install espeak-ng flite)")
-    recognizer = make_recognizer(args.engine, args.model)
-    recognizer.setup()
-    rng = np.random.default_rng(0)
-    phrases = PHRASES[: args.phrases]
-    print(f"engine {args.engine}, {len(phrases)} phrases per voice and condition")
-    print("| voice | noise | WER | command acceptance | new-name exact | RTF |")
-    print("|---|---|---|---|---|---|")
+    passes = ["none", "grammar"] if args.second_pass == "both" else [args.second_pass]
+    names = ["new", "known"] if args.names == "both" else [args.names]
+    snrs = [None if n == "clean" else float(n) for n in args.noise.split(",")]
+    voices = args.voices.split(",")
+    print(
+        "| set | voice | noise | second pass | names | WER | command acceptance | "
+        "new-name exact | 2nd pass used | 2nd pass right | RTF |"
+    )
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    totals: dict[tuple[str, str, str, str], list[float]] = {}
     with tempfile.TemporaryDirectory() as tmp:
-        for voice in VOICES:
-            clips = []
-            for i, (text, _, _) in enumerate(phrases):
-                path = Path(tmp) / f"{i}.wav"
-                synthesise(voice, text, path)
-                clips.append(read_audio(path))
-            for snr in (None, 20.0, 10.0):
-                errors = words = accepted = names = teach = 0
-                rtfs = []
-                for (text, intent, label), clip in zip(phrases, clips, strict=True):
-                    noisy = Path(tmp) / "noisy.wav"
-                    _write(noisy, with_noise(clip, snr, rng))
-                    result, rtf = transcribe(noisy, recognizer)
-                    rtfs.append(rtf)
-                    errors += word_errors(text, result.text)
-                    words += len(text.split())
-                    p = parse(result.text)
-                    accepted += str(p.intent) == intent and p.label == label
-                    if intent == "teach":
-                        teach += 1
-                        names += p.label == label
-                row = (errors / words, accepted / len(phrases), names / max(1, teach))
-                key = "clean" if snr is None else f"{snr:.0f} dB"
-                print(
-                    f"| {voice} | {key} | {row[0]:.2f} | {row[1]:.2f} | {row[2]:.2f} | "
-                    f"{np.median(rtfs):.2f} |"
-                )
-    recognizer.close()
+        for set_name in args.sets.split(","):
+            phrases = SETS[set_name]
+            labels = sorted({label for _, _, label in phrases if label})
+            for voice in voices:
+                clips = []
+                for i, (text, _, _) in enumerate(phrases):
+                    path = Path(tmp) / f"{i}.wav"
+                    synthesise(voice, text, path)
+                    clips.append(read_audio(path))
+                for snr in snrs:
+                    rng = np.random.default_rng(0)
+                    noisy = [with_noise(clip, snr, rng) for clip in clips]
+                    for second_pass in passes:
+                        for known in names:
+                            if second_pass == "none" and known == "known" and "new" in names:
+                                continue  # one pass does not look at the memory
+                            recogniser = _recogniser(
+                                second_pass, labels if known == "known" else []
+                            )
+                            recogniser.setup()
+                            row = _score(recogniser, phrases, noisy, tmp)
+                            recogniser.close()
+                            key = "clean" if snr is None else f"{snr:.0f} dB"
+                            totals.setdefault((set_name, key, second_pass, known), []).append(
+                                row[1]
+                            )
+                            print(
+                                f"| {set_name} | {voice} | {key} | {second_pass} | {known} | "
+                                f"{row[0]:.2f} | {row[1]:.2f} | {row[2]:.2f} | {row[3]} | "
+                                f"{row[4]} | {row[5]:.2f} |",
+                                flush=True,
+                            )
+    print()
+    print("| set | noise | second pass | names | mean command acceptance over voices |")
+    print("|---|---|---|---|---|")
+    for (set_name, key, second_pass, known), values in totals.items():
+        print(f"| {set_name} | {key} | {second_pass} | {known} | {np.mean(values):.2f} |")
+
+
+def _score(
+    recogniser: Any, phrases: list[tuple[str, str, str | None]], clips: list[np.ndarray], tmp: str
+) -> tuple[float, float, float, int, int, float]:
+    errors = words = accepted = names = teach = used = used_right = 0
+    rtfs = []
+    for (text, intent, label), clip in zip(phrases, clips, strict=True):
+        path = Path(tmp) / "clip.wav"
+        _write(path, clip)
+        result, rtf = transcribe(path, recogniser)
+        rtfs.append(rtf)
+        errors += word_errors(text, result.text)
+        words += len(text.split())
+        p = parse(result.text)
+        right = str(p.intent) == intent and p.label == label
+        accepted += right
+        if result.first_pass is not None:
+            used += 1
+            used_right += right
+        if intent == "teach":
+            teach += 1
+            names += p.label == label
+    return (
+        errors / words,
+        accepted / len(phrases),
+        names / max(1, teach),
+        used,
+        used_right,
+        float(np.median(rtfs)),
+    )
 
 
 def _write(path: Path, samples: np.ndarray) -> None:

@@ -41,6 +41,7 @@ _ANY = STATES
 _WAITING = ["awaiting_confirmation", "awaiting_label"]
 TRANSITIONS: list[tuple[str, list[str], str | None, list[str], str]] = [
     # "this is X"
+    ("teach", _ANY, "awaiting_confirmation", ["misheard_maybe", "has_views"], "ask_heard_right"),
     ("teach", _WAITING, "idle", ["has_pending_view"], "learn_pending_as_label"),
     ("teach", _ANY, "idle", ["has_views"], "learn_views"),
     ("teach", _ANY, "awaiting_view", ["several_candidates"], "ask_which"),
@@ -78,6 +79,7 @@ TRANSITIONS: list[tuple[str, list[str], str | None, list[str], str]] = [
     ("timeout", ["awaiting_view"], "idle", [], "give_up_view"),
     ("timeout", _WAITING, "idle", [], "forget_pending"),
     # memory housekeeping and chatter
+    ("forget", _ANY, None, ["misheard_maybe"], "ask_repeat_forget"),
     ("forget", _ANY, "idle", [], "forget_label"),
     ("list", _ANY, None, [], "list_labels"),
     ("other", _ANY, None, [], "chat"),
@@ -122,6 +124,9 @@ class DialogueSettings:
     up)."""
     answer_timeout: float = 20.0
     """Seconds an open question ("am I right?", "what is it?") stays open."""
+    confirm_heard_below: float = 0.6
+    """A teach or forget heard with less speech confidence than this is checked first
+    ("Did I hear that right: a stapler?") instead of changing the memory silently."""
 
 
 @dataclass(frozen=True)
@@ -168,6 +173,7 @@ class _Turn:
     fusion: Fusion | None = None
     name: str | None = None
     now: float = 0.0
+    heard: float = 1.0
 
 
 @dataclass
@@ -252,8 +258,10 @@ class Conversation:
 
     # -- driving --------------------------------------------------------------------------
 
-    def handle(self, parse: Parse, fusion: Fusion, now: float) -> Decision:
-        """One understood utterance with its fusion decision -> what the robot does."""
+    def handle(self, parse: Parse, fusion: Fusion, now: float, heard: float = 1.0) -> Decision:
+        """One understood utterance with its fusion decision -> what the robot does.
+
+        ``heard``: the speech recogniser's confidence in the words (1 for typed text)."""
         trigger = str(parse.intent)
         name = parse.label
         if fusion.mode is Mode.TEACH and parse.intent is Intent.CORRECT:
@@ -262,7 +270,7 @@ class Conversation:
             name = self.parser.parse_name(parse.text)
             if name is not None:
                 trigger = "named"
-        return self._fire(trigger, _Turn(parse, fusion, name, now))
+        return self._fire(trigger, _Turn(parse, fusion, name, now, heard))
 
     def resume_with_views(self, views: Sequence[ObjectView], now: float) -> Decision | None:
         """A gesture arrived while waiting for one: finish the pending teach or query."""
@@ -325,6 +333,9 @@ class Conversation:
         self._entered_at = self._turn.now
 
     # -- guards ---------------------------------------------------------------------------
+
+    def misheard_maybe(self) -> bool:
+        return self._turn.heard < self.settings.confirm_heard_below
 
     @property
     def _views(self) -> tuple[ObjectView, ...]:
@@ -524,6 +535,18 @@ class Conversation:
         else:
             self._say("answer_unsure", label=rec.label)
         self._last_learned = None
+
+    def ask_heard_right(self) -> None:
+        """A teach the recogniser was unsure of: the name becomes a guess to confirm."""
+        label = self._turn.name
+        self._clear_pending()
+        self._guess = label
+        self._pending_views = self._views
+        self._say("heard_unsure", label=label or "that")
+        self._last_learned = None
+
+    def ask_repeat_forget(self) -> None:
+        self._say("forget_unsure", label=self._turn.name or "that")
 
     def ask_label_unknown(self) -> None:
         rec = self._recognise()

@@ -106,6 +106,7 @@ class UtteranceParser:
 
         source, data = self._read()
         _check_word_lists(source, data.get("normalize"))
+        self._data = data
         intents = data.get("intents")
         if not isinstance(intents, dict):
             raise GrammarError(f"{source}: needs an 'intents' mapping")
@@ -182,6 +183,13 @@ class UtteranceParser:
                         if len(exact) > 1_000_000:
                             raise ValueError("closed templates expand to over a million texts")
         return exact
+
+    @property
+    def grammar(self) -> dict[str, Any]:
+        """The grammar file as read (hassil's sections plus ``normalize``): the speech
+        recogniser builds its dialogue grammar from the same templates."""
+        self._require_setup()
+        return self._data
 
     def _read(self) -> tuple[str, dict[str, Any]]:
         from dialogue.datafiles import read_mapping

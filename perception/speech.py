@@ -19,8 +19,8 @@ from __future__ import annotations
 import json
 import time
 import wave
-from collections.abc import Iterator, Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Protocol, runtime_checkable
 
@@ -30,6 +30,7 @@ from perception.events import Utterance, Word
 
 __all__ = [
     "ASR_ENGINES",
+    "GRAMMAR_PASS_CONFIDENCE",
     "SAMPLE_RATE",
     "AudioError",
     "PocketSphinxRecognizer",
@@ -38,6 +39,7 @@ __all__ = [
     "StreamingTranscriber",
     "TextRecognizer",
     "Transcript",
+    "TwoPassRecognizer",
     "VoskRecognizer",
     "make_recognizer",
     "read_audio",
@@ -47,6 +49,9 @@ __all__ = [
 
 SAMPLE_RATE = 16_000
 ASR_ENGINES = ("pocketsphinx", "vosk", "text")
+#: Word confidence given to a second-pass result: a grammar always returns one of its own
+#: sentences, so what it heard is a guess the dialogue should confirm before it teaches.
+GRAMMAR_PASS_CONFIDENCE = 0.5
 #: Longest audio file accepted in one piece (a longer one is an error, not an hour of work).
 MAX_FILE_SECONDS = 600.0
 
@@ -67,6 +72,8 @@ class Transcript:
     """Which engine produced it."""
     final: bool = True
     """False for a partial result while the person is still speaking."""
+    first_pass: str | None = None
+    """When a second (grammar) pass replaced the result: what the open first pass heard."""
 
     def as_utterance(self, offset: float = 0.0) -> Utterance:
         words = tuple(Word(w.word, w.start + offset, w.end + offset, w.conf) for w in self.words)
@@ -214,6 +221,8 @@ class PocketSphinxRecognizer:
         self.fast = fast
         self._decoder: Any = None
         self._frame_rate = 100
+        self._fresh = True
+        self._first_audio: list[np.ndarray] = []
 
     def setup(self) -> None:
         import pocketsphinx
@@ -236,11 +245,22 @@ class PocketSphinxRecognizer:
             except (RuntimeError, ValueError) as exc:
                 raise AudioError(f"pocketsphinx: bad JSGF grammar ({exc})") from None
         self._frame_rate = int(self._decoder.config["frate"])
+        self._fresh = True
 
     def start(self) -> None:
+        if self._fresh:
+            self._first_audio = []
+            return
         self._decoder.start_utt()
 
     def accept(self, samples: np.ndarray) -> Transcript | None:
+        if self._fresh:
+            # Streamed, a fresh decoder's first utterance is decoded with the model's default
+            # cepstral mean (40,3,-1,0,...) and often comes out wrong ("the issues of them
+            # are in" for "this is a hammer"); in one piece at finish() it gets its own mean,
+            # which carries over to the next utterances. So the first has no partial results.
+            self._first_audio.append(_to_int16(samples).copy())
+            return None
         self._decoder.process_raw(_to_int16(samples).tobytes(), False, False)
         hyp = self._decoder.hyp()
         if hyp is None or not hyp.hypstr:
@@ -248,16 +268,31 @@ class PocketSphinxRecognizer:
         return Transcript(hyp.hypstr, (), self.name, final=False)
 
     def finish(self) -> Transcript:
+        if self._fresh:
+            self._fresh = False
+            audio = self._first_audio
+            self._first_audio = []
+            return self.decode_whole(np.concatenate(audio) if audio else np.zeros(0, np.int16))
         self._decoder.end_utt()
+        return self._result()
+
+    def decode_whole(self, samples: np.ndarray) -> Transcript:
+        """Decode one utterance in one piece (on a fresh decoder its cepstral mean then comes
+        from the utterance itself)."""
+        self._decoder.start_utt()
+        self._decoder.process_raw(_to_int16(samples).tobytes(), False, True)
+        self._decoder.end_utt()
+        return self._result()
+
+    def _result(self) -> Transcript:
         hyp = self._decoder.hyp()
         text = hyp.hypstr if hyp is not None else ""
         logmath = self._decoder.logmath
         words = []
         for seg in self._decoder.seg():
-            token = seg.word
-            if token.startswith(("<", "[")) or token in ("<sil>", "<s>", "</s>"):
+            word = seg.word.split("(")[0]
+            if not word or word.startswith(("<", "[")):
                 continue
-            word = token.split("(")[0]
             conf = float(min(1.0, max(0.0, logmath.exp(seg.prob))))
             words.append(
                 Word(
@@ -271,6 +306,117 @@ class PocketSphinxRecognizer:
 
     def close(self) -> None:
         self._decoder = None
+
+
+class TwoPassRecognizer:
+    """Open vocabulary first, the dialogue's grammar second, only when the first fails.
+
+    Pass 1 is the open-vocabulary pocketsphinx model, which keeps new object names ("this is
+    a stapler" when stapler is not known). When its text is not a command (``is_command``),
+    the utterance's audio is decoded again with a JSGF grammar of the dialogue's own sentences
+    whose name slot holds the known names plus word spans of the first pass
+    (``grammar_for(first_text)``). Measured on synthesised teaching phrases this beat the open
+    model alone, a grammar pass on every utterance, and a class-based n-gram with a 20k-word
+    name class (README, ``benchmarks/speech_phrases.py``). Second-pass words carry
+    :data:`GRAMMAR_PASS_CONFIDENCE` so that the dialogue confirms before it teaches.
+    """
+
+    name = "pocketsphinx"
+
+    def __init__(
+        self,
+        first: PocketSphinxRecognizer,
+        is_command: Callable[[str], bool],
+        grammar_for: Callable[[str], str | None],
+        max_seconds: float = 15.0,
+    ) -> None:
+        """``grammar_for`` returns JSGF text for a first-pass transcript, or None to keep it;
+        utterances longer than ``max_seconds`` skip the second pass (they are not commands)."""
+        self.first = first
+        self.is_command = is_command
+        self.grammar_for = grammar_for
+        self.max_seconds = max_seconds
+        self._second: Any = None
+        self._audio: list[np.ndarray] = []
+        self._samples = 0
+
+    def setup(self) -> None:
+        import pocketsphinx
+
+        self.first.setup()
+        # No best-path pass: on a grammar this size it takes seconds and changes nothing.
+        options: dict[str, Any] = {
+            "samprate": SAMPLE_RATE,
+            "loglevel": "FATAL",
+            "fwdflat": False,
+            "bestpath": False,
+        }
+        if self.first.model is not None:
+            options["hmm"] = self.first.model
+        self._second = pocketsphinx.Decoder(**options)
+
+    def in_dictionary(self, word: str) -> bool:
+        """Can the recogniser spell this word (is it in its pronouncing dictionary)?"""
+        if self._second is None:
+            raise AudioError("TwoPassRecognizer.setup() has not been called")
+        return self._second.lookup_word(word) is not None
+
+    def start(self) -> None:
+        self._audio, self._samples = [], 0
+        self.first.start()
+
+    def accept(self, samples: np.ndarray) -> Transcript | None:
+        chunk = _to_int16(samples)
+        if self._samples < self.max_seconds * SAMPLE_RATE:
+            self._audio.append(chunk.copy())
+            self._samples += chunk.size
+        return self.first.accept(chunk)
+
+    def finish(self) -> Transcript:
+        first = self.first.finish()
+        if (
+            not first.text
+            or self._samples >= self.max_seconds * SAMPLE_RATE
+            or self.is_command(first.text)
+        ):
+            return first
+        grammar = self.grammar_for(first.text)
+        if grammar is None:
+            return first
+        second = self._decode_with(grammar, np.concatenate(self._audio))
+        # A grammar search that never reached a final state returns a partial path: keep
+        # the first pass unless the second is a whole command.
+        if not second.text or not self.is_command(second.text):
+            return first
+        return replace(second, first_pass=first.text)
+
+    def _decode_with(self, grammar: str, audio: np.ndarray) -> Transcript:
+        decoder = self._second
+        try:
+            decoder.add_jsgf_string("dialogue", grammar)
+            decoder.activate_search("dialogue")
+        except (RuntimeError, ValueError) as exc:
+            raise AudioError(
+                f"pocketsphinx: the dialogue grammar fails to compile ({exc})"
+            ) from None
+        decoder.start_utt()
+        decoder.process_raw(audio.tobytes(), False, True)
+        decoder.end_utt()
+        hyp = decoder.hyp()
+        text = hyp.hypstr.strip() if hyp is not None else ""
+        frame_rate = int(decoder.config["frate"])
+        words = []
+        for seg in decoder.seg() or ():
+            word = seg.word.split("(")[0]  # "stapler(2)": an alternative pronunciation
+            if not word or word.startswith(("<", "[")):
+                continue  # silence, fillers and the grammar's null transitions
+            start, end = seg.start_frame / frame_rate, (seg.end_frame + 1) / frame_rate
+            words.append(Word(word, start, end, GRAMMAR_PASS_CONFIDENCE))
+        return Transcript(text, tuple(words), self.name)
+
+    def close(self) -> None:
+        self.first.close()
+        self._second = None
 
 
 class VoskRecognizer:

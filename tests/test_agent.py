@@ -200,3 +200,38 @@ def test_fuzz_agent_never_crashes(tmp_path: Path, steps: list[tuple]) -> None:
         assert agent.memory.integrity_check() == "ok"
         for label in agent.memory.labels():
             assert label == label.strip() and label and label.split()[0] not in {"a", "the"}
+
+
+def _heard(text: str, start: float, end: float, conf: float) -> Utterance:
+    from perception.events import Word
+
+    words = tuple(Word(w, start, end, conf) for w in text.split())
+    return Utterance(text, start, end, words, "pocketsphinx")
+
+
+def test_a_teach_heard_unsure_is_confirmed_before_it_is_learned(tmp_path: Path) -> None:
+    with Agent(config(tmp_path), memory_path=tmp_path / "m.sqlite") as agent:
+        agent.see(shown(0.0, "apple_1.png"))
+        r = agent.hear(_heard("this is an apple", 0.1, 1.0, 0.5))
+        assert r.changes == () and agent.state == "awaiting_confirmation"
+        assert "apple" in r.text and "?" in r.text
+        r = agent.hear(_heard("yes", 2.0, 2.3, 1.0))
+        assert [c.label for c in r.changes] == ["apple"] and agent.state == "idle"
+        # Heard unsure and wrong: "no" asks for the name, which is then learned.
+        agent.see(shown(3.0, "pear_1.png"))
+        agent.hear(_heard("this is a bear", 3.1, 4.0, 0.5))
+        r = agent.hear(_heard("no", 4.5, 4.8, 1.0))
+        assert r.changes == () and agent.state == "awaiting_label"
+        r = agent.hear(_heard("it is a pear", 5.0, 5.8, 1.0))
+        assert [c.label for c in r.changes] == ["pear"]
+        assert sorted(agent.memory.labels()) == ["apple", "pear"]
+
+
+def test_a_forget_heard_unsure_forgets_nothing(tmp_path: Path) -> None:
+    with Agent(config(tmp_path), memory_path=tmp_path / "m.sqlite") as agent:
+        agent.see(shown(0.0, "apple_1.png"))
+        agent.hear(Utterance("this is an apple", 0.1, 1.0))
+        r = agent.hear(_heard("forget the apple", 2.0, 3.0, 0.5))
+        assert r.changes == () and agent.memory.labels() == ["apple"]
+        r = agent.hear(_heard("forget the apple", 4.0, 5.0, 1.0))
+        assert [c.op for c in r.changes] == ["forget"]

@@ -522,8 +522,9 @@ def test_live_loop_with_device_threads_and_a_real_clock(env: Path, fake_percepti
         summary = session.run()
         assert agent.memory.labels() == ["red mug"]  # taught from a camera frame
     assert not summary.interrupted and summary.utterances == 1
-    assert 3 <= summary.frames_processed <= 10 and clock() < 3.0
-    assert turns[0].heard == "this is a red mug" and 0.7 < turns[0].time < 1.3
+    # Loose bounds: a real clock on a loaded CI machine (these are not timing tests).
+    assert 1 <= summary.frames_processed <= 10 and clock() < 6.0
+    assert turns[0].heard == "this is a red mug" and 0.7 < turns[0].time < 3.0
 
 
 def test_microphone_falls_back_to_the_device_rate_and_resamples(

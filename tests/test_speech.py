@@ -13,12 +13,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from dialogue.understanding import parse
 from perception.speech import (
+    GRAMMAR_PASS_CONFIDENCE,
     SAMPLE_RATE,
     AudioError,
     PocketSphinxRecognizer,
     StreamingTranscriber,
     TextRecognizer,
+    TwoPassRecognizer,
     VoskRecognizer,
     make_recognizer,
     read_audio,
@@ -166,19 +169,22 @@ def _speech_file(tmp_path: Path, voice: str, text: str) -> Path:
 
 
 def test_streaming_endpointing_gives_one_final_utterance(tmp_path: Path) -> None:
-    path = _speech_file(tmp_path, "flite:slt", "what is this")
-    audio = read_audio(path)
-    padded = np.concatenate([np.zeros(8000, np.int16), audio, np.zeros(16000, np.int16)])
+    audio = read_audio(_speech_file(tmp_path, "flite:slt", "what is this"))
+    silence = np.zeros(8000, np.int16)
+    padded = np.concatenate([silence, audio, silence, silence, audio, silence, silence])
     stream = StreamingTranscriber(PocketSphinxRecognizer(), trailing_silence=0.3).setup()
     events = []
     for i in range(0, padded.size, 1600):
         events.extend(stream.feed(padded[i : i + 1600]))
     events.extend(stream.flush())
     finals = [e for e in events if e.final]
-    assert len(finals) == 1 and finals[0].utterance.text == "what is this"
-    assert any(not e.final for e in events)  # partial results came first
+    assert [f.utterance.text for f in finals] == ["what is this", "what is this"]
+    # The first utterance is decoded whole (its own cepstral mean): partials start after it.
+    assert not any(not e.final for e in events[: events.index(finals[0])])
+    assert any(not e.final for e in events[events.index(finals[0]) :])
     assert 0.4 <= finals[0].utterance.start <= 0.9
-    assert finals[0].latency_ms >= 300  # the trailing silence is part of it
+    assert finals[1].utterance.start > finals[0].utterance.end + 0.5
+    assert all(f.latency_ms >= 300 for f in finals)  # the trailing silence is part of it
 
 
 def test_vosk_korean_model_streams_words_and_grammar(tmp_path: Path) -> None:
@@ -199,3 +205,42 @@ def test_vosk_korean_model_streams_words_and_grammar(tmp_path: Path) -> None:
     assert grammar.missing_words == ["zzqx"]  # reported, never dropped silently
     result, _ = transcribe(path, grammar)
     assert set(result.text.split()) <= {"사과", "바나나"}
+
+
+def _two_pass(known: list[str]) -> TwoPassRecognizer:
+    from agent.core import Agent
+
+    class Labels:
+        def labels(self) -> list[str]:
+            return known
+
+    agent = Agent(memory=Labels())
+    agent.parser.setup()
+    recognizer = agent.make_transcriber().recognizer
+    assert isinstance(recognizer, TwoPassRecognizer)
+    return recognizer
+
+
+def test_the_grammar_pass_mends_what_the_open_model_misheard(tmp_path: Path) -> None:
+    # flite's kal voice: the open model hears "that hit the flower pot", not a command.
+    recognizer = _two_pass([])
+    result, _ = transcribe(_speech_file(tmp_path, "flite:kal", "this is a flower pot"), recognizer)
+    assert result.first_pass is not None and parse(result.first_pass).intent == "other"
+    understood = parse(result.text)
+    assert understood.intent == "teach" and understood.label == "flower pot"
+    assert result.words and {w.conf for w in result.words} == {GRAMMAR_PASS_CONFIDENCE}
+
+
+def test_a_command_heard_by_the_open_model_skips_the_grammar_pass(tmp_path: Path) -> None:
+    recognizer = _two_pass(["apple"])
+    result, _ = transcribe(_speech_file(tmp_path, "flite:rms", "this is a hammer"), recognizer)
+    assert result.text == "this is a hammer" and result.first_pass is None
+    assert all(w.conf == 1.0 for w in result.words)
+
+
+def test_second_pass_none_gives_the_plain_open_model() -> None:
+    from agent.config import SpeechConfig, TeachbotConfig
+    from agent.core import Agent
+
+    agent = Agent(TeachbotConfig(speech=SpeechConfig(second_pass="none")), memory={})
+    assert isinstance(agent.make_transcriber().recognizer, PocketSphinxRecognizer)

@@ -61,6 +61,11 @@ denied_nothing:
 forgot:
   - "OK, I've forgotten {label}."
   - "Done, {label} is gone from my memory."
+heard_unsure:
+  - "Did I hear that right: {a_label}?"
+  - "Sorry, was that {a_label}?"
+forget_unsure:
+  - "I'm not sure I heard that. To forget {label}, please say it again."
 forget_unknown:
   - "I don't know anything called {label}."
 list_empty:
