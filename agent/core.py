@@ -228,12 +228,16 @@ class Agent:
         errors: tuple[str, ...] = ()
         if not utterance.text.strip():
             errors = ("empty utterance",)
-        fusion = fuse(parse.intent, self._interactions, utterance.start, utterance.end, self.window)
+        selected = fuse(
+            parse.intent, self._interactions, utterance.start, utterance.end, self.window
+        )
+        fusion, late_errors = self._described(selected)
+        errors += late_errors
         heard = min((w.conf for w in utterance.words), default=1.0)
         decision = conversation.handle(parse, fusion, now, heard)
         decisions.append(decision)
-        if fusion.views and decision.action not in ("wait_for_view", "ask_which"):
-            self._consume(fusion)
+        if selected.views and decision.action not in ("wait_for_view", "ask_which"):
+            self._consume(selected)
         t2 = time.perf_counter()
         result = TurnResult(
             "utterance",
@@ -247,8 +251,11 @@ class Agent:
         self._write(utterance, result)
         return result
 
-    def see(self, interaction: Interaction) -> TurnResult:
-        """One detector report: describe its views; finish a teach or query that waited."""
+    def see(self, interaction: Interaction, describe: bool = True) -> TurnResult:
+        """One detector report: describe its views; finish a teach or query that waited.
+
+        ``describe=False`` leaves the views to be described when a turn uses them (a live
+        camera offers speak-only candidates in every frame; most are never talked about)."""
         conversation = self.conversation
         decisions: list[Decision] = []
         timeout = conversation.tick(interaction.time)
@@ -256,7 +263,7 @@ class Agent:
             decisions.append(timeout)
         self._now = max(self._now, interaction.time)
         t0 = time.perf_counter()
-        described, errors = self._describe(interaction)
+        described, errors = self._describe(interaction) if describe else (interaction, ())
         t1 = time.perf_counter()
         self._interactions = [
             i
@@ -265,7 +272,10 @@ class Agent:
         ]
         self._interactions.append(described)
         if conversation.state == "awaiting_view":
-            views = _selected_views(described)
+            views = tuple(_selected_views(described))
+            if views and not describe:
+                views, late = self._describe_all(views)
+                errors += late
             if views:
                 resumed = conversation.resume_with_views(views, interaction.time)
                 if resumed is not None:
@@ -300,7 +310,7 @@ class Agent:
         perception = self._perceiver.process(frame, timestamp)
         event = self._perceiver.interaction_event(perception, frame, source)
         ms = (time.perf_counter() - t0) * 1e3
-        result = self.see(event)
+        result = self.see(event, describe=event.kind is not InteractionKind.SPEAK)
         return replace(result, timings_ms={**result.timings_ms, "perceive": ms})
 
     def tick(self, now: float) -> TurnResult | None:
@@ -368,14 +378,27 @@ class Agent:
         ]
 
     def _describe(self, interaction: Interaction) -> tuple[Interaction, tuple[str, ...]]:
-        views: list[ObjectView] = []
+        views, errors = self._describe_all(interaction.views)
+        return replace(interaction, views=views), errors
+
+    def _describe_all(
+        self, views: Sequence[ObjectView]
+    ) -> tuple[tuple[ObjectView, ...], tuple[str, ...]]:
+        described: list[ObjectView] = []
         errors: list[str] = []
-        for view in interaction.views:
+        for view in views:
             try:
-                views.append(self.describe_view(view))
+                described.append(self.describe_view(view))
             except (OSError, ValueError) as exc:
                 errors.append(f"{view.source}: {exc}")
-        return replace(interaction, views=tuple(views)), tuple(errors)
+        return tuple(described), tuple(errors)
+
+    def _described(self, fusion: Fusion) -> tuple[Fusion, tuple[str, ...]]:
+        """The fusion with its views described (those a frame left undescribed)."""
+        if all(v.vector is not None for v in fusion.views):
+            return fusion, ()
+        views, errors = self._describe_all(fusion.views)
+        return replace(fusion, views=views), errors
 
     def describe_view(self, view: ObjectView) -> ObjectView:
         """The view with its descriptor (loading the image from ``view.source`` if needed)."""

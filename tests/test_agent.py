@@ -235,3 +235,24 @@ def test_a_forget_heard_unsure_forgets_nothing(tmp_path: Path) -> None:
         assert r.changes == () and agent.memory.labels() == ["apple"]
         r = agent.hear(_heard("forget the apple", 4.0, 5.0, 1.0))
         assert [c.op for c in r.changes] == ["forget"]
+
+
+def test_frame_candidates_are_described_only_when_a_turn_uses_them(tmp_path: Path) -> None:
+    from perception.images import load_image
+
+    image = load_image(str(VIEWS / "apple_1.png"))
+    speak = InteractionKind.SPEAK
+    with Agent(config(tmp_path), memory_path=tmp_path / "m.sqlite") as agent:
+        described: list[str] = []
+        original = agent.describe_view
+
+        def counting(view: ObjectView) -> ObjectView:
+            described.append(view.source)
+            return original(view)
+
+        agent.describe_view = counting  # type: ignore[method-assign]
+        for t in (0.0, 0.2, 0.4):  # three camera frames, nobody talks about the first two
+            agent.see(Interaction(speak, t, (ObjectView(f"frame@{t}", image),)), describe=False)
+        assert described == []
+        r = agent.hear(Utterance("this is an apple", 0.5, 1.2))
+        assert [c.label for c in r.changes] == ["apple"] and described == ["frame@0.4"]
