@@ -138,9 +138,10 @@ class SpeechConfig:
     """A model folder (vosk's, or a pocketsphinx acoustic model); None: the engine's default."""
     trailing_silence: float = field(default=0.3, metadata={"min": 0.05})
     """Seconds of silence that end an utterance."""
-    second_pass: str = field(default="grammar", metadata={"choices": ("grammar", "none")})
+    second_pass: str = field(default="grammar", metadata={"choices": ("grammar", "always", "none")})
     """pocketsphinx only: when the open model's text is not a command, decode the utterance
-    again with the dialogue's own grammar (known names + the first pass's words); none: off."""
+    again with the dialogue's own grammar (known names + the first pass's words); always: on
+    every utterance (measured worse, kept for comparison); none: off."""
     tts: str = field(default="none", metadata={"choices": ("espeak", "none")})
     """Spoken replies: espeak (Debian's espeak-ng, never blocking) | none (printed only)."""
     voice: str = "en-us"

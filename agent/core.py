@@ -335,7 +335,7 @@ class Agent:
 
         sc = self.config.speech
         recognizer = make_recognizer(sc.asr, sc.asr_model)
-        if isinstance(recognizer, PocketSphinxRecognizer) and sc.second_pass == "grammar":
+        if isinstance(recognizer, PocketSphinxRecognizer) and sc.second_pass != "none":
             recognizer = self._two_pass(recognizer)
         return StreamingTranscriber(recognizer, trailing_silence=sc.trailing_silence).setup()
 
@@ -360,7 +360,8 @@ class Agent:
                 return None
             return dialogue_jsgf(grammar, names, spell)
 
-        recognizer = TwoPassRecognizer(first, is_command, grammar_for)
+        always = self.config.speech.second_pass == "always"
+        recognizer = TwoPassRecognizer(first, is_command, grammar_for, always=always)
         return recognizer
 
     def reset_conversation(self) -> None:

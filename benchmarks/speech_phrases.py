@@ -1,6 +1,6 @@
 """Spoken teaching phrases through the real ASR: WER, command acceptance, new-name match.
 
-    python benchmarks/speech_phrases.py [--second-pass grammar|none|both] [--names new|known|both]
+    python benchmarks/speech_phrases.py [--second-pass grammar,always,none|both] [--names new|known|both]
                                         [--sets dev,held] [--noise clean,20,10] [--voices ...]
 
 Speech is synthesised by Debian's espeak-ng (en-us) and flite (voices slt, rms, awb, kal), then
@@ -144,7 +144,9 @@ def _recogniser(second_pass: str, labels: list[str]) -> Any:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--second-pass", default="both", choices=("grammar", "none", "both"))
+    ap.add_argument(
+        "--second-pass", default="both", help="grammar | always | none | both (none+grammar)"
+    )
     ap.add_argument("--names", default="both", choices=("new", "known", "both"))
     ap.add_argument("--sets", default="dev,held")
     ap.add_argument("--noise", default="clean,20,10")
@@ -153,7 +155,7 @@ def main() -> None:
     for tool in ("espeak-ng", "flite"):
         if not shutil.which(tool):
             sys.exit(f"needs {tool} (apt install espeak-ng flite)")
-    passes = ["none", "grammar"] if args.second_pass == "both" else [args.second_pass]
+    passes = ["none", "grammar"] if args.second_pass == "both" else args.second_pass.split(",")
     names = ["new", "known"] if args.names == "both" else [args.names]
     snrs = [None if n == "clean" else float(n) for n in args.noise.split(",")]
     voices = args.voices.split(",")

@@ -329,9 +329,12 @@ class TwoPassRecognizer:
         is_command: Callable[[str], bool],
         grammar_for: Callable[[str], str | None],
         max_seconds: float = 15.0,
+        always: bool = False,
     ) -> None:
         """``grammar_for`` returns JSGF text for a first-pass transcript, or None to keep it;
-        utterances longer than ``max_seconds`` skip the second pass (they are not commands)."""
+        utterances longer than ``max_seconds`` skip the second pass (they are not commands).
+        ``always``: run the grammar pass on every utterance (measured worse; for comparison)."""
+        self.always = always
         self.first = first
         self.is_command = is_command
         self.grammar_for = grammar_for
@@ -377,7 +380,7 @@ class TwoPassRecognizer:
         if (
             not first.text
             or self._samples >= self.max_seconds * SAMPLE_RATE
-            or self.is_command(first.text)
+            or (self.is_command(first.text) and not self.always)
         ):
             return first
         grammar = self.grammar_for(first.text)
