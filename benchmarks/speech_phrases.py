@@ -1,7 +1,8 @@
 """Spoken teaching phrases through the real ASR: WER, command acceptance, new-name match.
 
-    python benchmarks/speech_phrases.py [--second-pass grammar,always,none|both] [--names new|known|both]
-                                        [--sets dev,held] [--noise clean,20,10] [--voices ...]
+    python benchmarks/speech_phrases.py [--second-pass grammar,always,none | both]
+                                        [--names new|known|both] [--sets dev,held]
+                                        [--noise clean,20,10] [--voices ...]
 
 Speech is synthesised by Debian's espeak-ng (en-us) and flite (voices slt, rms, awb, kal), then
 mixed with white noise at 20 dB and 10 dB SNR (and clean), resampled to 16 kHz and decoded.
