@@ -135,7 +135,7 @@ def test_pocketsphinx_librivox_wer() -> None:
         words += len(ref.split())
         assert result.words and all(w.start < w.end for w in result.words)
         assert rtf > 0
-    assert errors / words <= 0.32  # measured 0.254 on the 5 sentences
+    assert errors / words <= 0.30  # measured 0.197 (benchmarks/speech_real.py)
 
 
 @pytest.mark.shared_data
@@ -147,7 +147,7 @@ def test_fsdd_digits_with_a_grammar() -> None:
     recognizer = PocketSphinxRecognizer(grammar=DIGITS)
     recognizer.setup()
     right = sum(transcribe(SPEECH / r["path"], recognizer)[0].text == r["text"] for r in rows)
-    assert right / len(rows) >= 0.65  # measured 44/60 = 0.73 (open model: 13/60)
+    assert right / len(rows) >= 0.65  # measured 46/60 = 0.77 (open model: 11/60)
 
 
 def test_bad_jsgf_grammar() -> None:
