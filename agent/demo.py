@@ -432,6 +432,20 @@ class _Person:
         retry: bool = True,
     ) -> DemoTurn:
         turn = self._say_once(text, intent, label, show)
+        if self.session.agent.conversation.asked_to_repeat:
+            return self._say_once(text, intent, label, None)  # "could you say it again?"
+        if (
+            intent == turn.intent == "teach"
+            and label is not None
+            and turn.state == "awaiting_confirmation"
+        ):
+            # "Did I hear that right: ...?" (the recogniser was unsure)
+            if turn.label == label:
+                self.report.confirmations += 1
+                self.say("yes", "confirm", retry=False)
+                return turn
+            self.say("no", "deny", retry=False)
+            return self.say(f"it is {_a(label)}", "teach", label, retry=False)
         if not retry or turn.understood:
             return turn
         if intent == turn.intent == "teach" and label is not None:
@@ -563,7 +577,8 @@ def run_demo(
         speaker.setup()
         agent = Agent(config, memory_path=memory_path, log_path=log).setup()
         try:
-            session = Session(agent, speaker=speaker)
+            # Synthetic input runs faster than real time: the wall-clock gate would mute it.
+            session = Session(agent, speaker=speaker, gate_audio=False)
             person = _Person(
                 session, person_voice, inputs, report, speaker, on_turn or (lambda t: None)
             )

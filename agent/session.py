@@ -151,13 +151,19 @@ class ScriptedSource(Generic[T]):
         self._done = True
 
 
+#: A recorded session's audio may be this long (``read_audio`` refuses over 10 min by default).
+RECORDING_MAX_SECONDS = 8 * 3600.0
+#: How much older than "now" a camera frame not yet polled can be (one read at 30 fps).
+CAMERA_READ_LAG = 0.05
+
+
 def wav_chunks(
     path: str | Path, start: float = 0.0, chunk_seconds: float = CHUNK_SECONDS
 ) -> Iterator[tuple[float, np.ndarray]]:
     """A WAV file (any rate or channel count, read by ``read_audio``) as timed 16 kHz chunks."""
     from perception.speech import read_audio
 
-    audio = read_audio(path)
+    audio = read_audio(path, max_seconds=RECORDING_MAX_SECONDS)
     step = max(1, round(chunk_seconds * SAMPLE_RATE))
     for i in range(0, audio.size, step):
         yield start + i / SAMPLE_RATE, audio[i : i + step]
@@ -403,7 +409,9 @@ class CameraSource:
         return [latest] if latest is not None else []
 
     def horizon(self) -> float:
-        return float("inf") if self.finished() else self.clock() - 0.3
+        # Frames are stamped when read, so a later frame is at most one read (~33 ms) older
+        # than now; a larger margin would hold every utterance back by it.
+        return float("inf") if self.finished() else self.clock() - CAMERA_READ_LAG
 
     def finished(self) -> bool:
         return self._ended and self._latest is None
@@ -766,6 +774,7 @@ class Session:
         self.lookahead = lookahead
         self.summary = SessionSummary()
         self._transcriber = transcriber
+        self._owns_transcriber = transcriber is None
         self._audio_origin: float | None = None
         self._audio_fed = 0
         self._last_frame = -float("inf")
@@ -983,4 +992,7 @@ class Session:
                 self.summary.audio_dropped = self.audio.dropped
             if self.recorder is not None:
                 self.recorder.close(self.summary)
+            if self._owns_transcriber and self._transcriber is not None:
+                self._transcriber.close()
+                self._transcriber = None
         return self.summary

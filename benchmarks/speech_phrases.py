@@ -186,7 +186,6 @@ def main() -> None:
                             recogniser = _recogniser(
                                 second_pass, labels if known == "known" else []
                             )
-                            recogniser.setup()
                             row = _score(recogniser, phrases, noisy, tmp)
                             recogniser.close()
                             key = "clean" if snr is None else f"{snr:.0f} dB"

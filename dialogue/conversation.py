@@ -42,11 +42,13 @@ _WAITING = ["awaiting_confirmation", "awaiting_label"]
 TRANSITIONS: list[tuple[str, list[str], str | None, list[str], str]] = [
     # "this is X"
     ("teach", _ANY, "awaiting_confirmation", ["misheard_maybe", "has_views"], "ask_heard_right"),
+    ("teach", ["awaiting_confirmation"], "idle", ["has_views"], "learn_views"),
     ("teach", _WAITING, "idle", ["has_pending_view"], "learn_pending_as_label"),
     ("teach", _ANY, "idle", ["has_views"], "learn_views"),
     ("teach", _ANY, "awaiting_view", ["several_candidates"], "ask_which"),
     ("teach", _ANY, "awaiting_view", [], "wait_for_view"),
     # "no, it's X"
+    ("correct", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
     ("correct", _WAITING, "idle", ["has_pending_view"], "learn_pending_as_label"),
     ("correct", ["awaiting_view"], None, [], "wait_for_view"),
     ("correct", _ANY, "idle", ["has_last_learned"], "relabel_last_learned"),
@@ -65,6 +67,8 @@ TRANSITIONS: list[tuple[str, list[str], str | None, list[str], str]] = [
     ("verify", _ANY, "awaiting_view", ["several_candidates"], "ask_which"),
     ("verify", _ANY, "awaiting_view", [], "wait_for_view"),
     # "yes" / "no"
+    ("confirm", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
+    ("deny", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
     ("confirm", ["awaiting_confirmation"], "idle", [], "learn_guess"),
     ("confirm", ["awaiting_label"], None, [], "ask_label_again"),
     ("confirm", ["idle", "awaiting_view"], None, [], "acknowledge"),
@@ -73,13 +77,14 @@ TRANSITIONS: list[tuple[str, list[str], str | None, list[str], str]] = [
     ("deny", ["idle"], "awaiting_label", ["has_last_answer"], "ask_label_for_answer"),
     ("deny", ["idle", "awaiting_view", "awaiting_label"], "idle", [], "drop_pending"),
     # a bare name answering "what is it?"
+    ("named", _WAITING, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
     ("named", _WAITING, "idle", ["has_pending_view"], "learn_pending_as_label"),
     # the person stayed silent
     ("timeout", ["awaiting_view"], None, ["!asked_for_view"], "ask_for_view"),
     ("timeout", ["awaiting_view"], "idle", [], "give_up_view"),
     ("timeout", _WAITING, "idle", [], "forget_pending"),
     # memory housekeeping and chatter
-    ("forget", _ANY, None, ["misheard_maybe"], "ask_repeat_forget"),
+    ("forget", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat_forget"),
     ("forget", _ANY, "idle", [], "forget_label"),
     ("list", _ANY, None, [], "list_labels"),
     ("other", _ANY, None, [], "chat"),
@@ -125,8 +130,9 @@ class DialogueSettings:
     answer_timeout: float = 20.0
     """Seconds an open question ("am I right?", "what is it?") stays open."""
     confirm_heard_below: float = 0.6
-    """A teach or forget heard with less speech confidence than this is checked first
-    ("Did I hear that right: a stapler?") instead of changing the memory silently."""
+    """Words heard with less speech confidence than this change nothing unchecked: a teach
+    is asked back ("Did I hear that right: a stapler?"); a forget, yes, no, correction or
+    bare name is asked again and acted on when the same thing is said once more."""
 
 
 @dataclass(frozen=True)
@@ -238,6 +244,8 @@ class Conversation:
         self._last_learned: _LastLearned | None = None
         self._last_answer: tuple[str, tuple[ObjectView, ...]] | None = None
         self._recognition: Recognition | None = None
+        self._pending_heard = 1.0
+        self._doubt: tuple[str, str | None] | None = None
         self.machine = Machine(
             model=self,
             states=STATES,
@@ -285,7 +293,7 @@ class Conversation:
         }[parse.intent]
         fusion = Fusion(mode, tuple(views), reason="gesture after the words")
         trigger = "teach" if mode is Mode.TEACH else str(parse.intent)
-        return self._fire(trigger, _Turn(parse, fusion, parse.label, now))
+        return self._fire(trigger, _Turn(parse, fusion, parse.label, now, self._pending_heard))
 
     def tick(self, now: float) -> Decision | None:
         """Fire ``timeout`` when the current state has waited too long; never blocks."""
@@ -314,6 +322,8 @@ class Conversation:
         before = self.state
         getattr(self, trigger)()
         out = self._out
+        if out.action not in ("ask_repeat", "ask_repeat_forget"):
+            self._doubt = None
         return Decision(
             trigger=trigger,
             state_before=before,
@@ -334,8 +344,21 @@ class Conversation:
 
     # -- guards ---------------------------------------------------------------------------
 
+    @property
+    def asked_to_repeat(self) -> bool:
+        """The last turn asked the person to say their doubtful words again."""
+        return self._doubt is not None
+
     def misheard_maybe(self) -> bool:
         return self._turn.heard < self.settings.confirm_heard_below
+
+    def repeats_doubt(self) -> bool:
+        """The same doubtful words again, right after the robot asked to say them again."""
+        return self._doubt is not None and self._doubt == self._doubt_key()
+
+    def _doubt_key(self) -> tuple[str, str | None]:
+        parse = self._turn.parse
+        return (str(parse.intent) if parse is not None else "", self._turn.name)
 
     @property
     def _views(self) -> tuple[ObjectView, ...]:
@@ -477,6 +500,7 @@ class Conversation:
         """Remember what was said; the object may still be shown (no reply yet)."""
         if self._turn.parse is not None:
             self._pending_parse = self._turn.parse
+            self._pending_heard = self._turn.heard
         self._asked_for_view = False
 
     def ask_which(self) -> None:
@@ -546,7 +570,13 @@ class Conversation:
         self._last_learned = None
 
     def ask_repeat_forget(self) -> None:
+        self._doubt = self._doubt_key()
         self._say("forget_unsure", label=self._turn.name or "that")
+
+    def ask_repeat(self) -> None:
+        """Doubtful words that would change the memory: say them again to go ahead."""
+        self._doubt = self._doubt_key()
+        self._say("heard_unsure_again")
 
     def ask_label_unknown(self) -> None:
         rec = self._recognise()
@@ -622,6 +652,7 @@ class Conversation:
 
     def _clear_pending(self) -> None:
         self._pending_parse = None
+        self._pending_heard = 1.0
         self._pending_views = ()
         self._guess = None
         self._asked_for_view = False

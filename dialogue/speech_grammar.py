@@ -118,7 +118,7 @@ def name_candidates(
     wrong ("the issues a flower pot"); the grammar pass then fixes the words around it.
     """
     words = hypothesis.lower().split()
-    out = {k.lower() for k in known}
+    out = {k.lower() for k in known if all(in_dictionary(w) for w in k.lower().split())}
     for n in range(1, max_words + 1):
         for i in range(len(words) - n + 1):
             span = words[i : i + n]

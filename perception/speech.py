@@ -52,6 +52,8 @@ ASR_ENGINES = ("pocketsphinx", "vosk", "text")
 #: Word confidence given to a second-pass result: a grammar always returns one of its own
 #: sentences, so what it heard is a guess the dialogue should confirm before it teaches.
 GRAMMAR_PASS_CONFIDENCE = 0.5
+#: A fresh decoder's first utterance is held and decoded in one piece up to this long.
+FIRST_UTTERANCE_SECONDS = 15.0
 #: Longest audio file accepted in one piece (a longer one is an error, not an hour of work).
 MAX_FILE_SECONDS = 600.0
 
@@ -260,7 +262,12 @@ class PocketSphinxRecognizer:
             # are in" for "this is a hammer"); in one piece at finish() it gets its own mean,
             # which carries over to the next utterances. So the first has no partial results.
             self._first_audio.append(_to_int16(samples).copy())
-            return None
+            if sum(a.size for a in self._first_audio) < FIRST_UTTERANCE_SECONDS * SAMPLE_RATE:
+                return None
+            # Too long to hold for one piece (noise keeping the endpointer open): stream on.
+            self._fresh = False
+            self._decoder.start_utt()
+            samples, self._first_audio = np.concatenate(self._first_audio), []
         self._decoder.process_raw(_to_int16(samples).tobytes(), False, False)
         hyp = self._decoder.hyp()
         if hyp is None or not hyp.hypstr:
@@ -383,10 +390,13 @@ class TwoPassRecognizer:
             or (self.is_command(first.text) and not self.always)
         ):
             return first
-        grammar = self.grammar_for(first.text)
-        if grammar is None:
-            return first
-        second = self._decode_with(grammar, np.concatenate(self._audio))
+        try:
+            grammar = self.grammar_for(first.text)
+            if grammar is None:
+                return first
+            second = self._decode_with(grammar, np.concatenate(self._audio))
+        except (AudioError, ValueError):
+            return first  # no usable grammar for this utterance: the open model's words stand
         # A grammar search that never reached a final state returns a partial path: keep
         # the first pass unless the second is a whole command.
         if not second.text or not self.is_command(second.text):

@@ -256,3 +256,43 @@ def test_frame_candidates_are_described_only_when_a_turn_uses_them(tmp_path: Pat
         assert described == []
         r = agent.hear(Utterance("this is an apple", 0.5, 1.2))
         assert [c.label for c in r.changes] == ["apple"] and described == ["frame@0.4"]
+
+
+def test_an_unconfirmed_heard_teach_never_labels_the_next_object(tmp_path: Path) -> None:
+    with Agent(config(tmp_path), memory_path=tmp_path / "m.sqlite") as agent:
+        agent.see(shown(0.0, "apple_1.png"))
+        agent.hear(_heard("this is an apple", 0.1, 1.0, 0.5))  # "Did I hear that right?"
+        agent.see(shown(2.0, "pear_1.png"))  # the person moves on to another object
+        r = agent.hear(Utterance("this is a pear", 2.1, 3.0))
+        assert [(c.label, c.views) for c in r.changes] == [("pear", (str(VIEWS / "pear_1.png"),))]
+        assert agent.memory.labels() == ["pear"]
+
+
+def test_a_heard_teach_waiting_for_its_view_is_still_confirmed(tmp_path: Path) -> None:
+    with Agent(config(tmp_path), memory_path=tmp_path / "m.sqlite") as agent:
+        r = agent.hear(_heard("this is an apple", 0.1, 1.0, 0.5))
+        assert agent.state == "awaiting_view"
+        r = agent.see(shown(1.5, "apple_1.png"))
+        assert r.changes == () and agent.state == "awaiting_confirmation"
+        assert agent.memory.labels() == []
+
+
+def test_doubtful_yes_or_forget_acts_only_when_said_again(tmp_path: Path) -> None:
+    with Agent(
+        config(tmp_path, sure_at=1.01, sure_margin=1e9), memory_path=tmp_path / "m.sqlite"
+    ) as agent:
+        agent.see(shown(0.0, "apple_1.png"))
+        agent.hear(Utterance("this is an apple", 0.1, 1.0))
+        agent.see(shown(1.1, "pear_1.png"))
+        agent.hear(Utterance("this is a pear", 1.2, 1.8))
+        agent.see(shown(2.0, "apple_2.png"))
+        r = agent.hear(Utterance("what is this?", 2.1, 2.6))
+        assert agent.state == "awaiting_confirmation"  # "Maybe an apple? Am I right?"
+        r = agent.hear(_heard("yes", 3.0, 3.3, 0.5))
+        assert r.changes == () and agent.conversation.asked_to_repeat
+        r = agent.hear(_heard("yes", 4.0, 4.3, 0.5))
+        assert [c.op for c in r.changes] == ["learn"] and not agent.conversation.asked_to_repeat
+        r = agent.hear(_heard("forget the apple", 5.0, 6.0, 0.5))
+        assert r.changes == () and "apple" in agent.memory.labels()
+        r = agent.hear(_heard("forget the apple", 6.5, 7.5, 0.5))
+        assert [c.op for c in r.changes] == ["forget"] and agent.memory.labels() == ["pear"]

@@ -244,3 +244,13 @@ def test_second_pass_none_gives_the_plain_open_model() -> None:
 
     agent = Agent(TeachbotConfig(speech=SpeechConfig(second_pass="none")), memory={})
     assert isinstance(agent.make_transcriber().recognizer, PocketSphinxRecognizer)
+
+
+def test_a_grammar_that_cannot_be_built_keeps_the_first_pass(tmp_path: Path) -> None:
+    def no_grammar(text: str) -> str | None:
+        raise ValueError("no name the recogniser's dictionary can spell")
+
+    recognizer = TwoPassRecognizer(PocketSphinxRecognizer(), lambda text: False, no_grammar)
+    recognizer.setup()
+    result, _ = transcribe(_speech_file(tmp_path, "flite:kal", "this is a flower pot"), recognizer)
+    assert result.text and result.first_pass is None  # the open model's words, no exception

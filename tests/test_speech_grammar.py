@@ -87,3 +87,10 @@ def test_name_candidates_come_from_the_first_pass_and_the_memory(
     assert {"apple", "flower pot", "flower", "pot", "issues"} <= set(names)
     assert "a flower" not in names and "the issues" not in names  # the grammar adds those
     assert name_candidates("this is a qqqzzz", carrier, spelling(decoder)) == []
+
+
+def test_known_names_the_dictionary_cannot_spell_are_not_offered(
+    decoder: Any, grammar: dict[str, Any]
+) -> None:
+    names = name_candidates("what is the", carrier_words(grammar), spelling(decoder), ["obj7"])
+    assert names == []

@@ -64,6 +64,9 @@ forgot:
 heard_unsure:
   - "Did I hear that right: {a_label}?"
   - "Sorry, was that {a_label}?"
+heard_unsure_again:
+  - "Sorry, I'm not sure I heard that. Could you say it again?"
+  - "Sorry, could you say that again?"
 forget_unsure:
   - "I'm not sure I heard that. To forget {label}, please say it again."
 forget_unknown:
