@@ -24,9 +24,11 @@ import re
 import shutil
 import tempfile
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from agent.config import ConfigError, TeachbotConfig, load_config, read_yaml
 from agent.core import Agent, TurnResult
@@ -96,6 +98,8 @@ class Turn:
     """What must hold after the turn."""
     frame: str | None = None
     """A whole camera frame: perception finds the interaction and the target."""
+    audio: str | None = None
+    """A WAV file of the words: it goes through the speech recogniser instead of ``say``."""
 
 
 @dataclass(frozen=True)
@@ -250,12 +254,12 @@ def _turn(path: Path, data: Any, number: int) -> Turn:
         raise ScenarioError(f"{path}:{getattr(data, 'line', '?')}: turn {number} must be a mapping")
     _check_keys(path, data, _TURN_KEYS, "turn")
     line = getattr(data, "line", 0)
-    if "audio" in data:
-        raise ScenarioError(
-            f"{_where(path, data, 'audio')}: audio turns need a speech recogniser, which "
-            "teachbot does not have yet (use say:)"
-        )
     say = _text(path, data, "say") if "say" in data else None
+    audio = None
+    if "audio" in data:
+        if say is not None:
+            raise ScenarioError(f"{_where(path, data, 'audio')}: give say or audio, not both")
+        audio = _paths(path, data, "audio")[0]
     views: tuple[str, ...] = ()
     given = [k for k in ("view", "views", "candidates", "frame") if k in data]
     if len(given) > 1:
@@ -289,14 +293,15 @@ def _turn(path: Path, data: Any, number: int) -> Turn:
     restart = bool(data.get("restart", False))
     if "restart" in data and not isinstance(data["restart"], bool):
         raise ScenarioError(f"{_where(path, data, 'restart')}: restart must be true or false")
-    if say is None and kind is None and frame is None and wait is None and not restart:
+    nothing = say is None and audio is None and kind is None and frame is None
+    if nothing and wait is None and not restart:
         raise ScenarioError(
-            f"{path}:{line}: turn {number} does nothing (give say, view, wait or restart)"
+            f"{path}:{line}: turn {number} does nothing (give say, audio, view, wait or restart)"
         )
     expect = _expect(path, data["expect"]) if "expect" in data else {}
     if frame is not None:
         views = ()
-    return Turn(line, say, kind, views, wait, restart, expect, frame)
+    return Turn(line, say, kind, views, wait, restart, expect, frame, audio)
 
 
 def load_scenario(path: str | Path) -> Scenario:
@@ -364,12 +369,16 @@ def run_scenario(
                 raise ScenarioError(f"{scenario.path}: memory file {scenario.memory} not found")
             shutil.copyfile(scenario.memory, memory)
         agent = _make_agent(config, memory, log)
+        listener: Any = None
         try:
             now = 0.0
             for number, turn in enumerate(scenario.turns, 1):
                 if turn.restart:
+                    if listener is not None and listener.transcriber is not None:
+                        listener.transcriber.close()
                     agent.close()
                     agent = _make_agent(config, memory, log)
+                    listener = None
                 results: list[TurnResult] = []
                 if turn.wait is not None:
                     now += turn.wait
@@ -384,13 +393,58 @@ def run_scenario(
                 if turn.say is not None:
                     duration = 0.3 * max(1, len(turn.say.split()))
                     results.append(agent.hear(Utterance(turn.say, now + 0.1, now + 0.1 + duration)))
+                if turn.audio is not None:
+                    if listener is None:
+                        listener = _Listener(agent)
+                    results.extend(listener.hear(turn.audio, now + 0.1))
                 _check_turn(scenario, number, turn, results, agent, result)
                 now += scenario.turn_gap
         finally:
+            if listener is not None and listener.transcriber is not None:
+                listener.transcriber.close()
             agent.close()
     if result.failures:
         result.status = "failed"
     return result
+
+
+class _Listener:
+    """``audio:`` turns: the agent's own recogniser, kept across turns as in a session."""
+
+    def __init__(self, agent: Agent) -> None:
+        self.agent = agent
+        self.transcriber: Any = None
+        self.fed = 0.0  # seconds of audio the transcriber has had (its clock)
+
+    def hear(self, path: str, start: float) -> list[TurnResult]:
+        from perception.speech import SAMPLE_RATE, AudioError, read_audio
+
+        try:
+            audio = read_audio(path)
+            if self.transcriber is None:
+                self.transcriber = self.agent.make_transcriber()
+        except AudioError as exc:
+            return [TurnResult("utterance", start, errors=(str(exc),))]
+        stream = np.concatenate([audio, np.zeros(SAMPLE_RATE, np.int16)])  # let it end
+        shift = start - self.fed
+        self.fed += stream.size / SAMPLE_RATE
+        step = SAMPLE_RATE // 10
+        events = [
+            e
+            for i in range(0, stream.size, step)
+            for e in self.transcriber.feed(stream[i : i + step])
+        ]
+        events += list(self.transcriber.flush())
+        results = []
+        for event in events:
+            if event.final:
+                u = event.utterance
+                words = tuple(replace(w, start=w.start + shift, end=w.end + shift) for w in u.words)
+                heard = replace(u, start=u.start + shift, end=u.end + shift, words=words)
+                results.append(self.agent.hear(heard))
+        if not results:
+            results.append(TurnResult("utterance", start, errors=(f"{path}: no speech heard",)))
+        return results
 
 
 def _see_frame(agent: Agent, path: str, now: float) -> TurnResult:

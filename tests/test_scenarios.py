@@ -32,7 +32,7 @@ def test_scenario(path: Path) -> None:
         ("name: x\nturns:\n  - say: hi\n    expect: {answr: x}\n", r"s.yaml:4: unknown expect key"),
         ("name: x\nturns:\n  - say: hi\n    expect: {intent: teaching}\n", r"intent 'teaching'"),
         ("name: x\nturns:\n  - say: hi\n    expect: {reply: '('}\n", r"bad regular expression"),
-        ("name: x\nturns:\n  - audio: a.wav\n", r"s.yaml:3: audio turns need a speech"),
+        ("name: x\nturns:\n  - say: hi\n    audio: a.wav\n", r"s.yaml:4: give say or audio"),
         ("name: x\nturns:\n  - frame: f.png\n    interaction: point\n", r"s.yaml:4: with a frame"),
         ("name: x\nturns:\n  - expect: {intent: teach}\n", r"turn 1 does nothing"),
         ("name: x\nturns: []\n", r"turns must be a non-empty list"),
@@ -84,3 +84,26 @@ def test_named_memory_is_copied_not_changed(tmp_path: Path) -> None:
     assert run_scenario(load_scenario(path)).status == "passed"
     with MemoryStore.open(start, read_only=True) as store:
         assert store.labels() == []
+
+
+def test_audio_turns_go_through_the_recogniser(tmp_path: Path) -> None:
+    import shutil
+    import subprocess
+
+    if not shutil.which("flite"):
+        pytest.skip("needs flite (apt install flite)")
+    for name, text in (("teach", "this is an apple"), ("ask", "what is this")):
+        subprocess.run(
+            ["flite", "-voice", "rms", "-t", text, "-o", str(tmp_path / f"{name}.wav")], check=True
+        )
+    views = Path(__file__).resolve().parents[1] / "scenarios" / "views"
+    (tmp_path / "s.yaml").write_text(
+        "name: spoken\nturns:\n"
+        f"  - audio: teach.wav\n    view: {views / 'apple_1.png'}\n"
+        "    expect: {intent: teach, knows: [apple]}\n"
+        f"  - audio: ask.wav\n    view: {views / 'apple_2.png'}\n"
+        "    expect: {intent: query, answer: apple}\n"
+        "  - audio: missing.wav\n    expect: {error: no such audio file}\n"
+    )
+    result = run_scenario(load_scenario(tmp_path / "s.yaml"))
+    assert result.status == "passed", result.failures
