@@ -92,7 +92,12 @@ class Voice:
             )
         if self.engine == "flite":
             # flite falls back to its default voice without a word: check the name first
-            listed = subprocess.run(["flite", "-lv"], capture_output=True, text=True, timeout=10)
+            try:
+                listed = subprocess.run(
+                    ["flite", "-lv"], capture_output=True, text=True, timeout=10
+                )
+            except subprocess.TimeoutExpired:
+                raise DemoError("flite -lv did not answer within 10 s") from None
             voices = listed.stdout.split(":", 1)[-1].split()
             if voices and self.name not in voices:
                 raise DemoError(
@@ -107,7 +112,10 @@ class Voice:
             command = ["flite", "-voice", self.name, "-t", text, "-o", str(path)]
         else:
             command = ["espeak-ng", "-v", self.name, "-w", str(path), text]
-        done = subprocess.run(command, capture_output=True, text=True, timeout=30)
+        try:
+            done = subprocess.run(command, capture_output=True, text=True, timeout=30)
+        except subprocess.TimeoutExpired:
+            raise DemoError(f"{self} took over 30 s to say {text!r}") from None
         if done.returncode != 0 or not path.is_file() or path.stat().st_size == 0:
             detail = " ".join((done.stderr or done.stdout).split())[:200]
             raise DemoError(f"{self} cannot say {text!r} ({detail or 'no audio written'})")
