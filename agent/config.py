@@ -111,7 +111,8 @@ class DialogueConfig:
     answer_timeout: float = field(default=20.0, metadata={"min": 0.0})
     """How long "am I right?" and "what is it?" stay open."""
     confirm_heard_below: float = field(default=0.6, metadata={"min": 0.0, "max": 1.0})
-    """A teach or forget heard with less speech confidence than this is checked first."""
+    """Words heard with less speech confidence than this change no memory unchecked (a teach
+    is asked back, a yes/no/correction/name/forget must be said again)."""
 
 
 @dataclass(frozen=True)
