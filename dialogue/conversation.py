@@ -43,6 +43,7 @@ TRANSITIONS: list[tuple[str, list[str], str | None, list[str], str]] = [
     # "this is X"
     ("teach", _ANY, "awaiting_confirmation", ["misheard_maybe", "has_views"], "ask_heard_right"),
     ("teach", ["awaiting_confirmation"], "idle", ["has_views"], "learn_views"),
+    ("teach", _WAITING, None, ["misheard_maybe", "!names_the_guess"], "ask_heard_pending"),
     ("teach", _WAITING, "idle", ["has_pending_view"], "learn_pending_as_label"),
     ("teach", _ANY, "idle", ["has_views"], "learn_views"),
     ("teach", _ANY, "awaiting_view", ["several_candidates"], "ask_which"),
@@ -352,6 +353,9 @@ class Conversation:
     def misheard_maybe(self) -> bool:
         return self._turn.heard < self.settings.confirm_heard_below
 
+    def names_the_guess(self) -> bool:
+        return self._guess is not None and self._turn.name == self._guess
+
     def repeats_doubt(self) -> bool:
         """The same doubtful words again, right after the robot asked to say them again."""
         return self._doubt is not None and self._doubt == self._doubt_key()
@@ -568,6 +572,11 @@ class Conversation:
         self._pending_views = self._views
         self._say("heard_unsure", label=label or "that")
         self._last_learned = None
+
+    def ask_heard_pending(self) -> None:
+        """Doubtful words naming the waiting object something else: ask that back too."""
+        self._guess = self._turn.name
+        self._say("heard_unsure", label=self._turn.name or "that")
 
     def ask_repeat_forget(self) -> None:
         self._doubt = self._doubt_key()

@@ -296,3 +296,13 @@ def test_doubtful_yes_or_forget_acts_only_when_said_again(tmp_path: Path) -> Non
         assert r.changes == () and "apple" in agent.memory.labels()
         r = agent.hear(_heard("forget the apple", 6.5, 7.5, 0.5))
         assert [c.op for c in r.changes] == ["forget"] and agent.memory.labels() == ["pear"]
+
+
+def test_a_doubtful_repeat_with_another_name_is_asked_back_too(tmp_path: Path) -> None:
+    with Agent(config(tmp_path), memory_path=tmp_path / "m.sqlite") as agent:
+        agent.see(shown(0.0, "apple_1.png"))
+        agent.hear(_heard("this is an apple", 0.1, 1.0, 0.5))
+        r = agent.hear(_heard("this is a maple", 2.0, 3.0, 0.5))  # misheard differently
+        assert r.changes == () and "maple" in r.text and agent.state == "awaiting_confirmation"
+        r = agent.hear(_heard("this is a maple", 4.0, 5.0, 0.5))  # the same again: the guess
+        assert [c.label for c in r.changes] == ["maple"]
