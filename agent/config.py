@@ -137,8 +137,9 @@ class SpeechConfig:
     """The engine: pocketsphinx (English, bundled model) | vosk (needs asr_model) | text."""
     asr_model: str | None = None
     """A model folder (vosk's, or a pocketsphinx acoustic model); None: the engine's default."""
-    trailing_silence: float = field(default=0.3, metadata={"min": 0.05})
-    """Seconds of silence that end an utterance."""
+    trailing_silence: float = field(default=0.25, metadata={"min": 0.05})
+    """Seconds of silence that end an utterance (0.25 measured: no phrase split, end of speech
+    to reply 288 ms median; 0.3 gave 319 ms)."""
     second_pass: str = field(default="grammar", metadata={"choices": ("grammar", "always", "none")})
     """pocketsphinx only: when the open model's text is not a command, decode the utterance
     again with the dialogue's own grammar (known names + the first pass's words); always: on
