@@ -143,7 +143,7 @@ class SpeechConfig:
     second_pass: str = field(default="grammar", metadata={"choices": ("grammar", "always", "none")})
     """pocketsphinx only: when the open model's text is not a command, decode the utterance
     again with the dialogue's own grammar (known names + the first pass's words); always: on
-    every utterance (measured worse, kept for comparison); none: off."""
+    every utterance (as accurate, ~0.7 s slower each; kept for comparison); none: off."""
     tts: str = field(default="none", metadata={"choices": ("espeak", "none")})
     """Spoken replies: espeak (Debian's espeak-ng, never blocking) | none (printed only)."""
     voice: str = "en-us"

@@ -323,8 +323,9 @@ class TwoPassRecognizer:
     the utterance's audio is decoded again with a JSGF grammar of the dialogue's own sentences
     whose name slot holds the known names plus word spans of the first pass
     (``grammar_for(first_text)``). Measured on synthesised teaching phrases this beat the open
-    model alone, a grammar pass on every utterance, and a class-based n-gram with a 20k-word
-    name class (README, ``benchmarks/speech_phrases.py``). Second-pass words carry
+    model alone and a class-based n-gram with a 20k-word name class, and matched a grammar
+    pass on every utterance at a fraction of its latency (README,
+    ``benchmarks/speech_phrases.py``). Second-pass words carry
     :data:`GRAMMAR_PASS_CONFIDENCE` so that the dialogue confirms before it teaches.
     """
 
@@ -340,7 +341,7 @@ class TwoPassRecognizer:
     ) -> None:
         """``grammar_for`` returns JSGF text for a first-pass transcript, or None to keep it;
         utterances longer than ``max_seconds`` skip the second pass (they are not commands).
-        ``always``: run the grammar pass on every utterance (measured worse; for comparison)."""
+        ``always``: run the grammar pass on every utterance (slower, no better; for comparison)."""
         self.always = always
         self.first = first
         self.is_command = is_command
