@@ -207,6 +207,29 @@ class TextRecognizer:
         return None
 
 
+def _decoder_options(model: str | None, fast: bool) -> dict[str, Any]:
+    options: dict[str, Any] = {"samprate": SAMPLE_RATE, "loglevel": "FATAL"}
+    if fast:
+        options.update(fwdflat=False, bestpath=False)
+    if model is not None:
+        options["hmm"] = model
+    return options
+
+
+def _segment_words(decoder: Any, conf: float | None = None) -> tuple[Word, ...]:
+    """The decoder's last result as words with times; ``conf`` overrides its confidences."""
+    frame_rate = int(decoder.config["frate"])
+    words = []
+    for seg in decoder.seg() or ():
+        word = seg.word.split("(")[0]  # "stapler(2)": an alternative pronunciation
+        if not word or word.startswith(("<", "[")):
+            continue  # silence, fillers and a grammar's null transitions
+        confidence = conf if conf is not None else decoder.logmath.exp(seg.prob)
+        start, end = seg.start_frame / frame_rate, (seg.end_frame + 1) / frame_rate
+        words.append(Word(word, start, end, float(min(1.0, max(0.0, confidence)))))
+    return tuple(words)
+
+
 class PocketSphinxRecognizer:
     """CMU PocketSphinx 5 with its bundled US-English model (or a JSGF grammar)."""
 
@@ -222,20 +245,15 @@ class PocketSphinxRecognizer:
         self.model = model
         self.fast = fast
         self._decoder: Any = None
-        self._frame_rate = 100
         self._fresh = True
         self._first_audio: list[np.ndarray] = []
 
     def setup(self) -> None:
         import pocketsphinx
 
-        options: dict[str, Any] = {"samprate": SAMPLE_RATE, "loglevel": "FATAL"}
-        if self.fast:
-            options.update(fwdflat=False, bestpath=False)
-        if self.model is not None:
-            if not Path(self.model).is_dir():
-                raise AudioError(f"speech.asr_model: {self.model}: no such model folder")
-            options["hmm"] = self.model
+        if self.model is not None and not Path(self.model).is_dir():
+            raise AudioError(f"speech.asr_model: {self.model}: no such model folder")
+        options = _decoder_options(self.model, self.fast)
         try:
             self._decoder = pocketsphinx.Decoder(**options)
         except (RuntimeError, ValueError) as exc:
@@ -246,7 +264,6 @@ class PocketSphinxRecognizer:
                 self._decoder.activate_search("grammar")
             except (RuntimeError, ValueError) as exc:
                 raise AudioError(f"pocketsphinx: bad JSGF grammar ({exc})") from None
-        self._frame_rate = int(self._decoder.config["frate"])
         self._fresh = True
 
     def start(self) -> None:
@@ -294,22 +311,7 @@ class PocketSphinxRecognizer:
     def _result(self) -> Transcript:
         hyp = self._decoder.hyp()
         text = hyp.hypstr if hyp is not None else ""
-        logmath = self._decoder.logmath
-        words = []
-        for seg in self._decoder.seg():
-            word = seg.word.split("(")[0]
-            if not word or word.startswith(("<", "[")):
-                continue
-            conf = float(min(1.0, max(0.0, logmath.exp(seg.prob))))
-            words.append(
-                Word(
-                    word,
-                    seg.start_frame / self._frame_rate,
-                    (seg.end_frame + 1) / self._frame_rate,
-                    conf,
-                )
-            )
-        return Transcript(text.strip(), tuple(words), self.name)
+        return Transcript(text.strip(), _segment_words(self._decoder), self.name)
 
     def close(self) -> None:
         self._decoder = None
@@ -356,15 +358,7 @@ class TwoPassRecognizer:
 
         self.first.setup()
         # No best-path pass: on a grammar this size it takes seconds and changes nothing.
-        options: dict[str, Any] = {
-            "samprate": SAMPLE_RATE,
-            "loglevel": "FATAL",
-            "fwdflat": False,
-            "bestpath": False,
-        }
-        if self.first.model is not None:
-            options["hmm"] = self.first.model
-        self._second = pocketsphinx.Decoder(**options)
+        self._second = pocketsphinx.Decoder(**_decoder_options(self.first.model, fast=True))
 
     def in_dictionary(self, word: str) -> bool:
         """Can the recogniser spell this word (is it in its pronouncing dictionary)?"""
@@ -418,15 +412,7 @@ class TwoPassRecognizer:
         decoder.end_utt()
         hyp = decoder.hyp()
         text = hyp.hypstr.strip() if hyp is not None else ""
-        frame_rate = int(decoder.config["frate"])
-        words = []
-        for seg in decoder.seg() or ():
-            word = seg.word.split("(")[0]  # "stapler(2)": an alternative pronunciation
-            if not word or word.startswith(("<", "[")):
-                continue  # silence, fillers and the grammar's null transitions
-            start, end = seg.start_frame / frame_rate, (seg.end_frame + 1) / frame_rate
-            words.append(Word(word, start, end, GRAMMAR_PASS_CONFIDENCE))
-        return Transcript(text, tuple(words), self.name)
+        return Transcript(text, _segment_words(decoder, GRAMMAR_PASS_CONFIDENCE), self.name)
 
     def close(self) -> None:
         self.first.close()
