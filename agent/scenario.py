@@ -438,10 +438,7 @@ class _Listener:
         results = []
         for event in events:
             if event.final:
-                u = event.utterance
-                words = tuple(replace(w, start=w.start + shift, end=w.end + shift) for w in u.words)
-                heard = replace(u, start=u.start + shift, end=u.end + shift, words=words)
-                results.append(self.agent.hear(heard))
+                results.append(self.agent.hear(event.utterance.shifted(shift)))
         if not results:
             results.append(TurnResult("utterance", start, errors=(f"{path}: no speech heard",)))
         return results
@@ -458,7 +455,6 @@ def _see_frame(agent: Agent, path: str, now: float) -> TurnResult:
 
 
 def _with_seed(config: TeachbotConfig, seed: int) -> TeachbotConfig:
-    from dataclasses import replace
 
     return replace(config, dialogue=replace(config.dialogue, seed=seed))
 

@@ -37,7 +37,7 @@ import numpy as np
 
 from agent.config import TeachbotConfig, build_section
 from agent.core import Agent, TurnResult
-from perception.events import Interaction, Utterance, Word
+from perception.events import Interaction
 from perception.speech import SAMPLE_RATE
 
 __all__ = [
@@ -728,13 +728,6 @@ class SessionSummary:
         return out
 
 
-def _shift(utterance: Utterance, offset: float) -> Utterance:
-    words = tuple(Word(w.word, w.start + offset, w.end + offset, w.conf) for w in utterance.words)
-    return Utterance(
-        utterance.text, utterance.start + offset, utterance.end + offset, words, utterance.source
-    )
-
-
 class Session:
     """Drives one set-up Agent from an audio and a frame source (either may be None)."""
 
@@ -831,7 +824,7 @@ class Session:
         for event in events:
             if not event.final:
                 continue
-            utterance = _shift(event.utterance, self._audio_origin or 0.0)
+            utterance = event.utterance.shifted(self._audio_origin or 0.0)
             t0 = time.perf_counter()
             result = self.agent.hear(utterance)
             latency = event.latency_ms + (time.perf_counter() - t0) * 1e3

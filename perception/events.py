@@ -6,7 +6,7 @@ runner and the tests can build them without a camera, a microphone or a model.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import StrEnum
 
 import numpy as np
@@ -42,6 +42,12 @@ class Utterance:
     """Per-word times and confidences, when the recogniser gives them."""
     source: str = "text"
     """Which engine produced it (``text``, ``pocketsphinx``, ``vosk``)."""
+
+    def shifted(self, offset: float) -> Utterance:
+        """The same utterance with every time moved by ``offset`` (recogniser time, which
+        counts from the first sample it was fed, -> session time)."""
+        words = tuple(replace(w, start=w.start + offset, end=w.end + offset) for w in self.words)
+        return replace(self, start=self.start + offset, end=self.end + offset, words=words)
 
 
 class InteractionKind(StrEnum):
