@@ -296,7 +296,7 @@ class Agent:
     def see_frame(self, frame: np.ndarray, timestamp: float, source: str = "frame") -> TurnResult:
         """A whole camera frame: perception finds the interaction and the target, then as
         :meth:`see`. The body and hand models load on the first frame."""
-        from perception.perceiver import Perceiver
+        from perception.vision.perceiver import Perceiver
 
         if self._perceiver is None:
             pc = self.config.perception
@@ -403,7 +403,7 @@ class Agent:
 
     def describe_view(self, view: ObjectView) -> ObjectView:
         """The view with its descriptor (loading the image from ``view.source`` if needed)."""
-        from perception.images import crop_view, load_image
+        from perception.vision.images import crop_view, load_image
 
         if view.vector is not None:
             return view

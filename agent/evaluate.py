@@ -17,8 +17,8 @@ from typing import Any
 import numpy as np
 
 from memory.base import ObjectLearner
-from memory.dataset import ManifestDataset, ManifestEntry
-from memory.evaluation import DEFAULT_FRACTIONS, run_protocol
+from memory.evaluation.dataset import ManifestDataset, ManifestEntry
+from memory.evaluation.protocol import DEFAULT_FRACTIONS, run_protocol
 from memory.learners import LEARNERS, make_learner
 
 __all__ = [
@@ -119,7 +119,7 @@ def method_factories(settings: EvalSettings) -> dict[str, Callable[[], ObjectLea
 
 def _view(entry: ManifestEntry, patches: str) -> tuple[np.ndarray, np.ndarray | None, bool]:
     """(patch, its mask, whether the manual patch fell back to the whole frame)."""
-    from perception.images import ImageError, crop_view, load_image, load_mask
+    from perception.vision.images import ImageError, crop_view, load_image, load_mask
 
     image = load_image(entry.path)
     if patches == "full":
@@ -149,13 +149,13 @@ def dataset_features(
     """One descriptor per manifest entry (rows in manifest order), cached by image content,
     and how many manual patches fell back to the whole frame (an empty mask)."""
     from perception.descriptors import DescriptorCache, make_descriptor
-    from perception.images import load_image
+    from perception.vision.images import load_image
 
     if patches not in PATCHES:
         raise EvalError(f"unknown patches {patches!r}; choose one of {', '.join(PATCHES)}")
     patcher = None
     if patches == "auto":
-        from perception.autopatch import AutoPatcher
+        from perception.vision.autopatch import AutoPatcher
 
         cache_dir = cache_path.parent if cache_path is not None else None
         patcher = AutoPatcher(cache_dir / "auto_patches.sqlite" if cache_dir else None).setup()

@@ -30,12 +30,12 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 DATA = ROOT.parent / "shared" / "data"
 
-from perception.body import MediaPipeBody  # noqa: E402
 from perception.events import InteractionKind  # noqa: E402
-from perception.frames import read_frames  # noqa: E402
-from perception.interaction import classify_frame  # noqa: E402
-from perception.perceiver import Perceiver  # noqa: E402
-from perception.targets import extract_target  # noqa: E402
+from perception.vision.body import MediaPipeBody  # noqa: E402
+from perception.vision.frames import read_frames  # noqa: E402
+from perception.vision.interaction import classify_frame  # noqa: E402
+from perception.vision.perceiver import Perceiver  # noqa: E402
+from perception.vision.targets import extract_target  # noqa: E402
 from tests.conftest import block_colour  # noqa: E402
 
 

@@ -17,7 +17,7 @@ import numpy as np
 from agent.config import default_cache_dir
 from agent.evaluate import auto_distance, dataset_features
 from memory import make_learner
-from memory.dataset import load_manifest
+from memory.evaluation.dataset import load_manifest
 
 
 def main() -> int:

@@ -17,7 +17,7 @@ from typing import Any
 
 from agent.config import default_cache_dir
 from agent.evaluate import EvalSettings, dataset_features, evaluate
-from memory.dataset import load_manifest
+from memory.evaluation.dataset import load_manifest
 from memory.learners import LEARNERS
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -1,4 +1,4 @@
-"""Benchmark perception.candidates on real frames; prints a markdown table.
+"""Benchmark perception.vision.candidates on real frames; prints a markdown table.
 
     python benchmarks/perception_targets.py [--every N]
 
@@ -30,7 +30,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from perception.candidates import Candidate, box_iou, find_candidates, refine_region  # noqa: E402
+from perception.vision.candidates import Candidate, box_iou, find_candidates, refine_region  # noqa: E402
 
 DATA = ROOT.parent / "shared" / "data"
 

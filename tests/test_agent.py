@@ -238,7 +238,7 @@ def test_a_forget_heard_unsure_forgets_nothing(tmp_path: Path) -> None:
 
 
 def test_frame_candidates_are_described_only_when_a_turn_uses_them(tmp_path: Path) -> None:
-    from perception.images import load_image
+    from perception.vision.images import load_image
 
     image = load_image(str(VIEWS / "apple_1.png"))
     speak = InteractionKind.SPEAK

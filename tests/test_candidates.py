@@ -1,4 +1,4 @@
-"""perception.candidates: objects on a table are found, exclusions honoured, bad input refused."""
+"""perception.vision.candidates: objects on a table are found, exclusions honoured, bad input refused."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import cv2
 import numpy as np
 import pytest
 
-from perception.candidates import Candidate, box_iou, find_candidates, refine_region
+from perception.vision.candidates import Candidate, box_iou, find_candidates, refine_region
 from tests.conftest import shared_dataset
 
 Box = tuple[int, int, int, int]

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from agent.cli import main
-from agent.demo import (
+from agent.harness.demo import (
     SPOKEN_NAMES,
     DemoError,
     Voice,

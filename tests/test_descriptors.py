@@ -26,7 +26,7 @@ from perception.descriptors import (
     make_descriptor,
     validate_vector,
 )
-from perception.images import image_digest, load_image
+from perception.vision.images import image_digest, load_image
 
 DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
 PROJECT = Path(__file__).resolve().parents[1]

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from memory import make_learner
-from memory.dataset import DatasetError, load_manifest
-from memory.evaluation import run_protocol
+from memory.evaluation.dataset import DatasetError, load_manifest
+from memory.evaluation.protocol import run_protocol
 from tests.conftest import shared_dataset
 
 

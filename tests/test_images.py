@@ -1,4 +1,4 @@
-"""perception.images: every odd file becomes RGB uint8 or a clear ImageError; patches cut right."""
+"""perception.vision.images: every odd file becomes RGB uint8 or a clear ImageError; patches cut right."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ import cv2
 import numpy as np
 import pytest
 
-from perception.images import ImageError, crop_view, image_digest, load_image, load_mask
+from perception.vision.images import ImageError, crop_view, image_digest, load_image, load_mask
 
 
 def _write(path: Path, pixels: np.ndarray) -> Path:

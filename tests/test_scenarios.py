@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from agent.scenario import ScenarioError, load_scenario, run_scenario
+from agent.harness.scenario import ScenarioError, load_scenario, run_scenario
 
 SCENARIOS = sorted((Path(__file__).resolve().parents[1] / "scenarios").glob("*.yaml"))
 

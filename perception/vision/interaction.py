@@ -23,7 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from perception.body import (
+from perception.events import InteractionKind
+from perception.vision.body import (
     FINGERS,
     INDEX_MCP,
     INDEX_TIP,
@@ -33,7 +34,6 @@ from perception.body import (
     BodyObservation,
     HandObservation,
 )
-from perception.events import InteractionKind
 
 __all__ = [
     "FingerState",

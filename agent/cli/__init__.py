@@ -60,8 +60,8 @@ def _parse_fractions(text: str) -> tuple[float, ...]:
 
 def _cmd_eval(args: argparse.Namespace, config: TeachbotConfig) -> int:
     from agent.evaluate import EvalSettings, evaluate, format_table
-    from memory.dataset import load_manifest
-    from memory.evaluation import DEFAULT_FRACTIONS, plot_report
+    from memory.evaluation.dataset import load_manifest
+    from memory.evaluation.protocol import DEFAULT_FRACTIONS, plot_report
     from memory.learners import LEARNERS
 
     methods = (
@@ -133,7 +133,7 @@ def _describe_views(
     mask: str | None,
 ) -> np.ndarray:
     from perception.descriptors import DescriptorCache, make_descriptor
-    from perception.images import crop_view, load_image, load_mask
+    from perception.vision.images import crop_view, load_image, load_mask
 
     descriptor = make_descriptor(descriptor_name)
     patches, masks = [], []
@@ -301,7 +301,7 @@ def _cmd_parse(args: argparse.Namespace, config: TeachbotConfig) -> int:
 
 
 def _cmd_scenario(args: argparse.Namespace, config: TeachbotConfig) -> int:
-    from agent.scenario import load_scenario, run_scenario
+    from agent.harness.scenario import load_scenario, run_scenario
 
     files: list[Path] = []
     for name in args.files:
@@ -353,8 +353,8 @@ def _cmd_diagram(args: argparse.Namespace, config: TeachbotConfig) -> int:
 
 
 def _cmd_perceive(args: argparse.Namespace, config: TeachbotConfig) -> int:
-    from perception.frames import is_video, read_frames
-    from perception.perceiver import Perceiver, draw_overlay
+    from perception.vision.frames import is_video, read_frames
+    from perception.vision.perceiver import Perceiver, draw_overlay
 
     source = args.source
     video = is_video(source)
@@ -549,7 +549,7 @@ def _cmd_replay(args: argparse.Namespace, config: TeachbotConfig) -> int:
                 read_audio(args.audio)  # a bad file fails before anything starts
                 audio = ScriptedSource(wav_chunks(args.audio), name=args.audio)
             if args.video:
-                from perception.frames import read_frames
+                from perception.vision.frames import read_frames
 
                 next(iter(read_frames(args.video, max_frames=1)))  # likewise
                 frames = ScriptedSource(video_frames(args.video), name=args.video)
@@ -610,7 +610,7 @@ def _cmd_live(args: argparse.Namespace, config: TeachbotConfig) -> int:
 
 
 def _cmd_demo(args: argparse.Namespace, config: TeachbotConfig) -> int:
-    from agent.demo import DEFAULT_VOICE, dataset_objects, run_demo
+    from agent.harness.demo import DEFAULT_VOICE, dataset_objects, run_demo
 
     objects = dataset_objects(args.dataset) if args.dataset else None
 
@@ -776,9 +776,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    from agent.scenario import ScenarioError
+    from agent.harness.scenario import ScenarioError
     from memory.base import MemoryInputError
-    from memory.dataset import DatasetError
+    from memory.evaluation.dataset import DatasetError
 
     try:
         args = build_parser().parse_args(argv)

@@ -21,7 +21,7 @@ from typing import Any, Protocol, runtime_checkable
 import cv2
 import numpy as np
 
-from perception.images import check_rgb, image_digest
+from perception.vision.images import check_rgb, image_digest
 
 __all__ = [
     "DESCRIPTOR_NAMES",
@@ -100,7 +100,7 @@ def validate_vector(x: Any, dim: int | None = None) -> np.ndarray:
 
 
 def _check_rgb(image: np.ndarray) -> np.ndarray:
-    """The descriptors' one input format (see perception.images.check_rgb)."""
+    """The descriptors' one input format (see perception.vision.images.check_rgb)."""
     return check_rgb(image)
 
 

@@ -188,7 +188,7 @@ def bundled_objects() -> list[DemoObject]:
     shifted by a tenth of the photo and shrunk to 70%; the hard view is the photo's lower left
     quarter (measured: the robot is right on it, but for the temple and the gift box not sure
     enough to answer outright, so it asks)."""
-    from perception.images import ImageError, load_image
+    from perception.vision.images import ImageError, load_image
 
     objects = []
     for name, path in bundled_photos():
@@ -224,8 +224,8 @@ def dataset_objects(folder: str | Path, count: int = 4) -> list[DemoObject]:
     """``count`` objects of a manifest dataset, spread over its labels: each taught on its
     first view and asked about on a view from another group (else the middle one); the hard
     view is one from a third group, when there is one."""
-    from memory.dataset import load_manifest
-    from perception.images import ImageError, crop_view, load_image, load_mask
+    from memory.evaluation.dataset import load_manifest
+    from perception.vision.images import ImageError, crop_view, load_image, load_mask
 
     dataset = load_manifest(folder)
     labels = dataset.labels

@@ -445,7 +445,7 @@ class _Listener:
 
 
 def _see_frame(agent: Agent, path: str, now: float) -> TurnResult:
-    from perception.images import ImageError, load_image
+    from perception.vision.images import ImageError, load_image
 
     try:
         frame = load_image(path)

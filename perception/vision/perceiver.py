@@ -14,10 +14,10 @@ from typing import Any
 
 import numpy as np
 
-from perception.body import BodyObservation, BodyTracker, HandObservation, MediaPipeBody
 from perception.events import Interaction, InteractionKind, ObjectView
-from perception.interaction import FrameInteraction, InteractionSmoother, Ray, classify_frame
-from perception.targets import Target, extract_target, speak_targets
+from perception.vision.body import BodyObservation, BodyTracker, HandObservation, MediaPipeBody
+from perception.vision.interaction import FrameInteraction, InteractionSmoother, Ray, classify_frame
+from perception.vision.targets import Target, extract_target, speak_targets
 
 __all__ = ["Perceiver", "Perception", "draw_overlay"]
 

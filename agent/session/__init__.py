@@ -170,8 +170,8 @@ def wav_chunks(
 
 
 def video_frames(path: str | Path, start: float = 0.0) -> Iterator[tuple[float, np.ndarray]]:
-    """A video file's RGB frames on its own clock (``perception.frames.read_frames``)."""
-    from perception.frames import read_frames
+    """A video file's RGB frames on its own clock (``perception.vision.frames.read_frames``)."""
+    from perception.vision.frames import read_frames
 
     for frame in read_frames(path):
         yield start + frame.time, frame.image
@@ -179,7 +179,7 @@ def video_frames(path: str | Path, start: float = 0.0) -> Iterator[tuple[float, 
 
 def recorded_frames(folder: str | Path) -> Iterator[tuple[float, np.ndarray]]:
     """The frames of a recorded session: ``frames.csv`` (time,file) and its PNGs."""
-    from perception.images import ImageError, load_image
+    from perception.vision.images import ImageError, load_image
 
     folder = Path(folder)
     index = folder / FRAMES_FILE
