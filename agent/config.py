@@ -17,6 +17,7 @@ from typing import Any, TypeVar
 import yaml
 
 from memory.distances import DISTANCES
+from memory.errors import TeachbotError
 from memory.learners import LEARNERS
 
 __all__ = [
@@ -41,7 +42,7 @@ __all__ = [
 DESCRIPTOR_CHOICES = ("hcrgb", "hsv", "cnn", "fused")
 
 
-class ConfigError(ValueError):
+class ConfigError(TeachbotError, ValueError):
     """A configuration file that cannot be used; the message starts with ``file:line:``."""
 
 

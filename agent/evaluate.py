@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from memory.base import ObjectLearner
+from memory.errors import TeachbotError
 from memory.evaluation.dataset import ManifestDataset, ManifestEntry
 from memory.evaluation.protocol import DEFAULT_FRACTIONS, run_protocol
 from memory.learners import LEARNERS, make_learner
@@ -34,7 +35,7 @@ __all__ = [
 PATCHES = ("manual", "auto", "full")
 
 
-class EvalError(ValueError):
+class EvalError(TeachbotError, ValueError):
     """An evaluation that cannot run as asked."""
 
 

@@ -15,6 +15,7 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
+from memory.errors import TeachbotError
 from perception.events import Interaction, InteractionKind, ObjectView, Utterance, Word
 
 if TYPE_CHECKING:
@@ -26,7 +27,7 @@ __all__ = ["LOG_VERSION", "SessionLog", "SessionLogError", "read_events", "read_
 LOG_VERSION = 1
 
 
-class SessionLogError(ValueError):
+class SessionLogError(TeachbotError, ValueError):
     """A log line that cannot be read; the message names the file and line."""
 
 

@@ -18,12 +18,14 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
+from memory.errors import TeachbotError
+
 __all__ = ["TTS_ENGINES", "EspeakSpeaker", "SilentSpeaker", "Speaker", "VoiceError", "make_speaker"]
 
 TTS_ENGINES = ("espeak", "none")
 
 
-class VoiceError(RuntimeError):
+class VoiceError(TeachbotError, RuntimeError):
     """A speech engine that cannot start (the message says what to install or configure)."""
 
 

@@ -8,13 +8,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from memory.errors import TeachbotError
+
 __all__ = ["Replies", "Reply", "ReplyError"]
 
 
 _PLACEHOLDERS = {"label", "a_label", "guess", "a_guess", "labels", "count", "problem"}
 
 
-class ReplyError(ValueError):
+class ReplyError(TeachbotError, ValueError):
     """A reply file that cannot be used, or a reply key it lacks."""
 
 

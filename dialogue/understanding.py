@@ -18,6 +18,8 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
+from memory.errors import TeachbotError
+
 __all__ = [
     "MAX_UTTERANCE_CHARS",
     "GrammarError",
@@ -49,7 +51,7 @@ class Intent(StrEnum):
 NAMED_INTENTS = frozenset({Intent.TEACH, Intent.VERIFY, Intent.CORRECT, Intent.FORGET})
 
 
-class GrammarError(ValueError):
+class GrammarError(TeachbotError, ValueError):
     """A grammar file that cannot be used."""
 
 

@@ -18,6 +18,8 @@ from typing import Any, ClassVar, Protocol, runtime_checkable
 
 import numpy as np
 
+from memory.errors import TeachbotError
+
 __all__ = [
     "ARRAY_STATE",
     "FORMAT_VERSION",
@@ -45,7 +47,7 @@ FORMAT_VERSION = 1
 ARRAY_STATE = "state"
 
 
-class MemoryInputError(ValueError):
+class MemoryInputError(TeachbotError, ValueError):
     """Bad input to an object memory; the memory is unchanged when this is raised."""
 
 

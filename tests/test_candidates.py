@@ -1,4 +1,5 @@
-"""perception.vision.candidates: objects on a table are found, exclusions honoured, bad input refused."""
+"""perception.vision.candidates: objects on a table are found, exclusions honoured, bad input
+refused."""
 
 from __future__ import annotations
 

@@ -1,4 +1,5 @@
-"""perception.vision.images: every odd file becomes RGB uint8 or a clear ImageError; patches cut right."""
+"""perception.vision.images: every odd file becomes RGB uint8 or a clear ImageError; patches
+cut right."""
 
 from __future__ import annotations
 

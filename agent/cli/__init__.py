@@ -18,11 +18,12 @@ from typing import Any, NoReturn
 import numpy as np
 
 from agent.config import ConfigError, TeachbotConfig, default_cache_dir, load_config
+from memory.errors import TeachbotError
 
 __all__ = ["main"]
 
 
-class UsageError(ValueError):
+class UsageError(TeachbotError, ValueError):
     """Bad command-line input."""
 
 

@@ -31,6 +31,7 @@ import numpy as np
 from agent.config import TeachbotConfig
 from agent.core import Agent
 from agent.session import CHUNK_SECONDS, Session, SessionTurn
+from memory.errors import TeachbotError
 from perception.events import Interaction, InteractionKind, ObjectView
 from perception.speech import SAMPLE_RATE, read_audio, word_errors
 
@@ -54,7 +55,7 @@ _TAIL = 0.8  # s of silence after it: more than the trailing silence that ends a
 _PAUSE = 1.0  # s between lines
 
 
-class DemoError(RuntimeError):
+class DemoError(TeachbotError, RuntimeError):
     """The demo cannot run (a missing TTS engine, a bad voice or dataset)."""
 
 

@@ -32,6 +32,7 @@ import numpy as np
 
 from agent.config import ConfigError, TeachbotConfig, load_config, read_yaml
 from agent.core import Agent, TurnResult
+from memory.errors import TeachbotError
 from perception.events import Interaction, InteractionKind, ObjectView, Utterance
 
 __all__ = [
@@ -74,7 +75,7 @@ _EXPECT_KEYS = {
 _MISSING = object()
 
 
-class ScenarioError(ValueError):
+class ScenarioError(TeachbotError, ValueError):
     """A scenario file that cannot be run; the message starts with ``file:line:``."""
 
 

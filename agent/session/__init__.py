@@ -37,6 +37,7 @@ import numpy as np
 
 from agent.config import TeachbotConfig, build_section
 from agent.core import Agent, TurnResult
+from memory.errors import TeachbotError
 from perception.events import Interaction
 from perception.speech import SAMPLE_RATE
 
@@ -76,7 +77,7 @@ CHUNK_SECONDS = 0.1
 T = TypeVar("T")
 
 
-class SessionError(RuntimeError):
+class SessionError(TeachbotError, RuntimeError):
     """A session that cannot start: a missing device, a bad recording (the message says what
     to configure)."""
 

@@ -9,13 +9,15 @@ from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
+from memory.errors import TeachbotError
+
 __all__ = ["DatasetError", "ManifestDataset", "ManifestEntry", "load_manifest"]
 
 _REQUIRED = ("path", "label", "group")
 _BOX = ("box_x", "box_y", "box_w", "box_h")
 
 
-class DatasetError(ValueError):
+class DatasetError(TeachbotError, ValueError):
     """The dataset folder or its manifest cannot be used; says which file and line."""
 
 

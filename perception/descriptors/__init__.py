@@ -21,6 +21,7 @@ from typing import Any, Protocol, runtime_checkable
 import cv2
 import numpy as np
 
+from memory.errors import TeachbotError
 from perception.vision.images import check_rgb, image_digest
 
 __all__ = [
@@ -463,7 +464,7 @@ _CACHE_FORMAT = "teachbot-descriptor-cache"
 _CACHE_VERSION = "1"
 
 
-class DescriptorCacheError(RuntimeError):
+class DescriptorCacheError(TeachbotError, RuntimeError):
     """The cache file cannot be used (corrupt, foreign, unwritable); the message names it."""
 
 

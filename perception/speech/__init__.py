@@ -26,6 +26,7 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
+from memory.errors import TeachbotError
 from perception.events import Utterance, Word
 
 __all__ = [
@@ -58,7 +59,7 @@ FIRST_UTTERANCE_SECONDS = 15.0
 MAX_FILE_SECONDS = 600.0
 
 
-class AudioError(ValueError):
+class AudioError(TeachbotError, ValueError):
     """Audio that cannot be used, or an engine that cannot start; the message says why."""
 
 

@@ -16,6 +16,8 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
+from memory.errors import TeachbotError
+
 __all__ = [
     "BodyObservation",
     "BodyTracker",
@@ -39,7 +41,7 @@ POSE_ELBOW = {"left": 13, "right": 14}
 POSE_WRIST = {"left": 15, "right": 16}
 
 
-class PerceptionError(ValueError):
+class PerceptionError(TeachbotError, ValueError):
     """A frame or a video that cannot be used (the message says why)."""
 
 

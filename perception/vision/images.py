@@ -16,6 +16,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from memory.errors import TeachbotError
+
 __all__ = [
     "DEFAULT_MAX_PIXELS",
     "ImageError",
@@ -34,7 +36,7 @@ _PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 _JPEG_SOF = frozenset(range(0xC0, 0xD0)) - {0xC4, 0xC8, 0xCC}
 
 
-class ImageError(ValueError):
+class ImageError(TeachbotError, ValueError):
     """An image or mask that cannot be used; the message names the file and the problem."""
 
 
