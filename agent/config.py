@@ -31,7 +31,6 @@ __all__ = [
     "SpeechConfig",
     "TeachbotConfig",
     "build_section",
-    "default_cache_dir",
     "load_config",
     "read_yaml",
 ]
@@ -44,14 +43,6 @@ DESCRIPTOR_CHOICES = ("hcrgb", "hsv", "cnn", "fused")
 
 class ConfigError(TeachbotError, ValueError):
     """A configuration file that cannot be used; the message starts with ``file:line:``."""
-
-
-def default_cache_dir() -> Path:
-    """``$TEACHBOT_CACHE_DIR``, else ``$XDG_CACHE_HOME/teachbot`` (``~/.cache/teachbot``)."""
-    if os.environ.get("TEACHBOT_CACHE_DIR"):
-        return Path(os.environ["TEACHBOT_CACHE_DIR"])
-    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(base) / "teachbot"
 
 
 @dataclass(frozen=True)

@@ -16,12 +16,16 @@ from typing import Any
 
 import numpy as np
 
-from agent.config import TeachbotConfig, default_cache_dir
+from agent.config import TeachbotConfig
+from agent.paths import memory_path as resolve_memory_path
 from agent.session_log import SessionLog
+from agent.views import ViewDescriber
 from dialogue.conversation import Conversation, Decision, DialogueSettings, MemoryChange
 from dialogue.fusion import Fusion, GestureWindow, Mode, fuse
 from dialogue.replies import Replies, Reply
 from dialogue.understanding import Intent, Parse, UtteranceParser
+from memory.distances import auto_distance
+from memory.learners import learner_params
 from perception.events import Interaction, InteractionKind, ObjectView, Utterance
 
 __all__ = ["Agent", "AgentError", "TurnResult", "open_memory"]
@@ -88,7 +92,6 @@ def open_memory(
 
     ``check_descriptor`` refuses an existing memory made with another descriptor than the
     config's (the agent needs that; ``teachbot memory list`` does not)."""
-    from agent.evaluate import auto_distance
     from memory.store import MemoryStore
 
     if not write:
@@ -101,15 +104,14 @@ def open_memory(
         )
     m = config.memory
     descriptor = config.descriptor.name
-    params: dict[str, Any] = {
-        "distance": auto_distance(descriptor) if m.distance == "auto" else m.distance,
-    }
-    if m.learner not in ("offline-svm", "slda"):
-        params["unknown_threshold"] = m.unknown_threshold
-    if m.learner.startswith("incremental"):
-        params.update(cap=m.cap, n=m.n, k=m.k)
-    elif m.learner == "offline-knn":
-        params.update(k=m.k)
+    params = learner_params(
+        m.learner,
+        distance=auto_distance(descriptor) if m.distance == "auto" else m.distance,
+        unknown_threshold=m.unknown_threshold,
+        cap=m.cap,
+        n=m.n,
+        k=m.k,
+    )
     return MemoryStore.open(
         path, learner=m.learner, params=params, descriptor=descriptor, synchronous=m.synchronous
     )
@@ -130,11 +132,9 @@ class Agent:
         memory at ``memory_path`` (default: the config's) is opened by :meth:`setup`."""
         self.config = config or TeachbotConfig()
         d = self.config.dialogue
-        self.memory_path = (
-            Path(memory_path).expanduser()
-            if memory_path is not None
-            else Path(self.config.memory.path).expanduser()
-            if self.config.memory.path
+        self.memory_path: Path | None = (
+            resolve_memory_path(memory_path, self.config)
+            if memory is None or memory_path is not None
             else None
         )
         log = log_path if log_path is not None else self.config.session.log
@@ -147,8 +147,7 @@ class Agent:
         self.replies = Replies(d.language, d.replies, d.seed)
         self.memory: Any = memory
         self._owns_memory = memory is None
-        self._descriptor: Any = None
-        self._cache: Any = None
+        self.describer = ViewDescriber.from_config(self.config)
         self._conversation: Conversation | None = None
         self._interactions: list[Interaction] = []
         self._log: SessionLog | None = None
@@ -159,20 +158,11 @@ class Agent:
 
     def setup(self) -> Agent:
         """Load the grammar and replies, open the memory, the descriptor and the log."""
-        from perception.descriptors import DescriptorCache, make_descriptor
-
         self.parser.setup()
         self.replies.setup()
-        if self.memory is None:
-            from memory.store import default_memory_path
-
-            path = self.memory_path or default_memory_path()
-            self.memory = open_memory(path, self.config)
-            self.memory_path = path
-        self._descriptor = make_descriptor(self.config.descriptor.name)
-        self._descriptor.setup()
-        if self.config.descriptor.cache:
-            self._cache = DescriptorCache(default_cache_dir() / "descriptors.sqlite")
+        if self.memory is None and self.memory_path is not None:
+            self.memory = open_memory(self.memory_path, self.config)
+        self.describer.setup()
         self._conversation = Conversation(self.memory, self.replies, self.parser, self.settings)
         if self.log_path is not None:
             self._log = SessionLog(self.log_path)
@@ -187,9 +177,7 @@ class Agent:
         if self._log is not None:
             self._log.close()
             self._log = None
-        if self._cache is not None:
-            self._cache.close()
-            self._cache = None
+        self.describer.close()
         if self._owns_memory and self.memory is not None and hasattr(self.memory, "close"):
             self.memory.close()
             self.memory = None
@@ -403,20 +391,7 @@ class Agent:
 
     def describe_view(self, view: ObjectView) -> ObjectView:
         """The view with its descriptor (loading the image from ``view.source`` if needed)."""
-        from perception.vision.images import crop_view, load_image
-
-        if view.vector is not None:
-            return view
-        image, mask = view.image, view.mask
-        if image is None:
-            image = load_image(view.source.split("@", 1)[0])
-            if view.box is not None:
-                image, mask = crop_view(image, view.box, mask)
-        if self._cache is not None:
-            vector = self._cache.describe(self._descriptor, image, mask)
-        else:
-            vector = self._descriptor.describe(image, mask)
-        return ObjectView(view.source, None, None, np.asarray(vector), view.box)
+        return self.describer.describe_view(view)
 
     def _write(self, event: Utterance | Interaction | None, result: TurnResult) -> None:
         if self._log is not None:

@@ -14,9 +14,10 @@ import argparse
 
 import numpy as np
 
-from agent.config import default_cache_dir
-from agent.evaluate import auto_distance, dataset_features
+from agent.paths import descriptor_cache_path
+from agent.views import ViewDescriber
 from memory import make_learner
+from memory.distances import auto_distance
 from memory.evaluation.dataset import load_manifest
 
 
@@ -28,9 +29,8 @@ def main() -> int:
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
     data = load_manifest(args.dataset)
-    features, _ = dataset_features(
-        data, args.descriptor, "manual", default_cache_dir() / "descriptors.sqlite"
-    )
+    with ViewDescriber(args.descriptor, descriptor_cache_path()) as describer:
+        features, _ = describer.describe_dataset(data, "manual")
     labels = np.array([e.label for e in data.entries])
     groups = np.array([e.group for e in data.entries])
     rng = np.random.default_rng(args.seed)

@@ -15,9 +15,10 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from agent.config import default_cache_dir
-from agent.evaluate import EvalSettings, dataset_features, evaluate
+from agent.paths import descriptor_cache_path
+from agent.views import ViewDescriber
 from memory.evaluation.dataset import load_manifest
+from memory.evaluation.report import EvalSettings, evaluate
 from memory.learners import LEARNERS
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -28,12 +29,10 @@ METHOD_ORDER = tuple(LEARNERS)
 
 def run(dataset: str, descriptor: str, patches: str, jobs: int, **kwargs: Any) -> dict[str, Any]:
     data = load_manifest(DATA / dataset)
-    cache = default_cache_dir() / "descriptors.sqlite"
     settings = EvalSettings(descriptor=descriptor, patches=patches, jobs=jobs, **kwargs)
-    features, fallbacks = dataset_features(data, descriptor, patches, cache)
-    report = evaluate(data, settings, features=features)
-    report["patch_fallbacks"] = fallbacks
-    return report
+    with ViewDescriber(descriptor, descriptor_cache_path()) as describer:
+        features, fallbacks = describer.describe_dataset(data, patches)
+    return evaluate(data, settings, features, fallbacks)
 
 
 def main_table(reports: list[dict[str, Any]]) -> str:

@@ -10,9 +10,9 @@ from memory.base import (
     ObjectLearner,
     ObjectMemory,
     Recognition,
-    load_learner,
 )
-from memory.distances import DISTANCES
+from memory.distances import DISTANCES, auto_distance
+from memory.errors import TeachbotError
 from memory.learners import (
     CRITERIA,
     LEARNERS,
@@ -21,6 +21,8 @@ from memory.learners import (
     OfflineKNN,
     OfflineSVM,
     StreamingLDA,
+    learner_params,
+    load_learner,
     make_learner,
 )
 from memory.store import MemoryEvent, MemoryStore, MemoryStoreError, default_memory_path
@@ -43,7 +45,10 @@ __all__ = [
     "OfflineSVM",
     "Recognition",
     "StreamingLDA",
+    "TeachbotError",
+    "auto_distance",
     "default_memory_path",
+    "learner_params",
     "load_learner",
     "make_learner",
 ]

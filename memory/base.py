@@ -32,7 +32,6 @@ __all__ = [
     "State",
     "check_label",
     "check_vector",
-    "load_learner",
     "pack_state",
     "read_portable",
     "unpack_state",
@@ -375,15 +374,3 @@ def read_portable(path: str | os.PathLike[str]) -> tuple[dict[str, Any], State, 
     ):
         raise MemoryInputError(f"{path}: memory export with a damaged header")
     return meta, global_state, states
-
-
-def load_learner(path: str | os.PathLike[str]) -> ObjectLearner:
-    """Rebuild a learner saved with ``ObjectLearner.save``."""
-    from memory.learners import make_learner  # the registry lives beside the learners
-
-    meta, global_state, states = read_portable(path)
-    learner = make_learner(meta["learner"], **meta["params"])
-    learner.set_global_state(global_state)
-    for label, state in zip(meta["labels"], states, strict=True):
-        learner.set_label_state(label, state)
-    return learner

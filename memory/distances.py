@@ -12,11 +12,25 @@ from collections.abc import Sequence
 
 import numpy as np
 
-__all__ = ["DISTANCES", "VectorTable", "check_distance", "embed", "pair_distances", "to_distance"]
+__all__ = [
+    "DISTANCES",
+    "VectorTable",
+    "auto_distance",
+    "check_distance",
+    "embed",
+    "pair_distances",
+    "to_distance",
+]
 
 DISTANCES = ("euclidean", "cosine", "hellinger", "chi2")
 
 _EPS = 1e-12
+
+
+def auto_distance(descriptor: str) -> str:
+    """The distance that suits a descriptor (``distance: auto``): Hellinger for colour
+    histograms, cosine for CNN features, euclidean for the fused vector."""
+    return {"hcrgb": "hellinger", "hsv": "hellinger", "cnn": "cosine"}.get(descriptor, "euclidean")
 
 
 def check_distance(name: str) -> str:

@@ -22,7 +22,6 @@ from perception.descriptors import (
     FusedDescriptor,
     HCRGBDescriptor,
     HSVDescriptor,
-    default_cache_path,
     make_descriptor,
     validate_vector,
 )
@@ -479,6 +478,8 @@ def test_cache_uses_wal(tmp_path: Path) -> None:
 
 
 def test_default_cache_path(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    from agent.paths import descriptor_cache_path as default_cache_path
+
     monkeypatch.setenv("TEACHBOT_CACHE_DIR", str(tmp_path / "tb"))
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
     assert default_cache_path() == tmp_path / "tb" / "descriptors.sqlite"

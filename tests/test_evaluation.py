@@ -101,13 +101,15 @@ def test_manifest_errors(tmp_path) -> None:
 @pytest.mark.shared_data
 def test_coil100_hcrgb_shape_of_the_paper(tmp_path, monkeypatch) -> None:
     """Real data: COIL-100, leave-one-viewpoint-sector-out, colour histograms."""
-    from agent.evaluate import EvalSettings, evaluate
+    from agent.cli.evaluation import evaluate_dataset
+    from agent.views import ViewDescriber
+    from memory.evaluation.report import EvalSettings
 
     dataset = load_manifest(shared_dataset("coil100"))
     settings = EvalSettings(
         descriptor="hcrgb", methods=("incremental", "offline-knn", "ncm"), fractions=(0.5, 1.0)
     )
-    report = evaluate(dataset, settings, cache_path=tmp_path / "cache.sqlite")
+    report = evaluate_dataset(dataset, settings, ViewDescriber("hcrgb", tmp_path / "cache.sqlite"))
     methods = report["methods"]
     assert report["folds"] == 9 and report["n_labels"] == 99
     assert methods["incremental"]["max_vectors_per_class"] == 20

@@ -48,7 +48,8 @@ def test_the_docstring_example_runs(tmp_path: Path) -> None:
 def test_import_is_light() -> None:
     code = (
         "import sys, teachbot\n"
-        "heavy = [m for m in ('torch', 'cv2', 'mediapipe', 'pocketsphinx', 'vosk') if m in sys.modules]\n"
+        "engines = ('torch', 'cv2', 'mediapipe', 'pocketsphinx', 'vosk')\n"
+        "heavy = [m for m in engines if m in sys.modules]\n"
         "print(','.join(heavy))\n"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)

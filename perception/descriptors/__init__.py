@@ -33,7 +33,6 @@ __all__ = [
     "FusedDescriptor",
     "HCRGBDescriptor",
     "HSVDescriptor",
-    "default_cache_path",
     "make_descriptor",
     "validate_vector",
 ]
@@ -466,16 +465,6 @@ _CACHE_VERSION = "1"
 
 class DescriptorCacheError(TeachbotError, RuntimeError):
     """The cache file cannot be used (corrupt, foreign, unwritable); the message names it."""
-
-
-def default_cache_path() -> Path:
-    """Where descriptors are cached unless told otherwise (XDG base-directory rules)."""
-    explicit = os.environ.get("TEACHBOT_CACHE_DIR")
-    if explicit:
-        return Path(explicit).expanduser() / "descriptors.sqlite"
-    xdg = os.environ.get("XDG_CACHE_HOME")
-    base = Path(xdg) if xdg and Path(xdg).is_absolute() else Path.home() / ".cache"
-    return base / "teachbot" / "descriptors.sqlite"
 
 
 class DescriptorCache:

@@ -1,0 +1,51 @@
+"""Where teachbot keeps its files: the one place that resolves the memory and cache paths.
+
+XDG base-directory rules: ``$XDG_DATA_HOME`` (default ``~/.local/share``) holds the memory,
+``$XDG_CACHE_HOME`` (default ``~/.cache``) the descriptor and patch caches; a relative XDG
+value is ignored, as the specification says. ``$TEACHBOT_CACHE_DIR`` overrides the cache folder.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from agent.config import ConfigError, TeachbotConfig
+
+__all__ = ["cache_dir", "data_dir", "descriptor_cache_path", "memory_path"]
+
+
+def _xdg(variable: str, default: Path) -> Path:
+    value = os.environ.get(variable)
+    return Path(value) if value and Path(value).is_absolute() else default
+
+
+def data_dir() -> Path:
+    """``$XDG_DATA_HOME/teachbot``."""
+    return _xdg("XDG_DATA_HOME", Path.home() / ".local" / "share") / "teachbot"
+
+
+def cache_dir() -> Path:
+    """``$TEACHBOT_CACHE_DIR``, else ``$XDG_CACHE_HOME/teachbot``."""
+    explicit = os.environ.get("TEACHBOT_CACHE_DIR")
+    if explicit:
+        return Path(explicit).expanduser()
+    return _xdg("XDG_CACHE_HOME", Path.home() / ".cache") / "teachbot"
+
+
+def descriptor_cache_path() -> Path:
+    """The descriptor cache (vectors keyed by image content)."""
+    return cache_dir() / "descriptors.sqlite"
+
+
+def memory_path(explicit: str | os.PathLike[str] | None, config: TeachbotConfig) -> Path:
+    """The memory to use: ``explicit`` (``--memory``), else the config's ``memory.path``, else
+    ``memory.sqlite`` in the data folder. An empty path is refused, never taken as "here"."""
+    for value, where in ((explicit, "--memory"), (config.memory.path, "memory.path")):
+        if value is None:
+            continue
+        text = os.fspath(value)
+        if not text.strip():
+            raise ConfigError(f"{where}: an empty path names no memory")
+        return Path(text).expanduser()
+    return data_dir() / "memory.sqlite"
