@@ -7,6 +7,7 @@ rather than ignored. Missing keys take the defaults below.
 from __future__ import annotations
 
 import dataclasses
+import math
 import os
 import types
 import typing
@@ -176,8 +177,50 @@ class TeachbotConfig:
 T = TypeVar("T")
 
 
+#: The most nodes a YAML file may expand to once its aliases are followed: a config or a
+#: scenario has hundreds; an alias bomb ("billion laughs") has billions.
+MAX_YAML_NODES = 100_000
+
+
 class _LineLoader(yaml.SafeLoader):
-    """A safe loader whose mappings remember the line of each key."""
+    """A safe loader whose mappings remember the line of each key, and that refuses a file
+    whose aliases expand past :data:`MAX_YAML_NODES` before building anything."""
+
+    def get_single_data(self) -> Any:
+        node = self.get_single_node()
+        if node is None:
+            return None
+        size = _expanded_size(node)
+        if size > MAX_YAML_NODES:
+            raise ConfigError(
+                f"{node.start_mark.line + 1}: its aliases expand to more than "
+                f"{MAX_YAML_NODES:,} values (an alias bomb?)"
+            )
+        return self.construct_document(node)
+
+
+def _expanded_size(root: yaml.Node) -> int:
+    """How many nodes the document has with every alias expanded: linear in the distinct
+    nodes (each subtree's size is counted once), however large the expansion."""
+    sizes: dict[int, int] = {}
+    stack: list[tuple[yaml.Node, bool]] = [(root, False)]
+    while stack:
+        node, children_done = stack.pop()
+        if id(node) in sizes:
+            continue
+        if isinstance(node, yaml.MappingNode):
+            children = [n for pair in node.value for n in pair]
+        elif isinstance(node, yaml.SequenceNode):
+            children = list(node.value)
+        else:
+            sizes[id(node)] = 1
+            continue
+        if children_done:
+            sizes[id(node)] = 1 + sum(sizes.get(id(c), 0) for c in children)
+            continue
+        stack.append((node, True))
+        stack.extend((c, False) for c in children if id(c) not in sizes)
+    return sizes[id(root)]
 
 
 class _Mapping(dict[str, Any]):
@@ -230,6 +273,8 @@ def _check_type(value: Any, annotation: Any, where: str) -> Any:
     if annotation is float:
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise ConfigError(f"{where}: expected a number, got {value!r}")
+        if not math.isfinite(value):
+            raise ConfigError(f"{where}: expected a finite number, got {value!r}")
         return float(value)
     if annotation is str:
         if not isinstance(value, str):

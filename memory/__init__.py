@@ -52,3 +52,7 @@ __all__ = [
     "load_learner",
     "make_learner",
 ]
+
+import logging as _logging
+
+_logging.getLogger(__name__).addHandler(_logging.NullHandler())

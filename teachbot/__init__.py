@@ -49,3 +49,7 @@ __all__ = [
     "load_config",
     "open_memory",
 ]
+
+import logging as _logging
+
+_logging.getLogger(__name__).addHandler(_logging.NullHandler())

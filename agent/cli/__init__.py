@@ -19,7 +19,7 @@ from agent.cli.common import Parser
 from agent.config import load_config
 from memory.errors import TeachbotError
 
-__all__ = ["build_parser", "main"]
+__all__ = ["build_parser", "main", "run"]
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -61,6 +61,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         return _fail(f"memory database: {exc}")
 
 
+def run() -> None:
+    """The ``teachbot`` executable: :func:`main`, with the engines' native chatter filtered
+    unless ``--verbose``."""
+    argv = sys.argv[1:]
+    if not {"-v", "--verbose"} & set(argv):
+        from agent.cli.quiet import filter_native_stderr
+
+        filter_native_stderr()
+    sys.exit(main(argv))
+
+
 def _version() -> str:
     from importlib.metadata import PackageNotFoundError, version
 
@@ -70,17 +81,25 @@ def _version() -> str:
         return "unknown"
 
 
+#: The loggers of teachbot's own rooms (``teachbot.native``: the engines' native lines).
+_OWN_LOGGERS = ("agent", "dialogue", "memory", "perception", "teachbot")
+
+
 def _configure_logging(verbose: bool) -> None:
-    """Warnings from teachbot as ``teachbot: note: ...`` lines; with ``--verbose`` everything,
-    the engines' own chatter included (otherwise :mod:`perception.quiet` keeps it off)."""
+    """teachbot's warnings as ``teachbot: note: ...`` lines; with ``--verbose`` its debug log
+    too, and the engines' native lines that :mod:`agent.cli.quiet` otherwise keeps off."""
     handler = logging.StreamHandler(sys.stderr)
-    if verbose:
-        handler.setFormatter(logging.Formatter("%(asctime)s %(name)s %(levelname)s %(message)s"))
-        logging.basicConfig(level=logging.DEBUG, handlers=[handler], force=True)
-        os.environ["TEACHBOT_VERBOSE"] = "1"
-    else:
-        handler.setFormatter(logging.Formatter("teachbot: note: %(message)s"))
-        logging.basicConfig(level=logging.WARNING, handlers=[handler], force=True)
+    handler.setFormatter(
+        logging.Formatter("%(asctime)s %(name)s %(levelname)s: %(message)s")
+        if verbose
+        else logging.Formatter("teachbot: note: %(message)s")
+    )
+    for name in _OWN_LOGGERS:
+        own = logging.getLogger(name)
+        own.handlers = [h for h in own.handlers if isinstance(h, logging.NullHandler)]
+        own.addHandler(handler)
+        own.setLevel(logging.DEBUG if verbose else logging.WARNING)
+        own.propagate = False
 
 
 def _closed_pipe() -> int:

@@ -1,0 +1,148 @@
+"""The CLI's reliability pass: hostile files are refused fast, bugs keep their traceback, the
+engines' native chatter stays off the terminal, a closed pipe ends quietly."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from agent.cli import main
+from tests.conftest import SHARED_DATA
+
+ROOT = Path(__file__).resolve().parents[1]
+
+BOMB = "\n".join(
+    [
+        'a: &a ["x", "x", "x", "x", "x", "x", "x", "x", "x"]',
+        *(
+            f"{name}: &{name} [{', '.join([f'*{prev}'] * 9)}]"
+            for prev, name in zip("abcdefgh", "bcdefghi", strict=True)
+        ),
+    ]
+)
+
+
+def teachbot(*argv: str, stdin: str | None = None) -> subprocess.CompletedProcess[str]:
+    """The console command as a person runs it (``python -m agent`` = the ``teachbot`` script)."""
+    return subprocess.run(
+        [sys.executable, "-m", "agent", *argv],
+        input=stdin,
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        check=False,
+        timeout=120,
+    )
+
+
+def one_line_error(capsys: pytest.CaptureFixture[str], argv: list[str]) -> str:
+    code = main(argv)
+    err = capsys.readouterr().err
+    assert code == 2, err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err, err
+    assert err.startswith("teachbot: error: ") and "error: teachbot:" not in err, err
+    return err
+
+
+def test_alias_bomb_config_is_refused_in_well_under_a_second(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    bomb = tmp_path / "bomb.yaml"
+    bomb.write_text(BOMB + "\n", encoding="utf-8")
+    started = time.perf_counter()
+    err = one_line_error(capsys, ["--config", str(bomb), "parse", "hello"])
+    assert time.perf_counter() - started < 1.0
+    assert str(bomb) in err and "alias" in err
+
+
+def test_alias_bomb_scenario_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    bomb = tmp_path / "bomb.yaml"
+    bomb.write_text("name: bomb\n" + BOMB + "\nturns:\n  - say: hi\n", encoding="utf-8")
+    err = one_line_error(capsys, ["scenario", str(bomb)])
+    assert str(bomb) in err and "alias" in err
+
+
+def test_small_aliases_still_work(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    config = tmp_path / "c.yaml"
+    config.write_text("dialogue: &d\n  sure_at: 0.7\n", encoding="utf-8")
+    assert main(["--config", str(config), "parse", "what is this"]) == 0
+    assert '"intent": "query"' in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("value", [".nan", ".inf", "-.inf", ".NaN"])
+def test_non_finite_config_values_are_refused(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], value: str
+) -> None:
+    config = tmp_path / "c.yaml"
+    config.write_text(f"memory:\n  unknown_threshold: {value}\n", encoding="utf-8")
+    err = one_line_error(capsys, ["--config", str(config), "parse", "hi"])
+    assert "memory.unknown_threshold" in err and "finite" in err
+
+
+def test_empty_memory_path_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    err = one_line_error(capsys, ["memory", "--memory", "", "list"])
+    assert "--memory" in err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_bug_keeps_its_traceback(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Only input errors are exit 2; a programming error is not disguised as one."""
+    from agent.cli import dialogue
+
+    def broken(*args: object) -> int:
+        raise ZeroDivisionError("a bug")
+
+    monkeypatch.setattr(dialogue, "_cmd_parse", broken)
+    with pytest.raises(ZeroDivisionError):
+        main(["parse", "hello"])
+
+
+def test_version_and_doubled_prefix(capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit) as stop:
+        main(["--version"])
+    assert stop.value.code == 0
+    assert capsys.readouterr().out.startswith("teachbot ")
+    one_line_error(capsys, ["no-such-command"])
+
+
+def test_closed_pipe_ends_quietly() -> None:
+    lines = "this is a mug\n" * 20000
+    reader = subprocess.Popen(["head", "-1"], stdin=subprocess.PIPE, stdout=subprocess.PIPE)
+    writer = subprocess.run(
+        [sys.executable, "-m", "agent", "parse", "-"],
+        input=lines.encode(),
+        stdout=reader.stdin,
+        stderr=subprocess.PIPE,
+        cwd=ROOT,
+        check=False,
+        timeout=120,
+    )
+    assert reader.stdin is not None and reader.stdout is not None
+    reader.stdin.close()
+    first = reader.stdout.read().decode()
+    reader.wait(timeout=30)
+    assert '"label": "mug"' in first
+    assert writer.returncode == 0 and writer.stderr == b"", writer.stderr.decode()
+
+
+@pytest.mark.shared_data
+def test_engine_chatter_stays_off_the_terminal() -> None:
+    frame = SHARED_DATA / "pointing_nico" / "frames" / "frame5.jpg"
+    if not frame.is_file():
+        pytest.skip(f"needs {frame} (../shared/data is absent here)")
+    quiet = teachbot("perceive", str(frame))
+    assert quiet.returncode == 0 and '"interaction"' in quiet.stdout
+    assert quiet.stderr == "", quiet.stderr
+    loud = teachbot("--verbose", "perceive", str(frame))
+    assert loud.returncode == 0
+    assert "TensorFlow Lite" in loud.stderr or "W0000" in loud.stderr
+
+
+def test_errors_still_reach_the_terminal_through_the_filter(tmp_path: Path) -> None:
+    result = teachbot("perceive", str(tmp_path / "missing.png"))
+    assert result.returncode == 2
+    assert result.stderr.count("\n") == 1 and str(tmp_path / "missing.png") in result.stderr
