@@ -17,9 +17,11 @@ from typing import Any, TypeVar
 
 import yaml
 
+from agent.voice import TTS_ENGINES
 from memory.distances import DISTANCES
 from memory.errors import TeachbotError
 from memory.learners import LEARNERS
+from perception.descriptors import DESCRIPTOR_NAMES
 
 __all__ = [
     "DESCRIPTOR_CHOICES",
@@ -39,7 +41,7 @@ __all__ = [
 
 #: The descriptor engines (perception.descriptors.DESCRIPTOR_NAMES, kept here so that
 #: reading a config does not import OpenCV; a test checks that the two agree).
-DESCRIPTOR_CHOICES = ("hcrgb", "hsv", "cnn", "fused")
+DESCRIPTOR_CHOICES = DESCRIPTOR_NAMES
 
 
 class ConfigError(TeachbotError, ValueError):
@@ -137,7 +139,7 @@ class SpeechConfig:
     """pocketsphinx only: when the open model's text is not a command, decode the utterance
     again with the dialogue's own grammar (known names + the first pass's words); always: on
     every utterance (as accurate, ~0.7 s slower each; kept for comparison); none: off."""
-    tts: str = field(default="none", metadata={"choices": ("espeak", "none")})
+    tts: str = field(default="none", metadata={"choices": TTS_ENGINES})
     """Spoken replies: espeak (Debian's espeak-ng, never blocking) | none (printed only)."""
     voice: str = "en-us"
     """The espeak-ng voice of the replies (``espeak-ng --voices`` lists them)."""

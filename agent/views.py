@@ -21,7 +21,8 @@ from perception.events import ObjectView
 
 if TYPE_CHECKING:
     from memory.evaluation.dataset import ManifestDataset, ManifestEntry
-    from perception.descriptors import Descriptor, DescriptorCache
+    from perception.descriptors import Descriptor
+    from perception.descriptors.cache import DescriptorCache
 
 __all__ = ["PATCHES", "PatchError", "ViewDescriber"]
 
@@ -54,7 +55,8 @@ class ViewDescriber:
         return cls(config.descriptor.name, descriptor_cache_path() if use_cache else None)
 
     def setup(self) -> ViewDescriber:
-        from perception.descriptors import DescriptorCache, make_descriptor
+        from perception.descriptors import make_descriptor
+        from perception.descriptors.cache import DescriptorCache
 
         if self._descriptor is None:
             self._descriptor = make_descriptor(self.descriptor_name)

@@ -13,18 +13,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from perception.descriptors import (
-    DESCRIPTOR_NAMES,
-    CNNDescriptor,
-    Descriptor,
-    DescriptorCache,
-    DescriptorCacheError,
-    FusedDescriptor,
-    HCRGBDescriptor,
-    HSVDescriptor,
-    make_descriptor,
-    validate_vector,
-)
+from perception.descriptors import DESCRIPTOR_NAMES, Descriptor, make_descriptor, validate_vector
+from perception.descriptors.cache import DescriptorCache, DescriptorCacheError
+from perception.descriptors.cnn import CNNDescriptor
+from perception.descriptors.fused import FusedDescriptor
+from perception.descriptors.histograms import HCRGBDescriptor, HSVDescriptor
 from perception.vision.images import image_digest, load_image
 
 DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
@@ -318,7 +311,7 @@ def test_descriptors_module_does_not_import_torch() -> None:
         "import sys\n"
         "import perception.descriptors as d\n"
         "d.make_descriptor('cnn'); d.make_descriptor('fused')\n"
-        "d.HCRGBDescriptor().describe(__import__('numpy').zeros((4, 4, 3), 'uint8'))\n"
+        "d.make_descriptor('hcrgb').describe(__import__('numpy').zeros((4, 4, 3), 'uint8'))\n"
         "heavy = [m for m in ('torch', 'efficientnet_lite_pytorch') if m in sys.modules]\n"
         "sys.exit(f'imported {heavy}' if heavy else 0)\n"
     )

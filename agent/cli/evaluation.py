@@ -114,10 +114,11 @@ def register(sub: Any) -> None:
     """Add this family's sub-commands."""
     from memory.distances import DISTANCES
     from memory.learners import LEARNERS
+    from perception.descriptors import DESCRIPTOR_NAMES
 
     ev = sub.add_parser("eval", help="the paper's protocol on a manifest dataset")
     ev.add_argument("--dataset", required=True, help="folder with manifest.csv")
-    ev.add_argument("--descriptor", default="hcrgb", choices=("hcrgb", "hsv", "cnn", "fused"))
+    ev.add_argument("--descriptor", default="hcrgb", choices=DESCRIPTOR_NAMES)
     ev.add_argument("--methods", help=f"comma-separated, from: {','.join(LEARNERS)} (default all)")
     ev.add_argument("--patches", default="manual", choices=PATCHES)
     ev.add_argument("--cap", type=_parse_cap, default=20, help="clusters per class, or none")

@@ -9,6 +9,7 @@ from typing import Any
 
 from agent.cli.common import UsageError, memory_path, print_json
 from agent.config import TeachbotConfig
+from agent.voice import TTS_ENGINES
 
 
 def _turn_printer(args: argparse.Namespace) -> Any:
@@ -246,7 +247,7 @@ def register(sub: Any) -> None:
         )
         p.add_argument("--record", help="save audio, frames and the log here for replay")
         p.add_argument("--fps", type=float, help="frames perceived per second (default 5)")
-        p.add_argument("--tts", choices=("espeak", "none"), help="spoken replies (speech.tts)")
+        p.add_argument("--tts", choices=TTS_ENGINES, help="spoken replies (speech.tts)")
         p.add_argument("--json", action="store_true", help="one JSON line per turn")
         p.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")
         p.set_defaults(handler=_cmd_replay if name == "replay" else _cmd_live)
@@ -255,7 +256,7 @@ def register(sub: Any) -> None:
     de.add_argument("--voice", default=None, help="the person's TTS: flite:rms (default), ...")
     de.add_argument("--dataset", help="a manifest dataset folder instead of the bundled photos")
     de.add_argument("--memory", help="the memory file (default: a temporary one)")
-    de.add_argument("--tts", choices=("espeak", "none"), help="spoken replies (speech.tts)")
+    de.add_argument("--tts", choices=TTS_ENGINES, help="spoken replies (speech.tts)")
     de.add_argument("--out", help="write the synthesised inputs, reply WAVs and the log here")
     de.add_argument("--json", action="store_true", help="JSON lines instead of the printout")
     de.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")
