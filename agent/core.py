@@ -12,7 +12,7 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -20,13 +20,23 @@ from agent.config import TeachbotConfig
 from agent.paths import memory_path as resolve_memory_path
 from agent.session_log import SessionLog
 from agent.views import ViewDescriber
-from dialogue.conversation import Conversation, Decision, DialogueSettings, MemoryChange
+from dialogue.conversation import (
+    Conversation,
+    Decision,
+    DialogueMemory,
+    DialogueSettings,
+    MemoryChange,
+)
 from dialogue.fusion import Fusion, GestureWindow, Mode, fuse
 from dialogue.replies import Replies, Reply
 from dialogue.understanding import Intent, Parse, UtteranceParser
 from memory.distances import auto_distance
 from memory.learners import learner_params
 from perception.events import Interaction, InteractionKind, ObjectView, Utterance
+
+if TYPE_CHECKING:
+    from memory.store import MemoryStore
+    from perception.vision.perceiver import Perceiver
 
 __all__ = ["Agent", "AgentError", "TurnResult", "open_memory"]
 
@@ -87,7 +97,7 @@ class TurnResult:
 
 def open_memory(
     path: Path, config: TeachbotConfig, write: bool = True, check_descriptor: bool = True
-) -> Any:
+) -> MemoryStore:
     """The memory at ``path``; a new file takes its learner and descriptor from the config.
 
     ``check_descriptor`` refuses an existing memory made with another descriptor than the
@@ -126,7 +136,7 @@ class Agent:
         *,
         memory_path: str | Path | None = None,
         log_path: str | Path | None = None,
-        memory: Any | None = None,
+        memory: DialogueMemory | None = None,
     ) -> None:
         """``memory`` may be any object memory (a bare learner in tests); otherwise the SQLite
         memory at ``memory_path`` (default: the config's) is opened by :meth:`setup`."""
@@ -145,14 +155,21 @@ class Agent:
         )
         self.parser = UtteranceParser(d.language, d.grammar)
         self.replies = Replies(d.language, d.replies, d.seed)
-        self.memory: Any = memory
+        self._memory: DialogueMemory | None = memory
         self._owns_memory = memory is None
         self.describer = ViewDescriber.from_config(self.config)
         self._conversation: Conversation | None = None
         self._interactions: list[Interaction] = []
         self._log: SessionLog | None = None
         self._now = 0.0
-        self._perceiver: Any = None
+        self._perceiver: Perceiver | None = None
+
+    @property
+    def memory(self) -> DialogueMemory:
+        """The object memory (opened by :meth:`setup`)."""
+        if self._memory is None:
+            raise AgentError("the agent has no memory before setup() or after close()")
+        return self._memory
 
     # -- life cycle -----------------------------------------------------------------------
 
@@ -160,8 +177,8 @@ class Agent:
         """Load the grammar and replies, open the memory, the descriptor and the log."""
         self.parser.setup()
         self.replies.setup()
-        if self.memory is None and self.memory_path is not None:
-            self.memory = open_memory(self.memory_path, self.config)
+        if self._memory is None and self.memory_path is not None:
+            self._memory = open_memory(self.memory_path, self.config)
         self.describer.setup()
         self._conversation = Conversation(self.memory, self.replies, self.parser, self.settings)
         if self.log_path is not None:
@@ -178,9 +195,11 @@ class Agent:
             self._log.close()
             self._log = None
         self.describer.close()
-        if self._owns_memory and self.memory is not None and hasattr(self.memory, "close"):
-            self.memory.close()
-            self.memory = None
+        if self._owns_memory and self._memory is not None:
+            close = getattr(self._memory, "close", None)
+            if close is not None:
+                close()
+            self._memory = None
         self._conversation = None
 
     def __enter__(self) -> Agent:
@@ -341,7 +360,7 @@ class Agent:
             return parsed.intent != Intent.OTHER or parsed.kind is not None
 
         def grammar_for(text: str) -> str | None:
-            known = self.memory.labels() if hasattr(self.memory, "labels") else []
+            known = self._memory.labels() if self._memory is not None else []
             spell = recognizer.in_dictionary
             names = name_candidates(text, carrier, spell, known)
             if not names:
