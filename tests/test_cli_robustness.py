@@ -146,3 +146,27 @@ def test_errors_still_reach_the_terminal_through_the_filter(tmp_path: Path) -> N
     result = teachbot("perceive", str(tmp_path / "missing.png"))
     assert result.returncode == 2
     assert result.stderr.count("\n") == 1 and str(tmp_path / "missing.png") in result.stderr
+
+
+def test_every_argument_has_plain_help() -> None:
+    """--help explains every argument, in plain text (no reStructuredText markup)."""
+    import argparse
+
+    from agent.cli import build_parser
+
+    missing: list[str] = []
+
+    def walk(parser: argparse.ArgumentParser, path: str) -> None:
+        if "``" in (parser.description or ""):
+            missing.append(f"{path}: RST markup in the description")
+        for action in parser._actions:
+            if isinstance(action, argparse._SubParsersAction):
+                for name, sub in action.choices.items():
+                    walk(sub, f"{path} {name}")
+            elif action.dest != "help" and not action.help:
+                missing.append(f"{path} {action.option_strings or action.dest}")
+            elif action.help and "``" in action.help:
+                missing.append(f"{path} {action.dest}: RST markup")
+
+    walk(build_parser(), "teachbot")
+    assert missing == []

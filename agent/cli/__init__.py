@@ -23,7 +23,10 @@ __all__ = ["build_parser", "main", "run"]
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = Parser(prog="teachbot", description=__doc__.splitlines()[0] if __doc__ else None)
+    parser = Parser(
+        prog="teachbot",
+        description="Teach a robot new objects by pointing, showing and speaking.",
+    )
     parser.add_argument("--config", help="YAML configuration file")
     parser.add_argument(
         "--verbose", "-v", action="store_true", help="log what teachbot and its engines do"

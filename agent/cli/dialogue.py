@@ -81,7 +81,7 @@ def register(sub: Any) -> None:
     pa.set_defaults(handler=_cmd_parse)
 
     sc = sub.add_parser("scenario", help="run scripted scenario files (or folders of them)")
-    sc.add_argument("files", nargs="+")
+    sc.add_argument("files", nargs="+", help="scenario YAML files or folders of them")
     sc.add_argument("--json", help="write the per-turn report here")
     sc.add_argument("--log-dir", help="write each scenario's session log (JSON lines) here")
     sc.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")

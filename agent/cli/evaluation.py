@@ -118,14 +118,26 @@ def register(sub: Any) -> None:
 
     ev = sub.add_parser("eval", help="the paper's protocol on a manifest dataset")
     ev.add_argument("--dataset", required=True, help="folder with manifest.csv")
-    ev.add_argument("--descriptor", default="hcrgb", choices=DESCRIPTOR_NAMES)
+    ev.add_argument(
+        "--descriptor", default="hcrgb", choices=DESCRIPTOR_NAMES, help="view descriptor"
+    )
     ev.add_argument("--methods", help=f"comma-separated, from: {','.join(LEARNERS)} (default all)")
-    ev.add_argument("--patches", default="manual", choices=PATCHES)
+    ev.add_argument(
+        "--patches",
+        default="manual",
+        choices=PATCHES,
+        help="manual: the manifest's box or mask; full: the whole frame; auto: perception's own",
+    )
     ev.add_argument("--cap", type=_parse_cap, default=20, help="clusters per class, or none")
     ev.add_argument("--n", type=int, default=3, help="merges before each replacement")
     ev.add_argument("--k", type=int, default=3, help="voting neighbours")
-    ev.add_argument("--distance", default="auto", choices=("auto", *DISTANCES))
-    ev.add_argument("--seed", type=int, default=0)
+    ev.add_argument(
+        "--distance",
+        default="auto",
+        choices=("auto", *DISTANCES),
+        help="auto: Hellinger for histograms, cosine for CNN features, euclidean for fused",
+    )
+    ev.add_argument("--seed", type=int, default=0, help="shuffles the stream within each group")
     ev.add_argument("--fractions", type=_parse_fractions, help="e.g. 0.5,1.0 (default every 0.1)")
     ev.add_argument("--jobs", type=int, default=1, help="folds in parallel processes")
     ev.add_argument("--json", help="write the report here (- for stdout)")

@@ -159,25 +159,25 @@ def register(sub: Any) -> None:
     mem_sub = mem.add_subparsers(dest="action", required=True, parser_class=Parser)
     mem_sub.add_parser("list", help="one JSON line per known object")
     show = mem_sub.add_parser("show", help="the memory, or one object in detail")
-    show.add_argument("label", nargs="?")
+    show.add_argument("label", nargs="?", help="one object (default: the whole memory)")
     forget = mem_sub.add_parser("forget", help="forget objects")
-    forget.add_argument("labels", nargs="+")
+    forget.add_argument("labels", nargs="+", help="the objects' names")
     relabel = mem_sub.add_parser("relabel", help="rename an object (joins a known one)")
-    relabel.add_argument("old")
-    relabel.add_argument("new")
+    relabel.add_argument("old", help="the name it has")
+    relabel.add_argument("new", help="the name it gets")
     export = mem_sub.add_parser("export", help="write a portable file")
-    export.add_argument("file")
+    export.add_argument("file", help="the portable file to write (.npz)")
     imp = mem_sub.add_parser("import", help="add the objects of a portable file")
-    imp.add_argument("file")
+    imp.add_argument("file", help="a file written by memory export")
     imp.add_argument("--replace", action="store_true", help="empty this memory first")
     for name, text in (
         ("learn", "learn views of one object"),
         ("recognize", "what is this? for each image"),
     ):
         p = mem_sub.add_parser(name, help=text)
-        p.add_argument("images", nargs="+")
+        p.add_argument("images", nargs="+", help="image files, one view each")
         if name == "learn":
-            p.add_argument("--label", required=True)
+            p.add_argument("--label", required=True, help="the object's name")
         p.add_argument("--box", help="crop x,y,w,h before describing")
         p.add_argument("--mask", help="object mask image")
     mem.set_defaults(handler=_cmd_memory)

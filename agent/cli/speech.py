@@ -54,7 +54,7 @@ def _cmd_transcribe(args: argparse.Namespace, config: TeachbotConfig) -> int:
 def register(sub: Any) -> None:
     """Add this family's sub-commands."""
     tr = sub.add_parser("transcribe", help="speech to text: one JSON line per WAV file")
-    tr.add_argument("files", nargs="+")
+    tr.add_argument("files", nargs="+", help="WAV files (any rate and channels)")
     tr.add_argument("--engine", choices=("pocketsphinx", "vosk", "text"), help="default: config")
     tr.add_argument("--model", help="model folder (config speech.asr_model)")
     tr.add_argument("--grammar", help="a JSGF file (pocketsphinx) or one phrase per line (vosk)")
