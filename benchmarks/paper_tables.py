@@ -1,7 +1,7 @@
-"""The README's evaluation tables: every dataset x descriptor, the cap sweep, the ablation.
+"""docs/results.md's evaluation tables: every dataset x descriptor, the cap sweep, the ablation.
 
 Runs ``teachbot eval`` (the same code path) on the real sets in ../shared/data, writes each
-report to results/eval/*.json and prints the markdown tables the README quotes.
+report to results/eval/*.json and prints the markdown tables docs/results.md quotes.
 
     python benchmarks/paper_tables.py                      # everything (CNN features cached)
     python benchmarks/paper_tables.py --datasets coil100 --descriptors hcrgb

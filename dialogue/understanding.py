@@ -34,7 +34,7 @@ MAX_UTTERANCE_CHARS = 300
 
 
 class Intent(StrEnum):
-    """What the person wants, as DESIGN.md lists them."""
+    """What the person wants, as docs/interfaces.md lists them."""
 
     TEACH = "teach"
     QUERY = "query"

@@ -1,6 +1,11 @@
-"""The incremental object memory (Azagra et al. 2018), its baselines, persistence and evaluation.
+"""The memory room: the incremental object memory (Azagra et al. 2018), its baselines,
+persistence and evaluation.
 
-Light to import: numpy only (scikit-learn is imported when the SVM baseline first fits).
+``base`` (the river-shaped learner API), ``distances``, ``learners`` (one family per module and
+the registry), ``store`` (SQLite), ``evaluation`` (manifests, the paper's protocol, its report)
+and ``errors`` (``TeachbotError``, the one error base). The bottom room: it imports nothing else
+of teachbot's. Light to import: numpy only (scikit-learn is imported when the SVM baseline first
+fits). See docs/memory.md.
 """
 
 from memory.base import (

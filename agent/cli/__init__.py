@@ -1,7 +1,7 @@
 """The ``teachbot`` command line (also ``python -m agent``).
 
 Exit status: 0 on success, 2 on bad input with one line on stderr (never a traceback),
-130 when interrupted. Commands print JSON (one object per line) where DESIGN.md says so.
+130 when interrupted. Commands print JSON (one object per line) where docs/interfaces.md says so.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """Scripted scenarios: YAML transcripts of a teaching session, run against a real agent.
 
-The format is DESIGN.md's (``name``, ``turns`` with ``say``, ``interaction``, ``view`` and
+The format is docs/interfaces.md's (``name``, ``turns`` with ``say``, ``interaction``, ``view`` and
 ``expect``), extended without renaming:
 
 - top level: ``requires`` (paths that must exist, else the scenario is skipped: real data in

@@ -1,5 +1,5 @@
 """Manifest datasets: a folder with ``manifest.csv`` holding ``path,label,group`` and the
-optional ``mask`` and ``box_x,box_y,box_w,box_h`` columns (see DESIGN.md)."""
+optional ``mask`` and ``box_x,box_y,box_w,box_h`` columns (see docs/interfaces.md)."""
 
 from __future__ import annotations
 

@@ -13,7 +13,7 @@ finger is straight, curled when the tip is nearer the wrist than that joint.
   up (above its elbow when the pose sees it; two such hands together count too);
 - none: no hand, or only open or lowered hands. Speak-only teaching is "none" plus speech.
 
-Measured on ../shared/data (README): 17/17 NICO frames; see benchmarks/perception_frames.py.
+Measured on ../shared/data: 17/17 NICO frames (docs/results.md, benchmarks/bench_perception.py).
 """
 
 from __future__ import annotations

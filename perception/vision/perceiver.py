@@ -48,7 +48,7 @@ class Perception:
     """Why this interaction."""
 
     def as_dict(self) -> dict[str, Any]:
-        """The ``teachbot perceive`` JSON line (DESIGN.md, plus time, frame, score)."""
+        """The ``teachbot perceive`` JSON line (docs/interfaces.md, plus time, frame, score)."""
         return {
             "frame": self.index,
             "time": round(self.time, 3),
