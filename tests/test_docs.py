@@ -218,3 +218,10 @@ def test_readme_session_commands_parse() -> None:
             build_parser().parse_args(words)  # a bad flag raises UsageError
             lines += 1
     assert lines >= 5, "the README's hands-on session lost its commands"
+
+
+def test_readme_links_every_docs_page() -> None:
+    readme = README.read_text(encoding="utf-8")
+    pages = {p.relative_to(ROOT).as_posix() for p in DOCS.glob("*.md")} | PENDING
+    unlinked = sorted(p for p in pages if f"]({p})" not in readme)
+    assert not unlinked, f"README.md links none of: {unlinked}"
