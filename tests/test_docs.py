@@ -31,7 +31,7 @@ PENDING = {
 }
 
 _FENCE = re.compile(r"^(```|~~~).*?^\1", re.S | re.M)
-_LINK = re.compile(r"(?<!!)\[[^\]]*\]\(([^)\s]+)\)")
+_LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
 _HEADING = re.compile(r"^(#{1,6})\s+(.+?)\s*#*\s*$", re.M)
 
 
@@ -70,6 +70,7 @@ def _commands() -> set[str]:
 
 @pytest.mark.parametrize("page", PAGES, ids=lambda p: str(p.relative_to(ROOT)))
 def test_relative_links_resolve(page: Path) -> None:
+    """Every relative link and image of the page names a file (and heading) that exists."""
     broken, pending = [], []
     for target in _LINK.findall(_prose(page.read_text(encoding="utf-8"))):
         if re.match(r"^[a-z][a-z0-9+.-]*:", target):  # http:, https:, mailto:
