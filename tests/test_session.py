@@ -31,18 +31,16 @@ from agent.session import (
     FRAMES_FILE,
     LOG_FILE,
     SESSION_FILE,
-    CameraSource,
-    MicrophoneSource,
     ScriptedSource,
     Session,
-    SessionError,
     SessionRecorder,
-    check_microphone,
     open_recording,
 )
 from agent.session_log import read_log
 from perception.events import Interaction, InteractionKind, ObjectView, Utterance
 from perception.speech import SAMPLE_RATE, SpeechEvent, read_audio
+from perception.speech.microphone import MicrophoneError, MicrophoneSource, check_microphone
+from perception.vision.camera import CameraError, CameraSource
 
 CHUNK = 1600  # 0.1 s
 
@@ -287,7 +285,7 @@ def test_camera_thread_keeps_only_the_latest_frame(tmp_path: Path) -> None:
 def _has_input_device() -> bool:
     try:
         check_microphone(None)
-    except SessionError:
+    except MicrophoneError:
         return False
     return True
 
@@ -319,20 +317,20 @@ def test_microphone_errors_name_the_setting(monkeypatch: pytest.MonkeyPatch) -> 
 
     monkeypatch.setitem(sys.modules, "sounddevice", FakeSD)
     assert check_microphone("USB mic") == 3
-    with pytest.raises(SessionError, match=r"no microphone 'desk'.*session.microphone.*USB mic"):
+    with pytest.raises(MicrophoneError, match=r"no microphone 'desk'.*session.microphone.*USB mic"):
         check_microphone("desk")
 
 
 def test_camera_errors_name_the_setting(tmp_path: Path) -> None:
-    from agent.session import camera_target, open_camera
+    from perception.vision.camera import camera_target, open_camera
 
     assert camera_target("camera:2") == 2 and camera_target("3") == 3
-    with pytest.raises(SessionError, match="camera:N"):
+    with pytest.raises(CameraError, match="camera:N"):
         camera_target("camera:front")
-    with pytest.raises(SessionError, match=r"no camera: .*nope.mp4 does not exist.*session.camera"):
+    with pytest.raises(CameraError, match=r"no camera: .*nope.mp4 does not exist.*session.camera"):
         open_camera(str(tmp_path / "nope.mp4"))
     (tmp_path / "junk.mp4").write_bytes(b"not a video")
-    with pytest.raises(SessionError, match="OpenCV cannot open camera"):
+    with pytest.raises(CameraError, match="OpenCV cannot open camera"):
         open_camera(str(tmp_path / "junk.mp4"))
 
 

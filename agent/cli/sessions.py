@@ -97,8 +97,10 @@ def _cmd_replay(args: argparse.Namespace, config: TeachbotConfig) -> int:
     import shutil
     import tempfile
 
-    from agent.session import ScriptedSource, open_recording, video_frames, wav_chunks
+    from agent.session import ScriptedSource, open_recording
     from perception.speech import read_audio
+    from perception.speech.microphone import wav_chunks
+    from perception.vision.camera import video_frames
 
     if args.fps is not None:
         _check_fps(args.fps)
@@ -144,13 +146,9 @@ def _cmd_live(args: argparse.Namespace, config: TeachbotConfig) -> int:
     one error line that names what to configure. Ctrl-C is the normal end (exit 0)."""
     import time
 
-    from agent.session import (
-        CameraSource,
-        MicrophoneSource,
-        SessionError,
-        check_microphone,
-        open_camera,
-    )
+    from agent.session import SessionError
+    from perception.speech.microphone import MicrophoneError, MicrophoneSource, check_microphone
+    from perception.vision.camera import CameraError, CameraSource, open_camera
 
     args.fps = _check_fps(args.fps if args.fps is not None else 5.0)
     sc = config.session
@@ -163,11 +161,11 @@ def _cmd_live(args: argparse.Namespace, config: TeachbotConfig) -> int:
     if not args.no_camera:
         try:
             opened = open_camera(camera)
-        except SessionError as exc:
+        except CameraError as exc:
             problems.append(str(exc))
     try:
         check_microphone(microphone)
-    except SessionError as exc:
+    except MicrophoneError as exc:
         problems.append(str(exc))
     if problems:
         if opened is not None:

@@ -30,10 +30,11 @@ import numpy as np
 
 from agent.config import TeachbotConfig
 from agent.core import Agent
-from agent.session import CHUNK_SECONDS, Session, SessionTurn
+from agent.session import Session, SessionTurn
 from memory.errors import TeachbotError
 from perception.events import Interaction, InteractionKind, ObjectView
 from perception.speech import SAMPLE_RATE, read_audio, word_errors
+from perception.speech.microphone import CHUNK_SECONDS
 
 __all__ = [
     "DEFAULT_VOICE",
