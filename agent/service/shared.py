@@ -1,0 +1,532 @@
+"""One shared agent for every client of a service, on its own thread.
+
+A robot has one camera, one microphone and one person in front of it: a frame posted by the
+camera process and an utterance posted by the speech process must meet in the same gesture
+window, so every client talks to the same :class:`~agent.core.Agent` (DESIGN.md's API has no
+session id). The agent, its dialogue state and its SQLite memory live on one worker thread (a
+serial executor: the lock, and SQLite's thread affinity kept); perception (MediaPipe, ~100 ms a
+frame) and speech recognition run on their own threads beforehand, so a text turn never waits
+behind a frame's body tracking, only behind other agent turns (milliseconds).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import os
+import queue
+import tempfile
+import threading
+import time
+from collections import OrderedDict
+from collections.abc import Callable
+from concurrent.futures import Future, ThreadPoolExecutor
+from pathlib import Path
+from typing import Any, TypeVar
+
+import numpy as np
+
+from agent.config import TeachbotConfig
+from agent.core import Agent, TurnResult
+from memory.errors import TeachbotError
+from perception.events import Interaction, InteractionKind, ObjectView, Utterance
+
+__all__ = [
+    "MAX_AUDIO_SECONDS",
+    "MAX_FRAME_PIXELS",
+    "BadRequest",
+    "NotFound",
+    "ServiceError",
+    "SharedAgent",
+    "turn_json",
+]
+
+log = logging.getLogger(__name__)
+
+T = TypeVar("T")
+
+#: Camera frames and object views larger than this are refused before decoding.
+MAX_FRAME_PIXELS = 20_000_000
+#: One utterance's audio (HTTP WAV body, Wyoming audio stream) may be this long.
+MAX_AUDIO_SECONDS = 120.0
+#: Patches kept so that a later teach can show what it learned (a gallery thumbnail).
+_RECENT_PATCHES = 256
+_THUMB_SIZE = 160
+
+
+class ServiceError(TeachbotError, ValueError):
+    """A request the service refuses; nothing was changed. ``status`` is the HTTP status."""
+
+    status = 400
+
+
+class BadRequest(ServiceError):
+    """The body or parameters cannot be used."""
+
+
+class NotFound(ServiceError):
+    """No such object in the memory (or nothing to show yet)."""
+
+    status = 404
+
+
+def turn_json(result: TurnResult, state: str, heard: str | None = None) -> dict[str, Any]:
+    """A turn's result as the service answers it: DESIGN.md's ``{"intent", "label", "reply",
+    "answer", "state"}`` plus what a robot or the live view also wants."""
+    parse = result.parse
+    return {
+        "intent": str(parse.intent) if parse is not None else None,
+        "label": parse.label if parse is not None else None,
+        "reply": result.text,
+        "answer": result.answer,
+        "state": result.state or state,
+        "event": result.event,
+        "time": round(result.time, 3),
+        "heard": heard,
+        "mode": str(result.mode) if result.mode is not None else None,
+        "interaction": str(result.interaction) if result.interaction is not None else None,
+        "changes": [
+            {"op": c.op, "label": c.label, "old_label": c.old_label} for c in result.changes
+        ],
+        "errors": list(result.errors),
+    }
+
+
+def decode_image(data: bytes, max_pixels: int = MAX_FRAME_PIXELS) -> np.ndarray:
+    """A PNG or JPEG body as RGB, through the one image loader (its size and format checks)."""
+    from perception.vision.images import ImageError, load_image
+
+    if data.startswith(b"\x89PNG\r\n\x1a\n"):
+        suffix = ".png"
+    elif data.startswith(b"\xff\xd8"):
+        suffix = ".jpg"
+    else:
+        raise BadRequest("the body is not a PNG or JPEG image")
+    with _body_file(data, suffix) as path:
+        try:
+            return load_image(path, max_pixels=max_pixels)
+        except ImageError as exc:
+            raise BadRequest(str(exc).replace(str(path), "image body")) from None
+
+
+def decode_wav(data: bytes, max_seconds: float = MAX_AUDIO_SECONDS) -> np.ndarray:
+    """A WAV body as 16 kHz mono int16, through the one audio reader."""
+    from perception.speech import AudioError, read_audio
+
+    if not (data.startswith(b"RIFF") and data[8:12] == b"WAVE"):
+        raise BadRequest("the body is not a WAV file (RIFF/WAVE)")
+    with _body_file(data, ".wav") as path:
+        try:
+            return read_audio(path, max_seconds=max_seconds)
+        except AudioError as exc:
+            raise BadRequest(str(exc).replace(str(path), "WAV body")) from None
+
+
+@contextlib.contextmanager
+def _body_file(data: bytes, suffix: str) -> Any:
+    handle, name = tempfile.mkstemp(prefix="teachbot-body-", suffix=suffix)
+    try:
+        with os.fdopen(handle, "wb") as out:
+            out.write(data)
+        yield Path(name)
+    finally:
+        with contextlib.suppress(OSError):
+            os.unlink(name)
+
+
+def _thumbnail(patch: np.ndarray) -> bytes:
+    import cv2
+
+    h, w = patch.shape[:2]
+    scale = min(1.0, _THUMB_SIZE / max(h, w))
+    small = cv2.resize(patch, (max(1, round(w * scale)), max(1, round(h * scale))))
+    ok, jpeg = cv2.imencode(".jpg", cv2.cvtColor(small, cv2.COLOR_RGB2BGR))
+    if not ok:  # pragma: no cover - OpenCV always encodes a uint8 RGB patch
+        raise RuntimeError("cannot encode a thumbnail")
+    return jpeg.tobytes()
+
+
+class SharedAgent:
+    """The service's agent: ``setup()`` opens it on its thread, every call is one turn.
+
+    ``listeners`` get every turn result and perception report as a JSON-ready dict (called on
+    the worker thread: they must only hand it over, e.g. ``loop.call_soon_threadsafe``)."""
+
+    def __init__(
+        self,
+        config: TeachbotConfig | None = None,
+        memory_path: str | Path | None = None,
+        *,
+        perceivers: int = 1,
+        tick_interval: float = 0.25,
+    ) -> None:
+        if perceivers < 1:
+            raise ValueError(f"perceivers must be at least 1, got {perceivers}")
+        self.config = config or TeachbotConfig()
+        self.memory_path = memory_path
+        self.tick_interval = tick_interval
+        self.listeners: list[Callable[[dict[str, Any]], None]] = []
+        self._agent: Agent | None = None
+        self._worker = ThreadPoolExecutor(1, thread_name_prefix="teachbot-agent")
+        self._asr = ThreadPoolExecutor(1, thread_name_prefix="teachbot-asr")
+        self._perceivers: queue.Queue[Any] = queue.Queue()
+        for _ in range(perceivers):
+            self._perceivers.put(None)  # made and set up on first use
+        self._transcriber: Any = None
+        self._asr_fed = 0.0  # seconds of audio the transcriber has had (its clock)
+        self._origin = time.monotonic()
+        self._count = 0
+        self._count_lock = threading.Lock()
+        self._patches: OrderedDict[str, np.ndarray] = OrderedDict()
+        self._thumbs: Any = None
+        self._latest: tuple[int, np.ndarray, Any] | None = None
+        self._report: dict[str, Any] | None = None
+        self._overlay: tuple[int, bytes] | None = None
+        self._stop = threading.Event()
+        self._ticker: threading.Thread | None = None
+
+    # -- life cycle -----------------------------------------------------------------------
+
+    def setup(self) -> SharedAgent:
+        """Open the agent and the memory on the worker thread; start the timeout ticker."""
+        self._call(self._setup)
+        self._ticker = threading.Thread(target=self._tick_loop, name="teachbot-tick", daemon=True)
+        self._ticker.start()
+        return self
+
+    def _setup(self) -> None:
+        from agent.service.thumbnails import ThumbnailStore
+
+        agent = Agent(self.config, memory_path=self.memory_path).setup()
+        self._agent = agent
+        if agent.memory_path is not None:
+            self._thumbs = ThumbnailStore(ThumbnailStore.path_for(agent.memory_path))
+            self._thumbs.keep_only(agent.memory.labels())
+
+    def close(self) -> None:
+        """Stop the ticker, close the agent (its memory is already on disk) and the engines."""
+        self._stop.set()
+        if self._ticker is not None:
+            self._ticker.join(2.0)
+            self._ticker = None
+        with contextlib.suppress(RuntimeError):
+            self._call(self._close)
+        self._worker.shutdown(wait=True)
+        with contextlib.suppress(RuntimeError):
+            self._asr.submit(self._close_asr).result()
+        self._asr.shutdown(wait=True)
+        while not self._perceivers.empty():
+            perceiver = self._perceivers.get_nowait()
+            if perceiver is not None:
+                perceiver.close()
+
+    def _close(self) -> None:
+        if self._agent is not None:
+            self._agent.close()
+            self._agent = None
+        if self._thumbs is not None:
+            self._thumbs.close()
+            self._thumbs = None
+
+    def _close_asr(self) -> None:
+        if self._transcriber is not None:
+            self._transcriber.close()
+            self._transcriber = None
+
+    def __enter__(self) -> SharedAgent:
+        return self.setup()
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # -- plumbing -------------------------------------------------------------------------
+
+    def now(self) -> float:
+        """Session time: seconds since the service started."""
+        return time.monotonic() - self._origin
+
+    def submit(self, fn: Callable[..., T], *args: Any) -> Future[T]:
+        """Run ``fn`` on the agent's thread (every agent and memory access goes through here)."""
+        return self._worker.submit(fn, *args)
+
+    def _call(self, fn: Callable[..., T], *args: Any) -> T:
+        return self.submit(fn, *args).result()
+
+    @property
+    def agent(self) -> Agent:
+        if self._agent is None:
+            raise ServiceError("the service's agent is not set up (or is closed)")
+        return self._agent
+
+    def _next(self, kind: str) -> str:
+        with self._count_lock:
+            self._count += 1
+            return f"{kind}-{self._count}"
+
+    def _publish(self, message: dict[str, Any]) -> None:
+        for listener in list(self.listeners):
+            try:
+                listener(message)
+            except Exception:  # a listener's bug must not lose the turn
+                log.exception("event listener failed")
+
+    def _finish(self, result: TurnResult, heard: str | None = None) -> dict[str, Any]:
+        """On the agent's thread: thumbnails for what was learned, then publish."""
+        self._record_changes(result)
+        out = turn_json(result, self.agent.state, heard)
+        if result.decisions or result.event == "utterance":
+            self._publish({"type": "turn", **out})
+        return out
+
+    def _tick_loop(self) -> None:
+        while not self._stop.wait(self.tick_interval):
+            try:
+                self._call(self._tick)
+            except RuntimeError:  # the worker is shutting down
+                return
+
+    def _tick(self) -> None:
+        if self._agent is None:
+            return
+        result = self._agent.tick(self.now())
+        if result is not None:
+            self._finish(result)
+
+    # -- turns ----------------------------------------------------------------------------
+
+    def say(self, text: str) -> dict[str, Any]:
+        """A typed (or externally recognised) utterance."""
+        if not isinstance(text, str) or not text.strip():
+            raise BadRequest('"text" must be a non-empty string')
+        if len(text) > 2000:
+            raise BadRequest(f'"text" is {len(text)} characters; at most 2000')
+        return self._call(self._say, text)
+
+    def _say(self, text: str) -> dict[str, Any]:
+        now = self.now()
+        duration = 0.3 * max(1, len(text.split()))
+        result = self.agent.hear(Utterance(text, max(0.0, now - duration), now))
+        return self._finish(result, text)
+
+    def transcribe(self, samples: np.ndarray) -> list[Utterance]:
+        """16 kHz mono audio of one utterance -> the utterances the configured ASR heard in it
+        (utterance times count from the start of ``samples``)."""
+        if samples.size / 16000 > MAX_AUDIO_SECONDS:
+            raise BadRequest(f"more than {MAX_AUDIO_SECONDS:.0f} s of audio in one utterance")
+        return self._asr.submit(self._transcribe, samples).result()
+
+    @property
+    def offers_asr(self) -> bool:
+        return self.config.speech.asr != "text"
+
+    def _transcribe(self, samples: np.ndarray) -> list[Utterance]:
+        if not self.offers_asr:
+            raise BadRequest("speech.asr is 'text': this service takes text, not audio")
+        if self._transcriber is None:
+            self._transcriber = self.agent.make_transcriber()
+        transcriber = self._transcriber
+        tail = np.zeros(int(16000 * (transcriber.trailing_silence + 0.1)), np.int16)
+        stream = np.concatenate([np.asarray(samples, np.int16), tail])
+        step = 1600
+        events = [
+            e for i in range(0, stream.size, step) for e in transcriber.feed(stream[i : i + step])
+        ]
+        events += list(transcriber.flush())
+        # the transcriber's clock runs on across calls: each call's times start at 0
+        offset = self._asr_fed
+        self._asr_fed += stream.size / 16000
+        return [e.utterance.shifted(-offset) for e in events if e.final]
+
+    def hear_audio(self, samples: np.ndarray) -> dict[str, Any]:
+        """A WAV utterance through the configured ASR, then as :meth:`say` (each utterance
+        the ASR found is one turn; the answer is the last turn with every reply)."""
+        end = self.now()
+        start = end - samples.size / 16000
+        utterances = [u.shifted(start) for u in self.transcribe(samples)]
+        return self._call(self._hear_all, utterances, end)
+
+    def _hear_all(self, utterances: list[Utterance], end: float) -> dict[str, Any]:
+        if not utterances:
+            result = TurnResult("utterance", end, errors=("no speech heard",))
+            return self._finish(result, "")
+        outs = [self._finish(self.agent.hear(u), u.text) for u in utterances]
+        last = dict(outs[-1])
+        last["heard"] = " ".join(o["heard"] for o in outs if o["heard"])
+        last["reply"] = " ".join(o["reply"] for o in outs if o["reply"])
+        last["changes"] = [c for o in outs for c in o["changes"]]
+        return last
+
+    def see_frame(self, frame: np.ndarray) -> dict[str, Any]:
+        """A camera frame: perception on a perceiver thread, then the agent's turn."""
+        now = self.now()
+        source = self._next("frame")
+        perceiver = self._perceivers.get()
+        try:
+            if perceiver is None:
+                perceiver = self._make_perceiver()
+            t0 = time.perf_counter()
+            perception = perceiver.process(frame, now)
+            event = perceiver.interaction_event(perception, frame, source)
+            ms = (time.perf_counter() - t0) * 1e3
+        finally:
+            self._perceivers.put(perceiver)
+        return self._call(self._see_frame, frame, perception, event, ms)
+
+    def _make_perceiver(self) -> Any:
+        from perception.vision.perceiver import Perceiver
+
+        pc = self.config.perception
+        return Perceiver(
+            video=False,
+            process_size=pc.process_size,
+            smooth_window=pc.smooth_window,
+            max_reach=pc.max_reach,
+        ).setup()
+
+    def _see_frame(
+        self, frame: np.ndarray, perception: Any, event: Interaction, ms: float
+    ) -> dict[str, Any]:
+        number = int(event.views[0].source.split("@")[0].split("-")[1]) if event.views else 0
+        self._latest = (number, frame, perception)
+        report = {"type": "perception", "source": f"frame-{number}", **perception.as_dict()}
+        report["ms"] = round(ms, 1)
+        report["size"] = [int(frame.shape[1]), int(frame.shape[0])]
+        self._report = report
+        self._publish(report)
+        self._remember(event.views)
+        result = self.agent.see(event, describe=event.kind is not InteractionKind.SPEAK)
+        out = self._finish(result)
+        out["perception"] = {k: v for k, v in report.items() if k != "type"}
+        return out
+
+    def see_view(self, image: np.ndarray, kind: InteractionKind) -> dict[str, Any]:
+        """An object view the gesture ``kind`` (show or point) selects."""
+        if kind not in (InteractionKind.SHOW, InteractionKind.POINT):
+            raise BadRequest(f"interaction must be show or point, got {kind}")
+        view = ObjectView(self._next("view"), image=image)
+        return self._call(self._see_view, view, kind)
+
+    def _see_view(self, view: ObjectView, kind: InteractionKind) -> dict[str, Any]:
+        self._remember((view,))
+        result = self.agent.see(Interaction(kind, self.now(), (view,)))
+        return self._finish(result)
+
+    # -- the memory -----------------------------------------------------------------------
+
+    def objects(self) -> list[dict[str, Any]]:
+        """``[{"label", "views"}]``: every known object, with the views the memory keeps."""
+        return self._call(self._objects)
+
+    def _objects(self) -> list[dict[str, Any]]:
+        per_label = self.agent.memory.stats().per_label
+        return [{"label": label, "views": int(n)} for label, n in per_label.items()]
+
+    def thumbnail(self, label: str) -> bytes:
+        return self._call(self._thumbnail_of, label)
+
+    def _thumbnail_of(self, label: str) -> bytes:
+        self._known(label)
+        jpeg = self._thumbs.get(label) if self._thumbs is not None else None
+        if jpeg is None:
+            raise NotFound(f"no thumbnail for {label!r} (learned before the service kept them)")
+        return bytes(jpeg)
+
+    def forget(self, label: str) -> dict[str, Any]:
+        return self._call(self._forget, label)
+
+    def _forget(self, label: str) -> dict[str, Any]:
+        label = self._known(label)
+        self.agent.memory.forget(label)
+        if self._thumbs is not None:
+            self._thumbs.delete(label)
+        out = {"forgot": label, "objects": self._objects()}
+        self._publish({"type": "memory", "op": "forget", "label": label, **out})
+        return out
+
+    def rename(self, old: str, new: str) -> dict[str, Any]:
+        return self._call(self._rename, old, new)
+
+    def _rename(self, old: str, new: str) -> dict[str, Any]:
+        from memory.base import MemoryInputError, check_label
+
+        old = self._known(old)
+        try:
+            new = check_label(new)
+        except MemoryInputError as exc:
+            raise BadRequest(str(exc)) from None
+        if new == old:
+            raise BadRequest(f"{old!r} is already called that")
+        self.agent.memory.relabel(old, new)
+        if self._thumbs is not None:
+            self._thumbs.rename(old, new)
+        out = {"renamed": old, "as": new, "objects": self._objects()}
+        self._publish({"type": "memory", "op": "rename", "label": new, "old_label": old, **out})
+        return out
+
+    def _known(self, label: str) -> str:
+        from memory.base import MemoryInputError, check_label
+
+        try:
+            label = check_label(label)
+        except MemoryInputError as exc:
+            raise BadRequest(str(exc)) from None
+        if label not in self.agent.memory.labels():
+            raise NotFound(f"unknown object {label!r}")
+        return label
+
+    def _remember(self, views: tuple[ObjectView, ...]) -> None:
+        for view in views:
+            if view.image is not None:
+                self._patches[view.source] = view.image
+                self._patches.move_to_end(view.source)
+        while len(self._patches) > _RECENT_PATCHES:
+            self._patches.popitem(last=False)
+
+    def _record_changes(self, result: TurnResult) -> None:
+        if self._thumbs is None or not result.changes:
+            return
+        for change in result.changes:
+            if change.op == "learn":
+                patch = next(
+                    (self._patches[s] for s in reversed(change.views) if s in self._patches), None
+                )
+                if patch is not None:
+                    self._thumbs.put(change.label, _thumbnail(patch))
+            elif change.op == "relabel" and change.old_label is not None:
+                self._thumbs.rename(change.old_label, change.label)
+        self._thumbs.keep_only(self.agent.memory.labels())
+        self._publish({"type": "memory", "op": "turn", "objects": self._objects()})
+
+    # -- the live view --------------------------------------------------------------------
+
+    def status(self) -> dict[str, Any]:
+        return self._call(self._status)
+
+    def _status(self) -> dict[str, Any]:
+        return {
+            "state": self.agent.state,
+            "frame": None if self._latest is None else f"frame-{self._latest[0]}",
+            "perception": self._report,
+            "objects": self._objects(),
+            "asr": self.config.speech.asr,
+        }
+
+    def overlay(self) -> bytes:
+        """The latest frame with skeleton, hands, ray and target drawn, as JPEG."""
+        return self._call(self._overlay_jpeg)
+
+    def _overlay_jpeg(self) -> bytes:
+        import cv2
+
+        from perception.vision.perceiver import draw_overlay
+
+        if self._latest is None:
+            raise NotFound("no frame has been posted yet")
+        number, frame, perception = self._latest
+        if self._overlay is None or self._overlay[0] != number:
+            drawn = draw_overlay(frame, perception)
+            ok, jpeg = cv2.imencode(".jpg", cv2.cvtColor(drawn, cv2.COLOR_RGB2BGR))
+            if not ok:  # pragma: no cover
+                raise RuntimeError("cannot encode the overlay")
+            self._overlay = (number, jpeg.tobytes())
+        return self._overlay[1]
