@@ -172,7 +172,7 @@ def test_token_is_required_and_compared(tmp_path: Path) -> None:
         with httpx.Client(base_url=server.url) as client:
             assert client.get("/health").status_code == 200
             assert client.get("/").status_code == 200
-            wrong = ["", "Bearer wrong", "s3cret", "Basic s3cret", "Bearer s3cret2", "Bearer "]
+            wrong = ["", "Bearer wrong", "s3cret", "Basic s3cret", "Bearer s3cret2", "bearer  x"]
             for headers in [{"authorization": h} if h else {} for h in wrong]:
                 r = client.get("/objects", headers=headers)
                 assert r.status_code == 401 and "error" in r.json(), headers
