@@ -55,7 +55,7 @@ _TURN_EXAMPLE = {
     "heard": "this is the red block",
     "mode": "teach",
     "interaction": None,
-    "changes": [{"op": "learn", "label": "red block", "old_label": None}],
+    "changes": [{"op": "learn", "label": "red block", "old_label": None, "views": 1}],
     "errors": [],
 }
 _TURN: dict[int | str, dict[str, Any]] = {
@@ -405,9 +405,13 @@ def _version() -> str:
 
 
 def open_socket(host: str, port: int) -> socket.socket:
-    """A listening TCP socket (port 0: a free one), so the caller knows the port at once."""
+    """A listening TCP socket (port 0: a free one), so the caller knows the port at once.
+
+    Made with ``IPPROTO_TCP`` explicitly: asyncio sets TCP_NODELAY on accepted connections only
+    then, and without it a keep-alive response (headers, then body) waits ~40 ms for the
+    client's delayed ACK."""
     family = socket.AF_INET6 if ":" in host.strip("[]") else socket.AF_INET
-    sock = socket.socket(family, socket.SOCK_STREAM)
+    sock = socket.socket(family, socket.SOCK_STREAM, socket.IPPROTO_TCP)
     sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
     try:
         sock.bind((host.strip("[]"), port))

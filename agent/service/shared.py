@@ -86,7 +86,8 @@ def turn_json(result: TurnResult, state: str, heard: str | None = None) -> dict[
         "mode": str(result.mode) if result.mode is not None else None,
         "interaction": str(result.interaction) if result.interaction is not None else None,
         "changes": [
-            {"op": c.op, "label": c.label, "old_label": c.old_label} for c in result.changes
+            {"op": c.op, "label": c.label, "old_label": c.old_label, "views": len(c.views)}
+            for c in result.changes
         ],
         "errors": list(result.errors),
     }

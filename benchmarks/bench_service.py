@@ -1,0 +1,311 @@
+"""`teachbot serve` under load: 20 concurrent clients x 100 mixed requests against one real
+server on 127.0.0.1 (a child process), then every memory change accounted for.
+
+    python benchmarks/bench_service.py [--clients 20] [--requests 100] [--data ../shared/data]
+
+Each client (its own thread and HTTP connection) runs a seeded mix: text turns (greetings,
+"what do you know?", "what is this?"), object views followed by a teach with a label unique
+to that request, 640x480 camera frames (gestureimt show_tissue_box.mp4) through perception,
+memory reads (GET /objects), forgets of its own labels, and health checks. Afterwards:
+
+- errors: any non-2xx answer (a DELETE of a label another turn already took back is 404 by
+  design and counted apart), any transport error or timeout;
+- lost or doubled changes: every `learn` change the answers reported (and every forget) must
+  be in the memory's audit trail exactly once (one event per view learned), and the memory's
+  labels must be exactly those learned and not forgotten;
+- latency per endpoint (client side, p50/p95), next to the CLI's own per-frame time for the
+  same frames (`teachbot perceive`, run before the load on the same machine).
+
+The traffic goes to 127.0.0.1 only; the run is bounded (requests x clients, 120 s a request).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import random
+import statistics
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from collections import Counter, defaultdict
+from pathlib import Path
+
+import cv2
+import httpx
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+ADJECTIVES = [
+    *("shiny", "wooden", "tiny", "striped", "heavy", "soft", "green", "blue", "spotted"),
+    *("plastic", "metal", "paper", "glass", "woolly", "round", "square", "golden", "silver"),
+    *("dusty", "old"),
+]
+NOUNS = [
+    *("kettle", "spoon", "ladle", "mug", "bowl", "brush", "torch", "stapler", "pencil"),
+    *("eraser", "sponge", "whisk", "teapot", "candle", "basket", "bottle", "hammer", "wrench"),
+    *("ruler", "button"),
+]
+CLIP = Path("gestureimt") / "clips" / "show_tissue_box.mp4"
+EVERY = 10
+
+
+def views(n: int) -> list[bytes]:
+    """Object views: noisy coloured squares, one colour per view."""
+    rng = np.random.default_rng(0)
+    out = []
+    for _ in range(n):
+        image = np.empty((96, 96, 3), np.int16)
+        image[:] = rng.integers(0, 256, 3)
+        image += rng.integers(-15, 16, image.shape)
+        _, data = cv2.imencode(".png", np.clip(image, 0, 255).astype(np.uint8))
+        out.append(data.tobytes())
+    return out
+
+
+def frames(clip: Path, n: int) -> tuple[list[bytes], list[np.ndarray]]:
+    """Every EVERY-th frame of the 640x480 clip, as the JPEG bodies clients post."""
+    capture = cv2.VideoCapture(str(clip))
+    out, images = [], []
+    index = 0
+    while len(out) < n:
+        ok, bgr = capture.read()
+        if not ok:
+            break
+        index += 1
+        if (index - 1) % EVERY:
+            continue
+        if bgr.shape[:2] != (480, 640):
+            bgr = cv2.resize(bgr, (640, 480))
+        _, jpeg = cv2.imencode(".jpg", bgr, [cv2.IMWRITE_JPEG_QUALITY, 90])
+        out.append(jpeg.tobytes())
+        images.append(cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB))
+    capture.release()
+    return out, images
+
+
+def cli_frame_ms(clip: Path, n: int, env: dict[str, str]) -> list[float]:
+    """`teachbot perceive CLIP --every EVERY` on the same frames: its own per-frame time (the
+    first frame, which loads the models, left out)."""
+    run = subprocess.run(
+        [sys.executable, "-m", "agent", "perceive", str(clip), "--every", str(EVERY),
+         "--max-frames", str(n + 1)],
+        capture_output=True, text=True, check=True, cwd=ROOT, env=env,
+    )  # fmt: skip
+    ms = [json.loads(line)["ms"] for line in run.stdout.splitlines() if line.startswith("{")]
+    return ms[1:]
+
+
+def static_frame_ms(images: list[np.ndarray]) -> list[float]:
+    """The server's own per-frame perception (one frame at a time, no tracking) with no load."""
+    from perception.vision.perceiver import Perceiver
+
+    with Perceiver(video=False) as perceiver:
+        perceiver.process(images[0], 0.0)
+        out = []
+        for i, image in enumerate(images * 2):
+            t0 = time.perf_counter()
+            perceiver.process(image, float(i))
+            out.append((time.perf_counter() - t0) * 1e3)
+    return out
+
+
+def pct(values: list[float], q: float) -> float:
+    if not values:
+        return float("nan")
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--clients", type=int, default=20)
+    parser.add_argument("--requests", type=int, default=100)
+    parser.add_argument("--data", type=Path, default=ROOT.parent / "shared" / "data")
+    parser.add_argument("--perceivers", type=int, default=1)
+    args = parser.parse_args()
+    if not (1 <= args.clients <= 64 and 1 <= args.requests <= 1000):
+        raise SystemExit("--clients 1..64, --requests 1..1000 (a bounded load)")
+
+    tmp = Path(tempfile.mkdtemp(prefix="teachbot-bench-service-"))
+    env = {**os.environ, "TEACHBOT_CACHE_DIR": str(tmp / "cache"), "XDG_DATA_HOME": str(tmp)}
+    clip = args.data / CLIP
+    if not clip.is_file():
+        raise SystemExit(f"needs {clip} (../shared/data); give --data")
+    frame_bytes, images = frames(clip, 12)
+    cli_ms = cli_frame_ms(clip, len(images), env)
+    alone_ms = static_frame_ms(images)
+    view_bytes = views(64)
+    memory = tmp / "memory.sqlite"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "agent", "serve", "--port", "0", "--memory", str(memory),
+         "--perceivers", str(args.perceivers)],
+        stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, cwd=ROOT, env=env,
+    )  # fmt: skip
+    assert proc.stdout is not None
+    url = json.loads(proc.stdout.readline())["url"]
+
+    latencies: dict[str, list[float]] = defaultdict(list)
+    errors: list[str] = []
+    not_found = Counter()
+    reported_learns: Counter[str] = Counter()
+    reported_forgets: Counter[str] = Counter()
+    deleted: list[str] = []
+    lock = threading.Lock()
+    frame_server_ms: list[float] = []
+
+    def record(kind: str, ms: float, response: httpx.Response | None, problem: str = "") -> None:
+        with lock:
+            latencies[kind].append(ms)
+            if response is None:
+                errors.append(f"{kind}: {problem}")
+                return
+            if kind == "DELETE /objects/{label}" and response.status_code == 404:
+                not_found[kind] += 1
+                return
+            if response.status_code >= 300:
+                errors.append(f"{kind}: {response.status_code} {response.text[:120]}")
+                return
+            body = response.json()
+            if isinstance(body, dict):
+                for change in body.get("changes", []):
+                    if change["op"] == "learn":  # one audit event per view learned
+                        reported_learns[change["label"]] += change["views"]
+                    elif change["op"] == "forget":
+                        reported_forgets[change["label"]] += 1
+                if body.get("perception"):
+                    frame_server_ms.append(body["perception"]["ms"])
+                if "forgot" in body:
+                    reported_forgets[body["forgot"]] += 1
+                    deleted.append(body["forgot"])
+
+    def request(client: httpx.Client, kind: str, method: str, path: str, **kw: object) -> None:
+        t0 = time.perf_counter()
+        try:
+            r = client.request(method, path, **kw)  # type: ignore[arg-type]
+        except httpx.HTTPError as exc:
+            record(kind, (time.perf_counter() - t0) * 1e3, None, repr(exc))
+            return
+        record(kind, (time.perf_counter() - t0) * 1e3, r)
+
+    with httpx.Client(base_url=url, timeout=120) as warm:  # load the models once
+        warm.post("/frames", content=frame_bytes[0], headers={"content-type": "image/jpeg"})
+        warm.post("/utterances", json={"text": "hello"})
+
+    def client_run(number: int) -> None:
+        rng = random.Random(number)
+        mine: list[str] = []
+        taught = 0
+        with httpx.Client(base_url=url, timeout=120) as client:
+            for _ in range(args.requests):
+                roll = rng.random()
+                if roll < 0.30:
+                    text = rng.choice(["hello", "what do you know?", "thanks", "what is this?"])
+                    request(client, "POST /utterances (text)", "POST", "/utterances",
+                            json={"text": text})  # fmt: skip
+                elif roll < 0.50:
+                    request(client, "POST /views", "POST", "/views",
+                            params={"interaction": rng.choice(["show", "point"])},
+                            content=rng.choice(view_bytes),
+                            headers={"content-type": "image/png"})  # fmt: skip
+                    label = f"{ADJECTIVES[number % 20]} {NOUNS[taught % 20]} {taught // 20 + 1}"
+                    label = label.removesuffix(" 1")
+                    taught += 1
+                    mine.append(label)
+                    request(client, "POST /utterances (text)", "POST", "/utterances",
+                            json={"text": f"this is the {label}"})  # fmt: skip
+                elif roll < 0.62:
+                    request(client, "POST /frames (640x480)", "POST", "/frames",
+                            content=rng.choice(frame_bytes),
+                            headers={"content-type": "image/jpeg"})  # fmt: skip
+                elif roll < 0.88:
+                    request(client, "GET /objects", "GET", "/objects")
+                elif roll < 0.95 and mine:
+                    label = mine.pop(rng.randrange(len(mine)))
+                    request(client, "DELETE /objects/{label}", "DELETE", f"/objects/{label}")
+                else:
+                    request(client, "GET /health", "GET", "/health")
+
+    t0 = time.perf_counter()
+    threads = [threading.Thread(target=client_run, args=(i,)) for i in range(args.clients)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    wall = time.perf_counter() - t0
+    with httpx.Client(base_url=url, timeout=60) as client:
+        served_objects = {o["label"]: o["views"] for o in client.get("/objects").json()}
+    proc.terminate()
+    proc.wait(60)
+
+    from memory.store import MemoryStore
+
+    with MemoryStore.open(memory, read_only=True) as store:
+        events = store.events()
+        labels = set(store.labels())
+        per_label = store.stats().per_label
+    learned_events = Counter(e.label for e in events if e.op == "learn")
+    forget_events = Counter(e.label for e in events if e.op == "forget")
+    # every label learned and not forgotten since (labels are unique per teach request)
+    expected_labels = set(reported_learns) - set(deleted)
+    lost = sum((reported_learns - learned_events).values())
+    doubled = sum((learned_events - reported_learns).values())
+    lost_forgets = sum((reported_forgets - forget_events).values())
+    doubled_forgets = sum((forget_events - reported_forgets).values())
+    labels_ok = labels == expected_labels and served_objects == per_label
+
+    total = sum(len(v) for v in latencies.values())
+    print(f"teachbot serve under load: {args.clients} clients x {args.requests} requests "
+          f"({total} requests in {wall:.1f} s, {total / wall:.0f} req/s), 127.0.0.1, "
+          f"{os.cpu_count()} cores, perceivers={args.perceivers}")  # fmt: skip
+    print()
+    print("| endpoint | n | p50 ms | p95 ms | max ms |")
+    print("|---|---:|---:|---:|---:|")
+    for kind in sorted(latencies):
+        v = latencies[kind]
+        print(f"| {kind} | {len(v)} | {pct(v, 0.5):.1f} | {pct(v, 0.95):.1f} | {max(v):.1f} |")
+    print()
+    cli = statistics.median(cli_ms)
+    alone = statistics.median(alone_ms)
+    frame_p95 = pct(latencies["POST /frames (640x480)"], 0.95)
+    print(
+        f"per 640x480 frame, same frames, before the load: `teachbot perceive CLIP --every "
+        f"{EVERY}` median {cli:.1f} ms (tracking mode); one frame at a time as the server "
+        f"perceives (no load) median {alone:.1f} ms, p95 {pct(alone_ms, 0.95):.1f} ms"
+    )
+    print(
+        f"in the server under load (perception alone, its own clock): median "
+        f"{statistics.median(frame_server_ms):.1f} ms"
+    )
+    print(
+        f"POST /frames p95 under load / CLI per-frame median: {frame_p95 / cli:.2f}x "
+        f"(target <= 1.5x); / the same per-frame perception alone: {frame_p95 / alone:.2f}x"
+    )
+    text_p95 = pct(latencies["POST /utterances (text)"], 0.95)
+    print(f"text turn p95: {text_p95:.1f} ms (target <= 50 ms)")
+    print()
+    print(f"errors: {len(errors)}; DELETE of a label already gone (404 by design): "
+          f"{not_found['DELETE /objects/{label}']}")  # fmt: skip
+    for line in errors[:10]:
+        print(f"  {line}")
+    print(
+        f"memory changes reported: {sum(reported_learns.values())} learns, "
+        f"{sum(reported_forgets.values())} forgets; audit trail: "
+        f"{sum(learned_events.values())} learns, {sum(forget_events.values())} forgets"
+    )
+    print(
+        f"lost: {lost} learns, {lost_forgets} forgets; doubled: {doubled} learns, "
+        f"{doubled_forgets} forgets; labels match: {labels_ok} ({len(labels)} objects)"
+    )
+    ok = not errors and not (lost or doubled or lost_forgets or doubled_forgets) and labels_ok
+    print("PASS" if ok else "FAIL")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
