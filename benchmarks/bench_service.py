@@ -158,6 +158,8 @@ def main() -> int:
     deleted: list[str] = []
     lock = threading.Lock()
     frame_server_ms: list[float] = []
+    seen_frame_ms: list[float] = []  # POST /frames answers whose frame was perceived
+    dropped_frame_ms: list[float] = []  # ... and those dropped for a newer frame
 
     def record(kind: str, ms: float, response: httpx.Response | None, problem: str = "") -> None:
         with lock:
@@ -180,6 +182,9 @@ def main() -> int:
                         reported_forgets[change["label"]] += 1
                 if body.get("perception"):
                     frame_server_ms.append(body["perception"]["ms"])
+                    seen_frame_ms.append(ms)
+                if body.get("dropped"):
+                    dropped_frame_ms.append(ms)
                 if "forgot" in body:
                     reported_forgets[body["forgot"]] += 1
                     deleted.append(body["forgot"])
@@ -272,7 +277,7 @@ def main() -> int:
     print()
     cli = statistics.median(cli_ms)
     alone = statistics.median(alone_ms)
-    frame_p95 = pct(latencies["POST /frames (640x480)"], 0.95)
+    frame_p95 = pct(seen_frame_ms, 0.95)
     print(
         f"per 640x480 frame, same frames, before the load: `teachbot perceive CLIP --every "
         f"{EVERY}` median {cli:.1f} ms (tracking mode); one frame at a time as the server "

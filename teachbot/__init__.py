@@ -22,6 +22,7 @@ from memory.base import ObjectMemory, Recognition
 from memory.errors import TeachbotError
 from memory.store import MemoryStore
 from perception.events import Interaction, InteractionKind, ObjectView, Utterance, Word
+from perception.speech import read_audio
 
 try:
     __version__ = version("teachbot")
@@ -48,4 +49,5 @@ __all__ = [
     "__version__",
     "load_config",
     "open_memory",
+    "read_audio",
 ]

@@ -173,6 +173,10 @@ class SharedAgent:
         self._perceivers: queue.Queue[Any] = queue.Queue()
         for _ in range(perceivers):
             self._perceivers.put(None)  # made and set up on first use
+        self._slots = threading.Condition()
+        self._free = perceivers
+        self._newest = 0  # the newest frame waiting for a perceiver
+        self.frames_dropped = 0
         self._transcriber: Any = None
         self._asr_fed = 0.0  # seconds of audio the transcriber has had (its clock)
         self._origin = time.monotonic()
@@ -358,9 +362,40 @@ class SharedAgent:
         return last
 
     def see_frame(self, frame: np.ndarray) -> dict[str, Any]:
-        """A camera frame: perception on a perceiver thread, then the agent's turn."""
-        now = self.now()
+        """A camera frame: perception on a perceiver thread, then the agent's turn.
+
+        Frames are dropped, never queued (as in a live session): a frame waiting for a busy
+        perceiver is answered ``{"dropped": true, ...}`` as soon as a newer one arrives, so a
+        camera posting faster than perception runs always gets its latest frame seen."""
+        now = self.now()  # the frame's time: when it arrived, not when perception got to it
         source = self._next("frame")
+        number = int(source.split("-")[1])
+        with self._slots:
+            self._newest = number
+            self._slots.notify_all()
+            while self._free == 0:
+                if self._newest != number:
+                    self.frames_dropped += 1
+                    return self._dropped(source)
+                self._slots.wait()
+            self._free -= 1
+        try:
+            return self._perceive(frame, source, now)
+        finally:
+            with self._slots:
+                self._free += 1
+                self._slots.notify_all()
+
+    def _dropped(self, source: str) -> dict[str, Any]:
+        state = self._call(lambda: self.agent.state)
+        out = turn_json(TurnResult("interaction", self.now()), state)
+        out.update(
+            dropped=True,
+            errors=[f"{source} dropped: a newer frame arrived while perception was busy"],
+        )
+        return out
+
+    def _perceive(self, frame: np.ndarray, source: str, now: float) -> dict[str, Any]:
         perceiver = self._perceivers.get()
         try:
             if perceiver is None:
@@ -371,7 +406,7 @@ class SharedAgent:
             ms = (time.perf_counter() - t0) * 1e3
         finally:
             self._perceivers.put(perceiver)
-        return self._call(self._see_frame, frame, perception, event, ms)
+        return self._call(self._see_frame, frame, perception, event, ms, source)
 
     def _make_perceiver(self) -> Any:
         from perception.vision.perceiver import Perceiver
@@ -385,11 +420,10 @@ class SharedAgent:
         ).setup()
 
     def _see_frame(
-        self, frame: np.ndarray, perception: Any, event: Interaction, ms: float
+        self, frame: np.ndarray, perception: Any, event: Interaction, ms: float, source: str
     ) -> dict[str, Any]:
-        number = int(event.views[0].source.split("@")[0].split("-")[1]) if event.views else 0
-        self._latest = (number, frame, perception)
-        report = {"type": "perception", "source": f"frame-{number}", **perception.as_dict()}
+        self._latest = (int(source.split("-")[1]), frame, perception)
+        report = {"type": "perception", "source": source, **perception.as_dict()}
         report["ms"] = round(ms, 1)
         report["size"] = [int(frame.shape[1]), int(frame.shape[0])]
         self._report = report
