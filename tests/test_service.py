@@ -361,3 +361,25 @@ def test_frames_posted_faster_than_perception_are_dropped_not_queued(tmp_path: P
     assert len(perceived) + len(dropped) == 8 and perceived and dropped
     assert all(set(a) >= {"intent", "label", "reply", "answer", "state"} for a in answers)
     assert all("newer frame" in a["errors"][0] for a in dropped)
+
+
+def test_another_sites_page_cannot_teach_or_listen(tmp_path: Path) -> None:
+    from websockets.exceptions import InvalidStatus
+    from websockets.sync.client import connect
+
+    evil = {"origin": "http://evil.example"}
+    with served(tmp_path) as server, httpx.Client(base_url=server.url) as client:
+        wav_like = {"content": b"RIFF", "headers": {**evil}}
+        for method, path, kwargs in (
+            ("POST", "/utterances", wav_like),
+            ("POST", "/frames", {"content": png(RED), "headers": evil}),
+            ("POST", "/views", {"content": png(RED), "headers": evil}),
+            ("DELETE", "/objects/x", {"headers": evil}),
+        ):
+            r = client.request(method, path, **kwargs)
+            assert r.status_code == 403 and "error" in r.json(), path
+        with pytest.raises(InvalidStatus):
+            connect(server.url.replace("http", "ws") + "/events", additional_headers=evil)
+        same = {"origin": server.url}
+        assert client.post("/utterances", json={"text": "hi"}, headers=same).status_code == 200
+        assert client.get("/objects", headers=evil).status_code == 200  # reads are CORS-guarded

@@ -5,7 +5,8 @@ Routes (DESIGN.md): ``POST /utterances`` (JSON ``{"text"}`` or a WAV body), ``PO
 ``GET /objects/{label}/thumbnail``, ``PATCH /objects/{label}`` (rename), ``DELETE
 /objects/{label}``, ``GET /health``, ``GET /state``, ``GET /frames/latest`` (the overlay),
 WebSocket ``/events``, the live view at ``/`` and the OpenAPI schema at ``/openapi.json``.
-Bad requests get 4xx with ``{"error"}`` and change nothing. With a token every route but
+Bad requests get 4xx with ``{"error"}`` and change nothing; a page from another origin may
+not post, patch or delete, nor open the WebSocket (403). With a token every route but
 ``/``, ``/static``, ``/health`` and ``/openapi.json`` needs ``Authorization: Bearer TOKEN``
 (the WebSocket also takes ``?token=``, since browsers cannot set its headers).
 """
@@ -161,6 +162,12 @@ def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
             raise HTTPException(
                 401, "missing or wrong bearer token", {"WWW-Authenticate": "Bearer"}
             )
+
+    @app.middleware("http")
+    async def same_origin(request: Request, call_next: Callable[[Request], Any]) -> Any:
+        if request.method not in ("GET", "HEAD", "OPTIONS") and not _same_origin(request):
+            return error(403, "cross-origin request refused (the live view is same-origin)")
+        return await call_next(request)
 
     guarded = [Depends(auth)]
 
@@ -360,7 +367,7 @@ def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
     @app.websocket("/events")
     async def events(ws: WebSocket, token: str | None = None) -> None:
         header = ws.headers.get("authorization") or (f"Bearer {token}" if token else None)
-        if not authorised(header):
+        if not authorised(header) or not _same_origin(ws):
             await ws.close(code=1008, reason="missing or wrong bearer token")
             return
         await ws.accept()
@@ -384,6 +391,17 @@ def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
             receiver.cancel()
 
     return app
+
+
+def _same_origin(request: Request | WebSocket) -> bool:
+    """A browser names the page that sends a request in ``Origin``: another site's page must
+    not teach the robot or read its events (programs send no Origin and pass)."""
+    origin = request.headers.get("origin")
+    if origin is None:
+        return True
+    from urllib.parse import urlparse
+
+    return urlparse(origin).netloc == request.headers.get("host", "")
 
 
 async def _drain(ws: WebSocket) -> None:
