@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import shutil
 import signal
 import subprocess
 import threading
+import time
 from pathlib import Path
 
 import cv2
@@ -282,6 +284,19 @@ def test_a_wav_utterance_goes_through_the_configured_asr(tmp_path: Path) -> None
         assert turn["reply"]
 
 
+def _children(pid: int) -> list[int]:
+    """Live child processes of ``pid`` (from /proc)."""
+    out = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[1]) == pid:
+            out.append(int(stat.parent.name))
+    return out
+
+
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])
 def test_the_memory_survives_the_server_being_killed(tmp_path: Path, sig: signal.Signals) -> None:
     from memory.store import MemoryStore
@@ -289,14 +304,23 @@ def test_the_memory_survives_the_server_being_killed(tmp_path: Path, sig: signal
     memory = tmp_path / "memory.sqlite"
     env = {"TEACHBOT_CACHE_DIR": str(tmp_path / "cache"), "XDG_DATA_HOME": str(tmp_path / "d")}
     proc, url = serve_process(memory, env=env)
+    workers: list[int] = []
     try:
-        with httpx.Client(base_url=url, timeout=60) as client:
+        with httpx.Client(base_url=url, timeout=120) as client:
             teach(client, RED, "red cup")
             teach(client, BLUE, "blue ball")
             assert client.delete("/objects/blue ball").status_code == 200
+            if importlib.util.find_spec("mediapipe") is not None:  # start a perception worker
+                assert client.post("/frames", content=png(RED, size=128)).status_code == 200
+                workers = _children(proc.pid)
+                assert workers
     finally:
         proc.send_signal(sig)
         code = proc.wait(30)
+    deadline = time.monotonic() + 10  # the perception workers do not outlive the server
+    while any(Path(f"/proc/{pid}").exists() for pid in workers) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert not [pid for pid in workers if Path(f"/proc/{pid}").exists()]
     # uvicorn shuts down gracefully on SIGTERM, then re-raises it: the status says SIGTERM
     assert code == -sig
     if sig is signal.SIGTERM:  # the agent was closed: SQLite folded its journal back

@@ -14,7 +14,6 @@ from __future__ import annotations
 import contextlib
 import logging
 import os
-import queue
 import tempfile
 import threading
 import time
@@ -170,9 +169,9 @@ class SharedAgent:
         self._agent: Agent | None = None
         self._worker = ThreadPoolExecutor(1, thread_name_prefix="teachbot-agent")
         self._asr = ThreadPoolExecutor(1, thread_name_prefix="teachbot-asr")
-        self._perceivers: queue.Queue[Any] = queue.Queue()
-        for _ in range(perceivers):
-            self._perceivers.put(None)  # made and set up on first use
+        self._perceivers: Any = None  # the PerceiverPool, started on the first frame
+        self._perceivers_lock = threading.Lock()
+        self.perceivers = perceivers
         self._slots = threading.Condition()
         self._free = perceivers
         self._newest = 0  # the newest frame waiting for a perceiver
@@ -220,10 +219,10 @@ class SharedAgent:
         with contextlib.suppress(RuntimeError):
             self._asr.submit(self._close_asr).result()
         self._asr.shutdown(wait=True)
-        while not self._perceivers.empty():
-            perceiver = self._perceivers.get_nowait()
-            if perceiver is not None:
-                perceiver.close()
+        with self._perceivers_lock:
+            if self._perceivers is not None:
+                self._perceivers.close()
+                self._perceivers = None
 
     def _close(self) -> None:
         if self._agent is not None:
@@ -396,28 +395,16 @@ class SharedAgent:
         return out
 
     def _perceive(self, frame: np.ndarray, source: str, now: float) -> dict[str, Any]:
-        perceiver = self._perceivers.get()
-        try:
-            if perceiver is None:
-                perceiver = self._make_perceiver()
-            t0 = time.perf_counter()
-            perception = perceiver.process(frame, now)
-            event = perceiver.interaction_event(perception, frame, source)
-            ms = (time.perf_counter() - t0) * 1e3
-        finally:
-            self._perceivers.put(perceiver)
+        perception, event, ms = self._pool().perceive(frame, now, source)
         return self._call(self._see_frame, frame, perception, event, ms, source)
 
-    def _make_perceiver(self) -> Any:
-        from perception.vision.perceiver import Perceiver
+    def _pool(self) -> Any:
+        from agent.service.perceive import PerceiverPool
 
-        pc = self.config.perception
-        return Perceiver(
-            video=False,
-            process_size=pc.process_size,
-            smooth_window=pc.smooth_window,
-            max_reach=pc.max_reach,
-        ).setup()
+        with self._perceivers_lock:
+            if self._perceivers is None:
+                self._perceivers = PerceiverPool(self.config.perception, self.perceivers).setup()
+            return self._perceivers
 
     def _see_frame(
         self, frame: np.ndarray, perception: Any, event: Interaction, ms: float, source: str
