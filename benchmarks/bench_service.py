@@ -288,7 +288,12 @@ def main() -> int:
         f"{statistics.median(frame_server_ms):.1f} ms"
     )
     print(
-        f"POST /frames p95 under load / CLI per-frame median: {frame_p95 / cli:.2f}x "
+        f"POST /frames: {len(seen_frame_ms)} perceived (p50 {pct(seen_frame_ms, 0.5):.1f} ms, "
+        f"p95 {frame_p95:.1f} ms), {len(dropped_frame_ms)} dropped for a newer frame "
+        f"(answered in p50 {pct(dropped_frame_ms, 0.5):.1f} ms)"
+    )
+    print(
+        f"perceived frame p95 under load / CLI per-frame median: {frame_p95 / cli:.2f}x "
         f"(target <= 1.5x); / the same per-frame perception alone: {frame_p95 / alone:.2f}x"
     )
     text_p95 = pct(latencies["POST /utterances (text)"], 0.95)

@@ -64,15 +64,15 @@ class PerceiverPool:
         self._pool: ProcessPoolExecutor | None = None
 
     def setup(self) -> PerceiverPool:
-        """Start the processes; they load the models in the background."""
+        """Start the processes and wait until each has loaded the models."""
         self._pool = ProcessPoolExecutor(
             self.workers,
             mp_context=multiprocessing.get_context("spawn"),
             initializer=_start,
             initargs=(self.config, os.getpid()),
         )
-        for _ in range(self.workers):
-            self._pool.submit(_warm)
+        for ready in [self._pool.submit(_warm) for _ in range(self.workers)]:
+            ready.result()
         return self
 
     def perceive(self, frame: np.ndarray, now: float, source: str) -> tuple[Any, Any, float]:

@@ -185,6 +185,8 @@ class SharedAgent:
         self._thumbs: Any = None
         self._latest: tuple[int, np.ndarray, Any] | None = None
         self._report: dict[str, Any] | None = None
+        self._listing: list[dict[str, Any]] = []  # GET /objects, refreshed on every change
+        self._listing_lock = threading.Lock()
         self._overlay: tuple[int, bytes] | None = None
         self._stop = threading.Event()
         self._ticker: threading.Thread | None = None
@@ -206,6 +208,7 @@ class SharedAgent:
         if agent.memory_path is not None:
             self._thumbs = ThumbnailStore(ThumbnailStore.path_for(agent.memory_path))
             self._thumbs.keep_only(agent.memory.labels())
+        self._objects()
 
     def close(self) -> None:
         """Stop the ticker, close the agent (its memory is already on disk) and the engines."""
@@ -366,6 +369,7 @@ class SharedAgent:
         Frames are dropped, never queued (as in a live session): a frame waiting for a busy
         perceiver is answered ``{"dropped": true, ...}`` as soon as a newer one arrives, so a
         camera posting faster than perception runs always gets its latest frame seen."""
+        self._pool()  # the first frame waits for the models, and is stamped after them
         now = self.now()  # the frame's time: when it arrived, not when perception got to it
         source = self._next("frame")
         number = int(source.split("-")[1])
@@ -436,12 +440,20 @@ class SharedAgent:
     # -- the memory -----------------------------------------------------------------------
 
     def objects(self) -> list[dict[str, Any]]:
-        """``[{"label", "views"}]``: every known object, with the views the memory keeps."""
-        return self._call(self._objects)
+        """``[{"label", "views"}]``: every known object, with the views the memory keeps.
+
+        Answered from the listing the agent's thread refreshes after every change (before that
+        change's answer goes out), so a read never queues behind turns and never misses a
+        change its client was told about."""
+        with self._listing_lock:
+            return [dict(o) for o in self._listing]
 
     def _objects(self) -> list[dict[str, Any]]:
         per_label = self.agent.memory.stats().per_label
-        return [{"label": label, "views": int(n)} for label, n in per_label.items()]
+        listing = [{"label": label, "views": int(n)} for label, n in per_label.items()]
+        with self._listing_lock:
+            self._listing = listing
+        return [dict(o) for o in listing]
 
     def thumbnail(self, label: str) -> bytes:
         return self._call(self._thumbnail_of, label)
@@ -529,7 +541,7 @@ class SharedAgent:
             "state": self.agent.state,
             "frame": None if self._latest is None else f"frame-{self._latest[0]}",
             "perception": self._report,
-            "objects": self._objects(),
+            "objects": self.objects(),
             "asr": self.config.speech.asr,
         }
 
