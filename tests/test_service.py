@@ -407,3 +407,16 @@ def test_another_sites_page_cannot_teach_or_listen(tmp_path: Path) -> None:
         same = {"origin": server.url}
         assert client.post("/utterances", json={"text": "hi"}, headers=same).status_code == 200
         assert client.get("/objects", headers=evil).status_code == 200  # reads are CORS-guarded
+
+
+def test_a_memory_that_cannot_be_opened_is_exit_2(tmp_path: Path, capsys) -> None:
+    from agent.cli import main
+
+    bad = tmp_path / "bad.sqlite"
+    bad.write_text("not a database", encoding="utf-8")
+    for command in (["serve", "--port", "0"], ["wyoming", "--uri", "tcp://127.0.0.1:0"]):
+        for memory in (bad, tmp_path):
+            assert main([*command, "--memory", str(memory)]) == 2
+            err = capsys.readouterr().err
+            assert len(err.strip().splitlines()) == 1 and str(memory) in err, err
+    assert bad.read_text(encoding="utf-8") == "not a database"

@@ -32,6 +32,12 @@ def _cmd_serve(args: argparse.Namespace, config: TeachbotConfig) -> int:
     host, port = sock.getsockname()[:2]
     shown = f"[{host}]" if ":" in host else host
     service = SharedAgent(config, path, perceivers=args.perceivers)
+    try:
+        service.setup()  # a memory that cannot be opened fails here: exit 2, nothing served
+    except BaseException:
+        sock.close()
+        service.close()
+        raise
 
     def ready() -> None:
         print_json({"url": f"http://{shown}:{port}", "memory": str(path)})

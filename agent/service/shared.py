@@ -194,7 +194,10 @@ class SharedAgent:
     # -- life cycle -----------------------------------------------------------------------
 
     def setup(self) -> SharedAgent:
-        """Open the agent and the memory on the worker thread; start the timeout ticker."""
+        """Open the agent and the memory on the worker thread; start the timeout ticker.
+        A second call does nothing (the CLI sets up first, so a bad memory is exit 2)."""
+        if self._ticker is not None:
+            return self
         self._call(self._setup)
         self._ticker = threading.Thread(target=self._tick_loop, name="teachbot-tick", daemon=True)
         self._ticker.start()
