@@ -16,9 +16,12 @@ from dataclasses import dataclass
 from enum import StrEnum
 from functools import lru_cache
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from memory.errors import TeachbotError
+
+if TYPE_CHECKING:
+    from dialogue.lexicon import NameKind, NameLexicon
 
 __all__ = [
     "MAX_UTTERANCE_CHARS",
@@ -73,6 +76,9 @@ class Parse:
     """A finer tag from the template's metadata (`greeting`, `thanks`, `goodbye`)."""
     wrong_label: str | None = None
     """For a correction that names the wrong object too ("it's not a cup, it's a glass")."""
+    surprising: str | None = None
+    """A teach whose name the lexicon knows as something else ("this is my favourite"): the
+    intent is then `other` and this is the name, for the robot to ask back."""
 
     def as_dict(self) -> dict[str, Any]:
         """The ``teachbot parse`` JSON line."""
@@ -95,9 +101,18 @@ class UtteranceParser:
     50 ms); :meth:`parse` then takes well under a millisecond.
     """
 
-    def __init__(self, language: str = "en", grammar: str | Path | None = None) -> None:
+    def __init__(
+        self,
+        language: str = "en",
+        grammar: str | Path | None = None,
+        lexicon: str = "auto",
+        lexicon_path: str | Path | None = None,
+    ) -> None:
         self.language = language
         self.grammar_path = Path(grammar) if grammar is not None else None
+        self.lexicon_name = lexicon
+        self.lexicon_path = lexicon_path
+        self.lexicon: NameLexicon | None = None
         self._ready = False
 
     # -- loading ----------------------------------------------------------------------------
@@ -106,6 +121,11 @@ class UtteranceParser:
         """Read and compile the grammar; raises GrammarError naming the file."""
         from hassil import Intents
 
+        from dialogue.lexicon import make_lexicon
+
+        self.lexicon = make_lexicon(self.lexicon_name, self.lexicon_path)
+        if self.lexicon is not None:
+            self.lexicon.setup()
         source, data = self._read()
         _check_word_lists(source, data.get("normalize"))
         self._data = data
@@ -141,6 +161,11 @@ class UtteranceParser:
             )
             self._openers = sorted(
                 (tuple(str(d).lower().split()) for d in norm.get("openers", [])),
+                key=len,
+                reverse=True,
+            )
+            self._closers = sorted(
+                (tuple(str(d).lower().split()) for d in norm.get("closers", [])),
                 key=len,
                 reverse=True,
             )
@@ -242,6 +267,50 @@ class UtteranceParser:
                     break
         return " ".join(words)
 
+    def strip_closers(self, text: str) -> str:
+        """Drop a trailing "please" ("what is this please") while words are left."""
+        words = text.split()
+        changed = True
+        while changed:
+            changed = False
+            for closer in self._closers:
+                n = len(closer)
+                if len(words) > n and tuple(words[-n:]) == closer:
+                    words, changed = words[:-n], True
+                    break
+        return " ".join(words)
+
+    def name_kind(self, name: str) -> NameKind:
+        """What the lexicon makes of a cleaned name (UNKNOWN without a lexicon).
+
+        A name led by an evaluative word ("best part", "good start") must be a thing in its
+        commonest sense; a bare noun only needs a thing among its usual senses."""
+        from dialogue.lexicon import NameKind
+
+        if self.lexicon is None:
+            return NameKind.UNKNOWN
+        return self._name_kind(name)
+
+    @lru_cache(maxsize=4096)  # noqa: B019 - one cache per parser, kept for its life
+    def _name_kind(self, name: str) -> NameKind:
+        from dialogue.lexicon import NameKind
+
+        assert self.lexicon is not None
+        kind = self.lexicon.kind(name)
+        words = name.split()
+        if kind is NameKind.OBJECT and len(words) > 1 and words[0] in self._not_names:
+            if not self.lexicon.kind(words[-1], strict=True) is NameKind.OBJECT:
+                return NameKind.SURPRISING
+        return kind
+
+    def plausible_name(self, name: str | None) -> str | None:
+        """The name, or None when the lexicon takes it for something else than an object."""
+        from dialogue.lexicon import NameKind
+
+        if name is None or self.name_kind(name) is NameKind.SURPRISING:
+            return None
+        return name
+
     def clean_name(self, name: str) -> str | None:
         """The object name from a captured phrase, or None if it is not an object name."""
         self._require_setup()
@@ -257,6 +326,8 @@ class UtteranceParser:
                 if len(words) > len(tail) and tuple(words[-len(tail) :]) == tail:
                     words, changed = words[: -len(tail)], True
                     break
+        while len(words) > 1 and words[0].endswith("'s"):
+            words = words[1:]  # "my grandmother's teacup" -> "teacup"
         if not words or len(words) > self.max_name_words or tuple(words) in self._determiners:
             return None
         if words[-1] in self._not_name_ends:
@@ -275,7 +346,7 @@ class UtteranceParser:
             if len(words) > len(prefix) and tuple(words[: len(prefix)]) == prefix:
                 words = words[len(prefix) :]
                 break
-        return self.clean_name(" ".join(words))
+        return self.plausible_name(self.clean_name(self.strip_closers(" ".join(words))))
 
     # -- parsing ----------------------------------------------------------------------------
 
@@ -285,7 +356,7 @@ class UtteranceParser:
         if not isinstance(text, str):
             raise TypeError(f"parse() takes a string, got {type(text).__name__}")
         normal = self.normalize(text) if len(text) <= MAX_UTTERANCE_CHARS else ""
-        normal = self.strip_openers(normal)
+        normal = self.strip_closers(self.strip_openers(normal))
         if not normal:
             return Parse(text, Intent.OTHER, None, 0.5)
         if normal in self._exact:
@@ -314,6 +385,15 @@ class UtteranceParser:
                 kind=metadata.get("kind"),
                 wrong_label=wrong,
             )
+            if (
+                intent in (Intent.TEACH, Intent.CORRECT, Intent.VERIFY)
+                and label is not None
+                and self.plausible_name(label) is None
+            ):
+                if chosen is None:
+                    # "this is my favourite": the shape of a teach, a name that is not a thing
+                    return Parse(text, Intent.OTHER, None, 0.5, surprising=label)
+                break
             if chosen is None:
                 chosen = candidate
                 if not (intent is Intent.DENY and wrong is not None):

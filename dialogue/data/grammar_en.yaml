@@ -43,14 +43,16 @@ normalize:
     "what've": what have
     "those're": those are
     "these're": these are
+    "one's": one is
+    "guy's": guy is
   # Hesitations: removed wherever they occur, so they never become part of a name.
   fillers: [um, umm, uh, uhh, uhm, er, erm, err, hmm, hm, mm, mmm, ah, ahh, eh]
   # Dropped from the front of a name: "my red mug" -> "red mug".
-  determiners: [a, an, the, my, your, his, her, our, their, its, this, that, these, those,
+  determiners: [also, a, an, the, my, your, his, her, our, their, its, this, that, these, those,
                 some, another, one, "one of", "one of my", "one of the", "kind of", "sort of",
                 "type of", "a kind of", "a sort of", "a type of"]
   # Dropped from the end of a name: "a stapler right here" -> "stapler".
-  trailing: [here, "right here", "over here", there, "over there", "right there", please,
+  trailing: [instead, here, "right here", "over here", there, "over there", "right there", please,
              "i think", "i guess", "i believe", now, "by the way", too, also, okay, ok,
              "you know", "for you", again, then, "if you like", "remember", "remember that",
              "of mine", "of yours", "thank you", thanks, "in my hand", "in my hands"]
@@ -69,7 +71,7 @@ normalize:
               later, soon, better, worse, best, worst, more, less, much, many, lot, "a lot",
               "going", "over", "fair", "unfair", "taking so long", "taking forever"]
   # Nor one that ends with one of these ("it's cold in here", "this is taking forever").
-  not_name_ends: [in, "on", at, of, to, for, with, from, by, outside, inside, today, tonight,
+  not_name_ends: [instead, in, "on", at, of, to, for, with, from, by, outside, inside, today, tonight,
                   forever, already, yet, again, anymore, is, are, was, a, an, the, and, or, but,
                   it, this, that, me, you]
   # A name that starts with one of these is a clause, not an object ("it is what it is").
@@ -79,6 +81,12 @@ normalize:
   # Phrases said in one spelling only, so templates need fewer alternatives.
   rewrite:
     "this thing right here": this
+    "this right here": this
+    "this little guy": this
+    "this little one": this
+    "this little thing": this
+    "this fella": this
+    "this guy": this
     "this one here": this
     "this thing here": this
     "this thing": this
@@ -112,7 +120,13 @@ normalize:
             "note that", "let me tell you", "i am telling you", "i can tell you", "i tell you",
             "got it", "excuse me", "listen up", "guess what", "you see", "oh", "wow",
             "ooh", "now then", "and then", "next", "next one", "here we go", "this time",
-            "one more", "another one"]
+            "one more", "another one", "i want you to learn this", "i would like you to learn this",
+            "can you learn this", "could you learn this", "please learn this", "learn this",
+            "remember this", "i want you to remember this", "please remember this",
+            "could you please remember that", "can you please remember that",
+            "could you remember that", "can you remember that", "could you please remember"]
+  # Dropped from the end before matching ("what is this please"), while words are left.
+  closers: [please, "please robot", "for me please", "now please"]
   # Dropped from the front of a bare answer to "what is it?" ("it's called a pear").
   answer_prefixes: ["it is called", "it is", "that is", "this is", "it is a kind of", "i think",
                     "i think it is", "it is named", "we call it", "i call it", "call it",
@@ -124,9 +138,9 @@ expansion_rules:
   det: "(a|an|the|my|your|his|her|our|their|some|another|one of my|one of the)"
   demo: "(this|that|it|the thing|the object|the one|what i am holding|the thing i am holding|the one i am holding|the thing in my hand|what i have here|what you see)"
   plural_demo: "(these|those|the things)"
-  neg: "(no [no|wait|sorry|actually|no]|nope|nah|wrong|actually|sorry|oops|wait|incorrect|not (quite|really|exactly)|that is (wrong|not right|incorrect|not correct)|you are wrong)"
-  agree: "(yes [it is|that is right|that is correct|indeed|exactly|you are right|please]|yeah|yep|yup|yea|ya|sure|correct|right|exactly|indeed|absolutely|of course|definitely|precisely|affirmative|true|that is (right|correct|true|it|the one)|you are right|you got it|got it|good job|well done|bingo|spot on|it is|that is|uh huh|mhm)"
-  disagree: "(no [it is not|it is not that|that is wrong|that is not right|that is not it|way|you are wrong|not really|no]|nope [wrong]|nah|wrong [answer]|incorrect|not (really|quite|at all|that)|it is not [that]|that is (not it|wrong|not right|incorrect|not correct)|you are wrong|negative|guess again|try again)"
+  neg: "(no [no|wait|sorry|actually|no]|wait no|nope|nah|wrong|actually|sorry|oops|wait|incorrect|not (quite|really|exactly)|that (is|was) (wrong|not right|incorrect|not correct)|you are wrong)"
+  agree: "(yes [it is|that is right|that is correct|indeed|exactly|you are right|please]|yeah|yep|yup|yea|ya|sure|correct|right|exactly|indeed|absolutely|of course|definitely|precisely|affirmative|true|that is (right|correct|true|it|the one)|you are right|you got it|got it|bingo|spot on|it is|that is|uh huh|mhm)"
+  disagree: "(no [it is not|it is not that|that is wrong|that is not right|that is not it|way|you are wrong|not really|no|wait]|wait [wait] no|hold on no|that was (wrong|not right|a mistake|not it)|you got it wrong|no that was wrong|nope [wrong]|nah|wrong [answer]|incorrect|not (really|quite|at all|that)|it is not [that]|that is (not it|wrong|not right|incorrect|not correct)|you are wrong|negative|guess again|try again)"
   call_verb: "(is called|is named|is known as|is what we call|is what i call|we call|i call|you call|they call|people call)"
 
 lists:
@@ -173,7 +187,8 @@ intents:
   correct:
     data:
       - required_keywords: ["no", nope, nah, wrong, actually, sorry, oops, wait, incorrect, not,
-                            really, fact, said, told, meant, mean, right, correct, should]
+                            really, fact, said, told, meant, mean, right, correct, should,
+                            instead]
         sentences:
           - "<neg> <demo> is [called|named] [<det>] {name}"
           - "<neg> <plural_demo> are [<det>] {name}"
@@ -192,14 +207,17 @@ intents:
           - "<neg> the right answer is [<det>] {name}"
           - "the (right|correct) (answer|name) is [<det>] {name}"
           - "(that|it|this) should be [<det>] {name}"
+          - "[<neg>] [let us|please|can you|could you] (call|name) (it|this|that) [<det>] {name} instead"
+          - "[<neg>] (it|this|that) (should be|is) called [<det>] {name} instead"
+          - "[<neg>] make (it|this|that) [<det>] {name} instead"
   query:
     data:
       - sentences:
           - "what is <demo> [called|named] [again|now|then]"
           - "what are <plural_demo> [called|named] [again]"
-          - "(do you know|can you tell me|could you tell me|tell me|any idea|do you remember|can you guess|guess|you know|i wonder|would you know|remind me) what <demo> is [called|named] [again]"
+          - "(do you know|can you tell me|could you tell me|tell me|any idea|do you remember|can you guess|guess|you know|i wonder|would you know|remind me|would you mind telling me|could you please tell me|can you please tell me|please tell me) what <demo> is [called|named] [again]"
           - "(do you know|can you tell me|tell me|any idea) what (these|those) are"
-          - "what am i (holding|showing you|pointing at|pointing to|holding up)"
+          - "what am i (holding|showing you|pointing at|pointing to|holding up) [now|here|right now]"
           - "what (object|thing|item) is (this|that|it) [one]"
           - "what (object|thing|item) am i (holding|showing you|pointing at)"
           - "what do you (call|see|think) [<demo>|this is|that is|it is|i am holding]"
@@ -226,6 +244,12 @@ intents:
       - sentences:
           - "<disagree> [<disagree>] [sorry]"
           - "(it is not|that is not|this is not|it isnt) [<det>] {wrong}"
+      - sentences:
+          - "[please] [can you|could you] (undo|take back|revert|cancel|scratch) (that|it|this|the last one|the last thing|what you just learned|what you learned) [please]"
+          - "[please] undo"
+          - "[please] forget (that|what i just said|the last one|the last thing)"
+          - "never mind that"
+        metadata: {kind: undo}
   forget:
     data:
       - required_keywords: [forget, unlearn, delete, erase, remove, drop, discard, remember,
@@ -265,4 +289,27 @@ intents:
         metadata: {kind: thanks}
       - sentences:
           - "(bye|goodbye|good bye|see you|see you later|bye bye|good night|talk to you later|that is all|that is all for now|we are done|that is it for today|see ya) [robot|buddy|for now]"
+          - "[thanks|thank you|ok|okay] [that is] (all|it|enough) (for today|for now|for the day)"
+          - "[thanks|thank you|ok|okay] (that is all|that is it|we are done|that will be all|i am done|i have to go) [for today|for now|for the day]"
+          - "(thanks|thank you) [and] (bye|goodbye|see you)"
         metadata: {kind: goodbye}
+      - sentences:
+          - "how are you [doing] [today|robot]"
+          - "how is it going"
+          - "how do you do"
+          - "are you (ok|okay|alright|ready)"
+          - "(nice|pleased) to meet you"
+        metadata: {kind: how_are_you}
+      - sentences:
+          - "(good|great|nice|excellent) (job|work) [robot|buddy]"
+          - "well done [robot|buddy]"
+          - "(good|clever|smart) robot"
+          - "you are (doing great|doing well|so smart|smart|clever|good at this|great|amazing)"
+          - "(that is|you are) (awesome|brilliant|excellent|impressive)"
+        metadata: {kind: praise}
+      - sentences:
+          - "(who|what) are you"
+          - "what (can|do) you do"
+          - "what is your name"
+          - "help [me]"
+        metadata: {kind: help}

@@ -1,0 +1,214 @@
+"""Is a captured name a plausible object name? WordNet 3.0's noun senses decide.
+
+"this is my favourite", "it's a beautiful day", "that's a good question" have the shape of a
+teach; their heads (favourite, day, question) are not things one holds up. WordNet files each
+noun sense under a lexicographer file (``man 5 lexnames``): 06 noun.artifact, 13 noun.food,
+17 noun.object, 20 noun.plant, 05 noun.animal, 27 noun.substance are objects; 28 noun.time,
+10 noun.communication, 26 noun.state, 04 noun.act ... are not. The senses are listed most
+frequent first, so the first sense weighs most.
+
+The data is Debian's ``wordnet-base`` (``/usr/share/wordnet``), read in place: the sorted
+``index.*`` files are binary-searched through ``mmap`` and ``data.noun`` is read at the offsets
+the index gives, so :meth:`WordNetLexicon.setup` costs milliseconds and a lookup microseconds
+(cached). Words WordNet does not know (brand names, toy names, other languages) pass: the
+lexicon only ever stops a name it recognises as something else.
+"""
+
+from __future__ import annotations
+
+import logging
+import mmap
+from enum import StrEnum
+from functools import lru_cache
+from pathlib import Path
+from typing import Protocol
+
+from memory.errors import TeachbotError
+
+__all__ = [
+    "DEFAULT_WORDNET",
+    "LEXICONS",
+    "LexiconError",
+    "NameKind",
+    "NameLexicon",
+    "WordNetLexicon",
+    "make_lexicon",
+]
+
+log = logging.getLogger(__name__)
+
+#: Where Debian's ``wordnet-base`` puts WordNet 3.0.
+DEFAULT_WORDNET = Path("/usr/share/wordnet")
+
+#: Lexicographer files of things a person can hold up or point at.
+OBJECT_FILES = frozenset({5, 6, 13, 17, 20, 27})
+#: Files whose first sense marks a word as talk, not a thing (act, attribute, cognition,
+#: communication, event, feeling, location, motive, phenomenon, process, relation, state, time).
+ABSTRACT_FILES = frozenset({4, 7, 9, 10, 11, 12, 15, 16, 19, 22, 24, 26, 28})
+
+#: WordNet's own detachment rules for noun plurals (morphy).
+_NOUN_SUFFIXES = (("ses", "s"), ("xes", "x"), ("zes", "z"), ("ches", "ch"), ("shes", "sh"),
+                  ("men", "man"), ("ies", "y"), ("s", ""))  # fmt: skip
+
+
+class LexiconError(TeachbotError, ValueError):
+    """A lexicon that cannot be used (its files are missing)."""
+
+
+class NameKind(StrEnum):
+    """What a lexicon makes of a name's head word."""
+
+    OBJECT = "object"
+    """A thing: learn it."""
+    SURPRISING = "surprising"
+    """Known as something else (a time, a feeling, a quality): ask before learning."""
+    UNKNOWN = "unknown"
+    """Not in the lexicon: a proper name, a brand; learn it."""
+
+
+class NameLexicon(Protocol):
+    """What the parser needs from a lexicon."""
+
+    def setup(self) -> None: ...
+
+    def kind(self, name: str, strict: bool = False) -> NameKind: ...
+
+
+class WordNetLexicon:
+    """WordNet 3.0 noun senses from the ``dict`` folder of a WordNet installation."""
+
+    def __init__(self, folder: str | Path = DEFAULT_WORDNET) -> None:
+        self.folder = Path(folder)
+        self._maps: dict[str, mmap.mmap] = {}
+        self._exceptions: dict[str, str] = {}
+
+    def setup(self) -> None:
+        """Map the index and data files; raises LexiconError naming a missing file."""
+        for name in ("index.noun", "index.adj", "data.noun"):
+            path = self.folder / name
+            try:
+                with path.open("rb") as f:
+                    self._maps[name] = mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ)
+            except OSError as exc:
+                raise LexiconError(
+                    f"WordNet file {path} cannot be read ({exc}); install Debian's "
+                    "wordnet-base or set dialogue.lexicon: none"
+                ) from None
+        exc_path = self.folder / "noun.exc"
+        if exc_path.is_file():
+            for line in exc_path.read_text(encoding="utf-8", errors="replace").splitlines():
+                parts = line.split()
+                if len(parts) >= 2:
+                    self._exceptions[parts[0]] = parts[1]
+        self._senses.cache_clear()
+
+    def close(self) -> None:
+        for m in self._maps.values():
+            m.close()
+        self._maps.clear()
+
+    # -- lookups ------------------------------------------------------------------------
+
+    def _index_line(self, file: str, lemma: str) -> bytes | None:
+        """The index line of ``lemma`` (binary search over the sorted file)."""
+        data = self._maps[file]
+        key = lemma.encode("utf-8") + b" "
+        low, high = 0, len(data)
+        while low < high:
+            mid = (low + high) // 2
+            start = data.rfind(b"\n", 0, mid) + 1
+            end = data.find(b"\n", start)
+            end = len(data) if end < 0 else end
+            line = data[start:end]
+            if line.startswith(b"  "):  # the licence header sorts first
+                low = end + 1
+                continue
+            if line.startswith(key):
+                return line
+            if line < key:
+                low = end + 1
+            else:
+                high = start
+        return None
+
+    @lru_cache(maxsize=4096)  # noqa: B019 - one lexicon per parser, kept for its life
+    def _senses(self, lemma: str) -> tuple[int, ...]:
+        """The lexicographer file of each noun sense of ``lemma``, most frequent first."""
+        line = self._index_line("index.noun", lemma)
+        if line is None:
+            return ()
+        fields = line.split()
+        count = int(fields[2])
+        offsets = fields[-count:]
+        data = self._maps["data.noun"]
+        files = []
+        for offset in offsets:
+            pos = int(offset)
+            files.append(int(data[pos : data.find(b" ", data.find(b" ", pos) + 1)].split()[1]))
+        return tuple(files)
+
+    def _noun_senses(self, word: str) -> tuple[int, ...]:
+        senses = self._senses(word)
+        if senses:
+            return senses
+        base = self._exceptions.get(word)
+        if base is not None:
+            return self._senses(base)
+        for suffix, repl in _NOUN_SUFFIXES:
+            if word.endswith(suffix) and len(word) > len(suffix) + 1:
+                senses = self._senses(word[: -len(suffix)] + repl)
+                if senses:
+                    return senses
+        return ()
+
+    def kind(self, name: str, strict: bool = False) -> NameKind:
+        """OBJECT, SURPRISING or UNKNOWN for a cleaned name ("red mug", "beautiful day").
+
+        ``strict``: OBJECT only when the commonest sense is a thing."""
+        if not self._maps:
+            raise RuntimeError("WordNetLexicon.setup() has not been called")
+        words = name.lower().replace("'", "").split()
+        if not words:
+            return NameKind.SURPRISING
+        # The longest WordNet entry at the end of the name: "teddy bear", then "bear".
+        for start in range(max(0, len(words) - 3), len(words)):
+            senses = self._noun_senses("_".join(words[start:]))
+            if senses:
+                if strict:
+                    return NameKind.OBJECT if senses[0] in OBJECT_FILES else NameKind.SURPRISING
+                return _judge(senses)
+        head = words[-1]
+        if self._index_line("index.adj", head) is not None:
+            return NameKind.SURPRISING  # "this is so tricky": an adjective, not a thing
+        return NameKind.UNKNOWN
+
+
+def _judge(senses: tuple[int, ...]) -> NameKind:
+    """A noun whose senses include a thing, unless its commonest sense is clearly talk."""
+    first = senses[0]
+    if first in OBJECT_FILES:
+        return NameKind.OBJECT
+    if not any(s in OBJECT_FILES for s in senses):
+        return NameKind.SURPRISING
+    if first in ABSTRACT_FILES and not any(s in OBJECT_FILES for s in senses[:2]):
+        return NameKind.SURPRISING
+    return NameKind.OBJECT
+
+
+#: Lexicon engines by name (``dialogue.lexicon`` in the config).
+LEXICONS = ("auto", "wordnet", "none")
+
+
+def make_lexicon(name: str, path: str | Path | None = None) -> NameLexicon | None:
+    """The lexicon the config names; ``auto`` is WordNet where it is installed, else none."""
+    folder = Path(path) if path is not None else DEFAULT_WORDNET
+    if name == "none":
+        return None
+    if name == "wordnet":
+        return WordNetLexicon(folder)
+    if name == "auto":
+        if (folder / "index.noun").is_file():
+            return WordNetLexicon(folder)
+        log.warning("no WordNet at %s: object names are not checked against a lexicon", folder)
+        return None
+    raise LexiconError(f"unknown lexicon {name!r} (one of {', '.join(LEXICONS)})")

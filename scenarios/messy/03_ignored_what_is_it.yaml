@@ -1,0 +1,20 @@
+name: the person ignores "what is it?" and teaches something else
+requires: [../../../shared/data/coil100]
+objects: {mug: [../../../shared/data/coil100/obj045/], can: [../../../shared/data/coil100/obj013/], pear: [../../../shared/data/coil100/obj025/]}
+turns:
+  - say: "this is my mug"
+    interaction: show
+    views: [../../../shared/data/coil100/obj045/000.png, ../../../shared/data/coil100/obj045/120.png, ../../../shared/data/coil100/obj045/240.png]
+    expect: {learned: [mug]}
+  - say: "what's this?"
+    interaction: show
+    view: ../../../shared/data/coil100/obj013/000.png
+    expect: {intent: query, state: awaiting_label, reply: "what is it"}
+  - say: "this is a pear"
+    interaction: show
+    views: [../../../shared/data/coil100/obj025/000.png, ../../../shared/data/coil100/obj025/120.png]
+    expect: {learned: [pear], knows: [mug, pear]}
+  - say: "what is this?"
+    interaction: show
+    view: ../../../shared/data/coil100/obj025/010.png
+    expect: {answer: pear}

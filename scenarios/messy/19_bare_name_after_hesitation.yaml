@@ -1,0 +1,14 @@
+name: the answer to "what is it?" comes after some hesitation
+requires: [../../../shared/data/coil100]
+objects: {mug: [../../../shared/data/coil100/obj045/], soda can: [../../../shared/data/coil100/obj013/]}
+turns:
+  - say: "this is my mug"
+    views: [../../../shared/data/coil100/obj045/000.png, ../../../shared/data/coil100/obj045/120.png, ../../../shared/data/coil100/obj045/240.png]
+    expect: {learned: [mug]}
+  - say: "what is this?"
+    view: ../../../shared/data/coil100/obj013/000.png
+    expect: {state: awaiting_label}
+  - say: "hmm let me think"
+    expect: {learned: []}
+  - say: "a soda can"
+    expect: {learned: [soda can]}

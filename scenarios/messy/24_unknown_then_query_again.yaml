@@ -1,0 +1,15 @@
+name: an unanswered "what is it?" is dropped when another object is asked about
+requires: [../../../shared/data/coil100]
+objects: {mug: [../../../shared/data/coil100/obj045/], telephone: [../../../shared/data/coil100/obj060/], can: [../../../shared/data/coil100/obj013/]}
+turns:
+  - say: "this is my mug"
+    views: [../../../shared/data/coil100/obj045/000.png, ../../../shared/data/coil100/obj045/120.png, ../../../shared/data/coil100/obj045/240.png]
+    expect: {learned: [mug]}
+  - say: "what is this?"
+    view: ../../../shared/data/coil100/obj013/000.png
+    expect: {state: awaiting_label}
+  - say: "and what is this?"
+    view: ../../../shared/data/coil100/obj045/010.png
+    expect: {intent: query, answer: mug, learned: []}
+  - say: "telephone"
+    expect: {learned: [], not_knows: [telephone]}

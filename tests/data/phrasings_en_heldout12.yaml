@@ -1,0 +1,64 @@
+# Held-out phrasings for issue 12, written before the grammar was changed for it (messy,
+# polite, hesitant speech of a first-time user). Not tuned on: a miss is reported, not fixed
+# by adding the sentence.
+phrasings:
+  - {text: "so um this here is my water bottle", intent: teach, label: water bottle}
+  - {text: "this is also my mug", intent: teach, label: mug}
+  - {text: "and this is also a spoon", intent: teach, label: spoon}
+  - {text: "I want you to learn this, it's a saucer", intent: teach, label: saucer}
+  - {text: "can you learn this? it's a ladle", intent: teach, label: ladle}
+  - {text: "please learn this one, it's called a whisk", intent: teach, label: whisk}
+  - {text: "this is a teapot please", intent: teach, label: teapot}
+  - {text: "this right here is a pencil sharpener", intent: teach, label: pencil sharpener}
+  - {text: "Look! It's a toy car.", intent: teach, label: toy car}
+  - {text: "this is a rubber duck, by the way", intent: teach, label: rubber duck}
+  - {text: "that's my phone", intent: teach, label: phone}
+  - {text: "we call this a colander", intent: teach, label: colander}
+  - {text: "this is called a thermos", intent: teach, label: thermos}
+  - {text: "here's a lemon", intent: teach, label: lemon}
+  - {text: "ok this is the yellow block", intent: teach, label: yellow block}
+  - {text: "and this one's a pear", intent: teach, label: pear}
+  - {text: "this is my grandmother's teacup", intent: teach, label: teacup}
+  - {text: "what is this please", intent: query, label: null}
+  - {text: "what's this, please?", intent: query, label: null}
+  - {text: "could you tell me what this is please", intent: query, label: null}
+  - {text: "would you mind telling me what this is?", intent: query, label: null}
+  - {text: "do you know what this is?", intent: query, label: null}
+  - {text: "what do you think this is", intent: query, label: null}
+  - {text: "and this one?", intent: query, label: null}
+  - {text: "what am I holding now?", intent: query, label: null}
+  - {text: "tell me what this is", intent: query, label: null}
+  - {text: "is this a mug please?", intent: verify, label: mug}
+  - {text: "is that my phone?", intent: verify, label: phone}
+  - {text: "do you think this is a kettle?", intent: verify, label: kettle}
+  - {text: "could this be a lemon?", intent: verify, label: lemon}
+  - {text: "no wait", intent: deny, label: null}
+  - {text: "wait, no", intent: deny, label: null}
+  - {text: "no no no", intent: deny, label: null}
+  - {text: "nope, wrong", intent: deny, label: null}
+  - {text: "that was wrong", intent: deny, label: null}
+  - {text: "that's not right", intent: deny, label: null}
+  - {text: "no, it's a bowl", intent: correct, label: bowl}
+  - {text: "no wait, it's a bowl", intent: correct, label: bowl}
+  - {text: "sorry, I meant a saucer", intent: correct, label: saucer}
+  - {text: "actually it's a tangerine", intent: correct, label: tangerine}
+  - {text: "it's not a cup, it's a glass", intent: correct, label: glass}
+  - {text: "call it a cup instead", intent: correct, label: cup}
+  - {text: "let's call it a beaker instead", intent: correct, label: beaker}
+  - {text: "yes", intent: confirm, label: null}
+  - {text: "yes please", intent: confirm, label: null}
+  - {text: "yeah that's right", intent: confirm, label: null}
+  - {text: "correct!", intent: confirm, label: null}
+  - {text: "yep, you got it", intent: confirm, label: null}
+  - {text: "forget the mug please", intent: forget, label: mug}
+  - {text: "please forget about the kettle", intent: forget, label: kettle}
+  - {text: "can you forget the teapot", intent: forget, label: teapot}
+  - {text: "what do you know please", intent: list, label: null}
+  - {text: "what have you learned so far?", intent: list, label: null}
+  - {text: "which objects do you know?", intent: list, label: null}
+  - {text: "tell me everything you know", intent: list, label: null}
+  - {text: "hello there", intent: other, label: null}
+  - {text: "thanks, that's all for today", intent: other, label: null}
+  - {text: "great job", intent: other, label: null}
+  - {text: "how are you?", intent: other, label: null}
+  - {text: "good morning robot", intent: other, label: null}
