@@ -153,6 +153,7 @@ class Agent:
         self._log: SessionLog | None = None
         self._now = 0.0
         self._perceiver: Any = None
+        self._held: Interaction | None = None
 
     # -- life cycle -----------------------------------------------------------------------
 
@@ -216,16 +217,32 @@ class Agent:
         errors: tuple[str, ...] = ()
         if not utterance.text.strip():
             errors = ("empty utterance",)
-        selected = fuse(
-            parse.intent, self._interactions, utterance.start, utterance.end, self.window
-        )
+        # Talk shaped like a teach ("this is my favourite") looks for the object a teach
+        # would, so the robot can ask back about it.
+        intent = Intent.TEACH if parse.surprising is not None else parse.intent
+        selected = fuse(intent, self._interactions, utterance.start, utterance.end, self.window)
         fusion, late_errors = self._described(selected)
         errors += late_errors
         heard = min((w.conf for w in utterance.words), default=1.0)
         decision = conversation.handle(parse, fusion, now, heard)
         decisions.append(decision)
-        if selected.views and decision.action not in ("wait_for_view", "ask_which"):
+        if selected.views and decision.action not in ("wait_for_view", "ask_which", "chat"):
             self._consume(selected)
+        held, self._held = self._held, None
+        if held is not None and conversation.state in ("awaiting_view", "idle"):
+            # A gesture made while speaking, which the words did not claim: it is the object
+            # the robot was waiting for (or another side of the one just taught).
+            views, late = self._describe_all(_selected_views(held))
+            errors += late
+            if views and any(i is held for i in self._interactions):
+                later = (
+                    conversation.resume_with_views(views, now)
+                    if conversation.state == "awaiting_view"
+                    else conversation.more_views(views, now) if held.is_gesture else None
+                )
+                if later is not None:
+                    decisions.append(later)
+                    self._interactions.remove(held)
         t2 = time.perf_counter()
         result = TurnResult(
             "utterance",
@@ -239,13 +256,20 @@ class Agent:
         self._write(utterance, result)
         return result
 
-    def see(self, interaction: Interaction, describe: bool = True) -> TurnResult:
+    def see(
+        self, interaction: Interaction, describe: bool = True, speaking: bool = False
+    ) -> TurnResult:
         """One detector report: describe its views; finish a teach or query that waited.
 
         ``describe=False`` leaves the views to be described when a turn uses them (a live
-        camera offers speak-only candidates in every frame; most are never talked about)."""
+        camera offers speak-only candidates in every frame; most are never talked about).
+        ``speaking``: the person is talking (voice activity): the words that follow get the
+        first claim on this gesture ("this is a green pepper" while a pending "strawberry"
+        waits); what they leave unclaimed is used when they have been heard."""
         conversation = self.conversation
         decisions: list[Decision] = []
+        if self._held is not None:
+            self.tick(interaction.time)  # an earlier held gesture whose time is up (logged)
         timeout = conversation.tick(interaction.time)
         if timeout is not None:
             decisions.append(timeout)
@@ -259,7 +283,18 @@ class Agent:
             if i.time >= interaction.time - self.window.before - _KEEP_INTERACTIONS
         ]
         self._interactions.append(described)
-        if conversation.state == "awaiting_view":
+        if speaking:
+            self._held = described
+        elif (
+            conversation.state == "idle"
+            and described.is_gesture
+            and described.views
+            and conversation.wants_more_views(interaction.time)
+        ):
+            # Maybe another side of the object just taught, maybe a new object whose name
+            # is still being said: decided when the words come, or when none came in time.
+            self._held = described
+        elif conversation.state == "awaiting_view":
             views = tuple(_selected_views(described))
             if views and not describe:
                 views, late = self._describe_all(views)
@@ -281,7 +316,9 @@ class Agent:
         self._write(described, result)
         return result
 
-    def see_frame(self, frame: np.ndarray, timestamp: float, source: str = "frame") -> TurnResult:
+    def see_frame(
+        self, frame: np.ndarray, timestamp: float, source: str = "frame", speaking: bool = False
+    ) -> TurnResult:
         """A whole camera frame: perception finds the interaction and the target, then as
         :meth:`see`. The body and hand models load on the first frame."""
         from perception.vision.perceiver import Perceiver
@@ -298,12 +335,29 @@ class Agent:
         perception = self._perceiver.process(frame, timestamp)
         event = self._perceiver.interaction_event(perception, frame, source)
         ms = (time.perf_counter() - t0) * 1e3
-        result = self.see(event, describe=event.kind is not InteractionKind.SPEAK)
+        result = self.see(event, describe=event.kind is not InteractionKind.SPEAK, speaking=speaking)
         return replace(result, timings_ms={**result.timings_ms, "perceive": ms})
+
+    @property
+    def holding_gesture(self) -> bool:
+        """A gesture waits for words that may claim it (see :meth:`see`)."""
+        return self._held is not None
 
     def tick(self, now: float) -> TurnResult | None:
         """Let time pass: fires the timeouts that are due (call it from the robot's loop)."""
         self._now = max(self._now, now)
+        held = self._held
+        if held is not None and now >= held.time + self.window.after:
+            self._held = None
+            views, _ = self._describe_all(_selected_views(held))
+            if views and held.is_gesture and self.conversation.state == "idle":
+                more = self.conversation.more_views(views, now)
+                if more is not None:
+                    if any(i is held for i in self._interactions):
+                        self._interactions.remove(held)
+                    result = TurnResult("tick", now, decisions=(more,))
+                    self._write(None, result)
+                    return result
         decision = self.conversation.tick(now)
         if decision is None:
             return None
@@ -356,6 +410,7 @@ class Agent:
         """Forget the dialogue context (not the memory): a new person, a new session."""
         self.conversation.reset()
         self._interactions.clear()
+        self._held = None
 
     # -- helpers --------------------------------------------------------------------------
 

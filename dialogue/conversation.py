@@ -42,7 +42,7 @@ _WAITING = ["awaiting_confirmation", "awaiting_label"]
 TRANSITIONS: list[tuple[str, list[str], str | None, list[str], str]] = [
     # "this is X"
     ("teach", _ANY, "awaiting_confirmation", ["misheard_maybe", "has_views"], "ask_heard_right"),
-    ("teach", ["awaiting_confirmation"], "idle", ["has_views"], "learn_views"),
+    ("teach", _WAITING, "idle", ["has_views"], "learn_views"),
     ("teach", _WAITING, None, ["misheard_maybe", "!names_the_guess"], "ask_heard_pending"),
     ("teach", _WAITING, "idle", ["has_pending_view"], "learn_pending_as_label"),
     ("teach", _ANY, "idle", ["has_views"], "learn_views"),
@@ -70,6 +70,7 @@ TRANSITIONS: list[tuple[str, list[str], str | None, list[str], str]] = [
     # "yes" / "no"
     ("confirm", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
     ("deny", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
+    ("deny", ["awaiting_confirmation"], "idle", ["asked_name_back"], "drop_pending"),
     ("confirm", ["awaiting_confirmation"], "idle", [], "learn_guess"),
     ("confirm", ["awaiting_label"], None, [], "ask_label_again"),
     ("confirm", ["idle", "awaiting_view"], None, [], "acknowledge"),
@@ -77,6 +78,15 @@ TRANSITIONS: list[tuple[str, list[str], str | None, list[str], str]] = [
     ("deny", ["idle"], "awaiting_label", ["has_last_learned"], "undo_and_ask_label"),
     ("deny", ["idle"], "awaiting_label", ["has_last_answer"], "ask_label_for_answer"),
     ("deny", ["idle", "awaiting_view", "awaiting_label"], "idle", [], "drop_pending"),
+    # "this is my favourite" with an object in view: the name is asked back, not learned
+    ("surprising", _ANY, "awaiting_confirmation", ["has_views"], "ask_name_back"),
+    ("surprising", _ANY, None, [], "chat"),
+    # "undo that"
+    ("undo", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
+    ("undo", _ANY, "idle", ["has_last_learned"], "undo_last"),
+    ("undo", _ANY, "idle", [], "say_nothing_to_undo"),
+    # more views of the object just taught, shown without words after "another side?"
+    ("extra_view", ["idle"], None, ["wants_more_views"], "learn_more_views"),
     # a bare name answering "what is it?"
     ("named", _WAITING, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
     ("named", _WAITING, "idle", ["has_pending_view"], "learn_pending_as_label"),
@@ -174,6 +184,10 @@ class Decision:
     """Whether the view was judged an unknown object."""
 
 
+#: Extra views taken after "could you turn it a little?" before the robot stops collecting.
+MORE_VIEWS = 3
+
+
 @dataclass
 class _Turn:
     parse: Parse | None = None
@@ -208,6 +222,14 @@ def margin(rec: Recognition) -> float:
     if own == 0.0:
         return float("inf")
     return other / own
+
+
+def _runner_up(rec: Recognition) -> str | None:
+    """The nearest other known object, when it got votes too (unsure between two)."""
+    for label, _ in sorted(rec.neighbours, key=lambda n: n[1]):
+        if label != rec.label:
+            return label
+    return None
 
 
 def with_article(label: str) -> str:
@@ -247,6 +269,8 @@ class Conversation:
         self._recognition: Recognition | None = None
         self._pending_heard = 1.0
         self._doubt: tuple[str, str | None] | None = None
+        self._asked_back = False
+        self._more_for: tuple[str, float, int] | None = None  # label, until, views left
         self.machine = Machine(
             model=self,
             states=STATES,
@@ -275,11 +299,26 @@ class Conversation:
         name = parse.label
         if fusion.mode is Mode.TEACH and parse.intent is Intent.CORRECT:
             trigger = "correct"
-        if parse.intent is Intent.OTHER and self.state in _WAITING:
-            name = self.parser.parse_name(parse.text)
-            if name is not None:
-                trigger = "named"
+        if parse.intent is Intent.DENY and parse.kind == "undo":
+            trigger = "undo"
+        if parse.intent is Intent.OTHER:
+            if parse.kind == "praise" and self.state == "awaiting_confirmation":
+                trigger = "confirm"  # "well done!" after "am I right?"
+            elif parse.surprising is not None:
+                trigger, name = "surprising", parse.surprising
+            elif self.state in _WAITING:
+                name = self.parser.parse_name(parse.text)
+                if name is not None:
+                    trigger = "named"
+        if trigger not in ("other", "surprising"):
+            self._more_for = None  # the person moved on from the object just taught
         return self._fire(trigger, _Turn(parse, fusion, name, now, heard))
+
+    def more_views(self, views: Sequence[ObjectView], now: float) -> Decision | None:
+        """A gesture without words right after a single-view teach: another side of it."""
+        if self.state != "idle" or not views or not self.wants_more_views(now):
+            return None
+        return self._fire("extra_view", _Turn(None, Fusion(Mode.TEACH, tuple(views)), None, now))
 
     def resume_with_views(self, views: Sequence[ObjectView], now: float) -> Decision | None:
         """A gesture arrived while waiting for one: finish the pending teach or query."""
@@ -388,6 +427,14 @@ class Conversation:
     def asked_for_view(self) -> bool:
         return self._asked_for_view
 
+    def asked_name_back(self) -> bool:
+        return self._asked_back
+
+    def wants_more_views(self, now: float | None = None) -> bool:
+        more = self._more_for
+        now = self._turn.now if now is None else now
+        return more is not None and now <= more[1] and more[2] > 0
+
     def _recognise(self) -> Recognition:
         if self._recognition is None:
             vector = self._views[-1].vector
@@ -436,9 +483,39 @@ class Conversation:
         if label is None:  # a correction without a name cannot reach here; be safe
             self._say("other")
             return
+        dropped = self._dropped_pending(label)
         was_new, _ = self._learn(self._views, label)
         self._say("learned_new" if was_new else "learned_more", label=label)
+        if dropped is not None:
+            self._say("dropped_pending", label=dropped)
         self._clear_pending()
+        self._ask_for_side(label, len(self._views))
+
+    def _dropped_pending(self, label: str) -> str | None:
+        """What the person moved on from: a name still waiting for its object, or an object
+        still waiting for its name ("the other one")."""
+        pending = self._pending_parse
+        if self.state == "awaiting_view" and pending is not None and pending.label != label:
+            return pending.label or "other one"
+        if self.state in _WAITING and self._pending_views:
+            guess = self._guess
+            return guess if guess is not None and guess != label else "other one"
+        return None
+
+    def _ask_for_side(self, label: str, views: int) -> None:
+        """After a single view, ask to see it from another side and take what follows."""
+        if views == 1:
+            self._say("ask_turn", label=label)
+            self._more_for = (label, self._turn.now + self.settings.answer_timeout, MORE_VIEWS)
+        else:
+            self._more_for = None
+
+    def learn_more_views(self) -> None:
+        assert self._more_for is not None
+        label, until, left = self._more_for
+        self._learn(self._views, label)
+        self._more_for = (label, until, left - 1)
+        self._say("learned_side", label=label)
 
     def learn_pending_as_label(self) -> None:
         label = self._turn.name
@@ -450,6 +527,7 @@ class Conversation:
         key = "confirmed_learned" if self._guess == label else "corrected_learned"
         self._say(key, label=label)
         self._clear_pending()
+        self._ask_for_side(label, len(views))
 
     def learn_guess(self) -> None:
         label = self._guess
@@ -457,9 +535,11 @@ class Conversation:
             self._say("acknowledged")
             self._clear_pending()
             return
-        self._learn(self._pending_views, label)
+        views = self._pending_views
+        self._learn(views, label)
         self._say("confirmed_learned", label=label)
         self._clear_pending()
+        self._ask_for_side(label, len(views))
 
     def relabel_last_learned(self) -> None:
         last = self._last_learned
@@ -501,20 +581,31 @@ class Conversation:
     # -- actions: waiting for the object --------------------------------------------------
 
     def wait_for_view(self) -> None:
-        """Remember what was said; the object may still be shown (no reply yet)."""
+        """Remember what was said and say what is missing; the object may still be shown."""
         if self._turn.parse is not None:
             self._pending_parse = self._turn.parse
             self._pending_heard = self._turn.heard
         self._asked_for_view = False
+        if self._turn.name is not None and self._turn.parse is not None:
+            if self._turn.parse.intent in (Intent.TEACH, Intent.CORRECT):
+                self._say("wait_view", label=self._turn.name)
+                return
+        self._say("wait_view_query")
 
     def ask_which(self) -> None:
-        self.wait_for_view()
+        if self._turn.parse is not None:
+            self._pending_parse = self._turn.parse
+            self._pending_heard = self._turn.heard
         self._asked_for_view = True
         self._say("ask_which")
 
     def ask_for_view(self) -> None:
         self._asked_for_view = True
-        self._say("ask_for_view")
+        pending = self._pending_parse
+        if pending is not None and pending.label is not None:
+            self._say("ask_for_named_view", label=pending.label)
+        else:
+            self._say("ask_for_view")
 
     def give_up_view(self) -> None:
         self._say("gave_up_view")
@@ -558,8 +649,11 @@ class Conversation:
         self._clear_pending()
         self._guess = rec.label
         self._pending_views = self._views[-1:]
+        other = _runner_up(rec)
         if verifying:
             self._say("verify_unsure", guess=rec.label)
+        elif other is not None:
+            self._say("answer_unsure_two", label=rec.label, guess=other)
         else:
             self._say("answer_unsure", label=rec.label)
         self._last_learned = None
@@ -572,6 +666,36 @@ class Conversation:
         self._pending_views = self._views
         self._say("heard_unsure", label=label or "that")
         self._last_learned = None
+
+    def ask_name_back(self) -> None:
+        """ "this is my favourite": learn nothing yet, ask whether that is its name."""
+        self._clear_pending()
+        self._guess = self._turn.name
+        self._pending_views = self._views
+        self._asked_back = True
+        self._say("ask_name_back", label=self._turn.name or "that")
+        self._last_learned = None
+
+    def undo_last(self) -> None:
+        """ "undo that": take the last teach back without asking for a new name."""
+        last = self._last_learned
+        assert last is not None
+        self._clear_pending()
+        if self._revert(last):
+            self._out.changes.append(MemoryChange("rollback", last.label, old_label=last.label))
+        elif last.was_new:
+            self.memory.forget(last.label)
+            self._out.changes.append(MemoryChange("forget", last.label))
+        else:
+            self._say("cannot_undo", label=last.label)
+            return
+        self._last_learned = None
+        self._more_for = None
+        self._say("undone", label=last.label)
+
+    def say_nothing_to_undo(self) -> None:
+        self._clear_pending()
+        self._say("nothing_to_undo")
 
     def ask_heard_pending(self) -> None:
         """Doubtful words naming the waiting object something else: ask that back too."""
@@ -657,9 +781,15 @@ class Conversation:
     def chat(self) -> None:
         parse = self._turn.parse
         kind = parse.kind if parse is not None else None
-        self._say(kind if kind in ("greeting", "thanks", "goodbye") else "other")
+        if kind in ("greeting", "thanks", "goodbye", "praise", "how_are_you", "help"):
+            self._say(kind)
+        elif self.state == "awaiting_view" or parse is None or parse.surprising is not None:
+            self._say("chatter")  # small talk while waiting, or talk shaped like a teach
+        else:
+            self._say("other")
 
     def _clear_pending(self) -> None:
+        self._asked_back = False
         self._pending_parse = None
         self._pending_heard = 1.0
         self._pending_views = ()

@@ -68,7 +68,8 @@ class Replies:
         if not variants:
             raise ReplyError(f"no reply template {key!r}")
         template = variants[self._rng.randrange(len(variants))]
-        return Reply(key, template.format_map(_Blank(values)))
+        text = template.format_map(_Blank(values))
+        return Reply(key, text[:1].upper() + text[1:])
 
     @property
     def keys(self) -> list[str]:

@@ -88,7 +88,8 @@ def test_teach_then_query() -> None:
 def test_teach_waits_for_the_view_then_asks_then_gives_up() -> None:
     c = make()
     d = say(c, "this is a mug", now=0.0)
-    assert c.state == "awaiting_view" and not d.replies and not d.changes
+    assert c.state == "awaiting_view" and not d.changes
+    assert [r.key for r in d.replies] == ["wait_view"] and "mug" in d.replies[0].text
     assert c.tick(4.0) is None
     asked = c.tick(5.0)
     assert asked is not None and asked.action == "ask_for_view" and c.state == "awaiting_view"
@@ -238,3 +239,135 @@ def test_articles() -> None:
     assert with_article("apple") == "an apple"
     assert with_article("pear") == "a pear"
     assert with_article("glasses") == "glasses"
+
+
+# -- the pending-state rules (docs/dialogue.md, "What a new utterance does to what waits") --
+
+
+def _learned(d: object) -> list[tuple[str, tuple[str, ...]]]:
+    return [(c.label, c.views) for c in d.changes if c.op == "learn"]  # type: ignore[attr-defined]
+
+
+def test_a_waiting_name_does_not_take_an_object_that_brings_its_own_name() -> None:
+    c = make()
+    say(c, "this is a strawberry")
+    assert c.state == "awaiting_view"
+    d = say(c, "this is a green pepper", view("p1", PEAR))
+    assert _learned(d) == [("green pepper", ("p1",))] and c.state == "idle"
+    assert any("strawberry" in r.text for r in d.replies)  # "I'll leave the strawberry..."
+    assert "strawberry" not in c.memory.labels()
+
+
+def test_a_waiting_name_does_not_swallow_a_question() -> None:
+    c = make()
+    say(c, "this is a mug", view("m1", MUG), view("m2", MUG))
+    say(c, "it's a kettle")
+    d = say(c, "what is this?", view("a1", APPLE))
+    assert d.trigger == "query" and not d.changes and "kettle" not in c.memory.labels()
+
+
+def test_an_unanswered_what_is_it_is_not_merged_into_the_next_teach() -> None:
+    c = make()
+    say(c, "this is an apple", view("a1", APPLE), view("a2", APPLE))
+    say(c, "this is a pear", view("p1", PEAR), view("p2", PEAR))
+    say(c, "what is this?", view("m1", MUG))
+    assert c.state in ("awaiting_label", "awaiting_confirmation")  # m1 waits for its name
+    d = say(c, "this is a mug", view("m2", MUG))
+    assert _learned(d) == [("mug", ("m2",))]
+
+
+def test_a_bare_name_answers_what_is_it_with_the_waiting_view() -> None:
+    c = make()
+    say(c, "this is an apple", view("a1", APPLE), view("a2", APPLE))
+    say(c, "this is a pear", view("p1", PEAR), view("p2", PEAR))
+    say(c, "what is this?", view("m1", MUG))
+    assert _learned(say(c, "hmm let me think")) == []
+    assert _learned(say(c, "it's a good question")) == []
+    assert _learned(say(c, "a mug")) == [("mug", ("m1",))]
+
+
+def test_a_question_while_a_guess_waits_is_answered_not_taken_as_a_name() -> None:
+    c = make()
+    say(c, "this is an apple", view("a1", APPLE), view("a2", APPLE))
+    d = say(c, "this is my favourite", view("f1", MUG))
+    assert c.state == "awaiting_confirmation" and not d.changes
+    assert "favourite" in d.replies[0].text and "?" in d.replies[0].text
+    d = say(c, "what is this?", view("a3", APPLE))
+    assert d.answer == "apple" and not d.changes and c.state == "idle"
+
+
+def test_a_name_asked_back_is_learned_on_yes_and_dropped_on_no() -> None:
+    c = make()
+    say(c, "this is my favourite", view("f1", MUG), view("f2", MUG))
+    assert _learned(say(c, "yes")) == [("favourite", ("f1", "f2"))]
+    say(c, "this is my life", view("l1", APPLE), view("l2", APPLE))
+    d = say(c, "no")
+    assert not d.changes and c.state == "idle" and "life" not in c.memory.labels()
+
+
+def test_chatter_without_an_object_gets_a_reply_and_waits_for_nothing() -> None:
+    c = make()
+    d = say(c, "it's a beautiful day")
+    assert c.state == "idle" and d.replies and not d.changes
+
+
+def test_after_one_view_it_asks_for_another_side_and_learns_it() -> None:
+    c = make()
+    d = say(c, "this is a mug", view("m1", MUG), now=0.0)
+    assert [r.key for r in d.replies] == ["learned_new", "ask_turn"]
+    more = c.more_views([view("m2", MUG)], now=2.0)
+    assert more is not None and _learned(more) == [("mug", ("m2",))]
+    say(c, "what do you know", now=3.0)  # moving on ends the collecting
+    assert c.more_views([view("a1", APPLE)], now=4.0) is None
+
+
+def test_no_side_is_asked_for_after_several_views() -> None:
+    c = make()
+    d = say(c, "this is a mug", view("m1", MUG), view("m2", MUG))
+    assert [r.key for r in d.replies] == ["learned_new"]
+    assert c.more_views([view("a1", APPLE)], now=1.0) is None
+
+
+def test_undo_that_takes_the_last_teach_back() -> None:
+    c = make()
+    say(c, "this is an apple", view("a1", APPLE), view("a2", APPLE))
+    say(c, "this is a lamp", view("p1", PEAR), view("p2", PEAR))
+    d = say(c, "undo that")
+    assert d.action == "undo_last" and c.state == "idle"
+    assert sorted(c.memory.labels()) == ["apple"]
+    assert say(c, "undo that").action == "say_nothing_to_undo"
+
+
+def test_call_it_x_instead_renames_the_last_teach() -> None:
+    c = make()
+    say(c, "this is a mug", view("m1", MUG), view("m2", MUG))
+    say(c, "call it a cup instead")
+    assert c.memory.labels() == ["cup"]
+
+
+def test_no_wait_denies_the_last_teach() -> None:
+    c = make()
+    say(c, "this is a cup", view("m1", MUG), view("m2", MUG))
+    d = say(c, "no wait")
+    assert c.state == "awaiting_label" and d.trigger == "deny"
+    assert _learned(say(c, "a bowl")) == [("bowl", ("m1", "m2"))]
+
+
+def test_unsure_between_two_known_objects_names_both() -> None:
+    c = make()
+    say(c, "this is an apple", view("a1", APPLE), view("a2", APPLE))
+    say(c, "this is a pear", view("p1", PEAR), view("p2", PEAR))
+    between = ObjectView("x", vector=(APPLE + PEAR) / 2)
+    d = say(c, "what is this?", between)
+    if c.state == "awaiting_confirmation":
+        text = d.replies[0].text
+        assert "apple" in text and "pear" in text, text
+    else:  # a clear answer is fine too; it must then be one of the two
+        assert d.answer in ("apple", "pear")
+
+
+def test_small_talk_gets_natural_replies() -> None:
+    c = make()
+    assert say(c, "great job").replies[0].key == "praise"
+    assert say(c, "how are you?").replies[0].key == "how_are_you"
+    assert say(c, "thanks, that's all for today").replies[0].key == "goodbye"

@@ -6,16 +6,54 @@ from pathlib import Path
 
 import pytest
 
-from agent.harness.scenario import ScenarioError, load_scenario, run_scenario
+from agent.harness.scenario import (
+    ScenarioError,
+    check_memory_log,
+    load_scenario,
+    run_scenario,
+    scenario_files,
+)
 
-SCENARIOS = sorted((Path(__file__).resolve().parents[1] / "scenarios").glob("*.yaml"))
+SCENARIOS = scenario_files([Path(__file__).resolve().parents[1] / "scenarios"])
 
 
 def test_there_are_enough_scenarios() -> None:
     assert len(SCENARIOS) >= 12
+    assert len([p for p in SCENARIOS if p.parent.name == "messy"]) >= 30
 
 
-@pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
+def _log(*changes: dict[str, object]) -> list[dict[str, object]]:
+    return [{"type": "utterance", "decisions": [{"action": "x", "changes": [c]}]} for c in changes]
+
+
+def test_the_invariant_catches_a_view_learned_under_the_wrong_name() -> None:
+    learn = {"op": "learn", "label": "pear", "views": ["/d/obj013/000.png", "/d/obj025/000.png"]}
+    assert check_memory_log(_log(learn))  # two objects under one label
+    meant = {"/d/obj013/000.png": frozenset({"can"}), "/d/obj025/000.png": frozenset({"pear"})}
+    problems = check_memory_log(_log(learn), meant.get)
+    assert len(problems) == 1 and "obj013" in problems[0]
+    ok = {"op": "learn", "label": "pear", "views": ["/d/obj025/000.png", "/d/obj025/010.png"]}
+    assert check_memory_log(_log(ok)) == []
+
+
+def test_the_invariant_follows_rollbacks_and_relabels() -> None:
+    cup = {"op": "learn", "label": "cup", "views": ["/d/obj031/000.png"]}
+    back = {"op": "rollback", "label": "cup"}
+    bowl = {"op": "learn", "label": "cup", "views": ["/d/obj045/000.png"]}
+    assert check_memory_log(_log(cup, back, bowl)) == []
+    assert check_memory_log(_log(cup, bowl))
+    rename = {"op": "relabel", "label": "mug", "old_label": "cup"}
+    mug = {"op": "learn", "label": "mug", "views": ["/d/obj045/000.png"]}
+    assert check_memory_log(_log(cup, rename, mug))
+
+
+def test_a_folder_is_searched_recursively(tmp_path: Path) -> None:
+    (tmp_path / "a" / "b").mkdir(parents=True)
+    (tmp_path / "a" / "b" / "s.yaml").write_text("name: x\nturns:\n  - say: hi\n")
+    assert [p.name for p in scenario_files([tmp_path])] == ["s.yaml"]
+
+
+@pytest.mark.parametrize("path", SCENARIOS, ids=[f"{p.parent.name}/{p.stem}" for p in SCENARIOS])
 def test_scenario(path: Path) -> None:
     scenario = load_scenario(path)
     if scenario.missing:

@@ -206,3 +206,49 @@ def test_fuzz_grammar_words(words: list[str]) -> None:
     p = parse(" ".join(words))
     if p.label is not None:
         assert p.label.split()[0] not in {"a", "an", "the", "my", "um"}
+
+
+def test_chatter_shaped_like_teaching_never_teaches() -> None:
+    # 46 lines written before the lexicon existed; measured before it: 41 of them taught.
+    lines = yaml.safe_load((DATA / "chatter_en.yaml").read_text(encoding="utf-8"))["chatter"]
+    assert len(lines) >= 40
+    teaches = [t for t in lines if parse(t).intent in NAMED_INTENTS and parse(t).label]
+    assert teaches == []
+
+
+def test_acceptance_on_the_issue_12_held_out_set() -> None:
+    # 60 messy phrasings written before the issue-12 grammar changes: 0.683 before them.
+    accuracy, wrong = _acceptance("phrasings_en_heldout12.yaml")
+    assert accuracy >= 0.98, "\n".join(wrong)
+
+
+@pytest.mark.parametrize(
+    ("text", "intent", "label"),
+    [
+        ("no wait", "deny", None),
+        ("wait, no", "deny", None),
+        ("what is this please", "query", None),
+        ("what do you know please", "list", None),
+        ("I want you to learn this, it's a saucer", "teach", "saucer"),
+        ("this is also my mug", "teach", "mug"),
+        ("call it a cup instead", "correct", "cup"),
+        ("this is my favourite", "other", None),
+        ("it's a beautiful day", "other", None),
+        ("this is a stapler", "teach", "stapler"),
+        ("this is my lego", "teach", "lego"),
+    ],
+)
+def test_issue_12_parse_gaps(text: str, intent: str, label: str | None) -> None:
+    p = parse(text)
+    assert (str(p.intent), p.label) == (intent, label)
+
+
+def test_a_surprising_name_is_kept_for_asking_back() -> None:
+    assert parse("this is my favourite").surprising == "favourite"
+    assert parse("this is a mug").surprising is None
+
+
+def test_the_lexicon_can_be_switched_off() -> None:
+    p = UtteranceParser(lexicon="none")
+    p.setup()
+    assert p.parse("this is my favourite").label == "favourite"

@@ -25,12 +25,9 @@ def _cmd_parse(args: argparse.Namespace, config: TeachbotConfig) -> int:
 
 
 def _cmd_scenario(args: argparse.Namespace, config: TeachbotConfig) -> int:
-    from agent.harness.scenario import load_scenario, run_scenario
+    from agent.harness.scenario import load_scenario, run_scenario, scenario_files
 
-    files: list[Path] = []
-    for name in args.files:
-        path = Path(name)
-        files.extend(sorted(path.glob("*.yaml")) if path.is_dir() else [path])
+    files = scenario_files(args.files)
     if not files:
         raise UsageError(f"no scenario files in {', '.join(args.files)}")
     scenarios = [load_scenario(f) for f in files]  # every file is checked before any runs

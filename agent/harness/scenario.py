@@ -10,6 +10,12 @@ The format is DESIGN.md's (``name``, ``turns`` with ``say``, ``interaction``, ``
   gesture: speak-only teaching), ``wait`` (let seconds pass: timeouts), ``restart`` (stop the
   agent and start a new one on the same memory), ``note``; ``frame`` goes through perception
   (body, hands, interaction type, target patch), so it takes no ``interaction``;
+- top level ``objects``: what the person means by each view, ``{name: [file or folder,
+  ...]}`` (a view may carry several names; a name with ``[]`` must never be learned). It
+  feeds the session-log invariant (:func:`check_memory_log`), checked on every run: every
+  memory change names exactly the views the person meant. Without ``objects`` a view's
+  identity comes from its file (``obj045/`` folders, ``views/mug_2.png``) and the check is
+  that no label ever holds views of two different objects;
 - expect: ``label`` (the parsed name), ``state`` (the machine's state after the turn),
   ``mode`` (fusion's decision), ``learned`` (labels learned this turn), ``error`` (a regex
   the turn's input error must match), ``no_reply`` (true: the robot stays silent),
@@ -22,6 +28,7 @@ from __future__ import annotations
 
 import re
 import shutil
+from collections.abc import Callable, Mapping
 import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
@@ -40,11 +47,24 @@ __all__ = [
     "ScenarioError",
     "ScenarioResult",
     "Turn",
+    "check_memory_log",
     "load_scenario",
     "run_scenario",
+    "scenario_files",
+    "view_identity",
 ]
 
-_TOP_KEYS = {"name", "turns", "memory", "requires", "config", "seed", "turn_gap", "description"}
+_TOP_KEYS = {
+    "name",
+    "turns",
+    "memory",
+    "requires",
+    "config",
+    "seed",
+    "turn_gap",
+    "description",
+    "objects",
+}
 _TURN_KEYS = {
     "say",
     "audio",
@@ -123,6 +143,8 @@ class Scenario:
     """The reply seed."""
     turn_gap: float = 2.0
     """Seconds between turns."""
+    objects: tuple[tuple[str, str], ...] | None = None
+    """(name, file or folder): what the person means by each view; None: from the files."""
 
     @property
     def missing(self) -> list[Path]:
@@ -332,7 +354,117 @@ def load_scenario(path: str | Path) -> Scenario:
     gap = _number(path, data, "turn_gap", 0.0) if "turn_gap" in data else 2.0
     if "description" in data:
         _text(path, data, "description")
-    return Scenario(path, name, turns, memory, requires, config, seed, gap)
+    objects = _objects(path, data) if "objects" in data else None
+    return Scenario(path, name, turns, memory, requires, config, seed, gap, objects)
+
+
+def _objects(path: Path, data: Any) -> tuple[tuple[str, str], ...]:
+    value = data["objects"]
+    if not isinstance(value, dict):
+        raise ScenarioError(f"{_where(path, data, 'objects')}: objects must map names to files")
+    out: list[tuple[str, str]] = []
+    for label, files in value.items():
+        items = [files] if isinstance(files, str) else files
+        if not isinstance(label, str) or not isinstance(items, list):
+            raise ScenarioError(f"{_where(path, data, 'objects')}: {label!r}: a list of files")
+        for item in items:
+            if not isinstance(item, str) or not item:
+                raise ScenarioError(f"{_where(path, data, 'objects')}: {label!r}: {item!r}")
+            out.append((label, str((path.parent / item).resolve())))
+        if not items:
+            out.append((label, ""))
+    return tuple(out)
+
+
+def scenario_files(paths: Sequence[str | Path]) -> list[Path]:
+    """The scenario files named, folders searched recursively (sorted)."""
+    files: list[Path] = []
+    for name in paths:
+        path = Path(name)
+        if path.is_dir():
+            files.extend(sorted(p for p in path.rglob("*.yaml") if p.is_file()))
+        else:
+            files.append(path)
+    return files
+
+
+# -- the session-log invariant -------------------------------------------------------------
+
+_OBJ_DIR = re.compile(r"obj\d+$")
+_NUMBERED = re.compile(r"^(.*?)[_-]?\d+$")
+
+
+def view_identity(source: str) -> str | None:
+    """Which physical object a view file shows, from its path; None when the path says not
+    (whole camera frames: the target is wherever the gesture went)."""
+    path = Path(source.split("@", 1)[0])
+    parent = path.parent.name
+    if _OBJ_DIR.match(parent):
+        return f"{path.parent.parent.name}/{parent}"
+    if parent in ("views", "patches"):
+        match = _NUMBERED.match(path.stem)
+        return match.group(1) if match and match.group(1) else path.stem
+    if parent in ("frames", "") or "@" in source:
+        return None
+    return f"{path.parent.parent.name}/{parent}"
+
+
+def check_memory_log(
+    records: Sequence[Mapping[str, Any]],
+    meant: Callable[[str], frozenset[str] | None] | None = None,
+) -> list[str]:
+    """Problems with the memory changes of a session log: a view learned under a name the
+    person did not mean for it (``meant(view)`` gives the names they meant; an empty set:
+    none), or, without ``meant``, one label holding views of two different objects."""
+    held: dict[str, list[list[str]]] = {}  # label -> learn groups, as the memory holds them
+    problems: list[str] = []
+
+    def check(label: str, where: str) -> None:
+        views = [v for group in held.get(label, []) for v in group]
+        if meant is not None:
+            for view in views:
+                names = meant(view)
+                if names is not None and label not in names:
+                    problems.append(f"{where}: {view} learned as {label!r}, meant {sorted(names)}")
+            return
+        kinds = {k for k in (view_identity(v) for v in views) if k is not None}
+        if len(kinds) > 1:
+            problems.append(f"{where}: {label!r} holds views of {sorted(kinds)}")
+
+    for number, record in enumerate(records, 1):
+        for decision in record.get("decisions", []):
+            for change in decision.get("changes", []):
+                op, label = change.get("op"), change.get("label")
+                where = f"log record {number} ({decision.get('action')})"
+                if op == "learn":
+                    held.setdefault(label, []).append(list(change.get("views", [])))
+                    check(label, where)
+                elif op == "forget":
+                    held.pop(label, None)
+                elif op == "rollback":
+                    if held.get(label):
+                        held[label].pop()
+                    if not held.get(label):
+                        held.pop(label, None)
+                elif op == "relabel":
+                    old = change.get("old_label")
+                    held.setdefault(label, []).extend(held.pop(old, []))
+                    check(label, where)
+    # a problem found once per change is enough
+    return list(dict.fromkeys(problems))
+
+
+def _meant(objects: tuple[tuple[str, str], ...]) -> Callable[[str], frozenset[str] | None]:
+    def meant(source: str) -> frozenset[str] | None:
+        path = source.split("@", 1)[0]
+        names = frozenset(
+            label
+            for label, prefix in objects
+            if prefix and (path == prefix or path.startswith(prefix.rstrip("/") + "/"))
+        )
+        return names
+
+    return meant
 
 
 # -- running ------------------------------------------------------------------------------
@@ -362,8 +494,12 @@ def run_scenario(
             raise ScenarioError(str(exc)) from None
     config = config or TeachbotConfig()
     config = _with_seed(config, scenario.seed)
-    log = Path(log_dir) / f"{scenario.path.stem}.jsonl" if log_dir is not None else None
     with tempfile.TemporaryDirectory(prefix="teachbot-scenario-") as tmp:
+        log = (
+            Path(log_dir) / f"{scenario.path.stem}.jsonl"
+            if log_dir is not None
+            else Path(tmp) / "session.jsonl"
+        )
         memory = Path(tmp) / "memory.sqlite"
         if scenario.memory is not None:
             if not scenario.memory.is_file():
@@ -386,11 +522,14 @@ def run_scenario(
                     ticked = agent.tick(now)
                     if ticked is not None:
                         results.append(ticked)
+                # With words in the same turn the person is speaking while they gesture.
+                speaking = turn.say is not None or turn.audio is not None
                 if turn.frame is not None:
-                    results.append(_see_frame(agent, turn.frame, now))
+                    results.append(_see_frame(agent, turn.frame, now, speaking))
                 elif turn.interaction is not None:
                     views = tuple(ObjectView(v) for v in turn.views)
-                    results.append(agent.see(Interaction(turn.interaction, now, views)))
+                    event = Interaction(turn.interaction, now, views)
+                    results.append(agent.see(event, speaking=speaking))
                 if turn.say is not None:
                     duration = 0.3 * max(1, len(turn.say.split()))
                     results.append(agent.hear(Utterance(turn.say, now + 0.1, now + 0.1 + duration)))
@@ -398,12 +537,23 @@ def run_scenario(
                     if listener is None:
                         listener = _Listener(agent)
                     results.extend(listener.hear(turn.audio, now + 0.1))
+                if agent.holding_gesture and not speaking:
+                    # a gesture without words: let the claim window pass within this turn
+                    ticked = agent.tick(now + agent.window.after)
+                    if ticked is not None:
+                        results.append(ticked)
                 _check_turn(scenario, number, turn, results, agent, result)
                 now += scenario.turn_gap
         finally:
             if listener is not None and listener.transcriber is not None:
                 listener.transcriber.close()
             agent.close()
+        if log.is_file():
+            from agent.session_log import read_log
+
+            meant = _meant(scenario.objects) if scenario.objects is not None else None
+            for problem in check_memory_log(read_log(log), meant):
+                result.failures.append(f"{scenario.path}: invariant: {problem}")
     if result.failures:
         result.status = "failed"
     return result
@@ -445,14 +595,14 @@ class _Listener:
         return results
 
 
-def _see_frame(agent: Agent, path: str, now: float) -> TurnResult:
+def _see_frame(agent: Agent, path: str, now: float, speaking: bool = False) -> TurnResult:
     from perception.vision.images import ImageError, load_image
 
     try:
         frame = load_image(path)
     except ImageError as exc:
         return TurnResult("interaction", now, errors=(str(exc),))
-    return agent.see_frame(frame, now, path)
+    return agent.see_frame(frame, now, path, speaking=speaking)
 
 
 def _with_seed(config: TeachbotConfig, seed: int) -> TeachbotConfig:
@@ -476,9 +626,12 @@ def _check_turn(
     learned = [c.label for r in results for c in r.changes if c.op == "learn"]
     seen = next((r.interaction for r in results if r.interaction is not None), None)
     labels = set(agent.memory.labels())
+    heard = [r.parse.text for r in results if r.parse is not None]
     record = {
         "turn": number,
-        "say": turn.say,
+        "say": turn.say if turn.say is not None else (" / ".join(heard) if heard else None),
+        "heard": " / ".join(heard) if heard else None,
+        "audio": turn.audio,
         "intent": str(parse.intent) if parse else None,
         "label": parse.label if parse else None,
         "mode": str(mode) if mode else None,

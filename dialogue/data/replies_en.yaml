@@ -12,6 +12,44 @@ learned_more:
 ask_for_view:
   - "I can't see which object you mean. Show me or point at it."
   - "Which object? Please show me or point at it."
+ask_for_named_view:
+  - "I still can't see the {label}. Please show it to me or point at it."
+wait_view:
+  - "Show me the {label}."
+  - "OK, {a_label}. Show it to me."
+wait_view_query:
+  - "Show me which one you mean."
+ask_turn:
+  - "Could you turn it a little, so I see another side?"
+  - "Can you show me another side of it?"
+learned_side:
+  - "Thanks, another side of the {label}."
+  - "Got it, more of the {label}."
+dropped_pending:
+  - "I'll leave the {label} for now."
+ask_name_back:
+  - "{a_label}? Is that what it's called?"
+  - "Is it really called {a_label}?"
+answer_unsure_two:
+  - "I think it's {a_label}, but it could be {a_guess}. Am I right?"
+  - "{a_label} or {a_guess}? I think {a_label}. Am I right?"
+undone:
+  - "OK, I've taken that back: no {label}."
+nothing_to_undo:
+  - "There's nothing to undo."
+cannot_undo:
+  - "Sorry, I can't take back the last {label} any more."
+praise:
+  - "Thank you! Show me something else."
+  - "Thanks, I'm learning."
+how_are_you:
+  - "I'm fine, thanks, and ready to learn. Show me something."
+  - "Good, thanks! What shall we learn?"
+help:
+  - "I'm a robot that learns objects. Show me something and say \"this is a ...\", or ask \"what is this?\"."
+chatter:
+  - "Mm-hm."
+  - "I see."
 ask_which:
   - "I see several objects. Which one? Point at it or show me."
   - "There are a few things here. Please point at the one you mean or show it to me."

@@ -1,7 +1,7 @@
 name: >-
   "no wait" takes back the teach just made
 requires: [../../../shared/data/coil100]
-objects: {bowl: [../../../shared/data/coil100/obj031/]}
+objects: {cup: [../../../shared/data/coil100/obj031/], bowl: [../../../shared/data/coil100/obj031/]}
 turns:
   - say: "this is a cup"
     interaction: show

@@ -1,7 +1,7 @@
 name: >-
   "wait, no" is a denial too
 requires: [../../../shared/data/coil100]
-objects: {box: [../../../shared/data/coil100/obj009/]}
+objects: {tin: [../../../shared/data/coil100/obj009/], box: [../../../shared/data/coil100/obj009/]}
 turns:
   - say: "this is a tin"
     interaction: show

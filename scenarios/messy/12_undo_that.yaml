@@ -1,7 +1,7 @@
 name: >-
   "undo that" takes the last teach back
 requires: [../../../shared/data/coil100]
-objects: {bottle: [../../../shared/data/coil100/obj013/], lamp: []}
+objects: {bottle: [../../../shared/data/coil100/obj013/], lamp: [../../../shared/data/coil100/obj013/240.png]}
 turns:
   - say: "this is a bottle"
     interaction: show

@@ -1,7 +1,7 @@
 name: >-
   "that was wrong" asks again and learns the answer
 requires: [../../../shared/data/coil100]
-objects: {lotion: [../../../shared/data/coil100/obj013/]}
+objects: {shampoo: [../../../shared/data/coil100/obj013/], lotion: [../../../shared/data/coil100/obj013/]}
 turns:
   - say: "this is a shampoo"
     interaction: show

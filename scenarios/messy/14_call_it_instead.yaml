@@ -1,7 +1,7 @@
 name: >-
   "call it X instead" renames
 requires: [../../../shared/data/coil100]
-objects: {cup: [../../../shared/data/coil100/obj045/]}
+objects: {mug: [../../../shared/data/coil100/obj045/], cup: [../../../shared/data/coil100/obj045/]}
 turns:
   - say: "this is a mug"
     interaction: show

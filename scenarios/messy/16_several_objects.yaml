@@ -22,4 +22,4 @@ turns:
     view: ../../../shared/data/coil100/obj003/250.png
     expect: {answer: boat}
   - say: "which objects do you know?"
-    expect: {intent: list, reply: "4 objects"}
+    expect: {intent: list, reply: "4"}

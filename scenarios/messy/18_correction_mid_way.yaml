@@ -1,6 +1,6 @@
 name: a correction right after a teach relabels only that teach
 requires: [../../../shared/data/coil100]
-objects: {boat: [../../../shared/data/coil100/obj003/], dog: [../../../shared/data/coil100/obj017/]}
+objects: {boat: [../../../shared/data/coil100/obj003/], cat: [../../../shared/data/coil100/obj017/], dog: [../../../shared/data/coil100/obj017/]}
 turns:
   - say: "this is a boat"
     views: [../../../shared/data/coil100/obj003/000.png, ../../../shared/data/coil100/obj003/120.png]
