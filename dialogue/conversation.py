@@ -270,6 +270,7 @@ class Conversation:
         self._pending_heard = 1.0
         self._doubt: tuple[str, str | None] | None = None
         self._asked_back = False
+        self._state_before = "idle"
         self._more_for: tuple[str, float, int] | None = None  # label, until, views left
         self.machine = Machine(
             model=self,
@@ -359,7 +360,7 @@ class Conversation:
         self._turn = turn
         self._out = _Output()
         self._recognition = None
-        before = self.state
+        before = self._state_before = self.state
         getattr(self, trigger)()
         out = self._out
         if out.action not in ("ask_repeat", "ask_repeat_forget"):
@@ -495,9 +496,10 @@ class Conversation:
         """What the person moved on from: a name still waiting for its object, or an object
         still waiting for its name ("the other one")."""
         pending = self._pending_parse
-        if self.state == "awaiting_view" and pending is not None and pending.label != label:
+        before = self._state_before
+        if before == "awaiting_view" and pending is not None and pending.label != label:
             return pending.label or "other one"
-        if self.state in _WAITING and self._pending_views:
+        if before in _WAITING and self._pending_views:
             guess = self._guess
             return guess if guess is not None and guess != label else "other one"
         return None

@@ -30,23 +30,48 @@ def _cmd_perceive(args: argparse.Namespace, config: TeachbotConfig) -> int:
     ) as p:
         for frame in frames:
             result = p.process(frame.image, frame.time, frame.index)
-            print_json(result.as_dict())
+            record = result.as_dict()
+            speak: list[Any] = []
+            if not args.no_target and result.target is None:
+                # no gesture: the objects in view that speak-only teaching chooses from
+                speak = p.candidates(frame.image, result.body)
+                record["candidates"] = [
+                    {"box": [int(v) for v in t.box], "score": round(float(t.score), 3)}
+                    for t in speak
+                ]
+            print_json(record)
             if args.overlay and (last is None or not video or result.target is not None):
-                last = (frame.image, result)
+                last = (frame.image, result, speak)
     if args.overlay and last is not None:
         import cv2
 
-        image = draw_overlay(*last)
+        image = draw_overlay(last[0], last[1])
+        _draw_candidates(image, last[2])
         if not cv2.imwrite(args.overlay, cv2.cvtColor(image, cv2.COLOR_RGB2BGR)):
             raise UsageError(f"{args.overlay}: cannot write the overlay image")
     return 0
+
+
+def _draw_candidates(image: Any, targets: list[Any]) -> None:
+    """Speak-only candidates: numbered orange boxes (what "this is X" without a gesture sees)."""
+    import cv2
+
+    scale = max(1, round(max(image.shape[:2]) / 500))
+    for number, target in enumerate(targets, 1):
+        x, y, w, h = (int(v) for v in target.box)
+        cv2.rectangle(image, (x, y), (x + w, y + h), (255, 140, 0), scale)
+        cv2.putText(image, str(number), (x + 2, y + 12 * scale), cv2.FONT_HERSHEY_SIMPLEX,
+                    0.4 * scale, (255, 140, 0), scale)  # fmt: skip
 
 
 def register(sub: Any) -> None:
     """Add this family's sub-commands."""
     pe = sub.add_parser("perceive", help="interaction type and target per frame (JSON lines)")
     pe.add_argument("source", help="an image, a video file, or camera:N")
-    pe.add_argument("--overlay", help="write a PNG with skeleton, hands, ray and target drawn")
+    pe.add_argument(
+        "--overlay",
+        help="write a PNG with skeleton, hands, ray, target and the speak-only candidates",
+    )
     pe.add_argument("--every", type=int, default=1, help="process every N-th video frame")
     pe.add_argument("--max-frames", type=int, help="stop after this many processed frames")
     pe.add_argument("--process-size", type=int, help="longer side for the models (config: 480)")

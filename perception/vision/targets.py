@@ -271,12 +271,20 @@ def _inside(inner: tuple[int, int, int, int], outer: tuple[int, int, int, int]) 
     return w * h / max(1, iw * ih)
 
 
+def _same_object(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> bool:
+    """Nested or mostly overlapping boxes: one object found twice."""
+    from perception.vision.candidates import box_iou
+
+    return _inside(a, b) > 0.7 or _inside(b, a) > 0.7 or box_iou(a, b) > 0.5
+
+
 def speak_targets(frame: np.ndarray, body: BodyObservation, limit: int = 5) -> list[Target]:
     """The distinct object candidates in view, best first, the person masked out.
 
     The dialogue takes the only one or asks which, so near-duplicates must not count: a region
     that groups two or more other candidates (a row of touching blocks), a region lying inside
-    a better one (a highlight on a ball), and regions scoring under half the best are dropped.
+    a better one (a highlight on a ball) or around it (the toy and a box around it, on the
+    iCub table), and regions scoring under half the best are dropped.
     """
     exclude = person_mask(frame, body)
     found = _candidates(frame, exclude, 2 * limit)
@@ -291,7 +299,7 @@ def speak_targets(frame: np.ndarray, body: BodyObservation, limit: int = 5) -> l
     }
     kept: list[Any] = []
     for i, c in enumerate(strong):
-        if i in groups or any(_inside(c.box, k.box) > 0.7 for k in kept):
+        if i in groups or any(_same_object(c.box, k.box) for k in kept):
             continue
         kept.append(c)
     if not kept:  # everything strong was a group: the best region still is an object
