@@ -16,6 +16,7 @@ from typing import Any, TypeVar
 
 import yaml
 
+from dialogue.config import DialogueConfig
 from memory.distances import DISTANCES
 from memory.errors import TeachbotError
 from memory.learners import LEARNERS
@@ -75,36 +76,6 @@ class DescriptorConfig:
     """hcrgb | hsv | cnn | fused."""
     cache: bool = True
     """Keep computed descriptors in a cache file keyed by image content."""
-
-
-@dataclass(frozen=True)
-class DialogueConfig:
-    """Understanding, fusion and the conversation's timing."""
-
-    language: str = "en"
-    """Grammar and replies: ``dialogue/data/grammar_<language>.yaml`` and ``replies_...``."""
-    grammar: str | None = None
-    """A grammar file of your own instead of the bundled one."""
-    replies: str | None = None
-    """A reply file of your own instead of the bundled one."""
-    seed: int = 0
-    """Seed of the reply choice: the same seed says the same words."""
-    sure_at: float = field(default=0.67, metadata={"min": 0.0})
-    """Vote share from which the robot answers outright; below it asks "am I right?"..."""
-    sure_margin: float = field(default=1.5, metadata={"min": 1.0})
-    """...unless the nearest other object is this many times further than the answer's."""
-    gesture_before: float = field(default=3.0, metadata={"min": 0.0})
-    """Seconds before an utterance in which a point or show counts for it."""
-    gesture_after: float = field(default=2.0, metadata={"min": 0.0})
-    """Seconds after an utterance in which a point or show counts for it."""
-    view_timeout: float = field(default=5.0, metadata={"min": 0.0})
-    """After "this is X" with no object seen: seconds before asking, and again before giving
-    up."""
-    answer_timeout: float = field(default=20.0, metadata={"min": 0.0})
-    """How long "am I right?" and "what is it?" stay open."""
-    confirm_heard_below: float = field(default=0.6, metadata={"min": 0.0, "max": 1.0})
-    """Words heard with less speech confidence than this change no memory unchecked (a teach
-    is asked back, a yes/no/correction/name/forget must be said again)."""
 
 
 @dataclass(frozen=True)

@@ -20,7 +20,7 @@ from agent.config import TeachbotConfig
 from agent.paths import memory_path as resolve_memory_path
 from agent.session_log import SessionLog
 from agent.views import ViewDescriber
-from dialogue.conversation import Conversation, Decision, DialogueSettings, MemoryChange
+from dialogue.conversation import Conversation, Decision, MemoryChange
 from dialogue.fusion import Fusion, GestureWindow, Mode, fuse
 from dialogue.replies import Replies, Reply
 from dialogue.understanding import Intent, Parse, UtteranceParser
@@ -140,10 +140,8 @@ class Agent:
         log = log_path if log_path is not None else self.config.session.log
         self.log_path = Path(log).expanduser() if log is not None else None
         self.window = GestureWindow(d.gesture_before, d.gesture_after)
-        self.settings = DialogueSettings(
-            d.sure_at, d.sure_margin, d.view_timeout, d.answer_timeout, d.confirm_heard_below
-        )
-        self.parser = UtteranceParser(d.language, d.grammar)
+        self.settings = d
+        self.parser = UtteranceParser(d.language, d.grammar, d.lexicon, d.lexicon_path)
         self.replies = Replies(d.language, d.replies, d.seed)
         self.memory: Any = memory
         self._owns_memory = memory is None
@@ -238,7 +236,9 @@ class Agent:
                 later = (
                     conversation.resume_with_views(views, now)
                     if conversation.state == "awaiting_view"
-                    else conversation.more_views(views, now) if held.is_gesture else None
+                    else conversation.more_views(views, now)
+                    if held.is_gesture
+                    else None
                 )
                 if later is not None:
                     decisions.append(later)
@@ -335,7 +335,8 @@ class Agent:
         perception = self._perceiver.process(frame, timestamp)
         event = self._perceiver.interaction_event(perception, frame, source)
         ms = (time.perf_counter() - t0) * 1e3
-        result = self.see(event, describe=event.kind is not InteractionKind.SPEAK, speaking=speaking)
+        describe = event.kind is not InteractionKind.SPEAK
+        result = self.see(event, describe=describe, speaking=speaking)
         return replace(result, timings_ms={**result.timings_ms, "perceive": ms})
 
     @property

@@ -15,6 +15,7 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
+from dialogue.config import DialogueConfig
 from dialogue.fusion import Fusion, Mode
 from dialogue.replies import Replies, Reply
 from dialogue.understanding import Intent, Parse, UtteranceParser
@@ -26,6 +27,7 @@ __all__ = [
     "TRANSITIONS",
     "Conversation",
     "Decision",
+    "DialogueConfig",
     "DialogueMemory",
     "DialogueSettings",
     "MemoryChange",
@@ -70,7 +72,7 @@ TRANSITIONS: list[tuple[str, list[str], str | None, list[str], str]] = [
     # "yes" / "no"
     ("confirm", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
     ("deny", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
-    ("deny", ["awaiting_confirmation"], "idle", ["asked_name_back"], "drop_pending"),
+    ("deny", ["awaiting_confirmation"], "idle", ["asked_name_back"], "drop_name_asked_back"),
     ("confirm", ["awaiting_confirmation"], "idle", [], "learn_guess"),
     ("confirm", ["awaiting_label"], None, [], "ask_label_again"),
     ("confirm", ["idle", "awaiting_view"], None, [], "acknowledge"),
@@ -126,24 +128,9 @@ class RevertibleMemory(Protocol):
     def rollback(self, checkpoint: Any) -> Any: ...
 
 
-@dataclass(frozen=True)
-class DialogueSettings:
-    """The conversation's thresholds."""
-
-    sure_at: float = 0.67
-    """Vote share from which an answer is given outright; below it the robot asks..."""
-    sure_margin: float = 1.5
-    """...unless the nearest other object is this many times further than the answer's
-    nearest view (with few views stored, the k votes are split even when the match is clear)."""
-    view_timeout: float = 5.0
-    """Seconds to wait for a gesture after "this is X" before asking (and again before giving
-    up)."""
-    answer_timeout: float = 20.0
-    """Seconds an open question ("am I right?", "what is it?") stays open."""
-    confirm_heard_below: float = 0.6
-    """Words heard with less speech confidence than this change nothing unchecked: a teach
-    is asked back ("Did I hear that right: a stapler?"); a forget, yes, no, correction or
-    bare name is asked again and acted on when the same thing is said once more."""
+#: The conversation's thresholds and timeouts are the dialogue config record's fields (one
+#: record for the conversation and the config file's ``dialogue`` section).
+DialogueSettings = DialogueConfig
 
 
 @dataclass(frozen=True)
@@ -588,10 +575,11 @@ class Conversation:
             self._pending_parse = self._turn.parse
             self._pending_heard = self._turn.heard
         self._asked_for_view = False
-        if self._turn.name is not None and self._turn.parse is not None:
-            if self._turn.parse.intent in (Intent.TEACH, Intent.CORRECT):
-                self._say("wait_view", label=self._turn.name)
-                return
+        parse = self._turn.parse
+        named = self._turn.name is not None and parse is not None
+        if named and parse is not None and parse.intent in (Intent.TEACH, Intent.CORRECT):
+            self._say("wait_view", label=self._turn.name)
+            return
         self._say("wait_view_query")
 
     def ask_which(self) -> None:
@@ -748,6 +736,10 @@ class Conversation:
 
     def acknowledge(self) -> None:
         self._say("acknowledged")
+
+    def drop_name_asked_back(self) -> None:
+        self._say("name_not_taken")
+        self._clear_pending()
 
     def drop_pending(self) -> None:
         self._say("denied_nothing")

@@ -298,9 +298,13 @@ class UtteranceParser:
         assert self.lexicon is not None
         kind = self.lexicon.kind(name)
         words = name.split()
-        if kind is NameKind.OBJECT and len(words) > 1 and words[0] in self._not_names:
-            if not self.lexicon.kind(words[-1], strict=True) is NameKind.OBJECT:
-                return NameKind.SURPRISING
+        if (
+            kind is NameKind.OBJECT
+            and len(words) > 1
+            and words[0] in self._not_names
+            and self.lexicon.kind(words[-1], strict=True) is not NameKind.OBJECT
+        ):
+            return NameKind.SURPRISING
         return kind
 
     def plausible_name(self, name: str | None) -> str | None:

@@ -14,7 +14,7 @@ import sqlite3
 import sys
 from collections.abc import Sequence
 
-from agent.cli import dialogue, evaluation, memory, perception, sessions, speech
+from agent.cli import chat, dialogue, evaluation, memory, perception, sessions, speech
 from agent.cli.common import Parser
 from agent.config import load_config
 from memory.errors import TeachbotError
@@ -30,7 +30,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"teachbot {_version()}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
-    for family in (evaluation, dialogue, perception, speech, memory, sessions):
+    for family in (evaluation, dialogue, chat, perception, speech, memory, sessions):
         family.register(sub)
     return parser
 

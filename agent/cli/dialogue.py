@@ -16,7 +16,7 @@ def _cmd_parse(args: argparse.Namespace, config: TeachbotConfig) -> int:
     from dialogue.understanding import UtteranceParser
 
     d = config.dialogue
-    parser = UtteranceParser(d.language, d.grammar)
+    parser = UtteranceParser(d.language, d.grammar, d.lexicon, d.lexicon_path)
     parser.setup()
     texts = args.texts if args.texts != ["-"] else [line.rstrip("\n") for line in sys.stdin]
     for text in texts:

@@ -33,6 +33,8 @@ ask_name_back:
 answer_unsure_two:
   - "I think it's {a_label}, but it could be {a_guess}. Am I right?"
   - "{a_label} or {a_guess}? I think {a_label}. Am I right?"
+name_not_taken:
+  - "OK, I won't learn that."
 undone:
   - "OK, I've taken that back: no {label}."
 nothing_to_undo:
