@@ -2,8 +2,9 @@
 
     python benchmarks/bench_dialogue.py [--repeats 5]
 
-Parse: every phrasing of both test sets (398), each parsed `repeats` times; the median per
-utterance. Turn: utterance + object view -> reply through the real Agent (parse, fusion, the
+Parse: every phrasing of the test sets and the chatter set, each parsed `repeats` times;
+the median per utterance, with the WordNet name check (``lexicon: auto``) and without it
+(``none``) side by side, and how many chatter lines would teach. Turn: utterance + object view -> reply through the real Agent (parse, fusion, the
 state machine, the memory, the reply, the session log), with the view's HCRGB descriptor
 computed beforehand (the descriptor is perception's cost, measured in bench_memory.py and the
 perception benchmarks). Memory is the SQLite store, as a robot runs it: synchronous FULL
@@ -32,15 +33,26 @@ from dialogue.understanding import UtteranceParser  # noqa: E402
 from perception.events import Interaction, InteractionKind, ObjectView, Utterance  # noqa: E402
 
 
-def bench_parse(repeats: int) -> dict[str, float]:
-    parser = UtteranceParser()
+def _texts() -> tuple[list[str], list[str]]:
+    data_dir = ROOT / "tests" / "data"
+    texts = []
+    for name in ("phrasings_en.yaml", "phrasings_en_blind.yaml", "phrasings_en_heldout12.yaml"):
+        data = yaml.safe_load((data_dir / name).read_text(encoding="utf-8"))
+        texts += [e["text"] for e in data["phrasings"]]
+    chatter = yaml.safe_load((data_dir / "chatter_en.yaml").read_text(encoding="utf-8"))
+    return texts, list(chatter["chatter"])
+
+
+def bench_parse(repeats: int, lexicon: str = "auto") -> dict[str, float]:
+    parser = UtteranceParser(lexicon=lexicon)
     t0 = time.perf_counter()
     parser.setup()
     setup_ms = (time.perf_counter() - t0) * 1e3
-    texts = []
-    for name in ("phrasings_en.yaml", "phrasings_en_blind.yaml"):
-        data = yaml.safe_load((ROOT / "tests" / "data" / name).read_text(encoding="utf-8"))
-        texts += [e["text"] for e in data["phrasings"]]
+    texts, chatter = _texts()
+    teaches = sum(
+        1 for t in chatter if str(parser.parse(t).intent) in ("teach", "correct", "verify")
+    )
+    texts += chatter
     per_text = []
     for text in texts:
         times = []
@@ -52,6 +64,8 @@ def bench_parse(repeats: int) -> dict[str, float]:
     per_text.sort()
     return {
         "n": len(texts),
+        "chatter": len(chatter),
+        "chatter_teaches": teaches,
         "setup_ms": setup_ms,
         "median": statistics.median(per_text),
         "p90": per_text[int(0.9 * len(per_text))],
@@ -99,11 +113,14 @@ def main() -> None:
     ap.add_argument("--objects", type=int, default=50)
     ap.add_argument("--rounds", type=int, default=3)
     args = ap.parse_args()
-    p = bench_parse(args.repeats)
-    print(f"parse: {p['n']} utterances, grammar setup {p['setup_ms']:.0f} ms")
-    print("| measure | median ms | p90 ms | max ms |")
-    print("|---|---|---|---|")
-    print(f"| parse one utterance | {p['median']:.3f} | {p['p90']:.3f} | {p['max']:.3f} |")
+    print("| parse one utterance | n | setup ms | median ms | p90 ms | max ms | chatter teaching |")
+    print("|---|---|---|---|---|---|---|")
+    for lexicon in ("auto", "none"):
+        p = bench_parse(args.repeats, lexicon)
+        print(
+            f"| lexicon {lexicon} | {p['n']} | {p['setup_ms']:.0f} | {p['median']:.3f} | "
+            f"{p['p90']:.3f} | {p['max']:.3f} | {p['chatter_teaches']}/{p['chatter']} |"
+        )
     print()
     print(f"turns: {args.objects} objects x {args.rounds} rounds, 512-d views, session log on")
     print("| memory | teach turn median ms | query turn median ms |")

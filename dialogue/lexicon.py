@@ -170,6 +170,8 @@ class WordNetLexicon:
         words = name.lower().replace("'", "").split()
         if not words:
             return NameKind.SURPRISING
+        if any(w.isdigit() for w in words):
+            return NameKind.UNKNOWN  # "block 3", "object number 2": a name someone made up
         # The longest WordNet entry at the end of the name: "teddy bear", then "bear".
         for start in range(max(0, len(words) - 3), len(words)):
             senses = self._noun_senses("_".join(words[start:]))

@@ -236,6 +236,7 @@ def test_acceptance_on_the_issue_12_held_out_set() -> None:
         ("it's a beautiful day", "other", None),
         ("this is a stapler", "teach", "stapler"),
         ("this is my lego", "teach", "lego"),
+        ("this is block 3", "teach", "block 3"),
     ],
 )
 def test_issue_12_parse_gaps(text: str, intent: str, label: str | None) -> None:
