@@ -4,7 +4,8 @@
 
 Parse: every phrasing of the test sets and the chatter set, each parsed `repeats` times;
 the median per utterance, with the WordNet name check (``lexicon: auto``) and without it
-(``none``) side by side, and how many chatter lines would teach. Turn: utterance + object view -> reply through the real Agent (parse, fusion, the
+(``none``) side by side, and how many chatter lines would teach.
+Turn: utterance + object view -> reply through the real Agent (parse, fusion, the
 state machine, the memory, the reply, the session log), with the view's HCRGB descriptor
 computed beforehand (the descriptor is perception's cost, measured in bench_memory.py and the
 perception benchmarks). Memory is the SQLite store, as a robot runs it: synchronous FULL

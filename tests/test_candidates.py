@@ -232,3 +232,42 @@ def test_icub_subsample_boxes() -> None:
         cands = find_candidates(cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB))
         hits += bool(cands) and box_iou(cands[0].box, gt) >= 0.5
     assert hits / len(rows) >= 0.88, f"{hits}/{len(rows)} frames with top-1 IoU >= 0.5"
+
+
+def test_one_toy_on_the_icub_table_is_one_speak_only_candidate() -> None:
+    # Issue 12: the toy and a box around it were two candidates, so "this is an orange"
+    # without a gesture asked "which one?". Measured through the perceiver on 61 frames: 50
+    # had one candidate before nested boxes were merged, 58 after.
+    from perception.events import InteractionKind
+    from perception.vision.body import BodyObservation
+    from perception.vision.images import load_image
+    from perception.vision.targets import speak_targets
+
+    folder = shared_dataset("icub")
+    rows = list(csv.DictReader((folder / "manifest.csv").open()))[::44]
+    single = 0
+    for row in rows:
+        image = load_image(folder / row["path"])
+        body = BodyObservation(0.0, image.shape[1], image.shape[0])  # no person in view
+        targets = speak_targets(image, body)
+        assert all(t.kind is InteractionKind.SPEAK for t in targets)
+        single += len(targets) == 1
+    assert single >= 0.9 * len(rows), f"{single}/{len(rows)} frames with one candidate"
+
+
+def test_perceive_reports_and_draws_speak_only_candidates(
+    tmp_path: object, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import json
+    from pathlib import Path
+
+    from agent.cli import main
+
+    frame = shared_dataset("icub") / "orange" / "hook-draw-after-00.jpg"
+    overlay = Path(str(tmp_path)) / "overlay.png"
+    assert main(["perceive", str(frame), "--overlay", str(overlay)]) == 0
+    record = json.loads(capsys.readouterr().out.splitlines()[0])
+    assert record["interaction"] == "none" and len(record["candidates"]) == 1
+    x, y, w, _ = record["candidates"][0]["box"]
+    drawn = cv2.imread(str(overlay))
+    assert drawn is not None and tuple(drawn[y, x + w // 2]) == (0, 140, 255)  # BGR orange
