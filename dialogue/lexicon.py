@@ -40,7 +40,9 @@ log = logging.getLogger(__name__)
 #: Where Debian's ``wordnet-base`` puts WordNet 3.0.
 DEFAULT_WORDNET = Path("/usr/share/wordnet")
 
-#: Lexicographer files of things a person can hold up or point at.
+#: Lexicographer files of things a person can hold up or point at. Not 21 noun.possession
+#: (coin, gift, but also share, bargain, loss) nor 10 noun.communication (letter, ticket, but
+#: also question, joke): such names are asked back, never learned unasked.
 OBJECT_FILES = frozenset({5, 6, 13, 17, 20, 27})
 #: Files whose first sense marks a word as talk, not a thing (act, attribute, cognition,
 #: communication, event, feeling, location, motive, phenomenon, process, relation, state, time).

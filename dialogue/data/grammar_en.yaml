@@ -69,7 +69,8 @@ normalize:
               simple, important, possible, impossible, "true", sure, "yes", "no", nothing,
               something, everything, anything, all, time, today, tomorrow, yesterday, now,
               later, soon, better, worse, best, worst, more, less, much, many, lot, "a lot",
-              "going", "over", "fair", "unfair", "taking so long", "taking forever"]
+              "going", "over", "fair", "unfair", "taking so long", "taking forever", thing, things,
+              stuff, object, objects, item, items]
   # Nor one that ends with one of these ("it's cold in here", "this is taking forever").
   not_name_ends: [instead, in, "on", at, of, to, for, with, from, by, outside, inside, today, tonight,
                   forever, already, yet, again, anymore, is, are, was, a, an, the, and, or, but,
