@@ -145,3 +145,6 @@ def test_audio_turns_go_through_the_recogniser(tmp_path: Path) -> None:
     )
     result = run_scenario(load_scenario(tmp_path / "s.yaml"))
     assert result.status == "passed", result.failures
+    heard = result.turns[1]["heard"]  # the report says what the recogniser heard
+    assert result.turns[1]["say"] == heard and "what" in heard.lower()
+    assert result.turns[1]["audio"].endswith("ask.wav")
