@@ -88,7 +88,8 @@ TRANSITIONS: list[tuple[str, list[str], str | None, list[str], str]] = [
     ("undo", _ANY, "idle", ["has_last_learned"], "undo_last"),
     ("undo", _ANY, "idle", [], "say_nothing_to_undo"),
     # more views of the object just taught, shown without words after "another side?"
-    ("extra_view", ["idle"], None, ["wants_more_views"], "learn_more_views"),
+    ("extra_view", ["idle"], None, ["wants_more_views", "extra_view_fits"], "learn_more_views"),
+    ("extra_view", ["idle"], None, ["wants_more_views"], "stop_more_views"),
     # a bare name answering "what is it?"
     ("named", _WAITING, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
     ("named", _WAITING, "idle", ["has_pending_view"], "learn_pending_as_label"),
@@ -498,6 +499,16 @@ class Conversation:
             self._more_for = (label, self._turn.now + self.settings.answer_timeout, MORE_VIEWS)
         else:
             self._more_for = None
+
+    def extra_view_fits(self) -> bool:
+        """A silent extra view is taken only if the memory does not take it for another
+        object (a new object shown without words is not "another side")."""
+        more = self._more_for
+        rec = self._recognise()
+        return more is not None and rec.label == more[0]
+
+    def stop_more_views(self) -> None:
+        self._more_for = None
 
     def learn_more_views(self) -> None:
         assert self._more_for is not None

@@ -321,6 +321,15 @@ def test_after_one_view_it_asks_for_another_side_and_learns_it() -> None:
     assert c.more_views([view("a1", APPLE)], now=4.0) is None
 
 
+def test_a_silent_view_of_another_known_object_is_not_taken_as_another_side() -> None:
+    c = make()
+    say(c, "this is an apple", view("a1", APPLE), view("a2", APPLE))
+    say(c, "this is a mug", view("m1", MUG))
+    d = c.more_views([view("a3", APPLE)], now=1.0)
+    assert d is not None and not d.changes and d.action == "stop_more_views"
+    assert c.more_views([view("m2", MUG)], now=2.0) is None  # collecting has stopped
+
+
 def test_no_side_is_asked_for_after_several_views() -> None:
     c = make()
     d = say(c, "this is a mug", view("m1", MUG), view("m2", MUG))
