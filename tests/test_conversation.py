@@ -28,6 +28,13 @@ APPLE = np.array([1.0, 0.0, 0.0, 0.0])
 PEAR = np.array([0.0, 1.0, 0.0, 0.0])
 MUG = np.array([0.0, 0.0, 1.0, 0.0])
 
+#: The chatter rule needs WordNet 3.0 (Debian's wordnet-base); without it teachbot runs with
+#: ``dialogue.lexicon: auto`` falling back to no lexicon, and these checks cannot hold.
+needs_wordnet = pytest.mark.skipif(
+    not Path("/usr/share/wordnet/index.noun").is_file(),
+    reason="needs WordNet 3.0 in /usr/share/wordnet (apt install wordnet-base)",
+)
+
 
 def view(name: str, x: np.ndarray) -> ObjectView:
     return ObjectView(name, vector=x + 0.01 * np.random.default_rng(len(name)).random(4))
@@ -276,6 +283,7 @@ def test_an_unanswered_what_is_it_is_not_merged_into_the_next_teach() -> None:
     assert _learned(d) == [("mug", ("m2",))]
 
 
+@needs_wordnet
 def test_a_bare_name_answers_what_is_it_with_the_waiting_view() -> None:
     c = make()
     say(c, "this is an apple", view("a1", APPLE), view("a2", APPLE))
@@ -286,6 +294,7 @@ def test_a_bare_name_answers_what_is_it_with_the_waiting_view() -> None:
     assert _learned(say(c, "a mug")) == [("mug", ("m1",))]
 
 
+@needs_wordnet
 def test_a_question_while_a_guess_waits_is_answered_not_taken_as_a_name() -> None:
     c = make()
     say(c, "this is an apple", view("a1", APPLE), view("a2", APPLE))
@@ -296,6 +305,7 @@ def test_a_question_while_a_guess_waits_is_answered_not_taken_as_a_name() -> Non
     assert d.answer == "apple" and not d.changes and c.state == "idle"
 
 
+@needs_wordnet
 def test_a_name_asked_back_is_learned_on_yes_and_dropped_on_no() -> None:
     c = make()
     say(c, "this is my favourite", view("f1", MUG), view("f2", MUG))
@@ -305,6 +315,7 @@ def test_a_name_asked_back_is_learned_on_yes_and_dropped_on_no() -> None:
     assert not d.changes and c.state == "idle" and "life" not in c.memory.labels()
 
 
+@needs_wordnet
 def test_chatter_without_an_object_gets_a_reply_and_waits_for_nothing() -> None:
     c = make()
     d = say(c, "it's a beautiful day")

@@ -20,6 +20,13 @@ from dialogue.understanding import (
 
 DATA = Path(__file__).parent / "data"
 
+#: The chatter rule needs WordNet 3.0 (Debian's wordnet-base); without it teachbot runs with
+#: ``dialogue.lexicon: auto`` falling back to no lexicon, and these checks cannot hold.
+needs_wordnet = pytest.mark.skipif(
+    not Path("/usr/share/wordnet/index.noun").is_file(),
+    reason="needs WordNet 3.0 in /usr/share/wordnet (apt install wordnet-base)",
+)
+
 
 def _acceptance(name: str) -> tuple[float, list[str]]:
     entries = yaml.safe_load((DATA / name).read_text(encoding="utf-8"))["phrasings"]
@@ -208,6 +215,7 @@ def test_fuzz_grammar_words(words: list[str]) -> None:
         assert p.label.split()[0] not in {"a", "an", "the", "my", "um"}
 
 
+@needs_wordnet
 def test_chatter_shaped_like_teaching_never_teaches() -> None:
     # 46 lines written before the lexicon existed; measured before it: 41 of them taught.
     lines = yaml.safe_load((DATA / "chatter_en.yaml").read_text(encoding="utf-8"))["chatter"]
@@ -222,6 +230,7 @@ def test_acceptance_on_the_issue_12_held_out_set() -> None:
     assert accuracy >= 0.98, "\n".join(wrong)
 
 
+@needs_wordnet
 @pytest.mark.parametrize(
     ("text", "intent", "label"),
     [
@@ -244,6 +253,7 @@ def test_issue_12_parse_gaps(text: str, intent: str, label: str | None) -> None:
     assert (str(p.intent), p.label) == (intent, label)
 
 
+@needs_wordnet
 def test_a_surprising_name_is_kept_for_asking_back() -> None:
     assert parse("this is my favourite").surprising == "favourite"
     assert parse("this is a mug").surprising is None

@@ -1,5 +1,5 @@
 name: chatter shaped like teaching, with an object in view
-requires: [../../../shared/data/coil100]
+requires: [../../../shared/data/coil100, /usr/share/wordnet/index.noun]
 objects: {}
 turns:
   - say: "it's a beautiful day"

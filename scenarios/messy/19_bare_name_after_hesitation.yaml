@@ -1,5 +1,5 @@
 name: the answer to "what is it?" comes after some hesitation
-requires: [../../../shared/data/coil100]
+requires: [../../../shared/data/coil100, /usr/share/wordnet/index.noun]
 objects: {boat: [../../../shared/data/coil100/obj003/], cat: [../../../shared/data/coil100/obj017/], mug: [../../../shared/data/coil100/obj045/], soda can: [../../../shared/data/coil100/obj013/]}
 turns:
   - say: "this is my mug"

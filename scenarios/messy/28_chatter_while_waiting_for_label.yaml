@@ -1,5 +1,5 @@
 name: chatter while the robot waits for a name is not the name
-requires: [../../../shared/data/coil100]
+requires: [../../../shared/data/coil100, /usr/share/wordnet/index.noun]
 objects: {boat: [../../../shared/data/coil100/obj003/], cat: [../../../shared/data/coil100/obj017/], mug: [../../../shared/data/coil100/obj045/], can: [../../../shared/data/coil100/obj013/]}
 turns:
   - say: "this is my mug"

@@ -1,5 +1,5 @@
 name: a surprising name is asked back, and learned when confirmed
-requires: [../../../shared/data/coil100]
+requires: [../../../shared/data/coil100, /usr/share/wordnet/index.noun]
 objects: {favourite: [../../../shared/data/coil100/obj052/]}
 turns:
   - say: "this is my favourite"

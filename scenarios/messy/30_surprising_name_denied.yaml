@@ -1,5 +1,5 @@
 name: a surprising name asked back and denied teaches nothing
-requires: [../../../shared/data/coil100]
+requires: [../../../shared/data/coil100, /usr/share/wordnet/index.noun]
 objects: {}
 turns:
   - say: "this is my life"

@@ -1,5 +1,5 @@
 name: a question while the robot waits for yes/no is answered, not taken as a name
-requires: [../../../shared/data/coil100]
+requires: [../../../shared/data/coil100, /usr/share/wordnet/index.noun]
 objects: {favourite: [../../../shared/data/coil100/obj052/], boat: [../../../shared/data/coil100/obj003/]}
 turns:
   - say: "this is a boat"
