@@ -271,6 +271,10 @@ def _inside(inner: tuple[int, int, int, int], outer: tuple[int, int, int, int]) 
     return w * h / max(1, iw * ih)
 
 
+#: How much better than its parts a region must score to be one object rather than a row.
+_WHOLE_OVER_PARTS = 1.1
+
+
 def _same_object(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> bool:
     """Nested or mostly overlapping boxes: one object found twice."""
     from perception.vision.candidates import box_iou
@@ -282,7 +286,8 @@ def speak_targets(frame: np.ndarray, body: BodyObservation, limit: int = 5) -> l
     """The distinct object candidates in view, best first, the person masked out.
 
     The dialogue takes the only one or asks which, so near-duplicates must not count: a region
-    that groups two or more other candidates (a row of touching blocks), a region lying inside
+    that groups two or more other candidates (a row of touching blocks) without clearly
+    outscoring them, a region lying inside
     a better one (a highlight on a ball) or around it (the toy and a box around it, on the
     iCub table), and regions scoring under half the best are dropped.
     """
@@ -292,11 +297,13 @@ def speak_targets(frame: np.ndarray, body: BodyObservation, limit: int = 5) -> l
         return []
     best = max(c.score for c in found)
     strong = [c for c in found if c.score >= 0.5 * best]
-    groups = {
-        i
-        for i, c in enumerate(strong)
-        if sum(_inside(o.box, c.box) > 0.8 for j, o in enumerate(strong) if j != i) >= 2
-    }
+    groups = set()
+    for i, c in enumerate(strong):
+        parts = [o for j, o in enumerate(strong) if j != i and _inside(o.box, c.box) > 0.8]
+        # A region holding two or more others is a row of objects, unless it clearly
+        # outscores them: then it is one object and they are its parts (a lego brick's studs).
+        if len(parts) >= 2 and c.score < _WHOLE_OVER_PARTS * max(o.score for o in parts):
+            groups.add(i)
     kept: list[Any] = []
     for i, c in enumerate(strong):
         if i in groups or any(_same_object(c.box, k.box) for k in kept):
