@@ -268,8 +268,9 @@ class Agent:
         waits); what they leave unclaimed is used when they have been heard."""
         conversation = self.conversation
         decisions: list[Decision] = []
-        if self._held is not None:
-            self.tick(interaction.time)  # an earlier held gesture whose time is up (logged)
+        held = self._held
+        if held is not None and interaction.time >= held.time + _CLAIM_HORIZON:
+            self.settle(interaction.time)  # no words came for the earlier gesture (logged)
         timeout = conversation.tick(interaction.time)
         if timeout is not None:
             decisions.append(timeout)
@@ -344,21 +345,33 @@ class Agent:
         """A gesture waits for words that may claim it (see :meth:`see`)."""
         return self._held is not None
 
+    def settle(self, now: float) -> TurnResult | None:
+        """No words go with the gesture held for them (see :meth:`see`): use it now, as the
+        object the robot waited for or another side of the one just taught. Harnesses that
+        know a turn had no words call this; a live loop leaves it to the next utterance, or
+        to the next gesture once no utterance can claim the held one any more."""
+        held, self._held = self._held, None
+        if held is None or not any(i is held for i in self._interactions):
+            return None
+        conversation = self.conversation
+        views, errors = self._describe_all(_selected_views(held))
+        decision = None
+        if views and conversation.state == "awaiting_view":
+            decision = conversation.resume_with_views(views, now)
+        elif views and held.is_gesture and conversation.state == "idle":
+            decision = conversation.more_views(views, now)
+        if decision is not None:
+            self._interactions.remove(held)
+        elif not errors:
+            return None
+        decisions = (decision,) if decision is not None else ()
+        result = TurnResult("tick", now, decisions=decisions, errors=errors)
+        self._write(None, result)
+        return result
+
     def tick(self, now: float) -> TurnResult | None:
         """Let time pass: fires the timeouts that are due (call it from the robot's loop)."""
         self._now = max(self._now, now)
-        held = self._held
-        if held is not None and now >= held.time + self.window.after:
-            self._held = None
-            views, _ = self._describe_all(_selected_views(held))
-            if views and held.is_gesture and self.conversation.state == "idle":
-                more = self.conversation.more_views(views, now)
-                if more is not None:
-                    if any(i is held for i in self._interactions):
-                        self._interactions.remove(held)
-                    result = TurnResult("tick", now, decisions=(more,))
-                    self._write(None, result)
-                    return result
         decision = self.conversation.tick(now)
         if decision is None:
             return None
@@ -452,6 +465,11 @@ class Agent:
     def _write(self, event: Utterance | Interaction | None, result: TurnResult) -> None:
         if self._log is not None:
             self._log.write_turn(event, result)
+
+
+#: Seconds after a held gesture from which no utterance can claim it any more (the gesture
+#: window before an utterance's start plus a long utterance).
+_CLAIM_HORIZON = 10.0
 
 
 def _selected_views(interaction: Interaction) -> Sequence[ObjectView]:

@@ -82,7 +82,7 @@ def run_chat(agent: Any, stream: TextIO, out: TextIO, err: TextIO) -> int:
                 event = Interaction(kind, now, (ObjectView(str(Path(path).resolve())),))
                 results = [agent.see(event, speaking=words_follow)]
             if not words_follow:
-                results.append(agent.tick(now + agent.window.after))
+                results.append(agent.settle(now))
             say(results)
             if words_follow:
                 now -= LINE_GAP - 0.1  # the words come right after the gesture
@@ -96,7 +96,7 @@ def run_chat(agent: Any, stream: TextIO, out: TextIO, err: TextIO) -> int:
         duration = 0.3 * max(1, len(text.split()))
         say([agent.hear(Utterance(text, now, now + duration))])
         now += duration
-    say([agent.tick(now + agent.window.after)])
+    say([agent.settle(now)])
     return count
 
 

@@ -537,10 +537,10 @@ def run_scenario(
                         listener = _Listener(agent)
                     results.extend(listener.hear(turn.audio, now + 0.1))
                 if agent.holding_gesture and not speaking:
-                    # a gesture without words: let the claim window pass within this turn
-                    ticked = agent.tick(now + agent.window.after)
-                    if ticked is not None:
-                        results.append(ticked)
+                    # a gesture without words in this turn: no words will claim it
+                    settled = agent.settle(now)
+                    if settled is not None:
+                        results.append(settled)
                 _check_turn(scenario, number, turn, results, agent, result)
                 now += scenario.turn_gap
         finally:
