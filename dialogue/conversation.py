@@ -501,11 +501,13 @@ class Conversation:
             self._more_for = None
 
     def extra_view_fits(self) -> bool:
-        """A silent extra view is taken only if the memory does not take it for another
-        object (a new object shown without words is not "another side")."""
+        """A silent extra view is taken only if its nearest stored view is of the object just
+        taught (a new object shown without words is not "another side"; the k-NN vote is not
+        asked, as the object just taught has one view against the others' many)."""
         more = self._more_for
         rec = self._recognise()
-        return more is not None and rec.label == more[0]
+        nearest = min(rec.neighbours, key=lambda n: n[1], default=(rec.label, 0.0))[0]
+        return more is not None and nearest == more[0]
 
     def stop_more_views(self) -> None:
         self._more_for = None
