@@ -20,13 +20,7 @@ from agent.config import TeachbotConfig
 from agent.paths import memory_path as resolve_memory_path
 from agent.session_log import SessionLog
 from agent.views import ViewDescriber
-from dialogue.conversation import (
-    Conversation,
-    Decision,
-    DialogueMemory,
-    DialogueSettings,
-    MemoryChange,
-)
+from dialogue.conversation import Conversation, Decision, DialogueMemory, MemoryChange
 from dialogue.fusion import Fusion, GestureWindow, Mode, fuse
 from dialogue.replies import Replies, Reply
 from dialogue.understanding import Intent, Parse, UtteranceParser
@@ -150,10 +144,8 @@ class Agent:
         log = log_path if log_path is not None else self.config.session.log
         self.log_path = Path(log).expanduser() if log is not None else None
         self.window = GestureWindow(d.gesture_before, d.gesture_after)
-        self.settings = DialogueSettings(
-            d.sure_at, d.sure_margin, d.view_timeout, d.answer_timeout, d.confirm_heard_below
-        )
-        self.parser = UtteranceParser(d.language, d.grammar)
+        self.settings = d
+        self.parser = UtteranceParser(d.language, d.grammar, d.lexicon, d.lexicon_path)
         self.replies = Replies(d.language, d.replies, d.seed)
         self._memory: DialogueMemory | None = memory
         self._owns_memory = memory is None
@@ -163,6 +155,7 @@ class Agent:
         self._log: SessionLog | None = None
         self._now = 0.0
         self._perceiver: Perceiver | None = None
+        self._held: Interaction | None = None
 
     @property
     def memory(self) -> DialogueMemory:
@@ -235,16 +228,34 @@ class Agent:
         errors: tuple[str, ...] = ()
         if not utterance.text.strip():
             errors = ("empty utterance",)
-        selected = fuse(
-            parse.intent, self._interactions, utterance.start, utterance.end, self.window
-        )
+        # Talk shaped like a teach ("this is my favourite") looks for the object a teach
+        # would, so the robot can ask back about it.
+        intent = Intent.TEACH if parse.surprising is not None else parse.intent
+        selected = fuse(intent, self._interactions, utterance.start, utterance.end, self.window)
         fusion, late_errors = self._described(selected)
         errors += late_errors
         heard = min((w.conf for w in utterance.words), default=1.0)
         decision = conversation.handle(parse, fusion, now, heard)
         decisions.append(decision)
-        if selected.views and decision.action not in ("wait_for_view", "ask_which"):
+        if selected.views and decision.action not in ("wait_for_view", "ask_which", "chat"):
             self._consume(selected)
+        held, self._held = self._held, None
+        if held is not None and conversation.state in ("awaiting_view", "idle"):
+            # A gesture made while speaking, which the words did not claim: it is the object
+            # the robot was waiting for (or another side of the one just taught).
+            views, late = self._describe_all(_selected_views(held))
+            errors += late
+            if views and any(i is held for i in self._interactions):
+                later = (
+                    conversation.resume_with_views(views, now)
+                    if conversation.state == "awaiting_view"
+                    else conversation.more_views(views, now)
+                    if held.is_gesture
+                    else None
+                )
+                if later is not None:
+                    decisions.append(later)
+                    self._interactions.remove(held)
         t2 = time.perf_counter()
         result = TurnResult(
             "utterance",
@@ -258,13 +269,21 @@ class Agent:
         self._write(utterance, result)
         return result
 
-    def see(self, interaction: Interaction, describe: bool = True) -> TurnResult:
+    def see(
+        self, interaction: Interaction, describe: bool = True, speaking: bool = False
+    ) -> TurnResult:
         """One detector report: describe its views; finish a teach or query that waited.
 
         ``describe=False`` leaves the views to be described when a turn uses them (a live
-        camera offers speak-only candidates in every frame; most are never talked about)."""
+        camera offers speak-only candidates in every frame; most are never talked about).
+        ``speaking``: the person is talking (voice activity): the words that follow get the
+        first claim on this gesture ("this is a green pepper" while a pending "strawberry"
+        waits); what they leave unclaimed is used when they have been heard."""
         conversation = self.conversation
         decisions: list[Decision] = []
+        held = self._held
+        if held is not None and interaction.time >= held.time + _CLAIM_HORIZON:
+            self.settle(interaction.time)  # no words came for the earlier gesture (logged)
         timeout = conversation.tick(interaction.time)
         if timeout is not None:
             decisions.append(timeout)
@@ -278,7 +297,18 @@ class Agent:
             if i.time >= interaction.time - self.window.before - _KEEP_INTERACTIONS
         ]
         self._interactions.append(described)
-        if conversation.state == "awaiting_view":
+        if speaking:
+            self._held = described
+        elif (
+            conversation.state == "idle"
+            and described.is_gesture
+            and described.views
+            and conversation.wants_more_views(interaction.time)
+        ):
+            # Maybe another side of the object just taught, maybe a new object whose name
+            # is still being said: decided when the words come, or when none came in time.
+            self._held = described
+        elif conversation.state == "awaiting_view":
             views = tuple(_selected_views(described))
             if views and not describe:
                 views, late = self._describe_all(views)
@@ -300,7 +330,9 @@ class Agent:
         self._write(described, result)
         return result
 
-    def see_frame(self, frame: np.ndarray, timestamp: float, source: str = "frame") -> TurnResult:
+    def see_frame(
+        self, frame: np.ndarray, timestamp: float, source: str = "frame", speaking: bool = False
+    ) -> TurnResult:
         """A whole camera frame: perception finds the interaction and the target, then as
         :meth:`see`. The body and hand models load on the first frame."""
         from perception.vision.perceiver import Perceiver
@@ -317,8 +349,38 @@ class Agent:
         perception = self._perceiver.process(frame, timestamp)
         event = self._perceiver.interaction_event(perception, frame, source)
         ms = (time.perf_counter() - t0) * 1e3
-        result = self.see(event, describe=event.kind is not InteractionKind.SPEAK)
+        describe = event.kind is not InteractionKind.SPEAK
+        result = self.see(event, describe=describe, speaking=speaking)
         return replace(result, timings_ms={**result.timings_ms, "perceive": ms})
+
+    @property
+    def holding_gesture(self) -> bool:
+        """A gesture waits for words that may claim it (see :meth:`see`)."""
+        return self._held is not None
+
+    def settle(self, now: float) -> TurnResult | None:
+        """No words go with the gesture held for them (see :meth:`see`): use it now, as the
+        object the robot waited for or another side of the one just taught. Harnesses that
+        know a turn had no words call this; a live loop leaves it to the next utterance, or
+        to the next gesture once no utterance can claim the held one any more."""
+        held, self._held = self._held, None
+        if held is None or not any(i is held for i in self._interactions):
+            return None
+        conversation = self.conversation
+        views, errors = self._describe_all(_selected_views(held))
+        decision = None
+        if views and conversation.state == "awaiting_view":
+            decision = conversation.resume_with_views(views, now)
+        elif views and held.is_gesture and conversation.state == "idle":
+            decision = conversation.more_views(views, now)
+        if decision is not None:
+            self._interactions.remove(held)
+        elif not errors:
+            return None
+        decisions = (decision,) if decision is not None else ()
+        result = TurnResult("tick", now, decisions=decisions, errors=errors)
+        self._write(None, result)
+        return result
 
     def tick(self, now: float) -> TurnResult | None:
         """Let time pass: fires the timeouts that are due (call it from the robot's loop)."""
@@ -375,6 +437,7 @@ class Agent:
         """Forget the dialogue context (not the memory): a new person, a new session."""
         self.conversation.reset()
         self._interactions.clear()
+        self._held = None
 
     # -- helpers --------------------------------------------------------------------------
 
@@ -415,6 +478,11 @@ class Agent:
     def _write(self, event: Utterance | Interaction | None, result: TurnResult) -> None:
         if self._log is not None:
             self._log.write_turn(event, result)
+
+
+#: Seconds after a held gesture from which no utterance can claim it any more (the gesture
+#: window before an utterance's start plus a long utterance).
+_CLAIM_HORIZON = 10.0
 
 
 def _selected_views(interaction: Interaction) -> Sequence[ObjectView]:

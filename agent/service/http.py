@@ -1,6 +1,7 @@
 """``teachbot serve``: the shared agent as a local HTTP + WebSocket service with a live view.
 
-Routes (DESIGN.md): ``POST /utterances`` (JSON ``{"text"}`` or a WAV body), ``POST /frames``
+Routes (docs/interfaces.md):
+``POST /utterances`` (JSON ``{"text"}`` or a WAV body), ``POST /frames``
 (PNG/JPEG, through perception), ``POST /views?interaction=show|point``, ``GET /objects``,
 ``GET /objects/{label}/thumbnail``, ``PATCH /objects/{label}`` (rename), ``DELETE
 /objects/{label}``, ``GET /health``, ``GET /state``, ``GET /frames/latest`` (the overlay),

@@ -2,7 +2,7 @@
 
 A robot has one camera, one microphone and one person in front of it: a frame posted by the
 camera process and an utterance posted by the speech process must meet in the same gesture
-window, so every client talks to the same :class:`~agent.core.Agent` (DESIGN.md's API has no
+window, so every client talks to the same :class:`~agent.core.Agent` (the interfaces' API has no
 session id). The agent, its dialogue state and its SQLite memory live on one worker thread (a
 serial executor: the lock, and SQLite's thread affinity kept); perception (MediaPipe, ~100 ms a
 frame) and speech recognition run on their own threads beforehand, so a text turn never waits
@@ -21,12 +21,13 @@ from collections import OrderedDict
 from collections.abc import Callable
 from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any, TypeVar, cast
 
 import numpy as np
 
 from agent.config import TeachbotConfig
 from agent.core import Agent, TurnResult
+from memory.base import ObjectMemory
 from memory.errors import TeachbotError
 from perception.events import Interaction, InteractionKind, ObjectView, Utterance
 
@@ -70,7 +71,7 @@ class NotFound(ServiceError):
 
 
 def turn_json(result: TurnResult, state: str, heard: str | None = None) -> dict[str, Any]:
-    """A turn's result as the service answers it: DESIGN.md's ``{"intent", "label", "reply",
+    """A turn's result as the service answers it: the interfaces' ``{"intent", "label", "reply",
     "answer", "state"}`` plus what a robot or the live view also wants."""
     parse = result.parse
     return {
@@ -452,7 +453,8 @@ class SharedAgent:
             return [dict(o) for o in self._listing]
 
     def _objects(self) -> list[dict[str, Any]]:
-        per_label = self.agent.memory.stats().per_label
+        memory = cast(ObjectMemory, self.agent.memory)  # the store: it has stats()
+        per_label = memory.stats().per_label
         listing = [{"label": label, "views": int(n)} for label, n in per_label.items()]
         with self._listing_lock:
             self._listing = listing
