@@ -115,7 +115,7 @@ def register(sub: Any) -> None:
     ch = sub.add_parser(
         "chat",
         help="talk to the robot by typing; /show, /point, /frame PATH for what you show",
-        description=__doc__.splitlines()[0] if __doc__ else None,
+        description="A typed conversation with the robot, for people (no camera, no microphone).",
     )
     ch.add_argument("--memory", help="the memory file (default: the config's)")
     ch.add_argument("--log", help="write the session log (JSON lines) to this file")
