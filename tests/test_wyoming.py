@@ -106,9 +106,10 @@ def test_describe_transcript_and_audio(tmp_path: Path) -> None:
 
         (said,) = await ask(host, port, Transcript(text="hello").event())
         assert Handled.is_type(said.type) and Handled.from_event(said).text
-        # a teach with no object in view: the robot waits for one and says nothing
+        # a teach with no object in view: the robot asks to see it and waits for it
         (waits,) = await ask(host, port, Transcript(text="this is a cup").event())
-        assert NotHandled.is_type(waits.type), waits
+        assert Handled.is_type(waits.type), waits
+        assert "cup" in (Handled.from_event(waits).text or "")
         assert waits.data["context"]["teachbot"]["state"] == "awaiting_view"
         (empty,) = await ask(host, port, Transcript(text="   ").event())
         assert NotHandled.is_type(empty.type)
