@@ -16,8 +16,11 @@ __all__ = [
     "DISTANCES",
     "VectorTable",
     "auto_distance",
+    "OPEN_SET_PRIORS",
     "check_distance",
+    "convert_distance",
     "embed",
+    "open_set_prior",
     "pair_distances",
     "to_distance",
 ]
@@ -31,6 +34,41 @@ def auto_distance(descriptor: str) -> str:
     """The distance that suits a descriptor (``distance: auto``): Hellinger for colour
     histograms, cosine for CNN features, euclidean for the fused vector."""
     return {"hcrgb": "hellinger", "hsv": "hellinger", "cnn": "cosine"}.get(descriptor, "euclidean")
+
+
+#: The open-set threshold a memory uses before it has measured its own, per distance, for
+#: the descriptor ``auto_distance`` pairs with it (hellinger: hcrgb, cosine: cnn, euclidean:
+#: fused, relative to the vectors' mean norm, which is 1 for fused). Measured on the iCub
+#: robot-camera set: the 95% quantile of the distance from a view to the nearest view of
+#: the same object under another condition, times 1.25 (the rule the memory applies to its
+#: own records). COIL-100 gives 0.240 / 0.149 / 0.514 and CORe50's whole-scene patches
+#: 1.2 / 0.86 / 1.5 (no use: there another object is nearer than the same one). chi2 has
+#: none. ``python benchmarks/open_set.py --measure-prior`` reproduces them. The cold-start
+#: tests run on COIL-100 views, not on iCub.
+OPEN_SET_PRIORS: dict[str, float] = {
+    "hellinger": 0.439,
+    "cosine": 0.165,
+    "euclidean": 0.697,
+}
+
+
+def open_set_prior(distance: str) -> float | None:
+    """The measured prior threshold for ``distance`` (see ``OPEN_SET_PRIORS``)."""
+    return OPEN_SET_PRIORS.get(check_distance(distance))
+
+
+def convert_distance(value: float, source: str, target: str) -> float:
+    """A distance in ``source`` units restated in ``target`` units, where one is the
+    euclidean distance of the other's embedding (cosine 1 - cos <-> the chord sqrt(2 d))."""
+    if source == target:
+        return value
+    if source == "cosine" and target == "euclidean":
+        return math.sqrt(2.0 * value)
+    if source == "euclidean" and target == "cosine":
+        return value * value / 2.0
+    if {source, target} <= {"hellinger", "euclidean"}:
+        return value  # the Hellinger embedding's euclidean distance is the Hellinger distance
+    raise ValueError(f"cannot convert a {source} distance to {target}")
 
 
 def check_distance(name: str) -> str:

@@ -114,7 +114,9 @@ def test_coil100_hcrgb_shape_of_the_paper(tmp_path, monkeypatch) -> None:
     assert report["folds"] == 9 and report["n_labels"] == 99
     assert methods["incremental"]["max_vectors_per_class"] == 20
     assert methods["offline-knn"]["max_vectors_per_class"] > 20
-    # the numbers the README reports (seed 0), to the third decimal
-    assert methods["incremental"]["accuracy"]["1.0"] == pytest.approx(0.966, abs=0.0015)
-    assert methods["offline-knn"]["accuracy"]["1.0"] == pytest.approx(0.977, abs=0.0015)
+    # the numbers docs/memory.md reports (seed 0), to the third decimal; since issue 15 the
+    # k-NN learners answer with the nearest vector's label (vote="nearest"), which is why
+    # these rose from the paper's majority vote's 0.966 and 0.977
+    assert methods["incremental"]["accuracy"]["1.0"] == pytest.approx(0.979, abs=0.0015)
+    assert methods["offline-knn"]["accuracy"]["1.0"] == pytest.approx(0.985, abs=0.0015)
     assert methods["incremental"]["accuracy"]["0.5"] < methods["incremental"]["accuracy"]["1.0"]

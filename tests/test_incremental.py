@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from memory import IncrementalClusterMemory, OfflineKNN, make_learner
+from memory.distances import open_set_prior
 
 
 def v(value: float) -> np.ndarray:
@@ -108,13 +109,13 @@ def test_uncapped_equals_offline_knn(blob_stream) -> None:
 
 
 def test_majority_vote_and_tie_to_nearest() -> None:
-    memory = IncrementalClusterMemory(cap=None, k=3)
+    memory = IncrementalClusterMemory(cap=None, k=3, vote="majority", unknown_prior=None)
     for value, label in ((0, "a"), (1, "a"), (2.5, "b"), (10, "c")):
         memory.learn_one(v(value), label)
     rec = memory.recognize(v(2.2))  # neighbours b(0.3), a(1.2), a(2.2): a wins 2 to 1
     assert rec.label == "a" and rec.confidence == pytest.approx(2 / 3)
     assert [n[0] for n in rec.neighbours] == ["b", "a", "a"]
-    two = IncrementalClusterMemory(cap=None, k=2)
+    two = IncrementalClusterMemory(cap=None, k=2, vote="majority")
     for value, label in ((0, "a"), (3, "b")):
         two.learn_one(v(value), label)
     assert two.predict_one(v(1)) == "a"  # one vote each: the nearest decides
@@ -124,7 +125,7 @@ def test_majority_vote_and_tie_to_nearest() -> None:
 def test_open_set_threshold_is_calibrated(blob_stream) -> None:
     xs, ys = blob_stream
     memory = IncrementalClusterMemory(cap=10)
-    assert memory.threshold() is None
+    assert memory.threshold() == pytest.approx(open_set_prior("euclidean"))  # the prior
     for x, y in zip(xs[:160], ys[:160], strict=True):
         memory.learn_one(x, y)
     threshold = memory.threshold()
@@ -174,3 +175,70 @@ def test_make_learner_rejects_unknown_names_and_params() -> None:
         make_learner("deep-magic")
     with pytest.raises(ValueError, match="bad parameters"):
         make_learner("ncm", cap=3)
+
+
+# -- few examples: the issue-15 cases ---------------------------------------------------------
+
+
+TABLE_LEARNERS = ["incremental", "incremental-random", "incremental-mindist", "offline-knn"]
+
+
+@pytest.mark.parametrize("name", [*TABLE_LEARNERS, "incremental-lda", "ncm"])
+def test_identical_view_is_not_out_voted_by_view_count(name: str) -> None:
+    """Three views of a stapler, one of a duck: the duck's own view is a duck (with k = 3,
+    majority voting gave the stapler two of the three votes)."""
+    rng = np.random.default_rng(11)
+    stapler = np.abs(rng.normal(size=(3, 32))) + np.linspace(0, 1, 32)
+    duck = stapler.mean(axis=0) + np.abs(rng.normal(scale=0.3, size=32))
+    memory = make_learner(name, distance="hellinger")
+    for view in stapler:
+        memory.learn_one(view, "stapler")
+    memory.learn_one(duck, "duck")
+    rec = memory.recognize(duck)
+    assert rec.label == "duck" and not rec.unknown
+    assert rec.distance == pytest.approx(0.0, abs=1e-3)  # the distance to the duck's view
+    assert rec.confidence > 0.5
+    if name in TABLE_LEARNERS:  # the paper's majority rule still gets it wrong, as measured
+        majority = make_learner(name, distance="hellinger", vote="majority")
+        for view in stapler:
+            majority.learn_one(view, "stapler")
+        majority.learn_one(duck, "duck")
+        assert majority.recognize(duck).label == "stapler"
+
+
+@pytest.mark.parametrize("name", [*TABLE_LEARNERS, "incremental-lda", "ncm"])
+def test_one_object_known_far_view_is_unknown(name: str) -> None:
+    """Open set from the first object: the distance prior rejects a far view at once."""
+    rng = np.random.default_rng(12)
+    base = np.zeros(64)
+    base[:8] = 1.0
+    memory = make_learner(name, distance="hellinger")
+    for _ in range(3):
+        memory.learn_one(base + 0.05 * np.abs(rng.normal(size=64)), "stapler")
+    near = memory.recognize(base + 0.05 * np.abs(rng.normal(size=64)))
+    assert near.label == "stapler" and not near.unknown and near.threshold is not None
+    far_view = np.zeros(64)
+    far_view[40:48] = 1.0
+    far = memory.recognize(far_view)
+    assert far.unknown and far.distance > far.threshold
+    assert far.confidence < 0.05  # a far view is not "probably a stapler"
+
+
+def test_without_a_prior_nothing_is_rejected_before_five_records() -> None:
+    memory = IncrementalClusterMemory(distance="hellinger", unknown_prior=None)
+    memory.learn_one(np.ones(8), "stapler")
+    assert memory.threshold() is None and not memory.recognize(np.eye(8)[0]).unknown
+
+
+def test_per_object_thresholds_follow_each_objects_spread() -> None:
+    """A ball that looks the same from every side gets a tight threshold, a cup whose views
+    vary a loose one; both blend with the shared threshold while records are few."""
+    rng = np.random.default_rng(5)
+    memory = IncrementalClusterMemory(cap=None, k=1, unknown_prior=None)
+    for _ in range(40):
+        memory.learn_one(np.array([0.0, 0.0]) + rng.normal(scale=0.01, size=2), "ball")
+        memory.learn_one(np.array([10.0, 0.0]) + rng.normal(scale=1.0, size=2), "cup")
+    ball, cup = memory.label_threshold("ball"), memory.label_threshold("cup")
+    assert ball is not None and cup is not None and ball < cup
+    assert memory.recognize(np.array([0.5, 0.0])).unknown  # far, for a ball
+    assert not memory.recognize(np.array([10.5, 0.0])).unknown  # near enough, for a cup

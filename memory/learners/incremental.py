@@ -60,8 +60,20 @@ class IncrementalClusterMemory(_TableLearner):
         unknown_threshold: float | None = None,
         unknown_quantile: float = 0.95,
         unknown_margin: float = 1.25,
+        vote: str = "nearest",
+        unknown_prior: float | str | None = "auto",
+        prior_metric: str | None = None,
     ) -> None:
-        super().__init__(k, distance, unknown_threshold, unknown_quantile, unknown_margin)
+        super().__init__(
+            k,
+            distance,
+            unknown_threshold,
+            unknown_quantile,
+            unknown_margin,
+            vote=vote,
+            unknown_prior=unknown_prior,
+            prior_metric=prior_metric,
+        )
         if cap is not None and cap < 1:
             raise ValueError(f"cap must be at least 1 or None, got {cap}")
         if n < 1:
@@ -92,7 +104,7 @@ class IncrementalClusterMemory(_TableLearner):
     def _learn(self, x: np.ndarray, label: str) -> None:
         clusters = self._clusters.get(label)
         if clusters:
-            self._calibration.record(self._nearest_of(x, [c.row for c in clusters]))
+            self._record(label, self._nearest_of(x, [c.row for c in clusters]))
         else:
             clusters = self._clusters.setdefault(label, [])
             self._at_cap_updates[label] = 0
@@ -166,12 +178,14 @@ class IncrementalClusterMemory(_TableLearner):
         for c in self._clusters.pop(label):
             self._table.remove(c.row)
         self._at_cap_updates.pop(label, None)
+        self._forget_records(label)
         self._drop_owner(label)
 
     def _merge_labels(self, old: str, new: str) -> None:
         """``old`` becomes ``new``; joining a known label merges closest pairs down to the cap."""
         moving = self._clusters.pop(old)
         moving_updates = self._at_cap_updates.pop(old, 0)
+        self._move_records(old, new)
         self._drop_owner(old)
         owner = self._owner(new)
         for c in moving:
@@ -200,6 +214,7 @@ class IncrementalClusterMemory(_TableLearner):
             "positive": np.array([c.positive for c in clusters], dtype=np.int64),
             "negative": np.array([c.negative for c in clusters], dtype=np.int64),
             "at_cap_updates": np.array(self._at_cap_updates.get(label, 0), dtype=np.int64),
+            "records": self._records_state(label),
         }
 
     def set_label_state(self, label: str, state: State) -> None:
@@ -218,6 +233,7 @@ class IncrementalClusterMemory(_TableLearner):
             clusters.append(c)
         self._clusters[label] = clusters
         self._at_cap_updates[label] = int(state["at_cap_updates"])
+        self._set_records_state(label, state)
         self.dim = centroids.shape[1]
 
     def _extra_global_state(self) -> State:

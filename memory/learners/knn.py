@@ -19,6 +19,8 @@ class OfflineKNN(IncrementalClusterMemory):
         unknown_threshold: float | None = None,
         unknown_quantile: float = 0.95,
         unknown_margin: float = 1.25,
+        vote: str = "nearest",
+        unknown_prior: float | str | None = "auto",
     ) -> None:
         super().__init__(
             cap=None,
@@ -27,6 +29,8 @@ class OfflineKNN(IncrementalClusterMemory):
             unknown_threshold=unknown_threshold,
             unknown_quantile=unknown_quantile,
             unknown_margin=unknown_margin,
+            vote=vote,
+            unknown_prior=unknown_prior,
         )
 
     def params(self) -> dict[str, Any]:

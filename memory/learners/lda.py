@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from typing import Any, ClassVar
 
 import numpy as np
@@ -12,7 +13,7 @@ from memory.base import (
     Recognition,
     State,
 )
-from memory.distances import check_distance, embed
+from memory.distances import check_distance, convert_distance, embed
 from memory.learners.incremental import IncrementalClusterMemory
 from memory.learners.scored import _ScoredLearner
 
@@ -59,6 +60,7 @@ class IncrementalLDA(IncrementalClusterMemory):
         unknown_threshold: float | None = None,
         unknown_quantile: float = 0.95,
         unknown_margin: float = 1.25,
+        unknown_prior: float | str | None = "auto",
     ) -> None:
         if distance == "chi2":
             raise ValueError("incremental-lda needs a distance with a euclidean embedding")
@@ -82,6 +84,8 @@ class IncrementalLDA(IncrementalClusterMemory):
             unknown_threshold=unknown_threshold,
             unknown_quantile=unknown_quantile,
             unknown_margin=unknown_margin,
+            unknown_prior=unknown_prior,
+            prior_metric=check_distance(distance),
         )
         self.cap = cap
         self.metric = check_distance(distance)
@@ -98,7 +102,7 @@ class IncrementalLDA(IncrementalClusterMemory):
 
     def params(self) -> dict[str, Any]:
         params = super().params()
-        for key in ("criterion", "distance"):
+        for key in ("criterion", "distance", "vote"):
             del params[key]
         params.update(
             cap=self.cap,
@@ -217,16 +221,31 @@ class IncrementalLDA(IncrementalClusterMemory):
         label = labels[best]
         e = embed(x, self.metric)
         _, owners, dists = self._table.search(e, self.k)
-        threshold = self.threshold()
         rows = [c.row for c in self._clusters[label]]
-        return Recognition(
-            label=label,
-            confidence=float(np.exp(scores[0, best])),
-            distance=float(np.min(self._table.distances_to(e, rows))),
-            unknown=threshold is not None and float(dists[0]) > threshold,
-            threshold=threshold,
-            neighbours=self._neighbours(owners, dists),
+        nearest = float(np.min(self._table.distances_to(e, rows)))
+        rec = self._recognition(label, float(np.exp(scores[0, best])), nearest, owners, dists)
+        # the table holds embedded vectors under euclidean: report in the memory's metric
+        return replace(
+            rec,
+            distance=convert_distance(rec.distance, "euclidean", self._metric_family()),
+            threshold=None
+            if rec.threshold is None
+            else convert_distance(rec.threshold, "euclidean", self._metric_family()),
+            neighbours=tuple(
+                (name, convert_distance(d, "euclidean", self._metric_family()))
+                for name, d in rec.neighbours
+            ),
         )
+
+    def threshold(self) -> float | None:
+        """In the table's units (euclidean in the embedding); a fixed one is given in the
+        memory's metric."""
+        if self.unknown_threshold is not None:
+            return convert_distance(self.unknown_threshold, self._metric_family(), "euclidean")
+        return self._calibration.threshold()
+
+    def _metric_family(self) -> str:
+        return "cosine" if self.metric == "cosine" else "euclidean"
 
     def _proba(self, x: np.ndarray) -> dict[str, float]:
         scores, labels = self._log_posteriors(x[None, :])
