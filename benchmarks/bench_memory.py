@@ -6,8 +6,12 @@ iCub patches, the variance of the j-th principal direction falls as j^-1.37 and 
 within-class variance is 0.74 of the between-class variance; both are reproduced here,
 then the vectors are L2-normalised and compared by cosine distance, as the CNN descriptor is.
 
-Pruned search (the default) and brute force are measured side by side in one run, on the
-same vectors and queries; the ratio is the number to trust on a noisy machine.
+Three searches are measured side by side in one run, on the same vectors and queries: the
+approximate index (faiss HNSW candidates ranked exactly, what the memory uses from
+``memory.distances.APPROX_MIN_ROWS`` vectors on), exact pruned search and brute force. The
+ratio is the number to trust on a noisy machine; 'same' is the share of queries whose answer
+(the recognised label) is the one brute force gives. The first approximate query after the
+fill builds the index; its time is reported as 'build s', outside the query timings.
 
     python benchmarks/bench_memory.py                  # 10, 100, 1000, 10000 objects
     python benchmarks/bench_memory.py --objects 10 100 --queries 100
@@ -56,6 +60,8 @@ class Row:
     learn: tuple[float, float]
     predict: tuple[float, float]
     accuracy: float
+    same: float = float("nan")
+    build_s: float = float("nan")
 
 
 def measure(n_objects: int, queries: int, seed: int) -> list[Row]:
@@ -72,17 +78,23 @@ def measure(n_objects: int, queries: int, seed: int) -> list[Row]:
     names = [f"object {i}" for i in range(n_objects)]
 
     rows: list[Row] = []
-    for search in ("pruned", "brute"):
+    answers_of: dict[str, list[str | None]] = {}
+    for search in ("brute", "pruned", "approximate"):
         memory = IncrementalClusterMemory(cap=CAP, distance="cosine")
-        memory._table.prune = search == "pruned"  # a speed knob only: answers are identical
+        table = memory._table  # speed knobs only: the exact searches answer identically
+        table.prune = search == "pruned"
+        table.approximate_above = 1 if search == "approximate" else None
         for x, label in zip(fill, fill_labels, strict=True):
             memory.learn_one(x, names[label])
-        memory.predict_one(query_views[0])  # fits the pruning basis outside the timing
+        start = time.perf_counter()
+        memory.predict_one(query_views[0])  # fits the pruning basis / builds the index
+        build_s = time.perf_counter() - start
         predict_times, answers = [], []
         for x in query_views:
             start = time.perf_counter()
             answers.append(memory.predict_one(x))
             predict_times.append(time.perf_counter() - start)
+        answers_of[search] = answers
         learn_times = []
         for x, label in zip(learn_views, learn_labels, strict=True):
             start = time.perf_counter()
@@ -90,6 +102,9 @@ def measure(n_objects: int, queries: int, seed: int) -> list[Row]:
             learn_times.append(time.perf_counter() - start)
         accuracy = float(
             np.mean([a == names[t] for a, t in zip(answers, query_labels, strict=True)])
+        )
+        same = float(
+            np.mean([a == b for a, b in zip(answers, answers_of["brute"], strict=True)])
         )
         rows.append(
             Row(
@@ -99,9 +114,11 @@ def measure(n_objects: int, queries: int, seed: int) -> list[Row]:
                 percentiles(learn_times),
                 percentiles(predict_times),
                 accuracy,
+                same,
+                build_s if search == "approximate" else float("nan"),
             )
         )
-        del memory
+        del memory, table
     if n_objects <= 1000:
         with tempfile.TemporaryDirectory() as folder:
             store = MemoryStore.open(
@@ -133,20 +150,23 @@ def main() -> int:
     args = parser.parse_args()
     header = (
         f"{'objects':>8} {'vectors':>8} {'search':>13} {'learn med':>10} {'learn p95':>10} "
-        f"{'pred med':>9} {'pred p95':>9} {'pred x':>7} {'acc':>5}"
+        f"{'pred med':>9} {'pred p95':>9} {'pred x':>7} {'acc':>5} {'same':>5} {'build s':>8}"
     )
-    print(f"incremental memory, cap {CAP}, {DIM}-d, cosine; times in ms; 'pred x' = brute/pruned")
+    print(
+        f"incremental memory, cap {CAP}, {DIM}-d, cosine; times in ms; 'pred x' = brute/this; "
+        "'same' = answers equal to brute force's"
+    )
     print(header)
     for n in args.objects:
         rows = measure(n, args.queries, args.seed)
         brute = next(r for r in rows if r.search == "brute")
         for row in rows:
-            speedup = brute.predict[0] / row.predict[0] if row.search == "pruned" else float("nan")
+            speedup = brute.predict[0] / row.predict[0] if row.search != "brute" else float("nan")
             vectors = "-" if row.vectors is None else str(row.vectors)
             print(
                 f"{row.objects:>8} {vectors:>8} {row.search:>13} {row.learn[0]:>10.3f} "
                 f"{row.learn[1]:>10.3f} {row.predict[0]:>9.3f} {row.predict[1]:>9.3f} "
-                f"{speedup:>7.1f} {row.accuracy:>5.2f}",
+                f"{speedup:>7.1f} {row.accuracy:>5.2f} {row.same:>5.3f} {row.build_s:>8.1f}",
                 flush=True,
             )
     return 0

@@ -7,10 +7,15 @@ matrix-vector product ranks them all. Chi-square has no such map and is computed
 
 from __future__ import annotations
 
+import logging
 import math
 from collections.abc import Sequence
 
 import numpy as np
+
+from memory.index import ApproximateIndex, faiss_available
+
+logger = logging.getLogger(__name__)
 
 __all__ = [
     "DISTANCES",
@@ -120,6 +125,9 @@ def pair_distances(points: np.ndarray, distance: str) -> np.ndarray:
 PRUNE_MIN_ROWS = 4096
 #: Width of the projection used for lower bounds in pruned searches.
 PRUNE_DIM = 64
+#: From this many rows a single-query search asks an approximate index (faiss HNSW, see
+#: memory.index) for candidates and ranks them exactly; below it, search is exact.
+APPROX_MIN_ROWS = 50_000
 
 
 class VectorTable:
@@ -136,9 +144,19 @@ class VectorTable:
     they are changes the speed, never the answer.
     """
 
-    def __init__(self, distance: str, dim: int | None = None, prune: bool = True) -> None:
+    def __init__(
+        self,
+        distance: str,
+        dim: int | None = None,
+        prune: bool = True,
+        approximate_above: int | None = APPROX_MIN_ROWS,
+    ) -> None:
         self.distance = check_distance(distance)
         self.prune = prune and distance != "chi2"
+        #: rows from which search() uses the approximate index (None: always exact)
+        self.approximate_above = None if distance == "chi2" else approximate_above
+        self._index: ApproximateIndex | None = None
+        self._no_faiss = False
         self._basis: np.ndarray | None = None  # d x PRUNE_DIM, orthonormal columns
         self._proj = np.zeros((0, 0), dtype=np.float32)
         self._projnorm = np.zeros(0, dtype=np.float64)
@@ -186,6 +204,8 @@ class VectorTable:
     def set(self, row: int, vector: np.ndarray) -> None:
         e = embed(vector, self.distance).astype(np.float32)
         self._emb[row] = e
+        if self._index is not None:
+            self._index.upsert(row, e)
         self._sqnorm[row] = float(np.dot(e.astype(np.float64), e.astype(np.float64)))
         if self._basis is not None:
             p = e @ self._basis
@@ -205,6 +225,8 @@ class VectorTable:
         return np.asarray(to_distance(self._exact(e, index), self.distance))
 
     def remove(self, row: int) -> None:
+        if self._index is not None:
+            self._index.discard(row)
         self._sqnorm[row] = np.inf
         if self._basis is not None:
             self._projnorm[row] = np.inf
@@ -232,6 +254,12 @@ class VectorTable:
             dist[self._owner[: self._size] < 0] = np.inf
             return self._select(np.arange(self._size), dist, k)
         e = embed(x, self.distance).astype(np.float32)
+        if self._wants_index():
+            index = self._ensure_index()
+            if index is not None:
+                rows = index.search(e, k)
+                if rows.size >= k:
+                    return self._select(rows, self._exact(e, rows), k)
         if self._wants_basis():
             self._fit_basis()
         if self._basis is None or self.count < PRUNE_MIN_ROWS:
@@ -250,6 +278,31 @@ class VectorTable:
         """Squared euclidean distances from embedded ``e`` to the given rows (inf if free)."""
         score = self._sqnorm[rows] - 2.0 * (self._emb[rows] @ e).astype(np.float64)
         return np.asarray(score + float(np.dot(e.astype(np.float64), e.astype(np.float64))))
+
+    def _wants_index(self) -> bool:
+        return (
+            self.approximate_above is not None
+            and self.count >= self.approximate_above
+            and not self._no_faiss
+        )
+
+    def _ensure_index(self) -> ApproximateIndex | None:
+        """The approximate index, (re)built when missing or mostly stale."""
+        if self._index is not None and not self._index.needs_rebuild():
+            return self._index
+        if not faiss_available():
+            self._no_faiss = True
+            logger.warning(
+                "%d vectors: exact search (pip install faiss-cpu==1.15.1 for the approximate "
+                "index)",
+                self.count,
+            )
+            return None
+        alive = np.flatnonzero(np.isfinite(self._sqnorm[: self._size]))
+        index = self._index or ApproximateIndex()
+        index.build(self._emb[alive], alive)
+        self._index = index
+        return index
 
     def _wants_basis(self) -> bool:
         if not self.prune or self.count < PRUNE_MIN_ROWS or self._emb.shape[1] <= 2 * PRUNE_DIM:

@@ -56,3 +56,43 @@ def test_removed_rows_are_never_found_and_recycled() -> None:
     _, owners, _ = table.search(np.array([1.0, 0.0]), 5)
     assert owners.tolist() == [2]
     assert table.add(np.array([1.0, 1.0]), 3) == a
+
+
+def test_approximate_search_agrees_with_exact_and_follows_updates() -> None:
+    """Above the threshold the faiss index proposes candidates, ranked exactly: the nearest
+    row agrees with exact search on (nearly) every query, and removed or replaced rows are
+    never returned with their old vectors."""
+    pytest.importorskip("faiss", reason="faiss-cpu is not installed")
+    rng = np.random.default_rng(8)
+    spectrum = np.arange(1, 161) ** -0.7
+    centres = rng.normal(size=(100, 160)) * spectrum
+    approx = VectorTable("cosine", approximate_above=500)
+    exact = VectorTable("cosine", approximate_above=None)
+    rows = []
+    for i in range(2000):
+        x = centres[i % 100] + 0.3 * rng.normal(size=160) * spectrum
+        rows.append(approx.add(x, i % 100))
+        exact.add(x, i % 100)
+    queries = [centres[rng.integers(100)] + 0.3 * rng.normal(size=160) * spectrum for _ in range(5)]
+    for q in queries:
+        approx.search(q, 3)  # builds the index
+    assert approx._index is not None and approx._index.built
+    for row in rows[::5]:  # after the build: removals and replacements
+        approx.remove(row)
+        exact.remove(row)
+    moved = centres[7] + 0.01 * rng.normal(size=160)
+    for row in rows[1:100:5]:
+        approx.set(row, moved)
+        exact.set(row, moved)
+    same = 0
+    for _ in range(200):
+        q = centres[rng.integers(100)] + 0.3 * rng.normal(size=160) * spectrum
+        got, want = approx.search(q, 3), exact.search(q, 3)
+        assert not set(got[0].tolist()) & set(rows[::5])  # removed rows never come back
+        same += got[1][0] == want[1][0]
+        np.testing.assert_allclose(got[2], exact.distances_to(q, got[0]), rtol=1e-5, atol=1e-6)
+    assert same >= 198
+    rows_near, owners_near, _ = approx.search(moved, 5)
+    assert set(rows_near.tolist()) <= set(rows[1:100:5]) and set(owners_near.tolist()) <= {
+        r % 100 for r in rows[1:100:5]
+    }
