@@ -103,9 +103,7 @@ def measure(n_objects: int, queries: int, seed: int) -> list[Row]:
         accuracy = float(
             np.mean([a == names[t] for a, t in zip(answers, query_labels, strict=True)])
         )
-        same = float(
-            np.mean([a == b for a, b in zip(answers, answers_of["brute"], strict=True)])
-        )
+        same = float(np.mean([a == b for a, b in zip(answers, answers_of["brute"], strict=True)]))
         rows.append(
             Row(
                 n_objects,

@@ -101,7 +101,9 @@ def main() -> int:
         print(f"| descriptor | distance | {' | '.join(names)} |\n|---|---|{'---|' * len(names)}")
         for descriptor in args.descriptors:
             cells = [f"{measure_prior(descriptor, name):.3f}" for name in names]
-            print(f"| {descriptor} | {auto_distance(descriptor)} | {' | '.join(cells)} |", flush=True)
+            print(
+                f"| {descriptor} | {auto_distance(descriptor)} | {' | '.join(cells)} |", flush=True
+            )
         return 0
     print(
         "| dataset | descriptor | learner | seed | new objects | known rejected "

@@ -19,9 +19,9 @@ logger = logging.getLogger(__name__)
 
 __all__ = [
     "DISTANCES",
+    "OPEN_SET_PRIORS",
     "VectorTable",
     "auto_distance",
-    "OPEN_SET_PRIORS",
     "check_distance",
     "convert_distance",
     "embed",

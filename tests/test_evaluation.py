@@ -120,3 +120,56 @@ def test_coil100_hcrgb_shape_of_the_paper(tmp_path, monkeypatch) -> None:
     assert methods["incremental"]["accuracy"]["1.0"] == pytest.approx(0.979, abs=0.0015)
     assert methods["offline-knn"]["accuracy"]["1.0"] == pytest.approx(0.985, abs=0.0015)
     assert methods["incremental"]["accuracy"]["0.5"] < methods["incremental"]["accuracy"]["1.0"]
+
+
+def test_methods_can_take_their_own_rows_of_the_same_views() -> None:
+    """The hook offline-finetuned uses: one method reads other vectors of the same views."""
+    xs, ys, gs = grouped_blobs()
+    noise = np.abs(np.random.default_rng(0).normal(size=xs.shape))  # carries no label
+    methods = {"ncm": METHODS["ncm"], "ncm-noise": METHODS["ncm"]}
+    results = run_protocol(
+        xs, ys, gs, methods, fractions=(1.0,), method_features={"ncm-noise": noise}
+    )
+    assert results["ncm"].accuracy["1.0"] > 0.9 > 0.5 > results["ncm-noise"].accuracy["1.0"]
+
+
+def test_finetuned_is_refused_with_another_descriptor() -> None:
+    from memory.evaluation.report import EvalError, EvalSettings, method_factories, method_inputs
+
+    with pytest.raises(EvalError, match="descriptor cnn"):
+        method_factories(EvalSettings(descriptor="hcrgb", methods=("offline-finetuned",)))
+    settings = EvalSettings(descriptor="cnn", methods=("ncm", "offline-finetuned"))
+    assert method_inputs(settings) == {"offline-finetuned": "cnn-trunk"}
+    skipping = EvalSettings(descriptor="hcrgb", methods=("ncm", "offline-finetuned"))
+    assert list(method_factories(EvalSettings(**{**skipping.__dict__, "skip_incompatible": True})))
+
+
+@pytest.mark.cnn
+def test_finetuned_head_learns_feature_maps() -> None:
+    """The fine-tuned baseline trains EfficientNet-Lite0's head on the frozen part's maps of
+    real views (the scenario objects: two views taught, the third asked)."""
+    pytest.importorskip("torch", reason="the fine-tuned baseline needs torch")
+    pytest.importorskip("efficientnet_lite_pytorch", reason="needs the EfficientNet-Lite0 code")
+    from pathlib import Path
+
+    from agent.views import ViewDescriber
+
+    folder = Path(__file__).resolve().parents[1] / "scenarios" / "views"
+    names = sorted({p.stem.rsplit("_", 1)[0] for p in folder.glob("*_1.png")})
+    with ViewDescriber("cnn-trunk") as describer:
+        maps = {
+            n: describer.describe_files([str(folder / f"{n}_{i}.png") for i in (1, 2, 3)])
+            for n in names
+        }
+    learner = make_learner("offline-finetuned", epochs=20, max_seconds=60.0)
+    for name in names:
+        for row in maps[name][:2]:
+            learner.learn_one(row, name)
+    predicted = learner.predict_many(np.stack([maps[n][2] for n in names]))
+    assert np.mean([p == n for p, n in zip(predicted, names, strict=True)]) >= 0.75
+    assert learner.fit_seconds is not None and learner.fit_seconds <= 60.0 + 30.0
+    with pytest.raises(ValueError, match="feature maps"):
+        bad = make_learner("offline-finetuned")
+        bad.learn_one(np.ones(100), "a")
+        bad.learn_one(np.ones(100), "b")
+        bad.predict_many(np.ones((1, 100)))

@@ -44,12 +44,17 @@ def evaluate_dataset(
     progress: bool = False,
 ) -> dict[str, Any]:
     """Describe the dataset's views, then run the paper's protocol on them."""
-    from memory.evaluation.report import evaluate, method_factories
+    from memory.evaluation.report import evaluate, method_factories, method_inputs
 
     method_factories(settings)  # bad settings fail before the descriptors are computed
     started = time.perf_counter()
     with describer:
         features, fallbacks = describer.describe_dataset(dataset, settings.patches, progress)
+    # methods that take other vectors of the same views (offline-finetuned: CNN maps)
+    method_features = {}
+    for method, name in method_inputs(settings).items():
+        with ViewDescriber(name, describer.cache_path) as own:
+            method_features[method], _ = own.describe_dataset(dataset, settings.patches, progress)
     folds = progress_bar(len({e.group for e in dataset.entries}), "folds", progress)
     try:
         return evaluate(
@@ -59,6 +64,7 @@ def evaluate_dataset(
             fallbacks,
             feature_seconds=time.perf_counter() - started,
             on_fold=lambda group: folds(1),
+            method_features=method_features,
         )
     finally:
         folds(0, close=True)

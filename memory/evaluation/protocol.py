@@ -50,9 +50,11 @@ class FoldResult:
     """Vectors the learner kept at the end of the stream."""
     max_vectors_per_class: int
     """The most vectors one class kept at the end of the stream."""
+    fit_seconds: float | None = None
+    """For learners that train a model (``fit_seconds``): seconds the last fit took."""
 
     def as_dict(self) -> dict[str, Any]:
-        return {
+        out: dict[str, Any] = {
             "group": self.group,
             "n_train": self.n_train,
             "n_test": self.n_test,
@@ -60,6 +62,9 @@ class FoldResult:
             "stored_vectors": self.stored_vectors,
             "max_vectors_per_class": self.max_vectors_per_class,
         }
+        if self.fit_seconds is not None:
+            out["fit_seconds"] = round(self.fit_seconds, 2)
+        return out
 
 
 @dataclass(frozen=True)
@@ -87,7 +92,12 @@ class MethodResult:
             "max_vectors_per_class": self.max_vectors_per_class,
             "learn_ms": round(self.learn_ms, 4),
             "predict_ms": round(self.predict_ms, 4),
+            **self._fit_summary(),
         }
+
+    def _fit_summary(self) -> dict[str, float]:
+        fits = [f.fit_seconds for f in self.per_fold if f.fit_seconds is not None]
+        return {"fit_seconds": round(float(np.median(fits)), 2)} if fits else {}
 
 
 def _key(fraction: float) -> str:
@@ -123,13 +133,16 @@ def _run_fold(
     methods: Mapping[str, Callable[[], ObjectLearner]],
     fractions: Sequence[float],
     seed: int,
+    method_features: Mapping[str, np.ndarray] | None = None,
 ) -> dict[str, tuple[FoldResult, float, float]]:
     """One held-out group, every method: (result, learn ms per view, median predict ms)."""
     held_out = unique_groups[fold]
     stream = _fold_stream(groups, unique_groups, fold, seed)
     test = np.flatnonzero(groups == held_out)
     out: dict[str, tuple[FoldResult, float, float]] = {}
+    all_features = features
     for name, factory in methods.items():
+        features = (method_features or {}).get(name, all_features)
         learner = factory()
         wanted = fractions
         if getattr(learner, "refits_in_batch", False):
@@ -161,6 +174,7 @@ def _run_fold(
             accuracy,
             stats.stored_vectors,
             stats.max_vectors_per_class,
+            getattr(learner, "fit_seconds", None),
         )
         out[name] = (
             result,
@@ -186,6 +200,7 @@ def run_protocol(
     seed: int = 0,
     on_fold: Callable[[str], None] | None = None,
     jobs: int = 1,
+    method_features: Mapping[str, np.ndarray] | None = None,
 ) -> dict[str, MethodResult]:
     """Run every method over the leave-one-group-out folds; results by method name.
 
@@ -193,6 +208,7 @@ def run_protocol(
     folds then run in that many processes, and the times are measured under that load).
     Learners that refit in a batch (``refits_in_batch``, the SVM) are measured only at the
     paper's points, 50% and 100%. ``on_fold(group)`` is called as each fold finishes.
+    ``method_features`` gives some methods their own rows (same views, other vectors).
     """
     features = np.asarray(features, dtype=np.float64)
     labels_arr = np.asarray(labels, dtype=object)
@@ -205,7 +221,19 @@ def run_protocol(
     if jobs < 1:
         raise ValueError(f"jobs must be at least 1, got {jobs}")
     _checkpoints(1, fractions)  # bad fractions fail before any work
-    args = (features, labels_arr, groups_arr, unique_groups, methods, tuple(fractions), seed)
+    extra = {k: np.asarray(v, dtype=np.float64) for k, v in (method_features or {}).items()}
+    if any(len(v) != len(labels_arr) for v in extra.values()):
+        raise ValueError("method features must have one row per view")
+    args = (
+        features,
+        labels_arr,
+        groups_arr,
+        unique_groups,
+        methods,
+        tuple(fractions),
+        seed,
+        extra,
+    )
     per_fold: list[dict[str, tuple[FoldResult, float, float]]] = []
     if jobs == 1:
         for fold in range(len(unique_groups)):

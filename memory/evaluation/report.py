@@ -9,7 +9,7 @@ from __future__ import annotations
 import functools
 import logging
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -20,13 +20,20 @@ from memory.distances import auto_distance
 from memory.errors import TeachbotError
 from memory.evaluation.dataset import ManifestDataset
 from memory.evaluation.protocol import DEFAULT_FRACTIONS, run_protocol
-from memory.learners import LEARNERS, learner_params, make_learner
+from memory.learners import (
+    LEARNERS,
+    compatible_descriptors,
+    input_descriptor,
+    learner_params,
+    make_learner,
+)
 
 __all__ = [
     "EvalError",
     "EvalSettings",
     "evaluate",
     "method_factories",
+    "method_inputs",
 ]
 
 logger = logging.getLogger(__name__)
@@ -91,6 +98,11 @@ def method_factories(settings: EvalSettings) -> dict[str, Callable[[], ObjectLea
     for name in settings.methods:
         params = learner_params(name, **shared)
         try:
+            allowed = compatible_descriptors(name)
+            if allowed is not None and settings.descriptor not in allowed:
+                raise EvalError(
+                    f"{name} is comparable only with --descriptor {' or '.join(allowed)}"
+                )
             make_learner(name, **params)
         except ValueError as exc:
             if not settings.skip_incompatible:
@@ -103,6 +115,17 @@ def method_factories(settings: EvalSettings) -> dict[str, Callable[[], ObjectLea
     return factories
 
 
+def method_inputs(settings: EvalSettings) -> dict[str, str]:
+    """Methods that take other vectors than the descriptor's: method -> descriptor name
+    (``offline-finetuned`` takes the frozen CNN's feature maps, ``cnn-trunk``)."""
+    out = {}
+    for name in method_factories(settings):
+        wanted = input_descriptor(name)
+        if wanted is not None:
+            out[name] = wanted
+    return out
+
+
 def evaluate(
     dataset: ManifestDataset,
     settings: EvalSettings,
@@ -110,12 +133,19 @@ def evaluate(
     fallbacks: int = 0,
     feature_seconds: float = 0.0,
     on_fold: Callable[[str], None] | None = None,
+    method_features: Mapping[str, np.ndarray] | None = None,
 ) -> dict[str, Any]:
     """The eval JSON of ``docs/interfaces.md`` for one dataset, descriptor and patch choice;
-    ``features`` holds one descriptor row per manifest entry."""
+    ``features`` holds one descriptor row per manifest entry, ``method_features`` the rows
+    of the methods that take their own (``method_inputs``)."""
     factories = method_factories(settings)
-    if len(features) != len(dataset.entries):
-        raise EvalError(f"{len(features)} feature rows for {len(dataset.entries)} views")
+    method_features = dict(method_features or {})
+    missing = sorted(set(method_inputs(settings)) - set(method_features))
+    if missing:
+        raise EvalError(f"{', '.join(missing)} need their own inputs (method_inputs)")
+    for rows in [features, *method_features.values()]:
+        if len(rows) != len(dataset.entries):
+            raise EvalError(f"{len(rows)} feature rows for {len(dataset.entries)} views")
     started = time.perf_counter()
     labels = [e.label for e in dataset.entries]
     groups = [e.group for e in dataset.entries]
@@ -129,6 +159,7 @@ def evaluate(
         settings.seed,
         on_fold=on_fold,
         jobs=settings.jobs,
+        method_features=method_features,
     )
     return {
         "dataset": dataset.name,

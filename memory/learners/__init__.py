@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from memory.base import MemoryInputError, ObjectLearner, read_portable
+from memory.learners.finetuned import OfflineFinetuned
 from memory.learners.incremental import CRITERIA, IncrementalClusterMemory
 from memory.learners.knn import OfflineKNN
 from memory.learners.lda import IncrementalLDA, StreamingLDA
@@ -35,9 +36,12 @@ __all__ = [
     "IncrementalClusterMemory",
     "IncrementalLDA",
     "NearestClassMean",
+    "OfflineFinetuned",
     "OfflineKNN",
     "OfflineSVM",
     "StreamingLDA",
+    "compatible_descriptors",
+    "input_descriptor",
     "learner_params",
     "load_learner",
     "make_learner",
@@ -65,7 +69,19 @@ LEARNERS: dict[str, _Entry] = {
     "offline-svm": _Entry(OfflineSVM, {}),
     "ncm": _Entry(NearestClassMean, {}),
     "slda": _Entry(StreamingLDA, {}),
+    "offline-finetuned": _Entry(OfflineFinetuned, {}),
 }
+
+
+def input_descriptor(name: str) -> str | None:
+    """The descriptor whose vectors learner ``name`` takes instead of the memory's own
+    (``offline-finetuned``: the frozen CNN's feature maps), or None."""
+    return getattr(_entry(name).cls, "input_descriptor", None)
+
+
+def compatible_descriptors(name: str) -> tuple[str, ...] | None:
+    """The memory descriptors learner ``name`` is comparable with (None: any)."""
+    return getattr(_entry(name).cls, "compatible_descriptors", None)
 
 
 def _entry(name: str) -> _Entry:

@@ -59,7 +59,7 @@ class IncrementalClusterMemory(_TableLearner):
         seed: int = 0,
         unknown_threshold: float | None = None,
         unknown_quantile: float = 0.95,
-        unknown_margin: float = 1.25,
+        unknown_margin: float = 1.15,
         vote: str = "nearest",
         unknown_prior: float | str | None = "auto",
         prior_metric: str | None = None,

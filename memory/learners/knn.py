@@ -18,7 +18,7 @@ class OfflineKNN(IncrementalClusterMemory):
         distance: str = "euclidean",
         unknown_threshold: float | None = None,
         unknown_quantile: float = 0.95,
-        unknown_margin: float = 1.25,
+        unknown_margin: float = 1.15,
         vote: str = "nearest",
         unknown_prior: float | str | None = "auto",
     ) -> None:

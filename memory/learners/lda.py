@@ -59,7 +59,7 @@ class IncrementalLDA(IncrementalClusterMemory):
         refresh_every: int = 1,
         unknown_threshold: float | None = None,
         unknown_quantile: float = 0.95,
-        unknown_margin: float = 1.25,
+        unknown_margin: float = 1.15,
         unknown_prior: float | str | None = "auto",
     ) -> None:
         if distance == "chi2":

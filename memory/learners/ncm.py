@@ -24,7 +24,7 @@ class NearestClassMean(_TableLearner):
         distance: str = "euclidean",
         unknown_threshold: float | None = None,
         unknown_quantile: float = 0.95,
-        unknown_margin: float = 1.25,
+        unknown_margin: float = 1.15,
         unknown_prior: float | str | None = "auto",
     ) -> None:
         super().__init__(

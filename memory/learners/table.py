@@ -16,7 +16,6 @@ from memory.base import (
 )
 from memory.distances import VectorTable, check_distance, convert_distance, open_set_prior
 
-
 VOTES = ("majority", "weighted", "nearest")
 """How the k nearest stored vectors decide: the paper's majority; votes weighted by
 1 / distance (an identical view outweighs any number of near ones); or the label of the
@@ -25,7 +24,7 @@ single nearest vector (each label's nearest distance, so view counts never vote)
 _TINY = 1e-9
 
 #: Open-set records kept per label (distances of its new views to what it held).
-_LABEL_WINDOW = 64
+_LABEL_WINDOW = 512
 
 
 def _weights(dists: np.ndarray, vote: str) -> np.ndarray:
@@ -321,8 +320,7 @@ class _TableLearner(ObjectLearner):
             return [None] * len(xs)
         owners, dists = self._table.search_many(xs, self.k)
         return [
-            self._label_of[_decide(o, d, self.vote)[0]]
-            for o, d in zip(owners, dists, strict=True)
+            self._label_of[_decide(o, d, self.vote)[0]] for o, d in zip(owners, dists, strict=True)
         ]
 
     def _extra_global_state(self) -> State:

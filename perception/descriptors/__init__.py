@@ -444,7 +444,16 @@ _FACTORIES: dict[str, Callable[[], Descriptor]] = {
     "hsv": HSVDescriptor,
     "cnn": CNNDescriptor,
     "fused": lambda: FusedDescriptor([HCRGBDescriptor(), CNNDescriptor()]),
+    # the fine-tuned baseline's input (teachbot eval --methods offline-finetuned), not a
+    # descriptor a memory keeps: not in DESCRIPTOR_NAMES
+    "cnn-trunk": lambda: _cnn_trunk(),
 }
+
+
+def _cnn_trunk() -> Descriptor:
+    from perception.descriptors.finetune import CNNTrunkDescriptor
+
+    return CNNTrunkDescriptor()
 
 
 def make_descriptor(name: str) -> Descriptor:
