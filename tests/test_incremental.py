@@ -242,3 +242,57 @@ def test_per_object_thresholds_follow_each_objects_spread() -> None:
     assert ball is not None and cup is not None and ball < cup
     assert memory.recognize(np.array([0.5, 0.0])).unknown  # far, for a ball
     assert not memory.recognize(np.array([10.5, 0.0])).unknown  # near enough, for a cup
+
+
+@pytest.mark.shared_data
+def test_the_robot_does_not_name_a_far_view_with_one_object_known(tmp_path) -> None:
+    """Through the agent, on real COIL-100 views (not the prior's iCub): a pear-like fruit
+    taught from three views; a frog is "I don't know", another view of the fruit is named."""
+    from dataclasses import replace
+
+    from agent.config import TeachbotConfig
+    from agent.core import Agent
+    from perception.events import Interaction, InteractionKind, ObjectView, Utterance
+    from tests.conftest import shared_dataset
+
+    coil = shared_dataset("coil100")
+    base = TeachbotConfig()
+    config = replace(base, descriptor=replace(base.descriptor, cache=False))
+
+    def show(t: float, *paths: str) -> Interaction:
+        views = tuple(ObjectView(str(coil / p)) for p in paths)
+        return Interaction(InteractionKind.SHOW, t, views)
+
+    with Agent(config, memory_path=tmp_path / "memory.sqlite") as agent:
+        agent.see(show(0.0, "obj002/000.png", "obj002/020.png", "obj002/040.png"))
+        taught = agent.hear(Utterance("this is a stapler", 0.1, 1.0))
+        assert [c.label for c in taught.changes] == ["stapler"]
+        agent.see(show(2.0, "obj028/000.png"))
+        far = agent.hear(Utterance("what is this?", 2.1, 3.0))
+        assert far.answer is None and "stapler" not in far.text.lower()
+    with Agent(config, memory_path=tmp_path / "memory.sqlite") as agent:
+        agent.see(show(4.0, "obj002/010.png"))
+        near = agent.hear(Utterance("what is this?", 4.1, 5.0))
+        assert near.answer == "stapler"
+
+
+@pytest.mark.shared_data
+def test_cli_recognises_the_single_view_object_on_its_own_image(tmp_path, capsys) -> None:
+    """The issue's measurement through `teachbot memory`: stapler from 3 views, duck from 1;
+    the duck's very image gives duck at distance 0 (main gave stapler, 0.67, 0.65)."""
+    import json
+
+    from agent.cli import main
+    from tests.conftest import shared_dataset
+
+    coil = shared_dataset("coil100")
+    memory = str(tmp_path / "memory.sqlite")
+    stapler = [str(coil / f"obj002/{a:03d}.png") for a in (0, 20, 40)]
+    duck = str(coil / "obj006/000.png")  # obj006 is obj002's nearest neighbour in colour
+    assert main(["memory", "--memory", memory, "learn", "--label", "stapler", *stapler]) == 0
+    assert main(["memory", "--memory", memory, "learn", "--label", "duck", duck]) == 0
+    capsys.readouterr()
+    assert main(["memory", "--memory", memory, "recognize", duck]) == 0
+    answer = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert answer["label"] == "duck" and answer["distance"] == pytest.approx(0.0, abs=1e-3)
+    assert answer["confidence"] > 0.5 and not answer["unknown"]
