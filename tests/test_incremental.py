@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from memory import IncrementalClusterMemory, OfflineKNN, make_learner
+from memory.distances import open_set_prior
 
 
 def v(value: float) -> np.ndarray:
@@ -108,13 +109,13 @@ def test_uncapped_equals_offline_knn(blob_stream) -> None:
 
 
 def test_majority_vote_and_tie_to_nearest() -> None:
-    memory = IncrementalClusterMemory(cap=None, k=3)
+    memory = IncrementalClusterMemory(cap=None, k=3, vote="majority", unknown_prior=None)
     for value, label in ((0, "a"), (1, "a"), (2.5, "b"), (10, "c")):
         memory.learn_one(v(value), label)
     rec = memory.recognize(v(2.2))  # neighbours b(0.3), a(1.2), a(2.2): a wins 2 to 1
     assert rec.label == "a" and rec.confidence == pytest.approx(2 / 3)
     assert [n[0] for n in rec.neighbours] == ["b", "a", "a"]
-    two = IncrementalClusterMemory(cap=None, k=2)
+    two = IncrementalClusterMemory(cap=None, k=2, vote="majority")
     for value, label in ((0, "a"), (3, "b")):
         two.learn_one(v(value), label)
     assert two.predict_one(v(1)) == "a"  # one vote each: the nearest decides
@@ -124,7 +125,7 @@ def test_majority_vote_and_tie_to_nearest() -> None:
 def test_open_set_threshold_is_calibrated(blob_stream) -> None:
     xs, ys = blob_stream
     memory = IncrementalClusterMemory(cap=10)
-    assert memory.threshold() is None
+    assert memory.threshold() == pytest.approx(open_set_prior("euclidean"))  # the prior
     for x, y in zip(xs[:160], ys[:160], strict=True):
         memory.learn_one(x, y)
     threshold = memory.threshold()
@@ -174,3 +175,124 @@ def test_make_learner_rejects_unknown_names_and_params() -> None:
         make_learner("deep-magic")
     with pytest.raises(ValueError, match="bad parameters"):
         make_learner("ncm", cap=3)
+
+
+# -- few examples: the issue-15 cases ---------------------------------------------------------
+
+
+TABLE_LEARNERS = ["incremental", "incremental-random", "incremental-mindist", "offline-knn"]
+
+
+@pytest.mark.parametrize("name", [*TABLE_LEARNERS, "incremental-lda", "ncm"])
+def test_identical_view_is_not_out_voted_by_view_count(name: str) -> None:
+    """Three views of a stapler, one of a duck: the duck's own view is a duck (with k = 3,
+    majority voting gave the stapler two of the three votes)."""
+    rng = np.random.default_rng(11)
+    stapler = np.abs(rng.normal(size=(3, 32))) + np.linspace(0, 1, 32)
+    duck = stapler.mean(axis=0) + np.abs(rng.normal(scale=0.3, size=32))
+    memory = make_learner(name, distance="hellinger")
+    for view in stapler:
+        memory.learn_one(view, "stapler")
+    memory.learn_one(duck, "duck")
+    rec = memory.recognize(duck)
+    assert rec.label == "duck" and not rec.unknown
+    assert rec.distance == pytest.approx(0.0, abs=1e-3)  # the distance to the duck's view
+    assert rec.confidence > 0.5
+    if name in TABLE_LEARNERS:  # the paper's majority rule still gets it wrong, as measured
+        majority = make_learner(name, distance="hellinger", vote="majority")
+        for view in stapler:
+            majority.learn_one(view, "stapler")
+        majority.learn_one(duck, "duck")
+        assert majority.recognize(duck).label == "stapler"
+
+
+@pytest.mark.parametrize("name", [*TABLE_LEARNERS, "incremental-lda", "ncm"])
+def test_one_object_known_far_view_is_unknown(name: str) -> None:
+    """Open set from the first object: the distance prior rejects a far view at once."""
+    rng = np.random.default_rng(12)
+    base = np.zeros(64)
+    base[:8] = 1.0
+    memory = make_learner(name, distance="hellinger")
+    for _ in range(3):
+        memory.learn_one(base + 0.05 * np.abs(rng.normal(size=64)), "stapler")
+    near = memory.recognize(base + 0.05 * np.abs(rng.normal(size=64)))
+    assert near.label == "stapler" and not near.unknown and near.threshold is not None
+    far_view = np.zeros(64)
+    far_view[40:48] = 1.0
+    far = memory.recognize(far_view)
+    assert far.unknown and far.distance > far.threshold
+    assert far.confidence < 0.05  # a far view is not "probably a stapler"
+
+
+def test_without_a_prior_nothing_is_rejected_before_five_records() -> None:
+    memory = IncrementalClusterMemory(distance="hellinger", unknown_prior=None)
+    memory.learn_one(np.ones(8), "stapler")
+    assert memory.threshold() is None and not memory.recognize(np.eye(8)[0]).unknown
+
+
+def test_per_object_thresholds_follow_each_objects_spread() -> None:
+    """A ball that looks the same from every side gets a tight threshold, a cup whose views
+    vary a loose one; both blend with the shared threshold while records are few."""
+    rng = np.random.default_rng(5)
+    memory = IncrementalClusterMemory(cap=None, k=1, unknown_prior=None)
+    for _ in range(40):
+        memory.learn_one(np.array([0.0, 0.0]) + rng.normal(scale=0.01, size=2), "ball")
+        memory.learn_one(np.array([10.0, 0.0]) + rng.normal(scale=1.0, size=2), "cup")
+    ball, cup = memory.label_threshold("ball"), memory.label_threshold("cup")
+    assert ball is not None and cup is not None and ball < cup
+    assert memory.recognize(np.array([0.5, 0.0])).unknown  # far, for a ball
+    assert not memory.recognize(np.array([10.5, 0.0])).unknown  # near enough, for a cup
+
+
+@pytest.mark.shared_data
+def test_the_robot_does_not_name_a_far_view_with_one_object_known(tmp_path) -> None:
+    """Through the agent, on real COIL-100 views (not the prior's iCub): a pear-like fruit
+    taught from three views; a frog is "I don't know", another view of the fruit is named."""
+    from dataclasses import replace
+
+    from agent.config import TeachbotConfig
+    from agent.core import Agent
+    from perception.events import Interaction, InteractionKind, ObjectView, Utterance
+    from tests.conftest import shared_dataset
+
+    coil = shared_dataset("coil100")
+    base = TeachbotConfig()
+    config = replace(base, descriptor=replace(base.descriptor, cache=False))
+
+    def show(t: float, *paths: str) -> Interaction:
+        views = tuple(ObjectView(str(coil / p)) for p in paths)
+        return Interaction(InteractionKind.SHOW, t, views)
+
+    with Agent(config, memory_path=tmp_path / "memory.sqlite") as agent:
+        agent.see(show(0.0, "obj002/000.png", "obj002/020.png", "obj002/040.png"))
+        taught = agent.hear(Utterance("this is a stapler", 0.1, 1.0))
+        assert [c.label for c in taught.changes] == ["stapler"]
+        agent.see(show(2.0, "obj028/000.png"))
+        far = agent.hear(Utterance("what is this?", 2.1, 3.0))
+        assert far.answer is None and "stapler" not in far.text.lower()
+    with Agent(config, memory_path=tmp_path / "memory.sqlite") as agent:
+        agent.see(show(4.0, "obj002/010.png"))
+        near = agent.hear(Utterance("what is this?", 4.1, 5.0))
+        assert near.answer == "stapler"
+
+
+@pytest.mark.shared_data
+def test_cli_recognises_the_single_view_object_on_its_own_image(tmp_path, capsys) -> None:
+    """The issue's measurement through `teachbot memory`: stapler from 3 views, duck from 1;
+    the duck's very image gives duck at distance 0 (main gave stapler, 0.67, 0.65)."""
+    import json
+
+    from agent.cli import main
+    from tests.conftest import shared_dataset
+
+    coil = shared_dataset("coil100")
+    memory = str(tmp_path / "memory.sqlite")
+    stapler = [str(coil / f"obj002/{a:03d}.png") for a in (0, 20, 40)]
+    duck = str(coil / "obj006/000.png")  # obj006 is obj002's nearest neighbour in colour
+    assert main(["memory", "--memory", memory, "learn", "--label", "stapler", *stapler]) == 0
+    assert main(["memory", "--memory", memory, "learn", "--label", "duck", duck]) == 0
+    capsys.readouterr()
+    assert main(["memory", "--memory", memory, "recognize", duck]) == 0
+    answer = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert answer["label"] == "duck" and answer["distance"] == pytest.approx(0.0, abs=1e-3)
+    assert answer["confidence"] > 0.5 and not answer["unknown"]

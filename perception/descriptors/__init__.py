@@ -43,6 +43,12 @@ def make_descriptor(name: str) -> Descriptor:
             if name == "cnn"
             else FusedDescriptor([HCRGBDescriptor(), CNNDescriptor()])
         )
+    if name == "cnn-trunk":
+        # the fine-tuned baseline's input (teachbot eval --methods offline-finetuned), not a
+        # descriptor a memory keeps: not in DESCRIPTOR_NAMES
+        from perception.descriptors.finetune import CNNTrunkDescriptor
+
+        return CNNTrunkDescriptor()
     raise DescriptorError(
         f"unknown descriptor {name!r}; choose one of {', '.join(DESCRIPTOR_NAMES)}"
     )
