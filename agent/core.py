@@ -86,22 +86,15 @@ class TurnResult:
 
 
 def open_memory(
-    path: Path, config: TeachbotConfig, write: bool = True, check_descriptor: bool = True
+    path: Path | str, config: TeachbotConfig, write: bool = True, check_descriptor: bool = True
 ) -> Any:
-    """The memory at ``path``; a new file takes its learner and descriptor from the config.
+    """The memory at ``path`` (a file, or a ``postgresql://`` URL: the fleet's shared memory);
+    a new one takes its learner and descriptor from the config.
 
     ``check_descriptor`` refuses an existing memory made with another descriptor than the
     config's (the agent needs that; ``teachbot memory list`` does not)."""
-    from memory.store import MemoryStore
+    from agent.paths import is_memory_url
 
-    if not write:
-        return MemoryStore.open(path, read_only=True)
-    if path.exists() and path.stat().st_size > 0:
-        return MemoryStore.open(
-            path,
-            descriptor=config.descriptor.name if check_descriptor else None,
-            synchronous=config.memory.synchronous,
-        )
     m = config.memory
     descriptor = config.descriptor.name
     params = learner_params(
@@ -112,9 +105,20 @@ def open_memory(
         n=m.n,
         k=m.k,
     )
-    return MemoryStore.open(
-        path, learner=m.learner, params=params, descriptor=descriptor, synchronous=m.synchronous
-    )
+    options: dict[str, Any] = {
+        "learner": m.learner,
+        "params": params,
+        "descriptor": descriptor if check_descriptor else None,
+        "check_learner": False,
+        "read_only": not write,
+    }
+    if is_memory_url(path):
+        from memory.postgres import PostgresMemory
+
+        return PostgresMemory.open(str(path), new_descriptor=descriptor, **options)
+    from memory.store import MemoryStore
+
+    return MemoryStore.open(path, synchronous=m.synchronous, new_descriptor=descriptor, **options)
 
 
 class Agent:
@@ -132,7 +136,7 @@ class Agent:
         memory at ``memory_path`` (default: the config's) is opened by :meth:`setup`."""
         self.config = config or TeachbotConfig()
         d = self.config.dialogue
-        self.memory_path: Path | None = (
+        self.memory_path: Path | str | None = (
             resolve_memory_path(memory_path, self.config)
             if memory is None or memory_path is not None
             else None
@@ -166,7 +170,7 @@ class Agent:
         self._conversation = Conversation(self.memory, self.replies, self.parser, self.settings)
         if self.log_path is not None:
             self._log = SessionLog(self.log_path)
-            self._log.write_header(self.config, self.memory_path)
+            self._log.write_header(self.config, self.memory_path)  # type: ignore[arg-type]
         return self
 
     def close(self) -> None:

@@ -12,7 +12,13 @@ from pathlib import Path
 
 from agent.config import ConfigError, TeachbotConfig
 
-__all__ = ["cache_dir", "data_dir", "descriptor_cache_path", "memory_path"]
+__all__ = [
+    "cache_dir",
+    "data_dir",
+    "descriptor_cache_path",
+    "is_memory_url",
+    "memory_path",
+]
 
 
 def _xdg(variable: str, default: Path) -> Path:
@@ -38,14 +44,22 @@ def descriptor_cache_path() -> Path:
     return cache_dir() / "descriptors.sqlite"
 
 
-def memory_path(explicit: str | os.PathLike[str] | None, config: TeachbotConfig) -> Path:
+def is_memory_url(value: object) -> bool:
+    """A server memory (``postgresql://USER@HOST:PORT/DB``) rather than a file."""
+    return isinstance(value, str) and value.startswith(("postgresql://", "postgres://"))
+
+
+def memory_path(explicit: str | os.PathLike[str] | None, config: TeachbotConfig) -> Path | str:
     """The memory to use: ``explicit`` (``--memory``), else the config's ``memory.path``, else
-    ``memory.sqlite`` in the data folder. An empty path is refused, never taken as "here"."""
+    ``memory.sqlite`` in the data folder. An empty path is refused, never taken as "here".
+    A ``postgresql://`` URL is returned untouched, as a string (a Path would fold its ``//``)."""
     for value, where in ((explicit, "--memory"), (config.memory.path, "memory.path")):
         if value is None:
             continue
         text = os.fspath(value)
         if not text.strip():
             raise ConfigError(f"{where}: an empty path names no memory")
+        if is_memory_url(text):
+            return text
         return Path(text).expanduser()
     return data_dir() / "memory.sqlite"

@@ -30,12 +30,12 @@ def print_json(obj: Any) -> None:
     sys.stdout.write(json.dumps(obj, ensure_ascii=False) + "\n")
 
 
-def memory_path(args: argparse.Namespace, config: TeachbotConfig) -> Path:
+def memory_path(args: argparse.Namespace, config: TeachbotConfig) -> Path | str:
     """``--memory``, else the config's ``memory.path``, else the data folder's."""
     return paths.memory_path(getattr(args, "memory", None), config)
 
 
-def open_store(path: Path, config: TeachbotConfig, write: bool) -> Any:
+def open_store(path: Path | str, config: TeachbotConfig, write: bool) -> Any:
     """The memory at ``path``; a new file takes its learner and descriptor from the config."""
     from agent.core import open_memory
 

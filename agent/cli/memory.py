@@ -4,6 +4,7 @@ object memory."""
 from __future__ import annotations
 
 import argparse
+import logging
 from pathlib import Path
 from typing import Any
 
@@ -13,6 +14,8 @@ from agent.cli.common import Parser, UsageError, memory_path, open_store, print_
 from agent.config import TeachbotConfig
 from agent.paths import descriptor_cache_path
 from agent.views import ViewDescriber
+
+log = logging.getLogger(__name__)
 
 
 def _parse_box(text: str | None) -> tuple[int, int, int, int] | None:
@@ -40,9 +43,11 @@ def _summarise_state(state: dict[str, np.ndarray]) -> dict[str, Any]:
 def _cmd_memory(args: argparse.Namespace, config: TeachbotConfig) -> int:
     """Everything that can be checked is checked read-only first: a bad command never
     creates or changes the memory file."""
-    from memory.base import LabelError, check_label, read_portable
+    from memory.base import LabelError, check_label
 
     action = args.action
+    if action == "copy":
+        return _copy(args, config)
     path = memory_path(args, config)
     with open_store(path, config, write=False) as current:
         known = set(current.labels())
@@ -59,14 +64,16 @@ def _cmd_memory(args: argparse.Namespace, config: TeachbotConfig) -> int:
         vectors: np.ndarray | None = None
         if action in ("learn", "recognize"):
             label = check_label(args.label) if action == "learn" else None
-            describer = ViewDescriber(
-                descriptor_name, descriptor_cache_path() if config.descriptor.cache else None
-            )
+            describer = _describer(descriptor_name, config)
             with describer:
                 vectors = describer.describe_files(args.images, _parse_box(args.box), args.mask)
-        if action == "import":
-            read_portable(args.file)
-        if action == "export" and Path(args.file).resolve() == path.resolve():
+        if action == "import":  # every check import_ makes, so a bad file creates nothing
+            current.check_import(args.file, replace=args.replace)
+        if (
+            action == "export"
+            and isinstance(path, Path)
+            and Path(args.file).resolve() == path.resolve()
+        ):
             raise UsageError(f"{args.file}: that is the memory itself; export to another file")
         if action in ("list", "show", "export", "recognize"):
             _memory_read(args, current, vectors)
@@ -92,6 +99,50 @@ def _cmd_memory(args: argparse.Namespace, config: TeachbotConfig) -> int:
                         "vectors": store.stats().per_label[label],
                     }
                 )
+    return 0
+
+
+def _describer(descriptor_name: str, config: TeachbotConfig) -> ViewDescriber:
+    """The describer, cached where the cache folder can be written; without the cache where
+    it cannot (a read-only home still recognises)."""
+    from perception.descriptors import DescriptorCache, DescriptorCacheError
+
+    if not config.descriptor.cache:
+        return ViewDescriber(descriptor_name, None)
+    cache = descriptor_cache_path()
+    try:
+        DescriptorCache(cache).close()
+    except DescriptorCacheError as exc:
+        log.warning("describing without the descriptor cache: %s", exc)
+        return ViewDescriber(descriptor_name, None)
+    return ViewDescriber(descriptor_name, cache)
+
+
+def _copy(args: argparse.Namespace, config: TeachbotConfig) -> int:
+    """``memory copy SRC DST``: a file or server memory into a new (empty) one."""
+    from agent.paths import memory_path as resolve
+
+    source_path, target_path = resolve(args.source, config), resolve(args.target, config)
+    if str(source_path) == str(target_path):
+        raise UsageError("memory copy: the source and the target are the same memory")
+    if isinstance(source_path, Path) and not source_path.is_file():
+        raise UsageError(f"memory copy: {source_path}: no such memory file")
+    with open_store(source_path, config, write=False) as source:
+        with open_store(target_path, config, write=False) as target:
+            if target.labels():
+                raise UsageError(
+                    f"memory copy: {target_path} already holds objects; copy into a new memory"
+                )
+        with open_store(target_path, config, write=True) as target:
+            count = source.copy_into(target)
+            print_json(
+                {
+                    "copied": str(source_path),
+                    "to": str(target_path),
+                    "labels": count,
+                    "stored_vectors": target.stats().stored_vectors,
+                }
+            )
     return 0
 
 
@@ -154,7 +205,9 @@ def _memory_read(args: argparse.Namespace, store: Any, vectors: np.ndarray | Non
 def register(sub: Any) -> None:
     """Add this family's sub-commands."""
     mem = sub.add_parser("memory", help="the persistent object memory")
-    mem.add_argument("--memory", help="the memory file (default from the config)")
+    mem.add_argument(
+        "--memory", help="the memory file or postgresql://USER@HOST:PORT/DB (default: config)"
+    )
     mem.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")
     mem_sub = mem.add_subparsers(dest="action", required=True, parser_class=Parser)
     mem_sub.add_parser("list", help="one JSON line per known object")
@@ -170,6 +223,11 @@ def register(sub: Any) -> None:
     imp = mem_sub.add_parser("import", help="add the objects of a portable file")
     imp.add_argument("file")
     imp.add_argument("--replace", action="store_true", help="empty this memory first")
+    copy = mem_sub.add_parser(
+        "copy", help="copy a memory (file or postgresql:// URL) into a new one"
+    )
+    copy.add_argument("source")
+    copy.add_argument("target")
     for name, text in (
         ("learn", "learn views of one object"),
         ("recognize", "what is this? for each image"),

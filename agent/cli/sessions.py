@@ -44,7 +44,7 @@ def _run_session(
     config: TeachbotConfig,
     audio: Any,
     frames: Any,
-    memory_path: Path,
+    memory_path: Path | str,
     sources: dict[str, str | None],
     live: bool,
 ) -> Any:
@@ -56,7 +56,7 @@ def _run_session(
 
     recorder = SessionRecorder(args.record) if args.record else None
     if recorder is not None:
-        recorder.snapshot_memory(memory_path)
+        recorder.snapshot_memory(memory_path if isinstance(memory_path, Path) else None)
         recorder.start(config, args.config, sources, args.fps)
     speaker = make_speaker(args.tts or config.speech.tts, config.speech.voice)
     speaker.setup()

@@ -21,7 +21,6 @@ Every key is checked when the file is read; errors name the file and line.
 from __future__ import annotations
 
 import re
-import shutil
 import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
@@ -33,6 +32,7 @@ import numpy as np
 from agent.config import ConfigError, TeachbotConfig, load_config, read_yaml
 from agent.core import Agent, TurnResult
 from memory.errors import TeachbotError
+from memory.store import copy_memory_file
 from perception.events import Interaction, InteractionKind, ObjectView, Utterance
 
 __all__ = [
@@ -368,7 +368,7 @@ def run_scenario(
         if scenario.memory is not None:
             if not scenario.memory.is_file():
                 raise ScenarioError(f"{scenario.path}: memory file {scenario.memory} not found")
-            shutil.copyfile(scenario.memory, memory)
+            copy_memory_file(scenario.memory, memory)  # the backup API: WAL content too
         agent = _make_agent(config, memory, log)
         listener: Any = None
         try:
