@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import json
 import os
 import random
+import shutil
 import signal
 import sqlite3
 import subprocess
@@ -11,6 +13,7 @@ import sys
 import textwrap
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -294,3 +297,313 @@ def test_damaged_export_header(tmp_path, meta: bytes) -> None:
     )
     with MemoryStore.open(tmp_path / "m.sqlite") as store, pytest.raises(MemoryInputError):
         store.import_(tmp_path / "bad.npz")
+
+
+# -- issue 13: creation, reopening, read-only folders, scenario copies, imports ---------------
+
+RACE_CHILD = textwrap.dedent(
+    """
+    import sys, time
+    import numpy as np
+    from memory import MemoryStore
+
+    path, who, start_at, count = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4])
+    rng = np.random.default_rng(who)
+    while time.time() < start_at:
+        pass
+    with MemoryStore.open(path, params={"cap": None}) as store:
+        for i in range(count):
+            seq = store.learn_one(rng.random(8), f"p{who} v{i}")
+            print(seq, flush=True)
+    """
+)
+
+
+def _run_children(
+    tmp_path: Path, script: str, argsets: list[list[str]]
+) -> list[subprocess.CompletedProcess[str]]:
+    code = tmp_path / "child.py"
+    code.write_text(script)
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    children = [
+        subprocess.Popen(
+            [sys.executable, str(code), *args],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+            env=env,
+        )
+        for args in argsets
+    ]
+    results = []
+    for child in children:
+        out, err = child.communicate(timeout=120)
+        results.append(subprocess.CompletedProcess(child.args, child.returncode, out, err))
+    return results
+
+
+@pytest.mark.parametrize("trial", range(3))
+def test_processes_creating_one_memory_at_once_keep_one_schema_and_every_learn(
+    tmp_path, trial: int
+) -> None:
+    path = tmp_path / "race.sqlite"
+    start_at = time.time() + 1.5  # every child imported and spinning: they open together
+    results = _run_children(
+        tmp_path, RACE_CHILD, [[str(path), str(who), str(start_at), "15"] for who in range(3)]
+    )
+    acknowledged = set()
+    for result in results:
+        assert result.returncode == 0, result.stderr[-500:]
+        acknowledged |= {int(line) for line in result.stdout.split()}
+    assert path.is_file()
+    with sqlite3.connect(path) as db:
+        assert db.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+        tables = [r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type='table'")]
+        assert sorted(tables) == ["events", "global_state", "labels", "meta", "sqlite_sequence"]
+        assert db.execute("SELECT COUNT(*) FROM meta WHERE key='schema_version'").fetchone() == (1,)
+    with MemoryStore.open(path) as store:
+        assert {e.seq for e in store.events()} == acknowledged
+        assert len(acknowledged) == 45
+        assert store.stats().n_updates == 45 and store.stats().n_labels == 45
+
+
+REOPEN_CHILD = textwrap.dedent(
+    """
+    import sys
+    import numpy as np
+    from memory import MemoryStore
+
+    path, who, count = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+    rng = np.random.default_rng(who)
+    for i in range(count):
+        with MemoryStore.open(path, params={"cap": None}) as store:
+            store.learn_one(rng.random(8), f"p{who} v{i}")
+    """
+)
+
+
+def test_open_learn_close_in_two_processes_loses_no_update(tmp_path) -> None:
+    path = tmp_path / "m.sqlite"
+    MemoryStore.open(path, params={"cap": None}).close()
+    results = _run_children(tmp_path, REOPEN_CHILD, [[str(path), str(w), "120"] for w in (1, 2)])
+    for result in results:
+        assert result.returncode == 0, result.stderr[-500:]
+    with MemoryStore.open(path) as store:
+        stats = store.stats()
+        assert len(store.events()) == 240
+        assert stats.n_updates == 240  # the counter in the global state: no lost update
+        assert stats.stored_vectors == 240 and stats.n_labels == 240
+
+
+def test_a_commit_between_load_and_write_is_not_lost(tmp_path) -> None:
+    """Another process commits right after this one loaded: the next write builds on it."""
+    path = tmp_path / "m.sqlite"
+    a = MemoryStore.open(path)
+    with MemoryStore.open(path) as b:
+        b.learn_one(np.ones(4), "cup")
+    a.learn_one(np.full(4, 2.0), "ball")
+    a.close()
+    with MemoryStore.open(path) as store:
+        assert store.stats().per_label == {"ball": 1, "cup": 1}
+        assert store.stats().n_updates == 2
+
+
+def test_a_reader_follows_other_processes_commits(tmp_path) -> None:
+    path = tmp_path / "m.sqlite"
+    with MemoryStore.open(path) as reader:
+        assert reader.labels() == []
+        with MemoryStore.open(path) as writer:
+            writer.learn_one(np.ones(4), "cup")
+        assert reader.labels() == ["cup"]
+        assert reader.predict_one(np.ones(4)) == "cup"
+
+
+def _half_created(path: Path) -> None:
+    """What a crash leaves after the file appeared but before the schema committed."""
+    db = sqlite3.connect(path, isolation_level=None)
+    db.execute("PRAGMA journal_mode=WAL")
+    db.execute("BEGIN IMMEDIATE")
+    db.execute("CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)")
+    db.close()  # never committed
+
+
+@pytest.mark.parametrize("make", ["touch", "half"])
+def test_empty_or_half_created_file_becomes_a_new_memory(tmp_path, make: str) -> None:
+    path = tmp_path / "m.sqlite"
+    path.touch() if make == "touch" else _half_created(path)
+    with MemoryStore.open(path, read_only=True) as store:  # the CLI's read-only pre-check
+        assert store.labels() == []
+    with MemoryStore.open(path, params={"cap": 3}) as store:
+        store.learn_one(np.ones(4), "cup")
+    with MemoryStore.open(path) as store:
+        assert store.labels() == ["cup"] and store.learner.params()["cap"] == 3
+        assert store.integrity_check() == "ok"
+
+
+def test_cli_learns_into_a_touched_file(tmp_path) -> None:
+    from agent.cli import main
+    from tests.test_cli import write_image
+
+    path = tmp_path / "m.sqlite"
+    path.touch()
+    image = write_image(tmp_path / "red.png", (220, 30, 30))
+    assert main(["memory", "--memory", str(path), "learn", str(image), "--label", "cup"]) == 0
+    with MemoryStore.open(path) as store:
+        assert store.labels() == ["cup"]
+
+
+def _run_unprivileged(tmp_path: Path, *argv: str, env: dict[str, str] | None = None) -> Any:
+    """The CLI as a process that file permissions bind (root without its override powers)."""
+    prefix: list[str] = []
+    if os.geteuid() == 0:
+        setpriv = shutil.which("setpriv")
+        if setpriv is None:
+            pytest.skip("running as root and setpriv (util-linux) is absent: cannot drop rights")
+        drop = "-dac_override,-dac_read_search"
+        prefix = [setpriv, "--bounding-set", drop, "--inh-caps", drop]
+    return subprocess.run(
+        [*prefix, sys.executable, "-m", "agent", *argv],
+        capture_output=True,
+        text=True,
+        env={**os.environ, "PYTHONPATH": str(ROOT), **(env or {})},
+        cwd="/",
+        check=False,
+    )
+
+
+@pytest.mark.parametrize("wal_left", [False, True])
+def test_memory_in_a_read_only_folder_lists_and_recognises(tmp_path, wal_left: bool) -> None:
+    from tests.test_cli import write_image
+
+    folder = tmp_path / "ro"
+    folder.mkdir()
+    path = folder / "m.sqlite"
+    image = write_image(tmp_path / "red.png", (220, 30, 30))
+    from agent.cli import main
+
+    assert main(["memory", "--memory", str(path), "learn", str(image), "--label", "cup"]) == 0
+    holder = None
+    expected = [{"label": "cup", "vectors": 1}]
+    if wal_left:  # a clean close checkpoints; here a robot still holds it: commits in the WAL
+        holder = MemoryStore.open(path)
+        holder._db.execute("PRAGMA wal_autocheckpoint=0")  # type: ignore[union-attr]
+        holder.learn_one(np.full(holder.dim or 0, 0.5), "ball")
+        assert Path(f"{path}-wal").stat().st_size > 0
+        expected.insert(0, {"label": "ball", "vectors": 1})
+    cache = tmp_path / "cache"
+    cache.mkdir()
+    for p in (folder, path, image, cache):
+        p.chmod(0o555 if p.is_dir() else 0o444)
+    env = {"TEACHBOT_CACHE_DIR": str(cache / "teachbot"), "HOME": str(cache)}
+    try:
+        listed = _run_unprivileged(tmp_path, "memory", "--memory", str(path), "list", env=env)
+        assert listed.returncode == 0, listed.stderr
+        assert [json.loads(line) for line in listed.stdout.splitlines()] == expected
+        seen = _run_unprivileged(
+            tmp_path, "memory", "--memory", str(path), "recognize", str(image), env=env
+        )
+        assert seen.returncode == 0, seen.stderr
+        assert json.loads(seen.stdout)["best"] == "cup"
+        refused = _run_unprivileged(
+            tmp_path, "memory", "--memory", str(path), "forget", "cup", env=env
+        )
+        assert refused.returncode == 2 and "Traceback" not in refused.stderr
+    finally:
+        for p in (folder, cache):
+            p.chmod(0o755)
+        if holder is not None:
+            holder.close()
+
+
+def test_scenario_memory_copy_keeps_what_is_still_in_the_wal(tmp_path) -> None:
+    from agent.harness.scenario import load_scenario, run_scenario
+
+    views = ROOT / "scenarios" / "views"
+    path = tmp_path / "start.sqlite"
+    from agent.config import TeachbotConfig
+    from agent.core import open_memory
+    from agent.views import ViewDescriber
+
+    config = TeachbotConfig()
+    holder = open_memory(path, config)  # stays open: its commits sit in the WAL
+    holder._db.execute("PRAGMA wal_autocheckpoint=0")
+    with ViewDescriber.from_config(config, cache=False) as describer:
+        for name in ("apple_1.png", "apple_2.png"):
+            holder.learn_one(describer.describe_files([str(views / name)])[0], "apple")
+    assert Path(f"{path}-wal").stat().st_size > 0
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text(
+        f"name: starts knowing\nmemory: {path}\nturns:\n"
+        f"  - say: what is this?\n    interaction: show\n    view: {views / 'apple_3.png'}\n"
+        "    expect: {knows: [apple], answer: apple}\n"
+    )
+    result = run_scenario(load_scenario(scenario))
+    holder.close()
+    assert result.status == "passed", result.failures
+
+
+def _forged_export(tmp_path: Path, labels: list[str]) -> Path:
+    """An export file whose header names ``labels`` (written by hand, as a bad tool would)."""
+    with MemoryStore.open(tmp_path / "src.sqlite") as src:
+        for i in range(len(labels)):
+            src.learn_one(np.full(4, float(i + 1)), f"object {i}")
+        src.export(tmp_path / "good.npz")
+    with np.load(tmp_path / "good.npz") as data:
+        arrays = {k: data[k] for k in data.files}
+    meta = json.loads(str(arrays["meta"]))
+    meta["labels"] = labels
+    arrays["meta"] = np.array(json.dumps(meta))
+    out = tmp_path / "forged.npz"
+    np.savez(out, **arrays)
+    return out
+
+
+@pytest.mark.parametrize(
+    ("labels", "why"),
+    [
+        (["", "cup"], "empty"),
+        (["x" * 5000], "at most 200"),
+        (["mug", "mug", "cup"], "more than once"),
+        (["mug", " mug  ", "cup"], "more than once"),
+    ],
+)
+def test_import_validates_labels_like_learn(tmp_path, labels: list[str], why: str) -> None:
+    from agent.cli import main
+
+    forged = _forged_export(tmp_path, labels)
+    with MemoryStore.open(tmp_path / "m.sqlite") as store:
+        with pytest.raises(MemoryStoreError, match=why):
+            store.import_(forged)
+        assert store.labels() == [] and store.events() == []
+    target = tmp_path / "new.sqlite"
+    assert main(["memory", "--memory", str(target), "import", str(forged)]) == 2
+    assert not target.exists()  # a failed import creates no file
+
+
+def test_failed_cli_import_creates_no_file(tmp_path) -> None:
+    from agent.cli import main
+
+    with MemoryStore.open(tmp_path / "a.sqlite", descriptor="cnn") as a:
+        a.learn_one(np.ones(4), "cup")
+        a.export(tmp_path / "a.npz")
+    target = tmp_path / "new.sqlite"
+    assert main(["memory", "--memory", str(target), "import", str(tmp_path / "a.npz")]) == 2
+    assert not target.exists()
+
+
+@pytest.mark.parametrize("value", [".nan", ".inf"])
+def test_non_finite_threshold_from_config_refused(tmp_path, value: str, capsys) -> None:
+    from agent.cli import main
+    from tests.test_cli import write_image
+
+    config = tmp_path / "c.yaml"
+    config.write_text(f"memory:\n  unknown_threshold: {value}\n")
+    image = write_image(tmp_path / "red.png", (220, 30, 30))
+    target = tmp_path / "m.sqlite"
+    argv = ["memory", "--memory", str(target), "--config", str(config)]
+    assert main([*argv, "learn", str(image), "--label", "cup"]) == 2
+    assert "unknown_threshold" in capsys.readouterr().err
+    assert not target.exists()
+    with pytest.raises(MemoryStoreError, match="finite"):
+        MemoryStore.open(tmp_path / "n.sqlite", params={"unknown_threshold": float("nan")})
+    assert not (tmp_path / "n.sqlite").exists()
