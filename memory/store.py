@@ -256,6 +256,12 @@ class MemoryStore(PersistentMemory):
             db = _connect_read_only(target)
             tables = {row[0] for row in db.execute("SELECT name FROM sqlite_master")}
         except sqlite3.DatabaseError as exc:
+            journal = Path(f"{target}-journal")
+            if journal.exists() and journal.stat().st_size > 0:
+                # a crash while the file was being created (teachbot memories use WAL, so a
+                # hot rollback journal means the schema never committed): the next writer
+                # rolls it back and initialises the file
+                return cls(target, None, fresh, name, descriptor, True)
             raise MemoryStoreError(f"{target}: not a teachbot memory ({exc})") from None
         if not tables:  # half-created: the next writer initialises it
             db.close()
@@ -277,11 +283,14 @@ class MemoryStore(PersistentMemory):
         except (OSError, sqlite3.Error) as exc:
             raise MemoryStoreError(f"{target}: cannot open the memory ({exc})") from None
         try:
-            tables = cls._initialise(db, fresh, name, descriptor)
-            if "meta" not in tables:  # foreign: refused before anything is written
+            tables = cls._tables(db)
+            if tables and "meta" not in tables:  # foreign: refused before anything is written
                 return cls._load(target, db, tables, read_only=False)
+            # WAL first, so that even the schema's commit is atomic for readers (a crash
+            # mid-commit leaves frames without a commit mark, which every reader ignores)
             _retry_busy(db, "PRAGMA journal_mode=WAL")
             db.execute(f"PRAGMA synchronous={synchronous}")
+            tables = cls._initialise(db, fresh, name, descriptor)
             return cls._load(target, db, tables, read_only=False)
         except MemoryStoreError:
             db.close()
@@ -289,6 +298,16 @@ class MemoryStore(PersistentMemory):
         except sqlite3.DatabaseError as exc:
             db.close()
             raise MemoryStoreError(f"{target}: not a teachbot memory ({exc})") from None
+
+    @staticmethod
+    def _tables(db: sqlite3.Connection) -> set[str]:
+        """The file's tables, read under the write lock (a hot journal is rolled back)."""
+        db.execute("BEGIN IMMEDIATE")
+        try:
+            return {row[0] for row in db.execute("SELECT name FROM sqlite_master")}
+        finally:
+            if db.in_transaction:
+                db.execute("ROLLBACK")
 
     @staticmethod
     def _initialise(
