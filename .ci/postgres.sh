@@ -48,6 +48,10 @@ teachbot_pg_start() {
     chmod 755 "$base"
     [ "$(id -u)" = 0 ] && chown postgres "$base"
     teachbot_pg_as "$bin/initdb" -D "$base/data" -A trust -U postgres --no-sync >"$base/initdb.log"
+    # the same settings in the cluster's own config, so that a restart (the tests restart
+    # the server under load) comes back on the same port and socket folder
+    printf "port = %s\nunix_socket_directories = '%s'\nlisten_addresses = '127.0.0.1'\n" \
+        "$port" "$base" | teachbot_pg_as tee -a "$base/data/postgresql.auto.conf" >/dev/null
     teachbot_pg_as "$bin/pg_ctl" -D "$base/data" -l "$base/server.log" -w \
         -o "-p $port -k $base -c listen_addresses=127.0.0.1" start >/dev/null
     export TEACHBOT_TEST_PG="postgresql://postgres@127.0.0.1:$port/postgres"

@@ -261,6 +261,9 @@ def test_agents_of_two_robots_share_what_they_learn(pg_url) -> None:
         one.see(Interaction("show", 0.0, (ObjectView(str(views / "apple_1.png")),)))
         taught = one.hear(Utterance("this is an apple", 0.1, 1.0))
         assert taught.changes and taught.changes[0].label == "apple"
+        start = time.perf_counter()  # the notification travels through the server
+        while "apple" not in two.memory.labels() and time.perf_counter() - start < 1.0:
+            time.sleep(0.005)
         two.see(Interaction("show", 0.0, (ObjectView(str(views / "apple_2.png")),)))
         asked = two.hear(Utterance("what is this?", 0.1, 1.0))
         assert asked.answer == "apple"
