@@ -37,6 +37,7 @@ from memory.base import (
     check_vector,
     pack_state,
     read_portable,
+    unpack_state,
 )
 from memory.errors import TeachbotError
 from memory.learners import make_learner
@@ -49,6 +50,8 @@ __all__ = [
     "MemoryUnavailableError",
     "PersistentMemory",
     "check_params",
+    "decode_state",
+    "encode_state",
 ]
 
 SCHEMA_VERSION = 1
@@ -195,14 +198,15 @@ class PersistentMemory:
             raise MemoryStoreError(f"{self.location}: opened read-only")
 
     def _save(self, touched: Sequence[str] | None) -> _Saved:
-        labels = {} if touched is None else touched
-        known = set(self.learner.labels())
+        labels: dict[str, State | None] = {}
+        for label in touched or ():
+            try:
+                labels[label] = _copy_state(self.learner.label_state(label))
+            except LabelError:  # not known yet
+                labels[label] = None
         return _Saved(
             learner=copy.deepcopy(self.learner) if touched is None else None,
-            labels={
-                label: _copy_state(self.learner.label_state(label)) if label in known else None
-                for label in labels
-            },
+            labels=labels,
             global_state=_copy_state(self.learner.global_state()),
             learner_name=self.learner_name,
             descriptor=self.descriptor,
@@ -239,15 +243,18 @@ class PersistentMemory:
             self._mine.add(self._pending)
             self.cursor = self._pending
 
+    #: How the backend stores a state (npz for SQLite, raw arrays for PostgreSQL).
+    _pack = staticmethod(pack_state)
+
     def _write_label(self, tx: Transaction, label: str) -> None:
         tx.put_label(
             label,
-            pack_state(self.learner.label_state(label)),
+            self._pack(self.learner.label_state(label)),
             self.learner.stats().per_label[label],
         )
 
     def _write_global(self, tx: Transaction) -> None:
-        tx.put_global(pack_state(self.learner.global_state()))
+        tx.put_global(self._pack(self.learner.global_state()))
 
     def _event(self, tx: Transaction, op: str, label: str | None, **detail: Any) -> int:
         self._pending = tx.event(op, label, detail)
@@ -489,6 +496,42 @@ class PersistentMemory:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+_RAW = b"TBS1"
+
+
+def encode_state(state: Mapping[str, np.ndarray]) -> bytes:
+    """A learner state as raw arrays behind a small JSON header (the PostgreSQL rows).
+
+    Decoding is one buffer view per array: a fresh replica of 1,000 objects loads without
+    unzipping 5,000 npz members (the SQLite file keeps npz, its schema's format)."""
+    header, chunks = [], []
+    for key, value in state.items():
+        array = np.asarray(value)  # tobytes() is C order; ascontiguousarray would make 0-d 1-d
+        if array.dtype.hasobject:
+            raise TypeError(f"state {key!r} holds Python objects")
+        header.append([key, array.dtype.str, list(array.shape)])
+        chunks.append(array.tobytes())
+    head = json.dumps(header).encode()
+    return b"".join([_RAW, len(head).to_bytes(4, "little"), head, *chunks])
+
+
+def decode_state(blob: bytes) -> State:
+    """The state ``encode_state`` wrote (npz blobs are read too)."""
+    if not blob.startswith(_RAW):
+        return unpack_state(blob)
+    size = int.from_bytes(blob[4:8], "little")
+    header = json.loads(blob[8 : 8 + size])
+    buffer = bytearray(blob[8 + size :])  # one writable copy for all the arrays
+    state: State = {}
+    offset = 0
+    for key, dtype, shape in header:
+        kind = np.dtype(dtype)
+        count = int(np.prod(shape, dtype=np.int64))
+        state[key] = np.frombuffer(buffer, kind, count, offset).reshape(tuple(shape))
+        offset += count * kind.itemsize
+    return state
 
 
 def new_meta(learner: ObjectLearner, learner_name: str, descriptor: str | None) -> dict[str, str]:

@@ -31,7 +31,7 @@ from urllib.parse import urlsplit, urlunsplit
 
 import numpy as np
 
-from memory.base import ObjectLearner, pack_state, unpack_state
+from memory.base import ObjectLearner
 from memory.learners import LEARNERS, make_learner
 from memory.persistence import (
     SCHEMA_VERSION,
@@ -40,6 +40,8 @@ from memory.persistence import (
     MemoryUnavailableError,
     PersistentMemory,
     check_params,
+    decode_state,
+    encode_state,
     new_meta,
 )
 
@@ -154,6 +156,8 @@ def _psycopg() -> Any:
 
 class PostgresMemory(PersistentMemory):
     """The shared memory on a PostgreSQL server, answered from a replica in RAM."""
+
+    _pack = staticmethod(encode_state)
 
     def __init__(
         self,
@@ -326,7 +330,7 @@ class PostgresMemory(PersistentMemory):
                 conn.execute("INSERT INTO teachbot.meta VALUES (%s, %s)", (key, value))
             conn.execute(
                 "INSERT INTO teachbot.global_state VALUES (0, %s, 0)",
-                (pack_state(fresh.global_state()),),
+                (encode_state(fresh.global_state()),),
             )
 
     @classmethod
@@ -352,10 +356,10 @@ class PostgresMemory(PersistentMemory):
             (blob,) = conn.execute(
                 "SELECT state FROM teachbot.global_state WHERE id = 0"
             ).fetchone()
-            learner.set_global_state(unpack_state(bytes(blob)))
+            learner.set_global_state(decode_state(bytes(blob)))
             rows = conn.execute("SELECT label, state FROM teachbot.labels").fetchall()
             for label, state in rows:
-                learner.set_label_state(label, unpack_state(bytes(state)))
+                learner.set_label_state(label, decode_state(bytes(state)))
         except (KeyError, ValueError, TypeError) as exc:
             raise MemoryStoreError(f"{display_url(url)}: damaged teachbot memory ({exc})") from None
         head = conn.execute("SELECT COALESCE(max(seq), 0) FROM teachbot.events").fetchone()
@@ -381,7 +385,7 @@ class PostgresMemory(PersistentMemory):
             "SELECT label, state FROM teachbot.labels WHERE seq > %s", (self.cursor,)
         ).fetchall()
         for label, state in changed:
-            self.learner.set_label_state(label, unpack_state(bytes(state)))
+            self.learner.set_label_state(label, decode_state(bytes(state)))
         written = {label for label, _ in changed}
         touched = {label for _, _, label, _ in events if label is not None}
         touched |= {detail["old"] for _, _, _, detail in events if "old" in detail}
@@ -397,7 +401,7 @@ class PostgresMemory(PersistentMemory):
                 if label not in present:
                     self.learner.forget(label)
         (blob,) = conn.execute("SELECT state FROM teachbot.global_state WHERE id = 0").fetchone()
-        self.learner.set_global_state(unpack_state(bytes(blob)))
+        self.learner.set_global_state(decode_state(bytes(blob)))
         self.cursor = int(events[-1][0])
 
     def _refresh(self) -> None:
@@ -515,14 +519,14 @@ class PostgresMemory(PersistentMemory):
         except psycopg.Error as exc:
             raise self._unavailable(exc) from None
         found: list[str] = []
-        server = {label: unpack_state(bytes(state)) for label, state in rows}
+        server = {label: decode_state(bytes(state)) for label, state in rows}
         mine = set(self.learner.labels())
         found += [f"missing here: {label}" for label in sorted(set(server) - mine)]
         found += [f"not on the server: {label}" for label in sorted(mine - set(server))]
         for label in sorted(mine & set(server)):
             if not _same(server[label], self.learner.label_state(label)):
                 found.append(f"differs: {label}")
-        if not _same(unpack_state(bytes(blob)), self.learner.global_state()):
+        if not _same(decode_state(bytes(blob)), self.learner.global_state()):
             found.append("global state differs")
         return found
 
