@@ -272,3 +272,17 @@ def test_agents_of_two_robots_share_what_they_learn(pg_url) -> None:
         two.close()
     with PostgresMemory.open(pg_url) as memory:
         assert memory.labels() == ["apple"] and memory.descriptor == "hcrgb"
+
+
+def test_config_memory_path_takes_a_url(tmp_path, pg_url, capsys) -> None:
+    from tests.test_cli import write_image
+
+    config = tmp_path / "c.yaml"
+    config.write_text(f"memory:\n  path: {pg_url}\n")
+    red = write_image(tmp_path / "red.png", (220, 30, 30))
+    code, out, err = run_cli(
+        capsys, "memory", "--config", str(config), "learn", str(red), "--label", "apple"
+    )
+    assert code == 0, err
+    code, out, err = run_cli(capsys, "memory", "--config", str(config), "show")
+    assert code == 0 and out[0]["path"] == pg_url and out[0]["labels"] == 1
