@@ -103,7 +103,7 @@ class _PgTransaction:
 
     def put_label(self, label: str, state: bytes, n_vectors: int) -> None:
         self.conn.execute(
-            "INSERT INTO teachbot.labels VALUES (%s, %s, %s, %s, %s) ON CONFLICT (label) DO "
+            "INSERT INTO teachbot.labels VALUES (%s, %b, %s, %s, %s) ON CONFLICT (label) DO "
             "UPDATE SET state = EXCLUDED.state, n_vectors = EXCLUDED.n_vectors, "
             "updated = EXCLUDED.updated, seq = EXCLUDED.seq",
             (label, state, n_vectors, time.time(), self.seq),
@@ -117,7 +117,7 @@ class _PgTransaction:
 
     def put_global(self, state: bytes) -> None:
         self.conn.execute(
-            "UPDATE teachbot.global_state SET state = %s, seq = %s WHERE id = 0",
+            "UPDATE teachbot.global_state SET state = %b, seq = %s WHERE id = 0",
             (state, self.seq),
         )
 
@@ -329,7 +329,7 @@ class PostgresMemory(PersistentMemory):
             for key, value in new_meta(fresh, name, descriptor).items():
                 conn.execute("INSERT INTO teachbot.meta VALUES (%s, %s)", (key, value))
             conn.execute(
-                "INSERT INTO teachbot.global_state VALUES (0, %s, 0)",
+                "INSERT INTO teachbot.global_state VALUES (0, %b, 0)",
                 (encode_state(fresh.global_state()),),
             )
 
@@ -354,10 +354,10 @@ class PostgresMemory(PersistentMemory):
                 )
             learner = make_learner(meta["learner"], **json.loads(meta["params"]))
             (blob,) = conn.execute(
-                "SELECT state FROM teachbot.global_state WHERE id = 0"
+                "SELECT state FROM teachbot.global_state WHERE id = 0", binary=True
             ).fetchone()
             learner.set_global_state(decode_state(bytes(blob)))
-            rows = conn.execute("SELECT label, state FROM teachbot.labels").fetchall()
+            rows = conn.execute("SELECT label, state FROM teachbot.labels", binary=True).fetchall()
             for label, state in rows:
                 learner.set_label_state(label, decode_state(bytes(state)))
         except (KeyError, ValueError, TypeError) as exc:
@@ -382,7 +382,7 @@ class PostgresMemory(PersistentMemory):
                 self.learner, self.learner_name, self.descriptor, self.cursor = loaded
             return
         changed = conn.execute(
-            "SELECT label, state FROM teachbot.labels WHERE seq > %s", (self.cursor,)
+            "SELECT label, state FROM teachbot.labels WHERE seq > %s", (self.cursor,), binary=True
         ).fetchall()
         for label, state in changed:
             self.learner.set_label_state(label, decode_state(bytes(state)))
@@ -400,7 +400,9 @@ class PostgresMemory(PersistentMemory):
             for label in maybe_gone:
                 if label not in present:
                     self.learner.forget(label)
-        (blob,) = conn.execute("SELECT state FROM teachbot.global_state WHERE id = 0").fetchone()
+        (blob,) = conn.execute(
+            "SELECT state FROM teachbot.global_state WHERE id = 0", binary=True
+        ).fetchone()
         self.learner.set_global_state(decode_state(bytes(blob)))
         self.cursor = int(events[-1][0])
 
@@ -512,9 +514,11 @@ class PostgresMemory(PersistentMemory):
             conn = self._reconnect()
             with _snapshot(conn):
                 self._catch_up(conn, full=False)
-                rows = conn.execute("SELECT label, state FROM teachbot.labels").fetchall()
+                rows = conn.execute(
+                    "SELECT label, state FROM teachbot.labels", binary=True
+                ).fetchall()
                 (blob,) = conn.execute(
-                    "SELECT state FROM teachbot.global_state WHERE id = 0"
+                    "SELECT state FROM teachbot.global_state WHERE id = 0", binary=True
                 ).fetchone()
         except psycopg.Error as exc:
             raise self._unavailable(exc) from None
