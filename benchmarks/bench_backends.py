@@ -96,7 +96,7 @@ def main() -> int:
         server, own = _start_own(bindir)
         args.url = server.url
     tag = uuid.uuid4().hex[:8]
-    names = [f"bench_{tag}_a", f"bench_{tag}_b"]
+    names = [f"bench_{tag}_a", f"bench_{tag}_b", f"bench_{tag}_c"]
     folder = Path(tempfile.mkdtemp(prefix="teachbot-bench-"))
     rows: list[tuple[str, str, str]] = []
     try:
@@ -105,17 +105,26 @@ def main() -> int:
         lite = MemoryStore.open(folder / "m.sqlite", params={"cap": CAP, "distance": "cosine"})
         pg = PostgresMemory.open(url, params={"cap": CAP, "distance": "cosine"})
         other = PostgresMemory.open(url)
-        copy_learner(base, lite)
-        copy_learner(base, pg)
+        # the same memory with the server's commit flush off (SQLite's NORMAL trade-off)
+        lazy_url = database(args.url, names[2]) + "?options=-csynchronous_commit%3Doff"
+        lazy = PostgresMemory.open(lazy_url, params={"cap": CAP, "distance": "cosine"})
+        for memory in (lite, pg, lazy):
+            copy_learner(base, memory)
         other.sync()
         views = rng.normal(size=(args.learns + args.queries, args.dim))
-        learn_times: dict[str, list[float]] = {"sqlite": [], "postgresql": []}
+        backends = (("sqlite", lite), ("postgresql", pg), ("pg, no commit flush", lazy))
+        learn_times: dict[str, list[float]] = {name: [] for name, _ in backends}
+        new_times: dict[str, list[float]] = {name: [] for name, _ in backends}
         for i, x in enumerate(views[: args.learns]):
             label = f"object {i % args.objects}"
-            for name, memory in (("sqlite", lite), ("postgresql", pg)):
+            for name, memory in backends:
                 start = time.perf_counter()
                 memory.learn_one(x, label)
                 learn_times[name].append(time.perf_counter() - start)
+                start = time.perf_counter()
+                memory.learn_one(x, f"single {i}")  # a new object: one view to write
+                new_times[name].append(time.perf_counter() - start)
+        lazy.close()
         predict_times: dict[str, list[float]] = {"sqlite": [], "postgresql replica": []}
         for x in views[args.learns :]:
             for name, memory in (("sqlite", lite), ("postgresql replica", other)):
@@ -132,10 +141,15 @@ def main() -> int:
         assert other.differences() == []
         for name, times in learn_times.items():
             med, p95 = percentiles(times)
-            rows.append((f"learn ({args.objects} objects at cap)", name, f"{med:.2f} / {p95:.2f}"))
+            rows.append(("learn, object at its cap", name, f"{med:.2f} / {p95:.2f}"))
+        for name, times in new_times.items():
+            med, p95 = percentiles(times)
+            rows.append(("learn, new object (1 view)", name, f"{med:.2f} / {p95:.2f}"))
         for name, times in predict_times.items():
             med, p95 = percentiles(times)
-            rows.append((f"predict ({args.objects} objects)", name, f"{med:.2f} / {p95:.2f}"))
+            rows.append(
+                (f"predict ({args.objects} objects x {CAP})", name, f"{med:.2f} / {p95:.2f}")
+            )
         med, p95 = percentiles(delays)
         rows.append(("propagation to another robot", "postgresql", f"{med:.2f} / {p95:.2f}"))
         lite.close()

@@ -56,6 +56,14 @@ _LOCK = 0x7465616368626F74
 #: Seconds between reconnection attempts while the server is away (reads never wait longer).
 _RETRY_SECONDS = 1.0
 
+#: One simple query: the transaction, the write lock, then (a statement after the lock, so
+#: its snapshot holds every earlier commit) the newest event and this change's number.
+_BEGIN = (
+    f"BEGIN; SELECT pg_advisory_xact_lock({_LOCK}); "
+    "SELECT (SELECT COALESCE(max(seq), 0) FROM teachbot.events), "
+    "nextval('teachbot.events_seq_seq')"
+)
+
 _SCHEMA = """
 CREATE SCHEMA IF NOT EXISTS teachbot;
 CREATE TABLE teachbot.meta (key text PRIMARY KEY, value text NOT NULL);
@@ -63,10 +71,12 @@ CREATE TABLE teachbot.labels (
     label text PRIMARY KEY, state bytea NOT NULL, n_vectors integer NOT NULL,
     updated double precision NOT NULL, seq bigint NOT NULL
 );
+ALTER TABLE teachbot.labels ALTER COLUMN state SET STORAGE EXTERNAL;
 CREATE INDEX labels_seq ON teachbot.labels (seq);
 CREATE TABLE teachbot.global_state (
     id integer PRIMARY KEY CHECK (id = 0), state bytea NOT NULL, seq bigint NOT NULL
 );
+ALTER TABLE teachbot.global_state ALTER COLUMN state SET STORAGE EXTERNAL;
 CREATE TABLE teachbot.events (
     seq bigserial PRIMARY KEY, time double precision NOT NULL, op text NOT NULL,
     label text, detail jsonb NOT NULL
@@ -89,17 +99,10 @@ def display_url(url: str) -> str:
 class _PgTransaction:
     """The writes of one PostgreSQL transaction (see ``persistence.Transaction``)."""
 
-    def __init__(self, conn: Any) -> None:
+    def __init__(self, conn: Any, seq: int) -> None:
         self.conn = conn
-        self._seq: int | None = None
-
-    @property
-    def seq(self) -> int:
-        """This change's event number, drawn once (label rows carry it)."""
-        if self._seq is None:
-            row = self.conn.execute("SELECT nextval('teachbot.events_seq_seq')").fetchone()
-            self._seq = int(row[0])
-        return self._seq
+        self.seq = seq
+        """This change's event number, drawn under the lock (label rows carry it)."""
 
     def put_label(self, label: str, state: bytes, n_vectors: int) -> None:
         self.conn.execute(
@@ -238,6 +241,7 @@ class PostgresMemory(PersistentMemory):
     def _unavailable(self, exc: Exception) -> MemoryUnavailableError:
         self._drop()
         reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        reason = reason.removeprefix(f"{self.path}: ")
         return MemoryUnavailableError(
             f"{self.path}: cannot learn right now: the memory server is unreachable "
             f"({reason}); nothing was changed, and recognition goes on from this robot's replica"
@@ -458,26 +462,31 @@ class PostgresMemory(PersistentMemory):
 
     @contextmanager
     def _begin(self) -> Iterator[_PgTransaction]:
+        """Two round trips: ``BEGIN``, the lock and the newest event in one simple query,
+        then the writes and ``COMMIT`` in one pipeline."""
         psycopg = _psycopg()
         if self.read_only:
             raise MemoryStoreError(f"{self.path}: opened read-only")
         try:
             conn = self._reconnect()
-        except psycopg.Error as exc:
+        except (psycopg.Error, MemoryUnavailableError) as exc:
             raise self._unavailable(exc) from None
         try:
-            with conn.transaction():
-                conn.execute("SELECT pg_advisory_xact_lock(%s)", (_LOCK,))
-                head = conn.execute("SELECT COALESCE(max(seq), 0) FROM teachbot.events").fetchone()[
-                    0
-                ]
-                if int(head) != self.cursor:
-                    self._catch_up(conn, full=False)
-                yield _PgTransaction(conn)
-        except (psycopg.OperationalError, psycopg.InterfaceError) as exc:
-            raise self._unavailable(exc) from None
-        except psycopg.Error as exc:
-            raise MemoryStoreError(f"{self.path}: write failed ({exc}); nothing changed") from None
+            head, seq = _last_row(conn.execute(_BEGIN))
+            if int(head) != self.cursor:
+                self._catch_up(conn, full=False)
+            with conn.pipeline():
+                yield _PgTransaction(conn, int(seq))
+                conn.execute("COMMIT")
+        except BaseException as exc:
+            _abort(conn)
+            if isinstance(exc, psycopg.OperationalError | psycopg.InterfaceError):
+                raise self._unavailable(exc) from None
+            if isinstance(exc, psycopg.Error):
+                raise MemoryStoreError(
+                    f"{self.path}: write failed ({exc}); nothing changed"
+                ) from None
+            raise
 
     # -- the rest of the API ------------------------------------------------------------
 
@@ -552,6 +561,29 @@ class PostgresMemory(PersistentMemory):
 
     def __enter__(self) -> PostgresMemory:
         return self
+
+
+def _last_row(cursor: Any) -> Any:
+    """The first row of the last result of a multi-statement query."""
+    row = None
+    for result in cursor.results():
+        if result.description is not None:
+            row = result.fetchone()
+    return row
+
+
+def _abort(conn: Any) -> None:
+    """End a failed transaction if the connection still stands (the server ends it
+    itself when the connection is gone)."""
+    from psycopg import pq
+
+    if conn.closed or conn.broken:
+        return
+    try:
+        if conn.info.transaction_status != pq.TransactionStatus.IDLE:
+            conn.execute("ROLLBACK")
+    except Exception:
+        log.debug("rollback after a failed change failed", exc_info=True)
 
 
 @contextmanager
