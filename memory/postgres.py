@@ -1,7 +1,8 @@
 """The fleet's shared memory in PostgreSQL, with a local replica on every robot.
 
 ``postgresql://USER@HOST:PORT/DB`` names it. The server holds the same tables as the SQLite
-file (in a schema ``teachbot``) and is the truth; each robot keeps the whole learner in RAM
+file (in a schema ``teachbot``; states as raw arrays, see ``persistence.encode_state``) and
+is the truth; each robot keeps the whole learner in RAM
 (its replica) and answers every recognition from it, without a round trip.
 
 Writes follow :mod:`memory.persistence`: one transaction holding an advisory lock (so the
