@@ -61,6 +61,16 @@ def spawn(script: Path, *args: str, stdin: bool = False) -> subprocess.Popen[str
     )
 
 
+def finish(child: subprocess.Popen[str]) -> tuple[str, str]:
+    """The child's whole output once it ended. Read through the same file objects as the
+    ``ready`` line (communicate() would skip what their buffers already hold)."""
+    assert child.stdout is not None and child.stderr is not None
+    out = child.stdout.read()
+    err = child.stderr.read()
+    child.wait(timeout=300)
+    return out, err
+
+
 def acknowledged(output: str) -> set[int]:
     """The event numbers a child printed in full (a line cut by the kill does not count)."""
     lines = output.split("\n")
@@ -98,7 +108,7 @@ def test_sigkill_during_steady_learning(tmp_path: Path, learner_script: Path) ->
         assert child.stdout.readline().strip() == "ready"
         time.sleep(rnd.uniform(0.02, 0.3))
         child.send_signal(signal.SIGKILL)
-        out, _ = child.communicate()
+        out, _ = finish(child)
         acked |= acknowledged(out)
         check_memory(path, acked)
     assert len(acked) > TRIALS  # the children really learned between the kills
@@ -119,7 +129,7 @@ def test_sigkill_during_creation(tmp_path: Path, learner_script: Path) -> None:
         child.stdin.flush()
         time.sleep(rnd.uniform(0.0, 0.008))
         child.send_signal(signal.SIGKILL)
-        out, _ = child.communicate()
+        out, _ = finish(child)
         acked = acknowledged(out)
         if not path.exists():
             outcomes["no file"] += 1

@@ -22,7 +22,7 @@ import pytest
 from memory.postgres import PostgresMemory
 from tests import postgres_server
 from tests.postgres_server import PgServer
-from tests.test_faults import acknowledged
+from tests.test_faults import acknowledged, finish
 
 pg_server = postgres_server.pg_server
 pg_url = postgres_server.pg_url
@@ -119,7 +119,7 @@ def test_sigkill_of_a_writer_mid_transaction(pg_url: str, robot_script: Path) ->
             assert child.stdout.readline().strip() == "ready", child.stderr
             time.sleep(rnd.uniform(0.02, 0.2))
             child.send_signal(signal.SIGKILL)
-            out, _ = child.communicate()
+            out, _ = finish(child)
             acked |= acknowledged(out)
             check_server(pg_url, acked)
             # the lock died with the writer: this robot writes at once, and follows
@@ -148,22 +148,23 @@ def test_server_restarted_under_load(pg_server: PgServer, pg_url: str, robot_scr
     if pg_server.datadir is None:
         pytest.skip("the server is not ours to restart (set TEACHBOT_PG_DIR)")
     PostgresMemory.open(pg_url, params={"cap": 4}).close()
-    start_at = time.time() + 1.5
-    robots = [spawn(robot_script, pg_url, str(i), str(start_at), "150", "1") for i in range(2)]
-    time.sleep(2.3)  # the robots are learning
+    robots = [spawn(robot_script, pg_url, str(i), "0", "300", "1") for i in range(2)]
+    for robot in robots:  # both opened the memory and are learning
+        assert robot.stdout is not None and robot.stdout.readline().strip() == "ready"
+    time.sleep(0.3)
     pg_server.stop()  # an immediate stop: the server crashes under them
     time.sleep(0.5)
     pg_server.start()
     acked: set[int] = set()
     retries = 0
     for robot in robots:
-        out, err = robot.communicate(timeout=300)
+        out, err = finish(robot)
         assert robot.returncode == 0, err[-800:]
         got, differences, tried_again = robot_output(out)
         assert differences == 0
         acked |= got
         retries += tried_again
     assert retries > 0  # the restart really came in the middle of the learning
-    assert len(acked) == 300  # every view was learned in the end, each acknowledged once
+    assert len(acked) == 600  # every view was learned in the end, each acknowledged once
     committed = check_server(pg_url, acked)
-    assert 300 <= committed <= 302  # at most one commit per robot whose answer was lost
+    assert 600 <= committed <= 602  # at most one commit per robot whose answer was lost
