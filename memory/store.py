@@ -403,10 +403,12 @@ class MemoryStore(PersistentMemory):
         db = self._db
         if db is None or self.read_only:
             raise MemoryStoreError(f"{self.path}: opened read-only")
+        reloaded = False
         try:
             db.execute("BEGIN IMMEDIATE")
             if _head(db) != self.cursor:
                 self._reload()
+                reloaded = True
             yield _SqliteTransaction(db)
             db.execute("COMMIT")
         except BaseException as exc:
@@ -418,7 +420,8 @@ class MemoryStore(PersistentMemory):
                 ) from None
             raise
         finally:
-            self._data_version = self._version()
+            if reloaded:  # our own commits leave data_version as it is
+                self._data_version = self._version()
 
     def events(self, label: str | None = None, limit: int | None = None) -> list[MemoryEvent]:
         """The audit trail, oldest first (the last ``limit`` events)."""
