@@ -7,6 +7,7 @@ masked and cached the same way whichever path it comes by.
 
 from __future__ import annotations
 
+import logging
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -25,6 +26,8 @@ if TYPE_CHECKING:
     from perception.descriptors.cache import DescriptorCache
 
 __all__ = ["PATCHES", "PatchError", "ViewDescriber"]
+
+logger = logging.getLogger(__name__)
 
 #: How ``teachbot eval`` cuts a dataset's views: manual (the manifest's box or mask), the whole
 #: frame, or perception's own automatic patch.
@@ -56,13 +59,17 @@ class ViewDescriber:
 
     def setup(self) -> ViewDescriber:
         from perception.descriptors import make_descriptor
-        from perception.descriptors.cache import DescriptorCache
+        from perception.descriptors.cache import DescriptorCache, DescriptorCacheError
 
         if self._descriptor is None:
             self._descriptor = make_descriptor(self.descriptor_name)
             self._descriptor.setup()
         if self.cache_path is not None and self._cache is None:
-            self._cache = DescriptorCache(self.cache_path)
+            try:
+                self._cache = DescriptorCache(self.cache_path)
+            except DescriptorCacheError as exc:  # a read-only home still recognises
+                logger.warning("describing without the descriptor cache: %s", exc)
+                self.cache_path = None
         return self
 
     def close(self) -> None:

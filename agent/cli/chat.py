@@ -104,7 +104,8 @@ def _cmd_chat(args: argparse.Namespace, config: TeachbotConfig) -> int:
     from agent.core import Agent
 
     memory = memory_path(args, config)
-    memory.parent.mkdir(parents=True, exist_ok=True)
+    if isinstance(memory, Path):
+        memory.parent.mkdir(parents=True, exist_ok=True)
     with Agent(config, memory_path=memory, log_path=args.log) as agent:
         run_chat(agent, sys.stdin, sys.stdout, sys.stderr)
     return 0

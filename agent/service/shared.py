@@ -27,6 +27,7 @@ import numpy as np
 
 from agent.config import TeachbotConfig
 from agent.core import Agent, TurnResult
+from agent.paths import data_dir
 from memory.base import ObjectMemory
 from memory.errors import TeachbotError
 from perception.events import Interaction, InteractionKind, ObjectView, Utterance
@@ -210,7 +211,12 @@ class SharedAgent:
         agent = Agent(self.config, memory_path=self.memory_path).setup()
         self._agent = agent
         if agent.memory_path is not None:
-            self._thumbs = ThumbnailStore(ThumbnailStore.path_for(agent.memory_path))
+            where = agent.memory_path
+            self._thumbs = ThumbnailStore(
+                ThumbnailStore.path_for(where)
+                if isinstance(where, Path)
+                else data_dir() / "server-memory.thumbnails"  # a fleet memory: kept per robot
+            )
             self._thumbs.keep_only(agent.memory.labels())
         self._objects()
 
