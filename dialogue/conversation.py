@@ -8,6 +8,7 @@ behaviour is the table :data:`TRANSITIONS`; :func:`mermaid_diagram` draws it.
 
 from __future__ import annotations
 
+import logging
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from functools import partial
@@ -20,7 +21,10 @@ from dialogue.fusion import Fusion, Mode
 from dialogue.replies import Replies, Reply
 from dialogue.understanding import Intent, Parse, UtteranceParser
 from memory.base import Recognition
+from memory.persistence import MemoryUnavailableError
 from perception.events import ObjectView
+
+log = logging.getLogger(__name__)
 
 __all__ = [
     "STATES",
@@ -349,7 +353,16 @@ class Conversation:
         self._out = _Output()
         self._recognition = None
         before = self._state_before = self.state
-        getattr(self, trigger)()
+        try:
+            getattr(self, trigger)()
+        except MemoryUnavailableError as exc:
+            # The fleet's server is out of reach: the memory refused the change whole, so
+            # say so plainly and start again from idle (recognition still works).
+            log.warning("cannot change the memory: %s", exc)
+            self.reset()
+            self._out = _Output()
+            self._out.action = "memory_unavailable"
+            self._say("memory_unavailable")
         out = self._out
         if out.action not in ("ask_repeat", "ask_repeat_forget"):
             self._doubt = None

@@ -30,6 +30,7 @@ from memory.learners import (
     load_learner,
     make_learner,
 )
+from memory.persistence import MemoryUnavailableError
 from memory.store import MemoryEvent, MemoryStore, MemoryStoreError, default_memory_path
 
 __all__ = [
@@ -43,6 +44,7 @@ __all__ = [
     "MemoryInputError",
     "MemoryStore",
     "MemoryStoreError",
+    "MemoryUnavailableError",
     "NearestClassMean",
     "ObjectLearner",
     "ObjectMemory",

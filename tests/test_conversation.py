@@ -377,13 +377,12 @@ def test_unsure_between_two_known_objects_names_both() -> None:
     c = make()
     say(c, "this is an apple", view("a1", APPLE), view("a2", APPLE))
     say(c, "this is a pear", view("p1", PEAR), view("p2", PEAR))
-    between = ObjectView("x", vector=(APPLE + PEAR) / 2)
+    # a little nearer the apple (the exact midpoint is as far from both as an unknown object)
+    between = ObjectView("x", vector=0.55 * APPLE + 0.45 * PEAR)
     d = say(c, "what is this?", between)
-    if c.state == "awaiting_confirmation":
-        text = d.replies[0].text
-        assert "apple" in text and "pear" in text, text
-    else:  # a clear answer is fine too; it must then be one of the two
-        assert d.answer in ("apple", "pear")
+    assert c.state == "awaiting_confirmation"
+    text = d.replies[0].text
+    assert "apple" in text and "pear" in text, text
 
 
 def test_small_talk_gets_natural_replies() -> None:
@@ -391,3 +390,33 @@ def test_small_talk_gets_natural_replies() -> None:
     assert say(c, "great job").replies[0].key == "praise"
     assert say(c, "how are you?").replies[0].key == "how_are_you"
     assert say(c, "thanks, that's all for today").replies[0].key == "goodbye"
+
+
+def test_a_memory_server_out_of_reach_is_said_plainly_and_changes_nothing() -> None:
+    """A fleet memory whose server is unreachable refuses changes whole (memory.postgres);
+    the robot says it cannot learn now, keeps answering, and learns nothing half-way."""
+    from memory.persistence import MemoryUnavailableError
+
+    class Cut:
+        def __init__(self) -> None:
+            self.inner = make_learner("incremental", distance="euclidean")
+            self.online = True
+
+        def learn_one(self, x: np.ndarray, label: str) -> None:
+            if not self.online:
+                raise MemoryUnavailableError("cannot learn right now: the server is away")
+            self.inner.learn_one(x, label)
+
+        def __getattr__(self, name: str) -> object:
+            return getattr(self.inner, name)
+
+    memory = Cut()
+    c = make(memory)
+    say(c, "this is an apple", view("a1", APPLE))
+    memory.online = False
+    d = say(c, "this is a pear", view("p1", PEAR))
+    assert d.action == "memory_unavailable" and d.changes == () and c.state == "idle"
+    assert "right now" in d.replies[0].text
+    assert memory.labels() == ["apple"]
+    d = say(c, "what is this?", view("a2", APPLE))
+    assert d.answer == "apple"

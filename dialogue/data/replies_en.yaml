@@ -132,3 +132,5 @@ other:
   - "I'm not sure what you mean. Show me an object and tell me its name."
 bad_input:
   - "Sorry, I couldn't use that: {problem}"
+memory_unavailable:
+  - "I can't learn that right now: my shared memory is out of reach. I can still tell you what I know."
