@@ -103,7 +103,7 @@ def test_word_errors() -> None:
 def test_engines_by_name() -> None:
     assert isinstance(make_recognizer("pocketsphinx"), PocketSphinxRecognizer)
     with pytest.raises(AudioError, match="unknown asr engine"):
-        make_recognizer("whisper")
+        make_recognizer("deepspeech")
     with pytest.raises(AudioError, match="typed input"):
         TextRecognizer().accept(np.zeros(160, np.int16))
 

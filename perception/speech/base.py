@@ -1,0 +1,84 @@
+"""The recogniser Protocol, its result, and the whole-file helper every engine shares."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+from perception.events import Utterance, Word
+from perception.speech.audio import SAMPLE_RATE, read_audio
+
+__all__ = ["SpeechRecognizer", "Transcript", "transcribe", "word_errors"]
+
+
+@dataclass(frozen=True)
+class Transcript:
+    """One recognition result."""
+
+    text: str
+    """The words, space-separated (empty for silence)."""
+    words: tuple[Word, ...]
+    """Per-word start/end (seconds from the start of the audio) and confidence."""
+    engine: str
+    """Which engine produced it."""
+    final: bool = True
+    """False for a partial result while the person is still speaking."""
+    first_pass: str | None = None
+    """When a second (grammar) pass replaced the result: what the open first pass heard."""
+
+    def as_utterance(self, offset: float = 0.0) -> Utterance:
+        words = tuple(Word(w.word, w.start + offset, w.end + offset, w.conf) for w in self.words)
+        start = words[0].start if words else offset
+        end = words[-1].end if words else offset
+        return Utterance(self.text, start, end, words, self.engine)
+
+
+@runtime_checkable
+class SpeechRecognizer(Protocol):
+    """A streaming recogniser of 16 kHz mono int16 audio."""
+
+    name: str
+
+    def setup(self) -> None: ...
+
+    def start(self) -> None:
+        """Begin an utterance."""
+
+    def accept(self, samples: np.ndarray) -> Transcript | None:
+        """Feed audio; returns a partial result when the engine has one."""
+
+    def finish(self) -> Transcript:
+        """End the utterance; the final result."""
+
+    def close(self) -> None: ...
+
+
+def word_errors(reference: str, hypothesis: str) -> int:
+    """Word-level edit distance (substitutions + insertions + deletions): WER's numerator."""
+    ref, hyp = reference.split(), hypothesis.split()
+    row = list(range(len(hyp) + 1))
+    for i in range(1, len(ref) + 1):
+        diagonal, row[0] = row[0], i
+        for j in range(1, len(hyp) + 1):
+            best = min(row[j] + 1, row[j - 1] + 1, diagonal + (ref[i - 1] != hyp[j - 1]))
+            diagonal, row[j] = row[j], best
+    return row[len(hyp)]
+
+
+def transcribe(
+    path: str | Path, recognizer: SpeechRecognizer, chunk_seconds: float = 0.1
+) -> tuple[Transcript, float]:
+    """A whole file through the streaming API; returns (final transcript, real-time factor)."""
+    audio = read_audio(path)
+    t0 = time.perf_counter()
+    recognizer.start()
+    step = int(chunk_seconds * SAMPLE_RATE)
+    for i in range(0, audio.size, step):
+        recognizer.accept(audio[i : i + step])
+    result = recognizer.finish()
+    elapsed = time.perf_counter() - t0
+    return result, elapsed / (audio.size / SAMPLE_RATE)

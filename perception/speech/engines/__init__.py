@@ -1,0 +1,74 @@
+"""The engine registry: every recogniser by the name the config uses (``speech.asr``).
+
+Each engine lives in its own module and imports its library (pocketsphinx, vosk,
+faster_whisper) only in ``setup()``, so this registry is light and the config can read its
+choices from it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from perception.speech.audio import AudioError
+from perception.speech.base import SpeechRecognizer
+from perception.speech.engines.pocketsphinx import PocketSphinxRecognizer
+from perception.speech.engines.text import TextRecognizer
+from perception.speech.engines.vosk import VoskRecognizer
+from perception.speech.engines.whisper import WhisperOptions, WhisperRecognizer
+
+__all__ = [
+    "ASR_ENGINES",
+    "DEFAULT_ENGINE",
+    "ENGINES",
+    "PocketSphinxRecognizer",
+    "TextRecognizer",
+    "VoskRecognizer",
+    "WhisperOptions",
+    "WhisperRecognizer",
+    "make_recognizer",
+]
+
+
+def _pocketsphinx(model: str | None, grammar: Any, **options: Any) -> SpeechRecognizer:
+    return PocketSphinxRecognizer(grammar=grammar, model=model)
+
+
+def _vosk(model: str | None, grammar: Any, **options: Any) -> SpeechRecognizer:
+    return VoskRecognizer(model, grammar)
+
+
+def _whisper(model: str | None, grammar: Any, **options: Any) -> SpeechRecognizer:
+    if grammar is not None:
+        raise AudioError("the whisper engine takes no grammar (it is open-vocabulary)")
+    sha256 = options.pop("sha256", None)
+    return WhisperRecognizer(model, WhisperOptions(**options), sha256=sha256)
+
+
+def _text(model: str | None, grammar: Any, **options: Any) -> SpeechRecognizer:
+    return TextRecognizer()
+
+
+#: name -> factory(model, grammar, **engine options); the order is the config's choices.
+ENGINES: dict[str, Callable[..., SpeechRecognizer]] = {
+    "whisper": _whisper,
+    "pocketsphinx": _pocketsphinx,
+    "vosk": _vosk,
+    "text": _text,
+}
+ASR_ENGINES = tuple(ENGINES)
+DEFAULT_ENGINE = "whisper"
+
+
+def make_recognizer(
+    engine: str, model: str | None = None, grammar: Any = None, **options: Any
+) -> SpeechRecognizer:
+    """An engine by name (``asr`` in the config); ``options`` go to the whisper engine
+    (:class:`WhisperOptions` fields and ``sha256``)."""
+    try:
+        factory = ENGINES[engine]
+    except KeyError:
+        raise AudioError(
+            f"unknown asr engine {engine!r}; choose one of {', '.join(ASR_ENGINES)}"
+        ) from None
+    return factory(model, grammar, **options)
