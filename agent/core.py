@@ -318,14 +318,38 @@ class Agent:
         from perception.speech import (
             PocketSphinxRecognizer,
             StreamingTranscriber,
+            WhisperRecognizer,
             make_recognizer,
         )
 
         sc = self.config.speech
-        recognizer = make_recognizer(sc.asr, sc.asr_model)
+        options: dict[str, Any] = {}
+        if sc.asr == "whisper":
+            options = {
+                "beam_size": sc.whisper_beam_size,
+                "cpu_threads": sc.whisper_threads,
+                "compute_type": sc.whisper_compute_type,
+                "window": sc.whisper_window,
+                "sha256": sc.asr_model_sha256,
+            }
+        recognizer = make_recognizer(sc.asr, sc.asr_model, **options)
         if isinstance(recognizer, PocketSphinxRecognizer) and sc.second_pass != "none":
             recognizer = self._two_pass(recognizer)
+        if isinstance(recognizer, WhisperRecognizer) and sc.bias != "none":
+            bias = self._bias_text
+            if sc.bias == "prompt":
+                recognizer.prompt = bias
+            else:
+                recognizer.hotwords = bias
         return StreamingTranscriber(recognizer, trailing_silence=sc.trailing_silence).setup()
+
+    def _bias_text(self) -> str:
+        """What whisper is steered with: the names this memory knows, then the grammar's own
+        words (a few teaching sentences' worth)."""
+        from dialogue.speech_grammar import bias_prompt
+
+        known = self.memory.labels() if hasattr(self.memory, "labels") else []
+        return bias_prompt(self.parser.grammar, known)
 
     def _two_pass(self, first: Any) -> Any:
         """The open model, then the dialogue grammar with the names this memory knows."""

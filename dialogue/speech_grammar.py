@@ -12,7 +12,7 @@ import re
 from collections.abc import Callable, Iterable
 from typing import Any
 
-__all__ = ["carrier_words", "dialogue_jsgf", "name_candidates"]
+__all__ = ["bias_prompt", "carrier_words", "dialogue_jsgf", "name_candidates"]
 
 _WORD = re.compile(r"(?<![<\w'])[a-z][a-z']*(?![>\w'])")
 
@@ -129,3 +129,40 @@ def name_candidates(
                 continue
             out.add(" ".join(span))
     return sorted(out)
+
+
+def _render_first(template: str, rules: dict[str, str], depth: int = 0) -> str:
+    """A template's plainest sentence: no optional parts, the first alternative of each group,
+    rules expanded, the name slot as "it"."""
+    text = template.replace("{name}", "it").replace("{wrong}", "it")
+    while True:
+        stripped = re.sub(r"\[[^\[\]]*\]", "", text)
+        stripped = re.sub(r"\(([^()|]*)(\|[^()]*)?\)", r"\1", stripped)
+        if stripped == text:
+            break
+        text = stripped
+    if depth < 3:
+        text = re.sub(
+            r"<(\w+)>", lambda m: _render_first(rules.get(m.group(1), ""), rules, depth + 1), text
+        )
+    return " ".join(re.sub(r"[{}<>|()\[\]]", " ", text).split())
+
+
+def bias_prompt(grammar: dict[str, Any], known: Iterable[str] = (), max_names: int = 30) -> str:
+    """Text to steer an open recogniser (Whisper's ``initial_prompt`` or ``hotwords``) toward
+    the dialogue: one plain sentence per intent from the templates, then the known names.
+
+    A prompt only shifts probabilities, so a name nobody taught yet still comes through."""
+    rules = {str(k): str(v) for k, v in grammar.get("expansion_rules", {}).items()}
+    sentences = []
+    for intent in grammar["intents"].values():
+        for block in intent["data"][:1]:
+            for template in block["sentences"][:1]:
+                sentence = _render_first(str(template), rules)
+                if sentence:
+                    sentences.append(sentence[0].upper() + sentence[1:] + ".")
+    names = list(dict.fromkeys(k.strip().lower() for k in known if k.strip()))[:max_names]
+    text = " ".join(sentences)
+    if names:
+        text += " Objects: " + ", ".join(names) + "."
+    return text

@@ -8,6 +8,7 @@ from typing import Any
 
 from agent.cli.common import UsageError, print_json
 from agent.config import TeachbotConfig
+from perception.speech.engines import ASR_ENGINES
 
 
 def _cmd_transcribe(args: argparse.Namespace, config: TeachbotConfig) -> int:
@@ -24,7 +25,17 @@ def _cmd_transcribe(args: argparse.Namespace, config: TeachbotConfig) -> int:
         grammar = (
             [ln.strip() for ln in text.splitlines() if ln.strip()] if engine == "vosk" else text
         )
-    recognizer = make_recognizer(engine, model, grammar)
+    options: dict[str, Any] = {}
+    if engine == "whisper":
+        sc = config.speech
+        options = {
+            "beam_size": sc.whisper_beam_size,
+            "cpu_threads": sc.whisper_threads,
+            "compute_type": sc.whisper_compute_type,
+            "window": sc.whisper_window,
+            "sha256": sc.asr_model_sha256 if args.model is None else None,
+        }
+    recognizer = make_recognizer(engine, model, grammar, **options)
     recognizer.setup()
     try:
         for path in args.files:
@@ -55,7 +66,7 @@ def register(sub: Any) -> None:
     """Add this family's sub-commands."""
     tr = sub.add_parser("transcribe", help="speech to text: one JSON line per WAV file")
     tr.add_argument("files", nargs="+")
-    tr.add_argument("--engine", choices=("pocketsphinx", "vosk", "text"), help="default: config")
+    tr.add_argument("--engine", choices=ASR_ENGINES, help="default: config speech.asr")
     tr.add_argument("--model", help="model folder (config speech.asr_model)")
     tr.add_argument("--grammar", help="a JSGF file (pocketsphinx) or one phrase per line (vosk)")
     tr.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")

@@ -1,0 +1,244 @@
+"""The held-out teaching phrases as continuous recordings through ``teachbot replay --audio``.
+
+    python benchmarks/speech_replay.py [--engines whisper,pocketsphinx] [--voices ...]
+        [--noise clean,white20,white10,white5,babble20,babble10,babble5] [--bias none]
+        [--limit N]
+
+Each voice (flite slt/rms/awb/kal, espeak-ng en-us) says the 48 phrases of
+``benchmarks/speech_heldout.py`` (written before any tuning) one after another with
+``--gap`` seconds of pause, as one WAV file; noise, when asked, is mixed over the whole
+recording at the given SNR (speech power over the voiced samples): white Gaussian noise, or
+babble = four LibriVox readers (``../shared/data/speech/librivox``) summed. The file goes
+through the product's own path, ``teachbot replay --audio FILE --json`` with a config naming
+the engine, and the session log gives each utterance's words and confidences.
+
+Per row: acceptance (a phrase heard as exactly one utterance whose intent and label are
+right), split/merged utterances, false teaches (a teach or correction with a wrong name whose
+every word is at least ``dialogue.confirm_heard_below`` sure: with a view at hand it would be
+learned unchecked), doubtful right teaches (asked back needlessly), end of speech to reply
+(median/p95 of the replay's ``latency_ms``) and replay wall time / audio length (including
+the engine's start-up). Prints markdown tables.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from speech_heldout import HELDOUT_PHRASES  # noqa: E402
+
+from perception.speech import SAMPLE_RATE, read_audio, write_wav  # noqa: E402
+
+VOICES = ["flite:slt", "flite:rms", "flite:awb", "flite:kal", "espeak-ng:en-us"]
+LIBRIVOX = ROOT.parent.parent / "shared" / "data" / "speech" / "librivox"
+if not LIBRIVOX.is_dir():
+    LIBRIVOX = Path("/work/shared/data/speech/librivox")
+CONFIRM_BELOW = 0.6
+SHOW = False
+
+
+def synthesise(voice: str, text: str, out: Path) -> np.ndarray:
+    engine, name = voice.split(":")
+    if engine == "flite":
+        subprocess.run(["flite", "-voice", name, "-t", text, "-o", str(out)], check=True)
+    else:
+        subprocess.run(["espeak-ng", "-v", name, "-w", str(out), text], check=True)
+    return read_audio(out)
+
+
+def recording(
+    voice: str, phrases: list[tuple[str, str, str | None]], gap: float, tmp: Path
+) -> tuple[np.ndarray, list[tuple[float, float]]]:
+    """One continuous recording and each phrase's (start, end) in it."""
+    parts, spans, t = [np.zeros(int(0.5 * SAMPLE_RATE), np.int16)], [], 0.5
+    for i, (text, _, _) in enumerate(phrases):
+        clip = synthesise(voice, text, tmp / f"p{i}.wav")
+        spans.append((t, t + clip.size / SAMPLE_RATE))
+        parts += [clip, np.zeros(int(gap * SAMPLE_RATE), np.int16)]
+        t += clip.size / SAMPLE_RATE + gap
+    return np.concatenate(parts), spans
+
+
+def babble(n: int) -> np.ndarray:
+    readers = [read_audio(p).astype(np.float64) for p in sorted(LIBRIVOX.glob("*.wav"))[:4]]
+    if not readers:
+        raise SystemExit(f"babble needs the LibriVox recordings in {LIBRIVOX}")
+    out = np.zeros(n)
+    for k, r in enumerate(readers):
+        tiled = np.tile(r, n // r.size + 2)
+        start = (k * 7919) % r.size
+        out += tiled[start : start + n] / (np.std(r) + 1e-9)
+    return out
+
+
+def mix(audio: np.ndarray, noise: str, rng: np.random.Generator) -> np.ndarray:
+    if noise == "clean":
+        return audio
+    kind, snr = noise[:-2], float(noise[-2:])
+    signal = audio.astype(np.float64)
+    voiced = np.abs(signal) > 0.05 * np.abs(signal).max()
+    power = np.mean(signal[voiced] ** 2)
+    base = rng.normal(0, 1, signal.size) if kind == "white" else babble(signal.size)
+    base *= np.sqrt(power / 10 ** (snr / 10) / np.mean(base**2))
+    return np.clip(signal + base, -32768, 32767).astype(np.int16)
+
+
+def replay(
+    wav: Path, engine: str, bias: str, window: str, tmp: Path
+) -> tuple[list[dict], list[dict], float]:
+    log = tmp / "session.jsonl"
+    log.unlink(missing_ok=True)
+    cfg = tmp / "config.yaml"
+    speech = f"speech:\n  asr: {engine}\n"
+    if engine == "whisper":
+        speech += f"  bias: {bias}\n  whisper_window: {window}\n"
+    cfg.write_text(speech + f"session:\n  log: {log}\n", encoding="utf-8")
+    memory = tmp / "memory.sqlite"
+    memory.unlink(missing_ok=True)
+    exe = Path(sys.executable).with_name("teachbot")
+    command = [str(exe), "replay", "--audio", str(wav), "--json", "--config", str(cfg)]
+    command += ["--memory", str(memory)]
+    t0 = time.perf_counter()
+    out = subprocess.run(
+        command,
+        capture_output=True,
+        text=True,
+        env={**os.environ, "OMP_NUM_THREADS": "2"},
+    )
+    wall = time.perf_counter() - t0
+    if out.returncode != 0:
+        raise SystemExit(f"replay failed: {out.stderr.strip()}")
+    turns = [json.loads(line) for line in out.stdout.splitlines() if line.startswith("{")]
+    records = [json.loads(line) for line in log.read_text(encoding="utf-8").splitlines()]
+    utterances = [r for r in records if "utterance" in r]
+    return turns, utterances, wall
+
+
+def score(
+    phrases: list[tuple[str, str, str | None]],
+    spans: list[tuple[float, float]],
+    utterances: list[dict],
+) -> dict[str, float]:
+    heard: list[list[dict]] = [[] for _ in phrases]
+    merged = 0
+    for rec in utterances:
+        u = rec["utterance"]
+        hits = [i for i, (a, b) in enumerate(spans) if u["start"] < b + 0.3 and u["end"] > a - 0.3]
+        if len(hits) > 1:
+            merged += 1
+        for i in hits[:1]:
+            heard[i].append(rec)
+    if SHOW:
+        for (text, _, _), recs in zip(phrases, heard, strict=True):
+            got = [(r["utterance"]["text"], (r.get("parse") or {}).get("label")) for r in recs]
+            print(f"    {text!r} -> {got}", file=sys.stderr)
+    accepted = split = false_teach = needless_ask = doubted_wrong = 0
+    for (_, intent, label), recs in zip(phrases, heard, strict=True):
+        if len(recs) > 1:
+            split += 1
+        if len(recs) != 1:
+            continue
+        rec = recs[0]
+        parse = rec.get("parse") or {}
+        got_intent, got_label = parse.get("intent"), parse.get("label")
+        right = got_intent == intent and got_label == label
+        accepted += right
+        conf = min((w["conf"] for w in rec["utterance"]["words"]), default=1.0)
+        if got_intent in ("teach", "correct") and got_label:
+            if got_label != label:
+                if conf >= CONFIRM_BELOW:
+                    false_teach += 1
+                else:
+                    doubted_wrong += 1
+            elif conf < CONFIRM_BELOW:
+                needless_ask += 1
+    return {
+        "acceptance": accepted / len(phrases),
+        "split": split,
+        "merged": merged,
+        "false_teach": false_teach,
+        "doubted_wrong": doubted_wrong,
+        "needless_ask": needless_ask,
+    }
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--engines", default="whisper,pocketsphinx")
+    ap.add_argument("--voices", default=",".join(VOICES))
+    ap.add_argument("--noise", default="clean")
+    ap.add_argument("--bias", default="none", help="whisper: none,prompt,hotwords")
+    ap.add_argument("--window", default="3", help="whisper: encoder seconds, 0 = 30 s")
+    ap.add_argument("--gap", type=float, default=1.2)
+    ap.add_argument("--limit", type=int, default=0)
+    ap.add_argument("--show", action="store_true", help="each phrase and what was heard")
+    args = ap.parse_args()
+    global SHOW
+    SHOW = args.show
+    phrases = HELDOUT_PHRASES[: args.limit or None]
+    print(
+        "| engine | bias | voice | noise | acceptance | split | merged | false teaches | "
+        "wrong, asked back | right, asked back | latency median ms | p95 ms | replay/audio |"
+    )
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    summary: dict[tuple[str, str, str], list[dict[str, float]]] = {}
+    with tempfile.TemporaryDirectory() as name:
+        tmp = Path(name)
+        for voice in args.voices.split(","):
+            audio, spans = recording(voice, phrases, args.gap, tmp)
+            for noise in args.noise.split(","):
+                wav = write_wav(tmp / "session.wav", mix(audio, noise, np.random.default_rng(0)))
+                for engine in args.engines.split(","):
+                    variants = (
+                        [(b, w) for b in args.bias.split(",") for w in args.window.split(",")]
+                        if engine == "whisper"
+                        else [("-", "-")]
+                    )
+                    for bias, window in variants:
+                        turns, utterances, wall = replay(wav, engine, bias, window, tmp)
+                        row = score(phrases, spans, utterances)
+                        lat = [t["latency_ms"] for t in turns if t.get("latency_ms") is not None]
+                        row["median"] = float(np.median(lat)) if lat else float("nan")
+                        row["p95"] = float(np.percentile(lat, 95)) if lat else float("nan")
+                        row["rtf"] = wall / (audio.size / SAMPLE_RATE)
+                        tag = engine if window == "-" else f"{engine} w{window}"
+                        summary.setdefault((tag, bias, noise), []).append(row)
+                        print(
+                            f"| {tag} | {bias} | {voice} | {noise} | {row['acceptance']:.2f} "
+                            f"| {row['split']} | {row['merged']} | {row['false_teach']} | "
+                            f"{row['doubted_wrong']} | {row['needless_ask']} | "
+                            f"{row['median']:.0f} | {row['p95']:.0f} | {row['rtf']:.2f} |",
+                            flush=True,
+                        )
+    print()
+    print(
+        "| engine | bias | noise | acceptance (all voices) | weakest voice | false teaches | "
+        "split+merged | latency median ms | p95 ms | replay/audio |"
+    )
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for (engine, bias, noise), rows in summary.items():
+        acc = [r["acceptance"] for r in rows]
+        print(
+            f"| {engine} | {bias} | {noise} | {np.mean(acc):.2f} | {min(acc):.2f} | "
+            f"{sum(r['false_teach'] for r in rows):.0f} | "
+            f"{sum(r['split'] + r['merged'] for r in rows):.0f} | "
+            f"{np.median([r['median'] for r in rows]):.0f} | "
+            f"{np.median([r['p95'] for r in rows]):.0f} | "
+            f"{np.median([r['rtf'] for r in rows]):.2f} |"
+        )
+
+
+if __name__ == "__main__":
+    main()
