@@ -148,9 +148,10 @@ class SpeechConfig:
     """whisper: seconds of encoder input; 0 is Whisper's fixed 30 s window; > 0 the utterance
     plus silence, at least this long (8 s: as accurate as 30 s on the dev phrases and about 6
     times faster, docs/speech.md)."""
-    bias: str = field(default="none", metadata={"choices": ("none", "prompt", "hotwords")})
-    """whisper: steer it toward the dialogue with the known names and the grammar's words, as
-    an initial prompt or as hotwords; none (measured best, docs/speech.md)."""
+    bias: str = field(default="prompt", metadata={"choices": ("none", "prompt", "hotwords")})
+    """whisper: steer it toward the dialogue with the grammar's words and the known names, as
+    its initial prompt (measured: as good as none with no names known, better once they are;
+    docs/speech.md) or as hotwords (the same accuracy, slower); none: no steering."""
     trailing_silence: float = field(default=0.25, metadata={"min": 0.05})
     """Seconds of silence that end an utterance (0.25 measured: no phrase split, end of speech
     to reply 288 ms median; 0.3 gave 319 ms)."""

@@ -214,7 +214,10 @@ def _two_pass(known: list[str]) -> TwoPassRecognizer:
         def labels(self) -> list[str]:
             return known
 
-    agent = Agent(memory=Labels())
+    from agent.config import SpeechConfig, TeachbotConfig
+
+    config = TeachbotConfig(speech=SpeechConfig(asr="pocketsphinx"))
+    agent = Agent(config, memory=Labels())
     agent.parser.setup()
     recognizer = agent.make_transcriber().recognizer
     assert isinstance(recognizer, TwoPassRecognizer)

@@ -114,8 +114,8 @@ class WhisperOptions:
     (CTranslate2 accepts a shorter input: 8 s measured as accurate as 30 s on the dev phrases
     and about 6 times faster, docs/speech.md)."""
     max_no_speech: float = 0.6
-    """A result whose no-speech probability is above this (and whose tokens are unsure) is
-    silence or noise, not words (Whisper's own rule)."""
+    """A result whose no-speech probability is above this is silence or noise, not words
+    (silence: 0.99 "you"; short flite and espeak-ng commands: 0.07-0.42)."""
 
     def transcribe_kwargs(self) -> dict[str, Any]:
         return {
@@ -301,9 +301,8 @@ class WhisperRecognizer:
         tokens = [t for t in result.sequences_ids[0] if t < tokenizer.eot]
         if not tokens:
             return []
-        avg_logprob = result.scores[0] * len(tokens) / (len(tokens) + 1)
-        if result.no_speech_prob > self.options.max_no_speech and avg_logprob < -1.0:
-            return []
+        if result.no_speech_prob > self.options.max_no_speech:
+            return []  # silence or noise: Whisper's "you" / "Thank you." is not words
         tokens = _once(tokenizer, tokens)
         content = int(seconds * 100)
         aligned = model.find_alignment(tokenizer, [tokens], encoded, content)[0]
