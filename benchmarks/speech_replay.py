@@ -183,11 +183,19 @@ def main() -> None:
     ap.add_argument("--window", default="3", help="whisper: encoder seconds, 0 = 30 s")
     ap.add_argument("--gap", type=float, default=1.2)
     ap.add_argument("--limit", type=int, default=0)
+    ap.add_argument(
+        "--set", default="held", choices=("held", "dev"), help="dev: speech_phrases.py's sets"
+    )
     ap.add_argument("--show", action="store_true", help="each phrase and what was heard")
     args = ap.parse_args()
     global SHOW
     SHOW = args.show
-    phrases = HELDOUT_PHRASES[: args.limit or None]
+    if args.set == "dev":
+        from speech_phrases import HELDOUT, PHRASES
+
+        phrases = (PHRASES + HELDOUT)[: args.limit or None]
+    else:
+        phrases = HELDOUT_PHRASES[: args.limit or None]
     print(
         "| engine | bias | voice | noise | acceptance | split | merged | false teaches | "
         "wrong, asked back | right, asked back | latency median ms | p95 ms | replay/audio |"

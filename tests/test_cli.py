@@ -378,7 +378,7 @@ def test_transcribe_prints_words_and_rtf(
     subprocess.run(["flite", "-voice", "slt", "-t", "what is this", "-o", str(wav)], check=True)
     code, out, _ = run(capsys, "transcribe", str(wav))
     line = json.loads(out)
-    assert code == 0 and line["text"] == "what is this" and line["engine"] == "pocketsphinx"
+    assert code == 0 and line["text"] == "what is this" and line["engine"] == "whisper"
     assert [w["word"] for w in line["words"]] == ["what", "is", "this"] and line["rtf"] > 0
 
 

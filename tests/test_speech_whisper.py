@@ -103,7 +103,10 @@ def test_whisper_takes_no_grammar() -> None:
 def test_new_multi_word_names_come_through(whisper: WhisperRecognizer, tmp_path: Path) -> None:
     from dialogue.understanding import parse
 
-    for text, label in [("this is a colander", "colander"), ("this is a rubber duck", "rubber duck")]:
+    for text, label in [
+        ("this is a colander", "colander"),
+        ("this is a rubber duck", "rubber duck"),
+    ]:
         heard = whisper.decode(say(tmp_path, text))
         assert parse(heard.text).label == label, heard.text
 
