@@ -86,7 +86,8 @@ def babble(n: int) -> np.ndarray:
 def mix(audio: np.ndarray, noise: str, rng: np.random.Generator) -> np.ndarray:
     if noise == "clean":
         return audio
-    kind, snr = noise[:-2], float(noise[-2:])
+    kind = noise.rstrip("0123456789")
+    snr = float(noise[len(kind) :])
     signal = audio.astype(np.float64)
     voiced = np.abs(signal) > 0.05 * np.abs(signal).max()
     power = np.mean(signal[voiced] ** 2)

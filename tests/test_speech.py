@@ -245,7 +245,8 @@ def test_second_pass_none_gives_the_plain_open_model() -> None:
     from agent.config import SpeechConfig, TeachbotConfig
     from agent.core import Agent
 
-    agent = Agent(TeachbotConfig(speech=SpeechConfig(second_pass="none")), memory={})
+    config = TeachbotConfig(speech=SpeechConfig(asr="pocketsphinx", second_pass="none"))
+    agent = Agent(config, memory={})
     assert isinstance(agent.make_transcriber().recognizer, PocketSphinxRecognizer)
 
 

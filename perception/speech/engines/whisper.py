@@ -113,9 +113,11 @@ class WhisperOptions:
     ``transcribe``); > 0 feeds the encoder the utterance plus silence, at least this long
     (CTranslate2 accepts a shorter input: 8 s measured as accurate as 30 s on the dev phrases
     and about 6 times faster, docs/speech.md)."""
-    max_no_speech: float = 0.6
-    """A result whose no-speech probability is above this is silence or noise, not words
-    (silence: 0.99 "you"; short flite and espeak-ng commands: 0.07-0.42)."""
+    max_no_speech: float = 0.9
+    """A result whose no-speech probability is above this is silence or noise, not words:
+    digital silence gave 0.99 ("you"), white noise 0.94 ("I'm"); short flite/espeak-ng
+    commands 0.07-0.42, but real isolated words (FSDD, 8 kHz) up to 0.82, so Whisper's own
+    0.6 would drop them (chosen after looking at FSDD: docs/speech.md)."""
 
     def transcribe_kwargs(self) -> dict[str, Any]:
         return {
