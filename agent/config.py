@@ -136,8 +136,9 @@ class SpeechConfig:
     asr_model_sha256: str | None = None
     """whisper: the sha256 ``model.bin`` in asr_model must have (the bundled model is always
     pinned); None: an own folder is not checked."""
-    whisper_beam_size: int = field(default=1, metadata={"min": 1})
-    """whisper: 1 is greedy decoding (measured as accurate as 5 here, and faster)."""
+    whisper_beam_size: int = field(default=5, metadata={"min": 1})
+    """whisper: beam search width (5: 0.865 of the dev phrases against greedy 1's 0.833, at
+    about the same time on the short window; docs/speech.md)."""
     whisper_threads: int = field(default=2, metadata={"min": 1})
     """whisper: CPU threads of CTranslate2."""
     whisper_compute_type: str = field(

@@ -102,8 +102,8 @@ def file_sha256(path: Path) -> str:
 class WhisperOptions:
     """Decoding options, fixed once per recogniser (faster-whisper's ``transcribe`` keywords)."""
 
-    beam_size: int = 1
-    """1: greedy (measured as accurate as 5 on teaching phrases, and faster)."""
+    beam_size: int = 5
+    """Beam width (5 measured better than greedy 1 on the dev phrases, docs/speech.md)."""
     compute_type: str = "int8"
     """CTranslate2 weights type on CPU."""
     cpu_threads: int = 2
@@ -269,7 +269,7 @@ class WhisperRecognizer:
         self, audio: np.ndarray, prompt: str | None, hotwords: str | None
     ) -> list[Word]:
         """The encoder sees the utterance plus silence up to ``window`` seconds, not 30 s; one
-        greedy (or beam) pass, an utterance said twice over cut back to once, then the
+        beam pass, an utterance said twice over cut back to once, then the
         cross-attention alignment gives word times and probabilities."""
         import ctranslate2
 
