@@ -103,7 +103,7 @@ def test_word_errors() -> None:
 def test_engines_by_name() -> None:
     assert isinstance(make_recognizer("pocketsphinx"), PocketSphinxRecognizer)
     with pytest.raises(AudioError, match="unknown asr engine"):
-        make_recognizer("whisper")
+        make_recognizer("deepspeech")
     with pytest.raises(AudioError, match="typed input"):
         TextRecognizer().accept(np.zeros(160, np.int16))
 
@@ -214,7 +214,10 @@ def _two_pass(known: list[str]) -> TwoPassRecognizer:
         def labels(self) -> list[str]:
             return known
 
-    agent = Agent(memory=Labels())
+    from agent.config import SpeechConfig, TeachbotConfig
+
+    config = TeachbotConfig(speech=SpeechConfig(asr="pocketsphinx"))
+    agent = Agent(config, memory=Labels())
     agent.parser.setup()
     recognizer = agent.make_transcriber().recognizer
     assert isinstance(recognizer, TwoPassRecognizer)
@@ -242,7 +245,8 @@ def test_second_pass_none_gives_the_plain_open_model() -> None:
     from agent.config import SpeechConfig, TeachbotConfig
     from agent.core import Agent
 
-    agent = Agent(TeachbotConfig(speech=SpeechConfig(second_pass="none")), memory={})
+    config = TeachbotConfig(speech=SpeechConfig(asr="pocketsphinx", second_pass="none"))
+    agent = Agent(config, memory={})
     assert isinstance(agent.make_transcriber().recognizer, PocketSphinxRecognizer)
 
 
