@@ -23,11 +23,7 @@ PAGES = sorted([README, ROOT / "scenarios" / "README.md", *DOCS.glob("*.md")])
 
 #: Pages written on other branches of the same change; until they are merged a link to one of
 #: them is reported as a skip (with this reason), not as a broken link.
-PENDING = {
-    "docs/memory.md",
-    "docs/memory-backends.md",
-    "docs/speech.md",
-}
+PENDING: set[str] = set()
 
 _FENCE = re.compile(r"^(```|~~~).*?^\1", re.S | re.M)
 _LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
