@@ -229,7 +229,11 @@ class Session:
         self.summary.frames_processed += 1
         if self.recorder is not None:
             self.recorder.frame(stamp, frame)
-        result = self.agent.see_frame(frame, stamp)
+        # A gesture made while the person talks waits for the words that go with it (the
+        # dialogue's pending rules): the transcriber is fed in timestamp order, so its voice
+        # activity is the person's at this frame's time.
+        speaking = bool(getattr(self._transcriber, "in_speech", False))
+        result = self.agent.see_frame(frame, stamp, speaking=speaking)
         self._emit(result)
         return result
 

@@ -66,6 +66,11 @@ class StreamingTranscriber:
         self._frame = int(self._vad.frame_bytes) // 2
         return self
 
+    @property
+    def in_speech(self) -> bool:
+        """The person is talking now (voice activity since the last utterance ended)."""
+        return self._in_speech
+
     def feed(self, samples: np.ndarray) -> Iterator[SpeechEvent]:
         """Feed a chunk (any length); yields the events it completes."""
         self._buffer = np.concatenate([self._buffer, to_int16(np.asarray(samples))])
