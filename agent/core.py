@@ -160,6 +160,7 @@ class Agent:
         self._now = 0.0
         self._perceiver: Perceiver | None = None
         self._held: Interaction | None = None
+        self._known: tuple[str, ...] = ()
 
     @property
     def memory(self) -> DialogueMemory:
@@ -177,6 +178,7 @@ class Agent:
         if self._memory is None and self.memory_path is not None:
             self._memory = open_memory(self.memory_path, self.config)
         self.describer.setup()
+        self._refresh_known()
         self._conversation = Conversation(self.memory, self.replies, self.parser, self.settings)
         if self.log_path is not None:
             self._log = SessionLog(self.log_path)
@@ -428,12 +430,18 @@ class Agent:
                 recognizer.hotwords = bias
         return StreamingTranscriber(recognizer, trailing_silence=sc.trailing_silence).setup()
 
+    def _refresh_known(self) -> None:
+        """The names in memory, kept here for the recogniser's biasing: a recogniser may run on
+        another thread than the one that owns the memory (``teachbot serve``), and SQLite
+        connections belong to one thread."""
+        self._known = tuple(self._memory.labels()) if self._memory is not None else ()
+
     def _bias_text(self) -> str:
         """What whisper is steered with: the names this memory knows, then the grammar's own
         words (a few teaching sentences' worth)."""
         from dialogue.speech_grammar import bias_prompt
 
-        known = self.memory.labels() if hasattr(self.memory, "labels") else []
+        known = list(self._known)
         return bias_prompt(self.parser.grammar, known)
 
     def _two_pass(self, first: Any) -> Any:
@@ -450,7 +458,7 @@ class Agent:
             return parsed.intent != Intent.OTHER or parsed.kind is not None
 
         def grammar_for(text: str) -> str | None:
-            known = self._memory.labels() if self._memory is not None else []
+            known = list(self._known)
             spell = recognizer.in_dictionary
             names = name_candidates(text, carrier, spell, known)
             if not names:
@@ -504,6 +512,8 @@ class Agent:
         return self.describer.describe_view(view)
 
     def _write(self, event: Utterance | Interaction | None, result: TurnResult) -> None:
+        if result.changes or not self._known:
+            self._refresh_known()
         if self._log is not None:
             self._log.write_turn(event, result)
 

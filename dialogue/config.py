@@ -36,6 +36,11 @@ class DialogueConfig:
     confirm_heard_below: float = field(default=0.6, metadata={"min": 0.0, "max": 1.0})
     """Words heard with less speech confidence than this change no memory unchecked (a teach
     is asked back, a yes/no/correction/name/forget must be said again)."""
+    guess_within: float = field(default=1.5, metadata={"min": 1.0})
+    """A view the memory calls unknown, but nearer its best object than this many times that
+    object's open-set threshold, is asked about as a guess ("I think it's a pear, am I
+    right?") rather than called new: with few views an object's threshold is tight, and a
+    second view of it is often just beyond (1: trust the memory's rejection as it is)."""
     lexicon: str = field(default="auto", metadata={"choices": ("auto", "wordnet", "none")})
     """What tells object names from chatter: WordNet 3.0 (Debian's wordnet-base); auto uses
     it where it is installed; none learns any name the grammar captures."""

@@ -259,6 +259,7 @@ class Conversation:
         self._last_learned: _LastLearned | None = None
         self._last_answer: tuple[str, tuple[ObjectView, ...]] | None = None
         self._recognition: Recognition | None = None
+        self._guessing = False
         self._pending_heard = 1.0
         self._doubt: tuple[str, str | None] | None = None
         self._asked_back = False
@@ -352,6 +353,7 @@ class Conversation:
         self._turn = turn
         self._out = _Output()
         self._recognition = None
+        self._guessing = False
         before = self._state_before = self.state
         try:
             getattr(self, trigger)()
@@ -442,12 +444,21 @@ class Conversation:
             vector = self._views[-1].vector
             if vector is None:
                 raise ValueError(f"view {self._views[-1].source} has no descriptor")
-            self._recognition = self.memory.recognize(vector)
+            rec = self.memory.recognize(vector)
+            self._guessing = (
+                rec.unknown
+                and rec.label is not None
+                and rec.threshold is not None
+                and rec.distance <= self.settings.guess_within * rec.threshold
+            )
+            if self._guessing:  # near enough to ask about, never to say outright
+                rec = replace(rec, unknown=False)
+            self._recognition = rec
         return self._recognition
 
     def recognised_sure(self) -> bool:
         rec = self._recognise()
-        return not rec.unknown and (
+        return not rec.unknown and not self._guessing and (
             rec.confidence >= self.settings.sure_at or margin(rec) >= self.settings.sure_margin
         )
 

@@ -1,8 +1,8 @@
 name: unknown object
 description: >
-  A view far from everything known is "I don't know this one"; the answer teaches it. With the
-  paper's 3-NN majority a once-seen object is outvoted by objects seen three times, so the next
-  view of it is only a guess: the robot asks, is corrected, and then knows it.
+  A view far from everything known is "I don't know this one"; the answer teaches it. The
+  next view of it is recognised although it was seen once and the others three times: the
+  answer is the nearest stored view, not a vote the better-known objects win by count.
 turns:
   - say: "this is an apple"
     views: [views/apple_1.png, views/apple_2.png, views/apple_3.png]
@@ -17,9 +17,7 @@ turns:
     expect: {learned: [box], state: idle}
   - say: "what is this?"
     view: views/box_2.png
-    expect: {state: awaiting_confirmation, reply: "am I right|not sure"}
-  - say: "no, it's a box"
-    expect: {intent: correct, learned: [box], state: idle}
+    expect: {answer: box, not_knows: [pear]}
   - say: "and this one?"
     view: views/box_3.png
     expect: {answer: box}

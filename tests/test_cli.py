@@ -196,7 +196,8 @@ def test_eval_json_on_real_data(env: Path, capsys) -> None:
     report = json.loads(report_path.read_text())
     assert report["dataset"] == "core50" and report["patches"] == "manual"
     assert report["folds"] == 9 and report["descriptor"] == "hcrgb"
-    assert set(report["methods"]) == set(LEARNERS)  # every learner by default
+    # every learner by default, but the fine-tuned CNN, which needs --descriptor cnn
+    assert set(report["methods"]) == set(LEARNERS) - {"offline-finetuned"}
     for name, result in report["methods"].items():
         assert {
             "accuracy",

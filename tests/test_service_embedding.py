@@ -37,7 +37,7 @@ def test_the_documented_robot_loop_runs_on_recorded_data(tmp_path: Path) -> None
     if not shutil.which("flite"):
         pytest.skip("needs flite (apt install flite) to speak the teaching sentence")
     wav = tmp_path / "said.wav"
-    subprocess.run(["flite", "-voice", "slt", "-t", "this is the red box", "-o", str(wav)],
+    subprocess.run(["flite", "-voice", "slt", "-t", "this is the red block", "-o", str(wav)],
                    check=True)  # fmt: skip
     script = tmp_path / "robot_loop.py"
     script.write_text(robot_loop_source(), encoding="utf-8")
@@ -55,7 +55,7 @@ def test_the_documented_robot_loop_runs_on_recorded_data(tmp_path: Path) -> None
     assert {"memory": "learn", "label": heard[0]["label"]} in lines
     assert any("say" in line and heard[0]["label"] in line["say"] for line in lines)
     assert lines[-1]["knows"] == [heard[0]["label"]]
-    assert heard[0]["label"] == "red box", heard
+    assert heard[0]["label"] == "red block", heard
     import teachbot
 
     with teachbot.MemoryStore.open(memory, read_only=True) as store:

@@ -99,7 +99,7 @@ def test_describe_transcript_and_audio(tmp_path: Path) -> None:
         info = Info.from_event(info_event)
         assert [p.name for p in info.handle] == ["teachbot"]
         assert info.handle[0].models[0].languages == ["en"]
-        assert [p.name for p in info.asr] == ["teachbot-pocketsphinx"]
+        assert [p.name for p in info.asr] == ["teachbot-whisper"]
 
         (pong,) = await ask(host, port, Ping(text="hi").event())
         assert Pong.is_type(pong.type) and pong.data["text"] == "hi"

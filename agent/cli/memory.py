@@ -218,8 +218,8 @@ def register(sub: Any) -> None:
     copy = mem_sub.add_parser(
         "copy", help="copy a memory (file or postgresql:// URL) into a new one"
     )
-    copy.add_argument("source")
-    copy.add_argument("target")
+    copy.add_argument("source", help="the memory to copy: a file or a postgresql:// URL")
+    copy.add_argument("target", help="a new (empty) memory: a file or a postgresql:// URL")
     for name, text in (
         ("learn", "learn views of one object"),
         ("recognize", "what is this? for each image"),

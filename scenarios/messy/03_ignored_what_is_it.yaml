@@ -15,7 +15,7 @@ turns:
   - say: "what's this?"
     interaction: show
     view: ../../../shared/data/coil100/obj013/000.png
-    expect: {intent: query, state: awaiting_label, reply: "what is it"}
+    expect: {intent: query, reply: "what is it|not sure"}  # unknown, or a guess it asks about
   - say: "this is a pear"
     interaction: show
     views: [../../../shared/data/coil100/obj025/000.png, ../../../shared/data/coil100/obj025/120.png]

@@ -13,7 +13,7 @@ turns:
     expect: {learned: [cat]}
   - say: "what is this?"
     view: ../../../shared/data/coil100/obj013/000.png
-    expect: {state: awaiting_label}
+    expect: {reply: "what is it|not sure"}  # unknown, or a guess it asks about
   - say: "and what is this?"
     view: ../../../shared/data/coil100/obj045/010.png
     expect: {intent: query, answer: mug, learned: []}

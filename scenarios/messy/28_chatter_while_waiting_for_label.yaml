@@ -12,7 +12,7 @@ turns:
     expect: {learned: [cat]}
   - say: "what is this?"
     view: ../../../shared/data/coil100/obj013/000.png
-    expect: {state: awaiting_label}
+    expect: {reply: "what is it|not sure"}  # unknown, or a guess it asks about
   - say: "it's a good question"
     expect: {learned: []}
   - say: "that's a tough one"
