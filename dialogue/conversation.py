@@ -458,8 +458,12 @@ class Conversation:
 
     def recognised_sure(self) -> bool:
         rec = self._recognise()
-        return not rec.unknown and not self._guessing and (
-            rec.confidence >= self.settings.sure_at or margin(rec) >= self.settings.sure_margin
+        return (
+            not rec.unknown
+            and not self._guessing
+            and (
+                rec.confidence >= self.settings.sure_at or margin(rec) >= self.settings.sure_margin
+            )
         )
 
     def recognised_unsure(self) -> bool:
