@@ -57,10 +57,16 @@ def fake_perception(monkeypatch: pytest.MonkeyPatch) -> list[float]:
     """``Agent.see_frame`` without MediaPipe: the whole frame is shown. Returns the times."""
     seen: list[float] = []
 
-    def see_frame(self: Agent, frame: np.ndarray, timestamp: float, source: str = "frame"):
+    def see_frame(
+        self: Agent,
+        frame: np.ndarray,
+        timestamp: float,
+        source: str = "frame",
+        speaking: bool = False,
+    ) -> TurnResult:
         seen.append(timestamp)
         view = ObjectView(f"frame@{timestamp:.2f}", frame)
-        return self.see(Interaction(InteractionKind.SHOW, timestamp, (view,)))
+        return self.see(Interaction(InteractionKind.SHOW, timestamp, (view,)), speaking=speaking)
 
     monkeypatch.setattr(Agent, "see_frame", see_frame)
     return seen
@@ -562,3 +568,33 @@ def test_microphone_falls_back_to_the_device_rate_and_resamples(
     assert stamp == pytest.approx(0.9) and chunk.size == CHUNK and abs(int(chunk[800]) - 1000) < 50
     mic.close()
     assert opened[-1] == -1
+
+
+def test_frames_carry_the_persons_voice_activity(
+    env: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A frame seen while the transcriber hears speech is a gesture made mid-sentence: the
+    session says so, so that the words that follow claim it (the dialogue's pending rules)."""
+    said: list[bool] = []
+
+    def see_frame(
+        self: Agent,
+        frame: np.ndarray,
+        timestamp: float,
+        source: str = "frame",
+        speaking: bool = False,
+    ) -> TurnResult:
+        said.append(speaking)
+        return TurnResult("interaction", timestamp)
+
+    monkeypatch.setattr(Agent, "see_frame", see_frame)
+
+    class Talking(WordTranscriber):
+        in_speech = True
+
+    with make_agent(env) as agent:
+        quiet = Session(agent, None, None, transcriber=WordTranscriber({}))
+        quiet.feed_frame(1.0, photo((200, 30, 30)))
+        talking = Session(agent, None, None, transcriber=Talking({}))
+        talking.feed_frame(1.0, photo((200, 30, 30)))
+    assert said == [False, True]
