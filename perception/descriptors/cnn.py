@@ -134,8 +134,15 @@ class CNNDescriptor:
             batch = np.stack([self._preprocess(images[i], slots[i]) for i in range(start, stop)])
             x = torch.from_numpy(batch).permute(0, 3, 1, 2).contiguous()
             with torch.inference_mode():
-                features = self._model.extract_features(x).mean(dim=(2, 3))
-            out[start:stop] = features.numpy()
+                out[start:stop] = self._forward(x).reshape(stop - start, -1).numpy()
+        return self._finish(out)
+
+    def _forward(self, x: Any) -> Any:
+        """One preprocessed batch (N x 3 x H x W tensor) -> its features: the pooled output."""
+        return self._model.extract_features(x).mean(dim=(2, 3))
+
+    def _finish(self, out: np.ndarray) -> np.ndarray:
+        """The batch's rows, checked and L2-normalised."""
         norms = np.linalg.norm(out.astype(np.float64), axis=1, keepdims=True)
         if not np.isfinite(out).all() or (norms <= 0).any():
             raise RuntimeError("EfficientNet-Lite0 returned a non-finite or zero feature vector")

@@ -10,11 +10,10 @@ convolution, from its ImageNet weights, and a new classifier) on those maps.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
-from perception.descriptors.base import _masks_for
 from perception.descriptors.cnn import CNNDescriptor
 
 __all__ = ["TRUNK_CHANNELS", "CNNTrunkDescriptor"]
@@ -34,27 +33,16 @@ class CNNTrunkDescriptor(CNNDescriptor):
         side = -(-input_size // 32)  # five stride-2 stages, SAME padding
         self.dim = TRUNK_CHANNELS * side * side
 
-    def describe_batch(
-        self,
-        images: Sequence[np.ndarray],
-        masks: Sequence[np.ndarray | None] | None = None,
-    ) -> np.ndarray:
-        slots = _masks_for(images, masks)
-        n = len(images)
-        out = np.empty((n, self.dim), dtype=np.float32)
-        if n == 0:
-            return out
-        self.setup()
-        torch, model = self._torch, self._model
-        for start in range(0, n, self.batch_size):
-            stop = min(n, start + self.batch_size)
-            batch = np.stack([self._preprocess(images[i], slots[i]) for i in range(start, stop)])
-            x = torch.from_numpy(batch).permute(0, 3, 1, 2).contiguous()
-            with torch.inference_mode():
-                x = model._swish(model._bn0(model._conv_stem(x)))
-                for block in model._blocks:
-                    x = block(x, drop_connect_rate=None)
-            out[start:stop] = x.reshape(stop - start, -1).numpy()
+    def _forward(self, x: Any) -> Any:
+        """The trunk's feature map: the stem and every MBConv block, no head, no pooling."""
+        model = self._model
+        x = model._swish(model._bn0(model._conv_stem(x)))
+        for block in model._blocks:
+            x = block(x, drop_connect_rate=None)
+        return x
+
+    def _finish(self, out: np.ndarray) -> np.ndarray:
+        """Checked, not normalised (the fine-tuned head takes the raw map)."""
         if not np.isfinite(out).all():
             raise RuntimeError("EfficientNet-Lite0 returned a non-finite feature map")
         return out
