@@ -512,8 +512,7 @@ class Agent:
         return self.describer.describe_view(view)
 
     def _write(self, event: Utterance | Interaction | None, result: TurnResult) -> None:
-        if result.changes or not self._known:
-            self._refresh_known()
+        self._refresh_known()  # every turn: a fleet replica may have learned names too
         if self._log is not None:
             self._log.write_turn(event, result)
 

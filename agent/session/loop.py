@@ -1,19 +1,7 @@
-"""Sessions: one :class:`~agent.core.Agent` driven by a microphone and a camera, live or replayed.
+"""The session loop: two timestamped streams merged in time order through one Agent.
 
-Two timestamped streams come in behind small Protocols (:class:`TimedSource`): audio chunks
-(16 kHz mono int16) and RGB frames. :class:`Session` merges them in timestamp order, streams
-the audio through the agent's recogniser (``agent.make_transcriber()``) and passes each final
-utterance to ``agent.hear``, sends at most ``fps`` frames a second to ``agent.see_frame``
-(MediaPipe takes ~90 ms a frame, so the rest are dropped, never queued), ticks the agent every
-``tick_interval`` seconds, and speaks the replies through a non-blocking speaker whose
-``hearing_gate`` keeps the robot from hearing itself.
-
-Time is session time (seconds). Live sources stamp with ``time.monotonic()`` from the session's
-start; file sources with their own clocks. A recorded folder (``--record DIR``) holds everything
-:func:`open_recording` needs to replay the session through a fresh agent: ``audio.wav`` (what
-the recogniser was fed), ``frames.csv`` plus lossless PNG frames (the frames perception saw),
-``session.jsonl`` (the agent's log), ``memory_start.sqlite`` (the memory as the session found
-it) and ``session.json`` (start time, sources, config).
+The package docstring (:mod:`agent.session`) tells the whole story: sources, speech, frames at
+most ``fps`` a second, ticks, spoken replies behind the hearing gate, and recordings.
 """
 
 from __future__ import annotations
