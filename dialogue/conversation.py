@@ -295,6 +295,8 @@ class Conversation:
             trigger = "correct"
         if parse.intent is Intent.DENY and parse.kind == "undo":
             trigger = "undo"
+        if parse.intent is Intent.TEACH and parse.kind == "bare" and self.state in _WAITING:
+            trigger = "named"  # "a quince" after "what is it?": the answer, not a new teach
         if parse.intent is Intent.OTHER:
             if parse.kind == "praise" and self.state == "awaiting_confirmation":
                 trigger = "confirm"  # "well done!" after "am I right?"

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import re
 import unicodedata
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from enum import StrEnum
 from functools import lru_cache
 from pathlib import Path
@@ -73,7 +73,8 @@ class Parse:
     """How well a template fitted, in [0, 1]: 1 for a template without a wildcard, less the
     longer the wildcard's name; 0.5 when nothing matched (`other` by default)."""
     kind: str | None = None
-    """A finer tag from the template's metadata (`greeting`, `thanks`, `goodbye`)."""
+    """A finer tag from the template's metadata (`greeting`, `thanks`, `goodbye`, `undo`, and
+    `bare` for a name said alone: "an orange")."""
     wrong_label: str | None = None
     """For a correction that names the wrong object too ("it's not a cup, it's a glass")."""
     surprising: str | None = None
@@ -91,6 +92,8 @@ class Parse:
 
 
 _PUNCTUATION = re.compile(r"[^\w\s'-]+|(?<!\w)['-]|['-](?!\w)")
+#: Where one clause ends and the next begins (the separator is kept: "?" marks a question).
+_CLAUSE_END = re.compile(r"([,.;:!?]+(?:\s|$))")
 _APOSTROPHES = str.maketrans({"’": "'", "‘": "'", "`": "'", "´": "'"})
 
 
@@ -355,10 +358,71 @@ class UtteranceParser:
     # -- parsing ----------------------------------------------------------------------------
 
     def parse(self, text: str) -> Parse:
-        """The best parse of one utterance; never raises for any string."""
+        """The best parse of one utterance; never raises for any string.
+
+        Punctuation (typed, or Whisper's) splits an utterance into clauses, and a name never
+        runs across a clause boundary: "this is a cup, no wait, a mug" teaches "mug", not "cup
+        no wait a mug". When the whole utterance matches nothing, or its name crosses a
+        boundary, the clauses are parsed one by one (:meth:`_parse_clauses`)."""
         self._require_setup()
         if not isinstance(text, str):
             raise TypeError(f"parse() takes a string, got {type(text).__name__}")
+        whole = self._parse_one(text)
+        if len(text) > MAX_UTTERANCE_CHARS:
+            return whole
+        pieces = _CLAUSE_END.split(text)
+        clauses = [(pieces[i], pieces[i + 1] if i + 1 < len(pieces) else "")
+                   for i in range(0, len(pieces), 2) if pieces[i].strip()]  # fmt: skip
+        if len(clauses) < 2:
+            return whole
+        if whole.intent is not Intent.OTHER or whole.kind or whole.surprising:
+            label = whole.label or whole.surprising
+            if label is None or any(
+                f" {label} " in f" {self.normalize(clause)} " for clause, _ in clauses
+            ):
+                return whole
+            crossing = True
+        else:
+            crossing = False
+        part = self._parse_clauses(clauses)
+        if part is not None:
+            return replace(part, text=text)
+        return Parse(text, Intent.OTHER, None, 0.5) if crossing else whole
+
+    def _parse_clauses(self, clauses: list[tuple[str, str]]) -> Parse | None:
+        """The clause that carries the utterance, or None.
+
+        - After a denial ("no", "wait", "sorry"), the first naming clause wins: a correction
+          of the robot ("no no no, that's a saucepan"), or the person's own repair when they
+          had named something before it ("this is a cup, no wait, a mug" teaches "mug").
+        - Otherwise the first teach or correction wins ("this is an apple, a red one"), then
+          the last clause that means anything ("see this? it's a cheese grater").
+        - A clause said as a question never teaches or corrects ("what is this, a pear?")."""
+        parts = [self._parse_one(clause) for clause, _ in clauses]
+        naming = [
+            i
+            for i, part in enumerate(parts)
+            if part.intent in (Intent.TEACH, Intent.CORRECT) and "?" not in clauses[i][1]
+        ]
+        denials = [
+            i for i, part in enumerate(parts) if part.intent is Intent.DENY and not part.label
+        ]
+        after = [i for i in naming if denials and i > denials[0]]
+        if after:
+            i = after[0]
+            repair = any(j < denials[0] for j in naming)
+            return replace(parts[i], intent=Intent.TEACH if repair else Intent.CORRECT)
+        if naming:
+            return parts[naming[0]]
+        for i in range(len(parts) - 1, -1, -1):
+            part = parts[i]
+            if part.intent in (Intent.TEACH, Intent.CORRECT):
+                continue  # a question's name
+            if part.intent is not Intent.OTHER or part.surprising:
+                return part
+        return None
+
+    def _parse_one(self, text: str) -> Parse:
         normal = self.normalize(text) if len(text) <= MAX_UTTERANCE_CHARS else ""
         normal = self.strip_closers(self.strip_openers(normal))
         if not normal:

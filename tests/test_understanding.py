@@ -230,6 +230,38 @@ def test_acceptance_on_the_issue_12_held_out_set() -> None:
     assert accuracy >= 0.98, "\n".join(wrong)
 
 
+def test_acceptance_on_the_session_17_set() -> None:
+    # 125 phrasings in three batches (the file's header has each batch's first number; only
+    # the last, 39/42, was held out). Misses left: "say hi to the garden gnome" (WordNet files
+    # gnome under communication: asked back), "you think this is a kettle?".
+    accuracy, wrong = _acceptance("phrasings_en_lead17.yaml")
+    assert accuracy >= 0.98, "\n".join(wrong)
+
+
+@pytest.mark.parametrize(
+    ("text", "intent", "label"),
+    [
+        ("look at this, a pencil sharpener", "teach", "pencil sharpener"),
+        ("see this? it's a cheese grater", "teach", "cheese grater"),
+        ("what is this, a pear?", "query", None),  # a question never teaches
+        ("this is a cup, no wait, a mug", "teach", "mug"),  # the person's own repair
+        ("this is a cup. no, a mug", "teach", "mug"),
+        ("this is an apple, a red one", "teach", "apple"),
+        ("this is an apple, you know, the fruit", "teach", "apple"),
+        ("no no no, that is a saucepan", "correct", "saucepan"),
+        ("well, hello, there", "other", None),
+        ("this is the best day ever", "other", None),
+        ("that's a lot of stuff", "other", None),
+    ],
+)
+def test_clauses_are_tried_when_the_whole_matches_nothing(
+    text: str, intent: str, label: str | None
+) -> None:
+    p = parse(text)
+    assert (str(p.intent), p.label) == (intent, label)
+    assert p.text == text
+
+
 @needs_wordnet
 @pytest.mark.parametrize(
     ("text", "intent", "label"),

@@ -45,12 +45,20 @@ normalize:
     "these're": these are
     "one's": one is
     "guy's": guy is
+    "i'd": i would
+    "you'd": you would
+    "we'd": we would
+    "he's": he is
+    "she's": she is
   # Hesitations: removed wherever they occur, so they never become part of a name.
   fillers: [um, umm, uh, uhh, uhm, er, erm, err, hmm, hm, mm, mmm, ah, ahh, eh]
   # Dropped from the front of a name: "my red mug" -> "red mug".
   determiners: [also, a, an, the, my, your, his, her, our, their, its, this, that, these, those,
                 some, another, one, "one of", "one of my", "one of the", "kind of", "sort of",
-                "type of", "a kind of", "a sort of", "a type of"]
+                "type of", "a kind of", "a sort of", "a type of", "my friend", "my friend the",
+                "my little friend", "my little friend the", "our friend", "our friend the",
+                "friend the", "little friend the", "a lot of", "lot of", "lots of", "a bunch of",
+                "bunch of", "plenty of"]
   # Dropped from the end of a name: "a stapler right here" -> "stapler".
   trailing: [instead, here, "right here", "over here", there, "over there", "right there", please,
              "i think", "i guess", "i believe", now, "by the way", too, also, okay, ok,
@@ -74,7 +82,7 @@ normalize:
   # Nor one that ends with one of these ("it's cold in here", "this is taking forever").
   not_name_ends: [instead, in, "on", at, of, to, for, with, from, by, outside, inside, today, tonight,
                   forever, already, yet, again, anymore, is, are, was, a, an, the, and, or, but,
-                  it, this, that, me, you]
+                  it, this, that, me, you, right, correct, ever]
   # A name that starts with one of these is a clause, not an object ("it is what it is").
   not_name_starts: [what, who, where, when, why, how, which, if, because, so, very, really,
                     too, not, just, going, gonna, i, you, he, she, we, they, it, there, getting,
@@ -84,6 +92,9 @@ normalize:
     "this thing right here": this
     "this right here": this
     "this little guy": this
+    "this little fellow": this
+    "my little friend here": this
+    "my little friend": this
     "this little one": this
     "this little thing": this
     "this fella": this
@@ -121,7 +132,7 @@ normalize:
             "note that", "let me tell you", "i am telling you", "i can tell you", "i tell you",
             "got it", "excuse me", "listen up", "guess what", "you see", "oh", "wow",
             "ooh", "now then", "and then", "next", "next one", "here we go", "this time",
-            "one more", "another one", "i want you to learn this", "i would like you to learn this",
+            "one more", "another one", "here you go", "i want you to learn this", "i would like you to learn this",
             "can you learn this", "could you learn this", "please learn this", "learn this",
             "remember this", "i want you to remember this", "please remember this",
             "could you please remember that", "can you please remember that",
@@ -160,8 +171,9 @@ intents:
           - "<plural_demo> are [called|named] [<det>] {name}"
           - "<plural_demo> are what we call [<det>] {name}"
           - "i am (holding|showing you|pointing at|pointing to|carrying|holding up) [<det>] {name}"
+          - "you are (looking at|seeing) [<det>] {name}"
           - "i (hold|have|got) [<det>] {name} [in my hand|in my hands]"
-          - "(here is|here are|meet|behold|say hello to|look at|check out|this is my friend) [<det>] {name}"
+          - "(here is|here are|meet|behold|say hello to|say hi to|look at|check out|this is my friend) [<det>] {name}"
           - "(we|you|people|they) call (this|that|it|these|those) [<det>] {name}"
           - "(the|this|that) name of (this|that|it) is [<det>] {name}"
           - "(this|that|it) is (known as|what i call|what you call) [<det>] {name}"
@@ -170,6 +182,11 @@ intents:
           - "i (want|would like) to (show you|teach you) [<det>] {name}"
           - "let me (show you|introduce) [<det>] {name}"
           - "(there is|there are) [<det>] {name} (here|over here|over there|right here)"
+      # A bare indefinite name said with a gesture: "an orange", "look, a toy car". While the
+      # robot waits for a name it is that name (the `named` trigger), as any bare answer is.
+      - sentences:
+          - "(a|an) {name}"
+        metadata: {kind: bare}
   verify:
     data:
       # required_keywords: hassil skips the block when none of these is in the text (speed).
@@ -184,6 +201,8 @@ intents:
           - "(do you recognize|can you recognize|do you know|do you see|can you see) [<det>] {name} [here]"
           - "would you call (this|that|it) [<det>] {name}"
           - "am i holding [<det>] {name}"
+          # Tag questions: "this is a spoon, isn't it?", "that's a lamp, right?"
+          - "<demo> is [<det>] {name} (is not it|is it not|right|correct|am i right|yes|no)"
           - "(could|might|can) (this|that|it) be [<det>] {name}"
   correct:
     data:
@@ -219,6 +238,7 @@ intents:
           - "(do you know|can you tell me|could you tell me|tell me|any idea|do you remember|can you guess|guess|you know|i wonder|would you know|remind me|would you mind telling me|could you please tell me|can you please tell me|please tell me) what <demo> is [called|named] [again]"
           - "(do you know|can you tell me|tell me|any idea) what (these|those) are"
           - "what am i (holding|showing you|pointing at|pointing to|holding up) [now|here|right now]"
+          - "(tell me|can you tell me|could you tell me|do you know|any idea) what i am (holding|showing you|pointing at|pointing to|holding up) [now|here|right now]"
           - "what (object|thing|item) is (this|that|it) [one]"
           - "what (object|thing|item) am i (holding|showing you|pointing at)"
           - "what do you (call|see|think) [<demo>|this is|that is|it is|i am holding]"

@@ -1,0 +1,133 @@
+# A new user's phrasings, written by the lead in session 17 in three batches, each before
+# the grammar changes it led to. Measured when each batch was first run: A 43/47 (then fixed:
+# bare names, tag questions, "you are looking at", "my friend the"), B 27/36 on the
+# grammar already fixed for A (then fixed: clause fallback, "i'd", "say hi to", "tell me what
+# i am holding", "ever" ending a name), C 39/42 on the grammar fixed for A and B (then fixed:
+# "no no no, that's a saucepan" as a correction, "a lot of stuff" as chatter). So only C's
+# first number is held out; the file now guards against regressions.
+phrasings:
+  - {text: "this one's called a teapot", intent: teach, label: teapot}
+  - {text: "here's a banana", intent: teach, label: banana}
+  - {text: "look, a toy car", intent: teach, label: toy car}
+  - {text: "I'm holding a screwdriver", intent: teach, label: screwdriver}
+  - {text: "this thing is a stapler", intent: teach, label: stapler}
+  - {text: "we call this a colander", intent: teach, label: colander}
+  - {text: "it's called a whisk", intent: teach, label: whisk}
+  - {text: "the name of this is hole punch", intent: teach, label: hole punch}
+  - {text: "this is a red apple", intent: teach, label: red apple}
+  - {text: "meet my friend the rubber duck", intent: teach, label: rubber duck}
+  - {text: "you're looking at a pair of scissors", intent: teach, label: pair of scissors}
+  - {text: "remember this, it's a measuring tape", intent: teach, label: measuring tape}
+  - {text: "can you tell me what this is?", intent: query, label: null}
+  - {text: "do you know what this is", intent: query, label: null}
+  - {text: "what am I holding?", intent: query, label: null}
+  - {text: "what's that?", intent: query, label: null}
+  - {text: "any idea what this is?", intent: query, label: null}
+  - {text: "what do you call this", intent: query, label: null}
+  - {text: "is this a cup?", intent: verify, label: cup}
+  - {text: "this is a spoon, isn't it?", intent: verify, label: spoon}
+  - {text: "am I holding a fork?", intent: verify, label: fork}
+  - {text: "nope, that's a spoon", intent: correct, label: spoon}
+  - {text: "wrong, it is a fork", intent: correct, label: fork}
+  - {text: "actually it's a plate", intent: correct, label: plate}
+  - {text: "no no, it's a ladle", intent: correct, label: ladle}
+  - {text: "forget the spoon", intent: forget, label: spoon}
+  - {text: "please forget about the cup", intent: forget, label: cup}
+  - {text: "delete the stapler", intent: forget, label: stapler}
+  - {text: "what objects do you know?", intent: list, label: null}
+  - {text: "which things have you learned", intent: list, label: null}
+  - {text: "what have you learned so far", intent: list, label: null}
+  - {text: "yes", intent: confirm, label: null}
+  - {text: "yeah that's right", intent: confirm, label: null}
+  - {text: "correct", intent: confirm, label: null}
+  - {text: "exactly", intent: confirm, label: null}
+  - {text: "no", intent: deny, label: null}
+  - {text: "not quite", intent: deny, label: null}
+  - {text: "hmm let me think", intent: other, label: null}
+  - {text: "this is great", intent: other, label: null}
+  - {text: "this is so cool", intent: other, label: null}
+  - {text: "that's it", intent: confirm, label: null}
+  - {text: "thank you so much", intent: other, label: null}
+  - {text: "this is taking forever", intent: other, label: null}
+  - {text: "it's a nice day today", intent: other, label: null}
+  - {text: "this is my first time doing this", intent: other, label: null}
+  - {text: "good morning robot", intent: other, label: null}
+  - {text: "that is interesting", intent: other, label: null}
+  - {text: "this little fellow is a hedgehog", intent: teach, label: hedgehog}
+  - {text: "say hi to the garden gnome", intent: teach, label: garden gnome}
+  - {text: "here you go, a tennis ball", intent: teach, label: tennis ball}
+  - {text: "see this? it's a cheese grater", intent: teach, label: cheese grater}
+  - {text: "look at this, a pencil sharpener", intent: teach, label: pencil sharpener}
+  - {text: "an orange", intent: teach, label: orange}
+  - {text: "this is called a spatula", intent: teach, label: spatula}
+  - {text: "i'd like you to learn this, it's a corkscrew", intent: teach, label: corkscrew}
+  - {text: "you are seeing a rolling pin", intent: teach, label: rolling pin}
+  - {text: "my little friend here is a teddy bear", intent: teach, label: teddy bear}
+  - {text: "that's a lamp, right?", intent: verify, label: lamp}
+  - {text: "is that a hammer", intent: verify, label: hammer}
+  - {text: "could it be a wallet?", intent: verify, label: wallet}
+  - {text: "so what is this one", intent: query, label: null}
+  - {text: "what is this thing", intent: query, label: null}
+  - {text: "tell me what I'm holding", intent: query, label: null}
+  - {text: "no, that's wrong, it's a mug", intent: correct, label: mug}
+  - {text: "not a cup, a mug", intent: correct, label: mug}
+  - {text: "it's actually a bowl", intent: correct, label: bowl}
+  - {text: "you can forget the hedgehog", intent: forget, label: hedgehog}
+  - {text: "remove the lamp from your memory", intent: forget, label: lamp}
+  - {text: "tell me everything you know", intent: list, label: null}
+  - {text: "yes it is", intent: confirm, label: null}
+  - {text: "yep", intent: confirm, label: null}
+  - {text: "nope", intent: deny, label: null}
+  - {text: "no it isn't", intent: deny, label: null}
+  - {text: "what a mess", intent: other, label: null}
+  - {text: "this is fun", intent: other, label: null}
+  - {text: "this is hard", intent: other, label: null}
+  - {text: "it's raining again", intent: other, label: null}
+  - {text: "my name is anna", intent: other, label: null}
+  - {text: "this is the best day ever", intent: other, label: null}
+  - {text: "i am tired", intent: other, label: null}
+  - {text: "that's a good question", intent: other, label: null}
+  - {text: "this is a test", intent: other, label: null}
+  - {text: "it's late", intent: other, label: null}
+  - {text: "okay robot, this is a watering can", intent: teach, label: watering can}
+  - {text: "this over here is my backpack", intent: teach, label: backpack}
+  - {text: "now this is a pineapple", intent: teach, label: pineapple}
+  - {text: "check this out, it's a frisbee", intent: teach, label: frisbee}
+  - {text: "i'm showing you a hair dryer", intent: teach, label: hair dryer}
+  - {text: "these are my sunglasses", intent: teach, label: sunglasses}
+  - {text: "this is what we call a funnel", intent: teach, label: funnel}
+  - {text: "learn this: it's a doorstop", intent: teach, label: doorstop}
+  - {text: "a screwdriver", intent: teach, label: screwdriver}
+  - {text: "this here's a paint brush", intent: teach, label: paint brush}
+  - {text: "hey, what's this?", intent: query, label: null}
+  - {text: "what is it?", intent: query, label: null}
+  - {text: "can you guess what this is", intent: query, label: null}
+  - {text: "do you recognize this?", intent: query, label: null}
+  - {text: "and what about this one?", intent: query, label: null}
+  - {text: "is it a glass?", intent: verify, label: glass}
+  - {text: "do you think this is a candle", intent: verify, label: candle}
+  - {text: "you think this is a kettle?", intent: verify, label: kettle}
+  - {text: "wrong, that's a knife", intent: correct, label: knife}
+  - {text: "no, it's called a trowel", intent: correct, label: trowel}
+  - {text: "nah it's a peach", intent: correct, label: peach}
+  - {text: "not a plum, a peach", intent: correct, label: peach}
+  - {text: "no no no, that is a saucepan", intent: correct, label: saucepan}
+  - {text: "please forget the watering can", intent: forget, label: watering can}
+  - {text: "forget about the frisbee", intent: forget, label: frisbee}
+  - {text: "what do you know so far?", intent: list, label: null}
+  - {text: "list everything you know", intent: list, label: null}
+  - {text: "which objects can you recognize?", intent: list, label: null}
+  - {text: "right", intent: confirm, label: null}
+  - {text: "yes, that's right", intent: confirm, label: null}
+  - {text: "you got it", intent: confirm, label: null}
+  - {text: "nope, wrong", intent: deny, label: null}
+  - {text: "that's not right", intent: deny, label: null}
+  - {text: "this is boring", intent: other, label: null}
+  - {text: "it's getting late", intent: other, label: null}
+  - {text: "well this is awkward", intent: other, label: null}
+  - {text: "that's a lot of stuff", intent: other, label: null}
+  - {text: "this is my favourite", intent: other, label: null}
+  - {text: "what a lovely day", intent: other, label: null}
+  - {text: "i'm not sure", intent: other, label: null}
+  - {text: "it is what it is", intent: other, label: null}
+  - {text: "this is going well", intent: other, label: null}
