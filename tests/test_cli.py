@@ -395,3 +395,23 @@ def test_transcribe_bad_inputs_exit_2(capsys: pytest.CaptureFixture[str], tmp_pa
         code, out, err = run(capsys, *argv)
         assert code == 2 and not out and err.count("\n") == 1, argv
     assert "speech.asr_model" in err
+
+
+def test_memory_option_after_the_action(env: Path, capsys) -> None:
+    # The interfaces: every memory command takes --memory; people write it after the action.
+    memory = env / "m.sqlite"
+    image = write_image(env / "img.png", (120, 120, 0))
+    code, _, err = run(
+        capsys, "memory", "learn", str(image), "--label", "duck", "--memory", str(memory)
+    )
+    assert code == 0, err
+    code, out, _ = run(capsys, "memory", "list", "--memory", str(memory))
+    assert code == 0 and [json.loads(line)["label"] for line in out.splitlines()] == ["duck"]
+    # Given in both places, the action's own option wins; absent there, the parent's stands.
+    code, out, _ = run(
+        capsys, "memory", "--memory", str(env / "other.sqlite"), "list", "--memory", str(memory)
+    )
+    assert code == 0 and "duck" in out
+    code, out, _ = run(capsys, "memory", "--memory", str(memory), "list")
+    assert code == 0 and "duck" in out
+    assert not (env / "other.sqlite").exists()

@@ -197,9 +197,8 @@ def _memory_read(args: argparse.Namespace, store: Any, vectors: np.ndarray | Non
 def register(sub: Any) -> None:
     """Add this family's sub-commands."""
     mem = sub.add_parser("memory", help="the persistent object memory")
-    mem.add_argument(
-        "--memory", help="the memory file or postgresql://USER@HOST:PORT/DB (default: config)"
-    )
+    memory_help = "the memory file or postgresql://USER@HOST:PORT/DB (default: config)"
+    mem.add_argument("--memory", help=memory_help)
     mem.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")
     mem_sub = mem.add_subparsers(dest="action", required=True, parser_class=Parser)
     mem_sub.add_parser("list", help="one JSON line per known object")
@@ -230,4 +229,9 @@ def register(sub: Any) -> None:
             p.add_argument("--label", required=True, help="the object's name")
         p.add_argument("--box", help="crop x,y,w,h before describing")
         p.add_argument("--mask", help="object mask image")
+    # "teachbot memory list --memory m.db" as well as "teachbot memory --memory m.db list":
+    # people put the option after the action too. SUPPRESS keeps the parent's value when absent.
+    for action in mem_sub.choices.values():
+        action.add_argument("--memory", default=argparse.SUPPRESS, help=memory_help)
+        action.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")
     mem.set_defaults(handler=_cmd_memory)
