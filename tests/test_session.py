@@ -52,10 +52,18 @@ def env(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
     return tmp_path
 
 
+class SeenFrames(list[float]):
+    """The times of the frames perceived; ``speaking``: whether the person was talking."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.speaking: list[bool] = []
+
+
 @pytest.fixture
-def fake_perception(monkeypatch: pytest.MonkeyPatch) -> list[float]:
+def fake_perception(monkeypatch: pytest.MonkeyPatch) -> SeenFrames:
     """``Agent.see_frame`` without MediaPipe: the whole frame is shown. Returns the times."""
-    seen: list[float] = []
+    seen = SeenFrames()
 
     def see_frame(
         self: Agent,
@@ -65,6 +73,7 @@ def fake_perception(monkeypatch: pytest.MonkeyPatch) -> list[float]:
         speaking: bool = False,
     ) -> TurnResult:
         seen.append(timestamp)
+        seen.speaking.append(speaking)
         view = ObjectView(f"frame@{timestamp:.2f}", frame)
         return self.see(Interaction(InteractionKind.SHOW, timestamp, (view,)), speaking=speaking)
 
@@ -570,24 +579,9 @@ def test_microphone_falls_back_to_the_device_rate_and_resamples(
     assert opened[-1] == -1
 
 
-def test_frames_carry_the_persons_voice_activity(
-    env: Path, monkeypatch: pytest.MonkeyPatch
-) -> None:
+def test_frames_carry_the_persons_voice_activity(env: Path, fake_perception: SeenFrames) -> None:
     """A frame seen while the transcriber hears speech is a gesture made mid-sentence: the
     session says so, so that the words that follow claim it (the dialogue's pending rules)."""
-    said: list[bool] = []
-
-    def see_frame(
-        self: Agent,
-        frame: np.ndarray,
-        timestamp: float,
-        source: str = "frame",
-        speaking: bool = False,
-    ) -> TurnResult:
-        said.append(speaking)
-        return TurnResult("interaction", timestamp)
-
-    monkeypatch.setattr(Agent, "see_frame", see_frame)
 
     class Talking(WordTranscriber):
         in_speech = True
@@ -597,4 +591,4 @@ def test_frames_carry_the_persons_voice_activity(
         quiet.feed_frame(1.0, photo((200, 30, 30)))
         talking = Session(agent, None, None, transcriber=Talking({}))
         talking.feed_frame(1.0, photo((200, 30, 30)))
-    assert said == [False, True]
+    assert fake_perception.speaking == [False, True]

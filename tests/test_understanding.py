@@ -40,18 +40,26 @@ def _acceptance(name: str) -> tuple[float, list[str]]:
     return 1 - len(wrong) / len(entries), wrong
 
 
-def test_acceptance_on_the_development_set() -> None:
-    # 225 phrasings written by a helper who never saw the grammar; the grammar was then tuned
-    # on them (first run before tuning: 0.956), so this mostly guards against regressions.
-    accuracy, wrong = _acceptance("phrasings_en.yaml")
-    assert accuracy >= 0.98, "\n".join(wrong)
-
-
-def test_acceptance_on_the_blind_set() -> None:
-    # 173 phrasings written by another helper who saw neither the grammar nor the other set.
-    # Measured once before any change for it: 0.960 (166/173).
-    accuracy, wrong = _acceptance("phrasings_en_blind.yaml")
-    assert accuracy >= 0.93, "\n".join(wrong)
+@pytest.mark.parametrize(
+    ("name", "least"),
+    [
+        # 225 phrasings written by a helper who never saw the grammar; the grammar was then
+        # tuned on them (first run before tuning: 0.956): mostly a regression guard.
+        ("phrasings_en.yaml", 0.98),
+        # 173 phrasings by another helper who saw neither the grammar nor the other set;
+        # measured once before any change for it: 0.960 (166/173).
+        ("phrasings_en_blind.yaml", 0.93),
+        # 60 messy phrasings written before the issue-12 grammar changes: 0.683 before them.
+        ("phrasings_en_heldout12.yaml", 0.98),
+        # 125 phrasings in three batches (the file's header has each batch's first number;
+        # only the last, 39/42, was held out). Misses left: "say hi to the garden gnome"
+        # (WordNet files gnome under communication: asked back), "you think this is a kettle?".
+        ("phrasings_en_lead17.yaml", 0.98),
+    ],
+)
+def test_acceptance_on_a_phrasing_set(name: str, least: float) -> None:
+    accuracy, wrong = _acceptance(name)
+    assert accuracy >= least, "\n".join(wrong)
 
 
 @pytest.mark.parametrize(
@@ -222,20 +230,6 @@ def test_chatter_shaped_like_teaching_never_teaches() -> None:
     assert len(lines) >= 40
     teaches = [t for t in lines if parse(t).intent in NAMED_INTENTS and parse(t).label]
     assert teaches == []
-
-
-def test_acceptance_on_the_issue_12_held_out_set() -> None:
-    # 60 messy phrasings written before the issue-12 grammar changes: 0.683 before them.
-    accuracy, wrong = _acceptance("phrasings_en_heldout12.yaml")
-    assert accuracy >= 0.98, "\n".join(wrong)
-
-
-def test_acceptance_on_the_session_17_set() -> None:
-    # 125 phrasings in three batches (the file's header has each batch's first number; only
-    # the last, 39/42, was held out). Misses left: "say hi to the garden gnome" (WordNet files
-    # gnome under communication: asked back), "you think this is a kettle?".
-    accuracy, wrong = _acceptance("phrasings_en_lead17.yaml")
-    assert accuracy >= 0.98, "\n".join(wrong)
 
 
 @pytest.mark.parametrize(
