@@ -62,6 +62,9 @@ TRANSITIONS: list[tuple[str, list[str], str | None, list[str], str]] = [
     ("correct", _ANY, "idle", ["has_last_answer"], "learn_answered_as_label"),
     ("correct", _ANY, "idle", ["has_views"], "learn_views"),
     ("correct", _ANY, "idle", [], "say_nothing_to_correct"),
+    # "call the jar a vase": a known object renamed by its name, nothing in view needed
+    ("rename", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
+    ("rename", _ANY, "idle", [], "rename_named"),
     # "what is this?" / "is this X?"
     ("query", _ANY, "idle", ["has_views", "recognised_sure"], "give_answer"),
     ("query", _ANY, "awaiting_confirmation", ["has_views", "recognised_unsure"], "ask_confirm"),
@@ -295,6 +298,8 @@ class Conversation:
             trigger = "correct"
         if parse.intent is Intent.DENY and parse.kind == "undo":
             trigger = "undo"
+        if parse.intent is Intent.CORRECT and parse.kind == "rename":
+            trigger = "rename"
         if parse.intent is Intent.TEACH and parse.kind == "bare" and self.state in _WAITING:
             trigger = "named"  # "a quince" after "what is it?": the answer, not a new teach
         if parse.intent is Intent.OTHER:
@@ -590,6 +595,24 @@ class Conversation:
         else:
             self._learn(last.views, new)
         self._say("corrected_relabel", label=new)
+
+    def rename_named(self) -> None:
+        """A rename by name ("call the jar a vase"): both names said, so no view is needed."""
+        parse = self._turn.parse
+        old, new = (parse.wrong_label, self._turn.name) if parse is not None else (None, None)
+        if old is None or new is None or old not in self.memory.labels():
+            self._say("rename_unknown", label=old or "that")
+            return
+        self._clear_pending()
+        if new == old:
+            self._say("acknowledged")
+            return
+        self.memory.relabel(old, new)
+        self._out.changes.append(MemoryChange("relabel", new, old_label=old))
+        if self._last_learned is not None and self._last_learned.label == old:
+            self._last_learned = replace(self._last_learned, label=new, checkpoint=None)
+        self._last_answer = None
+        self._say("renamed", old=old, label=new)
 
     def learn_answered_as_label(self) -> None:
         assert self._last_answer is not None and self._turn.name is not None

@@ -13,7 +13,7 @@ from memory.errors import TeachbotError
 __all__ = ["Replies", "Reply", "ReplyError"]
 
 
-_PLACEHOLDERS = {"label", "a_label", "guess", "a_guess", "labels", "count", "problem"}
+_PLACEHOLDERS = {"label", "a_label", "old", "guess", "a_guess", "labels", "count", "problem"}
 
 
 class ReplyError(TeachbotError, ValueError):

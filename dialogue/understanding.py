@@ -74,9 +74,11 @@ class Parse:
     longer the wildcard's name; 0.5 when nothing matched (`other` by default)."""
     kind: str | None = None
     """A finer tag from the template's metadata (`greeting`, `thanks`, `goodbye`, `undo`, and
-    `bare` for a name said alone: "an orange")."""
+    `bare` for a name said alone: "an orange"; `rename` for a correction that renames a known
+    object by its name: "call the jar a vase", with ``wrong_label`` the old name)."""
     wrong_label: str | None = None
-    """For a correction that names the wrong object too ("it's not a cup, it's a glass")."""
+    """For a correction that names the wrong object too ("it's not a cup, it's a glass"), and
+    the old name of a rename ("call the jar a vase": ``jar``)."""
     surprising: str | None = None
     """A teach whose name the lexicon knows as something else ("this is my favourite"): the
     intent is then `other` and this is the name, for the robot to ask back."""
@@ -445,6 +447,8 @@ class UtteranceParser:
             if intent is Intent.DENY and "wrong" in entities and wrong is None:
                 continue  # "it is not raining" is not a denial of an object
             metadata = result.intent_metadata or {}
+            if metadata.get("kind") == "rename" and (wrong is None or wrong == label):
+                continue  # "call it a vase" names no object to rename: a plain correction
             candidate = Parse(
                 text,
                 intent,

@@ -307,6 +307,20 @@ def test_bad_scenario_file_exits_2_with_file_and_line(
     assert err.startswith(f"teachbot: error: {path}:4: unknown turn key") and err.count("\n") == 1
 
 
+def test_diagram_out_redraws_only_the_diagram_of_a_page(tmp_path: Path, capsys) -> None:
+    page = tmp_path / "dialogue.md"
+    page.write_text("```mermaid\nold\n```\n\n# The dialogue\n\nProse kept.\n", encoding="utf-8")
+    assert run(capsys, "diagram", "--out", str(page))[0] == 0
+    text = page.read_text(encoding="utf-8")
+    assert text.startswith("```mermaid\n---\nteachbot dialogue") and "old" not in text
+    assert text.endswith("# The dialogue\n\nProse kept.\n") and text.count("```mermaid") == 1
+    new = tmp_path / "new.md"
+    assert run(capsys, "diagram", "--out", str(new))[0] == 0
+    assert new.read_text(encoding="utf-8").startswith("```mermaid\n")
+    code, _, err = run(capsys, "diagram", "--out", str(tmp_path))
+    assert code == 2 and "folder" in err and len(err.strip().splitlines()) == 1
+
+
 def test_diagram_command(capsys: pytest.CaptureFixture[str]) -> None:
     code, out, _ = run(capsys, "diagram")
     assert code == 0 and "stateDiagram-v2" in out and "awaiting_view" in out

@@ -420,3 +420,31 @@ def test_a_memory_server_out_of_reach_is_said_plainly_and_changes_nothing() -> N
     assert memory.labels() == ["apple"]
     d = say(c, "what is this?", view("a2", APPLE))
     assert d.answer == "apple"
+
+
+def test_a_known_object_is_renamed_by_its_name() -> None:
+    c = make()
+    say(c, "this is a jar", view("j1", APPLE))
+    say(c, "this is a pear", view("p1", PEAR))
+    d = say(c, "call the jar a vase")
+    assert d.trigger == "rename" and d.action == "rename_named" and c.state == "idle"
+    assert [(ch.op, ch.label, ch.old_label) for ch in d.changes] == [("relabel", "vase", "jar")]
+    assert sorted(c.memory.labels()) == ["pear", "vase"]
+    assert say(c, "what is this?", view("j2", APPLE)).answer == "vase"
+    # an unknown old name changes nothing; "call it X" corrects the last answer (j2), as before
+    d = say(c, "rename the teapot to kettle")
+    assert d.action == "rename_named" and not d.changes and d.replies[0].key == "rename_unknown"
+    d = say(c, "call it a plum instead")
+    assert d.trigger == "correct" and d.action == "learn_answered_as_label"
+    assert [(ch.op, ch.label, ch.views) for ch in d.changes] == [("learn", "plum", ("j2",))]
+    assert sorted(c.memory.labels()) == ["pear", "plum", "vase"]
+
+
+def test_a_doubtful_rename_is_said_again_first() -> None:
+    c = make()
+    say(c, "this is a jar", view("j1", APPLE))
+    p = parse("the jar is actually a vase")
+    d = c.handle(p, Fusion(Mode.DIALOGUE, ()), 1.0, heard=0.2)
+    assert d.action == "ask_repeat" and not d.changes and c.memory.labels() == ["jar"]
+    d = c.handle(p, Fusion(Mode.DIALOGUE, ()), 2.0, heard=0.2)
+    assert d.action == "rename_named" and c.memory.labels() == ["vase"]

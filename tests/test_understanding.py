@@ -289,3 +289,26 @@ def test_the_lexicon_can_be_switched_off() -> None:
     p = UtteranceParser(lexicon="none")
     p.setup()
     assert p.parse("this is my favourite").label == "favourite"
+
+
+@pytest.mark.parametrize(
+    ("text", "old", "new"),
+    [
+        ("call the jar a vase", "jar", "vase"),
+        ("rename the jar to vase", "jar", "vase"),
+        ("the jar is actually a vase", "jar", "vase"),
+        ("my mug should be called cuppy", "mug", "cuppy"),
+        ("please change the name of the red block to brick", "red block", "brick"),
+    ],
+)
+def test_renames_name_the_old_and_the_new(text: str, old: str, new: str) -> None:
+    p = parse(text)
+    assert (p.intent, p.kind, p.wrong_label, p.label) == (Intent.CORRECT, "rename", old, new)
+
+
+@pytest.mark.parametrize(
+    "text", ["call it a vase instead", "no, it's a vase", "this is actually a vase"]
+)
+def test_corrections_of_this_object_are_no_renames(text: str) -> None:
+    p = parse(text)
+    assert p.intent is Intent.CORRECT and p.kind is None and p.label == "vase"

@@ -4,12 +4,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 from pathlib import Path
 from typing import Any
 
 from agent.cli.common import UsageError, print_json
 from agent.config import TeachbotConfig
+from memory.errors import TeachbotError
 
 
 def _cmd_parse(args: argparse.Namespace, config: TeachbotConfig) -> int:
@@ -64,10 +66,23 @@ def _cmd_diagram(args: argparse.Namespace, config: TeachbotConfig) -> int:
 
     text = mermaid_diagram()
     if args.out:
-        Path(args.out).write_text(f"```mermaid\n{text}\n```\n", encoding="utf-8")
+        _write_diagram(Path(args.out), f"```mermaid\n{text}\n```\n")
     else:
         print(text)
     return 0
+
+
+_MERMAID_BLOCK = re.compile(r"```mermaid\n.*?\n```\n?", re.DOTALL)
+
+
+def _write_diagram(path: Path, block: str) -> None:
+    """A new file holds the diagram; in a page that has one, only that block is redrawn (the
+    prose around it is the page's own)."""
+    if path.is_dir():
+        raise TeachbotError(f"{path}: is a folder, not a Markdown file")
+    old = path.read_text(encoding="utf-8") if path.exists() else ""
+    new, count = _MERMAID_BLOCK.subn(lambda _: block, old, count=1)
+    path.write_text(new if count else block + old, encoding="utf-8")
 
 
 def register(sub: Any) -> None:

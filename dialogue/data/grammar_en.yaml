@@ -222,7 +222,7 @@ intents:
           - "actually [<demo> is] [<det>] {name}"
           - "<neg> (i said|i told you|i meant|i mean) [it is] [<det>] {name}"
           - "<neg> (you are wrong|that is wrong|wrong) (it is|this is|that is) [<det>] {name}"
-          - "<neg> (it|this|that) is [<det>] {name} [actually]"
+          - "<neg> (it|this|that) (is|was) [<det>] {name} [actually]"
           - "<neg> <det> {name}"
           - "<neg> the right answer is [<det>] {name}"
           - "the (right|correct) (answer|name) is [<det>] {name}"
@@ -230,6 +230,16 @@ intents:
           - "[<neg>] [let us|please|can you|could you] (call|name) (it|this|that) [<det>] {name} instead"
           - "[<neg>] (it|this|that) (should be|is) called [<det>] {name} instead"
           - "[<neg>] make (it|this|that) [<det>] {name} instead"
+      # Renaming a known object by its name, with nothing in view: "call the jar a vase".
+      - required_keywords: [rename, relabel, call, name, called, named, change, actually, really]
+        sentences:
+          - "[please] [can you|could you] (rename|relabel) [<det>] {wrong} (to|as|into) [<det>] {name}"
+          - "[please] [can you|could you] (rename|relabel) [<det>] {wrong} [<det>] {name}"
+          - "[please] [can you|could you|from now on] (call|name) (the|my|your) {wrong} [<det>] {name} [from now on|instead]"
+          - "(the|my|your) {wrong} (is|should be) (actually|really|in fact) [called|named] [<det>] {name}"
+          - "(the|my|your) {wrong} (should be|is) (called|named) [<det>] {name} [from now on|instead]"
+          - "[please] change [the name of] (the|my|your) {wrong} to [<det>] {name}"
+        metadata: {kind: rename}
   query:
     data:
       - sentences:

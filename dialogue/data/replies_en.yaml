@@ -83,7 +83,7 @@ confirmed_learned:
   - "Great, I'll remember that it's {a_label}."
   - "Thanks! {label}, then."
 corrected_relabel:
-  - "Sorry. It's {label}, then; I've fixed it."
+  - "Sorry. It's {a_label}, then; I've fixed it."
   - "Oops. {label}, I've corrected that."
 corrected_learned:
   - "Thanks, I've learned that this is {a_label}."
@@ -111,6 +111,11 @@ forget_unsure:
   - "I'm not sure I heard that. To forget {label}, please say it again."
 forget_unknown:
   - "I don't know anything called {label}."
+renamed:
+  - "OK, from now on the {old} is {a_label}."
+  - "Done: I'll call the {old} {a_label}."
+rename_unknown:
+  - "I don't know anything called {label}, so I can't rename it."
 list_empty:
   - "I don't know any objects yet."
 list_some:
