@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
+from pathlib import Path
 from typing import Any
 
 from agent.cli.common import UsageError, print_json
@@ -13,24 +15,33 @@ def _cmd_perceive(args: argparse.Namespace, config: TeachbotConfig) -> int:
     from perception.vision.frames import is_video, read_frames
     from perception.vision.perceiver import Perceiver, draw_overlay
 
-    source = args.source
-    video = is_video(source)
-    frames = read_frames(source, every=args.every, max_frames=args.max_frames)
-    last = None
     pc = config.perception
     size = args.process_size or pc.process_size
     if size < 64:
         raise UsageError(f"--process-size must be at least 64, got {size}")
-    with Perceiver(
-        video=video,
-        process_size=size,
-        smooth_window=pc.smooth_window,
-        max_reach=pc.max_reach,
-        targets=not args.no_target,
-    ) as p:
-        for frame in frames:
+    if args.overlay and len(args.sources) > 1:
+        raise UsageError("--overlay draws one source: give one image or video with it")
+    for source in args.sources:
+        if not source.startswith("camera:") and not Path(source).is_file():
+            what = "a folder, not an image or video" if Path(source).is_dir() else "no such file"
+            raise UsageError(f"{source}: {what}")
+
+    def perceiver(video: bool) -> Perceiver:
+        return Perceiver(
+            video=video,
+            process_size=size,
+            smooth_window=pc.smooth_window,
+            max_reach=pc.max_reach,
+            targets=not args.no_target,
+        )
+
+    last = None
+
+    def run(p: Perceiver, source: str, video: bool) -> None:
+        nonlocal last
+        for frame in read_frames(source, every=args.every, max_frames=args.max_frames):
             result = p.process(frame.image, frame.time, frame.index)
-            record = result.as_dict()
+            record = {"source": source, **result.as_dict()}
             speak: list[Any] = []
             if not args.no_target and result.target is None:
                 # no gesture: the objects in view that speak-only teaching chooses from
@@ -42,6 +53,17 @@ def _cmd_perceive(args: argparse.Namespace, config: TeachbotConfig) -> int:
             print_json(record)
             if args.overlay and (last is None or not video or result.target is not None):
                 last = (frame.image, result, speak)
+
+    with contextlib.ExitStack() as stack:
+        stills: Perceiver | None = None  # one for all the images: no tracking between them
+        for source in args.sources:
+            if is_video(source):
+                with perceiver(True) as p:  # a video's tracking starts afresh
+                    run(p, source, True)
+                continue
+            if stills is None:
+                stills = stack.enter_context(perceiver(False))
+            run(stills, source, False)
     if args.overlay and last is not None:
         import cv2
 
@@ -67,7 +89,9 @@ def _draw_candidates(image: Any, targets: list[Any]) -> None:
 def register(sub: Any) -> None:
     """Add this family's sub-commands."""
     pe = sub.add_parser("perceive", help="interaction type and target per frame (JSON lines)")
-    pe.add_argument("source", help="an image, a video file, or camera:N")
+    pe.add_argument(
+        "sources", nargs="+", help="images, video files or camera:N (each line names its source)"
+    )
     pe.add_argument(
         "--overlay",
         help="write a PNG with skeleton, hands, ray, target and the speak-only candidates",
