@@ -94,6 +94,8 @@ class Parse:
 
 
 _PUNCTUATION = re.compile(r"[^\w\s'-]+|(?<!\w)['-]|['-](?!\w)")
+#: Clauses that take back what came before them, as a denial does ("this is a cup, sorry, a mug").
+_REPAIR_MARKERS = frozenset({"sorry", "oops", "wait", "i mean", "i meant", "actually", "or rather"})
 #: Where one clause ends and the next begins (the separator is kept: "?" marks a question).
 _CLAUSE_END = re.compile(r"([,.;:!?]+(?:\s|$))")
 _APOSTROPHES = str.maketrans({"’": "'", "‘": "'", "`": "'", "´": "'"})
@@ -394,9 +396,10 @@ class UtteranceParser:
     def _parse_clauses(self, clauses: list[tuple[str, str]]) -> Parse | None:
         """The clause that carries the utterance, or None.
 
-        - After a denial ("no", "wait", "sorry"), the first naming clause wins: a correction
-          of the robot ("no no no, that's a saucepan"), or the person's own repair when they
-          had named something before it ("this is a cup, no wait, a mug" teaches "mug").
+        - After the last denial ("no", "wait", "sorry"), the first naming clause wins: a
+          correction of the robot when the utterance opens with the denial ("no no no, that's
+          a saucepan"; "no, it's a cup, sorry, a mug" corrects to "mug"), else the person's own
+          repair ("this is a cup, no wait, a mug" teaches "mug").
         - Otherwise the first teach or correction wins ("this is an apple, a red one"), then
           the last clause that means anything ("see this? it's a cheese grater").
         - A clause said as a question never teaches or corrects ("what is this, a pear?")."""
@@ -407,13 +410,16 @@ class UtteranceParser:
             if part.intent in (Intent.TEACH, Intent.CORRECT) and "?" not in clauses[i][1]
         ]
         denials = [
-            i for i, part in enumerate(parts) if part.intent is Intent.DENY and not part.label
+            i
+            for i, part in enumerate(parts)
+            if (part.intent is Intent.DENY and not part.label)
+            or self.normalize(clauses[i][0]) in _REPAIR_MARKERS
         ]
-        after = [i for i in naming if denials and i > denials[0]]
-        if after:
-            i = after[0]
-            repair = any(j < denials[0] for j in naming)
-            return replace(parts[i], intent=Intent.TEACH if repair else Intent.CORRECT)
+        repaired = [d for d in denials if any(i > d for i in naming)]
+        if repaired:
+            i = min(i for i in naming if i > repaired[-1])  # after the last denial
+            corrects_robot = denials[0] == 0  # the utterance opens by denying the robot
+            return replace(parts[i], intent=Intent.CORRECT if corrects_robot else Intent.TEACH)
         if naming:
             return parts[naming[0]]
         for i in range(len(parts) - 1, -1, -1):

@@ -240,6 +240,7 @@ def test_chatter_shaped_like_teaching_never_teaches() -> None:
         ("what is this, a pear?", "query", None),  # a question never teaches
         ("this is a cup, no wait, a mug", "teach", "mug"),  # the person's own repair
         ("this is a cup. no, a mug", "teach", "mug"),
+        ("no, it's a cup, sorry, a mug", "correct", "mug"),
         ("this is an apple, a red one", "teach", "apple"),
         ("this is an apple, you know, the fruit", "teach", "apple"),
         ("no no no, that is a saucepan", "correct", "saucepan"),
