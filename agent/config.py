@@ -70,6 +70,9 @@ class MemoryConfig:
     """Fixed open-set distance threshold; None calibrates it from the data."""
     synchronous: str = field(default="FULL", metadata={"choices": ("FULL", "NORMAL", "EXTRA")})
     """SQLite synchronous mode: FULL survives power loss, NORMAL only process crashes."""
+    replica: str = "auto"
+    """A fleet memory's (``postgresql://``) local copy, for starting while the server is away:
+    auto (a file in the cache folder, one per server URL) | none | a file path."""
 
 
 @dataclass(frozen=True)

@@ -117,9 +117,11 @@ def open_memory(
         "read_only": not write,
     }
     if is_memory_url(path):
+        from agent.paths import replica_path
         from memory.postgres import PostgresMemory
 
-        return PostgresMemory.open(str(path), new_descriptor=descriptor, **options)
+        replica = replica_path(str(path), config)
+        return PostgresMemory.open(str(path), new_descriptor=descriptor, replica=replica, **options)
     from memory.store import MemoryStore
 
     return MemoryStore.open(path, synchronous=m.synchronous, new_descriptor=descriptor, **options)

@@ -7,6 +7,7 @@ value is ignored, as the specification says. ``$TEACHBOT_CACHE_DIR`` overrides t
 
 from __future__ import annotations
 
+import hashlib
 import os
 from pathlib import Path
 
@@ -18,6 +19,7 @@ __all__ = [
     "descriptor_cache_path",
     "is_memory_url",
     "memory_path",
+    "replica_path",
 ]
 
 
@@ -42,6 +44,22 @@ def cache_dir() -> Path:
 def descriptor_cache_path() -> Path:
     """The descriptor cache (vectors keyed by image content)."""
     return cache_dir() / "descriptors.sqlite"
+
+
+def replica_path(url: str, config: TeachbotConfig) -> Path | None:
+    """Where a fleet memory's replica is kept (``memory.replica``): auto is one file per
+    server URL (its password left out) in the cache folder; none keeps it in RAM only."""
+    choice = config.memory.replica
+    if choice == "none":
+        return None
+    if choice != "auto":
+        if not choice.strip():
+            raise ConfigError("memory.replica: empty; say none to keep no replica file")
+        return Path(choice).expanduser()
+    from memory.postgres import display_url
+
+    key = hashlib.sha256(display_url(url).encode("utf-8")).hexdigest()[:16]
+    return cache_dir() / "replicas" / f"{key}.npz"
 
 
 def is_memory_url(value: object) -> bool:

@@ -24,9 +24,11 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 import time
 from collections.abc import Iterator
 from contextlib import contextmanager
+from pathlib import Path
 from typing import Any
 from urllib.parse import urlsplit, urlunsplit
 
@@ -45,6 +47,7 @@ from memory.persistence import (
     encode_state,
     new_meta,
 )
+from memory.replica import load_replica, save_replica
 
 __all__ = ["CHANNEL", "PostgresMemory"]
 
@@ -182,7 +185,12 @@ class PostgresMemory(PersistentMemory):
         self._listen: Any = None
         self._next_attempt = 0.0
         self._closed = False
-        if not read_only:
+        self._replica: Path | None = None
+        self._created = ""  # the server memory's creation stamp (another memory: reload all)
+        self._saved_cursor = -1
+        if conn is None:
+            self._next_attempt = time.monotonic() + _RETRY_SECONDS  # started from the file
+        elif not read_only:
             self._start_listening()
 
     @property
@@ -236,7 +244,10 @@ class PostgresMemory(PersistentMemory):
             self._start_listening()
             log.info("memory server %s reachable; catching up", self.path)
             with _snapshot(self._conn):
-                self._catch_up(self._conn, full=False)
+                created = _created(self._conn)
+                self._catch_up(self._conn, full=bool(self._created) and created != self._created)
+                self._created = created
+            self.save_replica()
         return self._conn
 
     def _unavailable(self, exc: Exception) -> MemoryUnavailableError:
@@ -263,9 +274,15 @@ class PostgresMemory(PersistentMemory):
         check_learner: bool = True,
         new_descriptor: str | None = None,
         connect_timeout: float = 5.0,
+        replica: str | os.PathLike[str] | None = None,
     ) -> PostgresMemory:
         """Open (or create) the shared memory at ``url``; the arguments mean what they mean
-        for ``MemoryStore.open``. The whole memory is loaded into the replica."""
+        for ``MemoryStore.open``. The whole memory is loaded into the replica.
+
+        ``replica``: a local file that keeps a copy of the replica (:mod:`memory.replica`):
+        saved when the memory opens, when the server comes back and when it closes; when the
+        server cannot be reached at start, the memory opens from it (recognition only until
+        the server answers)."""
         if learner is not None and learner not in LEARNERS:
             raise ValueError(f"unknown learner {learner!r}; choose one of {', '.join(LEARNERS)}")
         name = learner or "incremental"
@@ -274,11 +291,25 @@ class PostgresMemory(PersistentMemory):
         if dim is not None:
             fresh.dim = dim
         psycopg = _psycopg()
-        conn = cls._connect(url, connect_timeout)
+        try:
+            conn = cls._connect(url, connect_timeout)
+        except MemoryUnavailableError as exc:
+            if replica is None or not Path(replica).is_file():
+                raise
+            saved = load_replica(replica, display_url(url))
+            log.warning("%s; answering from the replica saved in %s", exc, replica)
+            store = cls(
+                url, None, saved.learner, saved.learner_name, saved.descriptor, read_only,
+                saved.cursor, connect_timeout,
+            )  # fmt: skip
+            store._replica, store._created = Path(replica), saved.created
+            store._saved_cursor = saved.cursor
+            return store._checked(learner, check_learner, descriptor, dim)
         try:
             if not read_only:
                 cls._initialise(conn, fresh, name, new_descriptor or descriptor)
             loaded = cls._read(conn, url)
+            created = _created(conn) if loaded is not None else ""
         except psycopg.OperationalError as exc:
             conn.close()
             raise MemoryUnavailableError(f"{display_url(url)}: {exc}") from None
@@ -295,23 +326,48 @@ class PostgresMemory(PersistentMemory):
             store = cls(
                 url, conn, got, got_name, got_descriptor, read_only, cursor, connect_timeout
             )
+            store._created = created
+            store._replica = Path(replica) if replica is not None else None
+        store._checked(learner, check_learner, descriptor, dim)
+        store.save_replica()
+        return store
+
+    def _checked(
+        self, learner: str | None, check_learner: bool, descriptor: str | None, dim: int | None
+    ) -> PostgresMemory:
+        """This memory, if it is the one asked for; closed and refused otherwise."""
         try:
-            if check_learner and learner is not None and learner != store.learner_name:
+            if check_learner and learner is not None and learner != self.learner_name:
                 raise MemoryStoreError(
-                    f"{store.path}: holds a {store.learner_name!r} memory, not {learner!r}"
+                    f"{self.path}: holds a {self.learner_name!r} memory, not {learner!r}"
                 )
-            if descriptor is not None and store.descriptor not in (None, descriptor):
+            if descriptor is not None and self.descriptor not in (None, descriptor):
                 raise MemoryStoreError(
-                    f"{store.path}: made with descriptor {store.descriptor!r}, not {descriptor!r}"
+                    f"{self.path}: made with descriptor {self.descriptor!r}, not {descriptor!r}"
                 )
-            if dim is not None and store.learner.dim not in (None, dim):
+            if dim is not None and self.learner.dim not in (None, dim):
                 raise MemoryStoreError(
-                    f"{store.path}: holds vectors of length {store.learner.dim}, not {dim}"
+                    f"{self.path}: holds vectors of length {self.learner.dim}, not {dim}"
                 )
         except BaseException:
-            store.close()
+            self._replica = None  # not the memory asked for: its file is left as it is
+            self.close()
             raise
-        return store
+        return self
+
+    def save_replica(self) -> None:
+        """Write the replica to its file, if it has one and something changed since."""
+        if self._replica is None or not self._created or self.cursor == self._saved_cursor:
+            return
+        try:
+            save_replica(
+                self._replica, self.path, self._created, self.learner, self.learner_name,
+                self.descriptor, self.cursor,
+            )  # fmt: skip
+        except OSError as exc:  # the server still has everything: say so and go on
+            log.warning("%s: cannot save the replica to %s (%s)", self.path, self._replica, exc)
+            return
+        self._saved_cursor = self.cursor
 
     @staticmethod
     def _initialise(conn: Any, fresh: ObjectLearner, name: str, descriptor: str | None) -> None:
@@ -551,6 +607,8 @@ class PostgresMemory(PersistentMemory):
         return "ok" if not found else "; ".join(found[:5])
 
     def close(self) -> None:
+        if not self._closed and self.online:
+            self.save_replica()
         self._closed = True
         for conn in (self._conn, self._listen):
             if conn is not None:
@@ -585,6 +643,12 @@ def _abort(conn: Any) -> None:
             conn.execute("ROLLBACK")
     except Exception:
         log.debug("rollback after a failed change failed", exc_info=True)
+
+
+def _created(conn: Any) -> str:
+    """The server memory's creation stamp."""
+    row = conn.execute("SELECT value FROM teachbot.meta WHERE key = 'created'").fetchone()
+    return str(row[0]) if row is not None else ""
 
 
 @contextmanager

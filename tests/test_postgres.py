@@ -286,3 +286,104 @@ def test_config_memory_path_takes_a_url(tmp_path, pg_url, capsys) -> None:
     assert code == 0, err
     code, out, err = run_cli(capsys, "memory", "--config", str(config), "show")
     assert code == 0 and out[0]["path"] == pg_url and out[0]["labels"] == 1
+
+
+def test_a_robot_starts_from_its_replica_file_while_the_server_is_away(
+    tmp_path: Path, pg_server: PgServer, pg_url: str
+) -> None:
+    port = urlsplit(pg_url).port
+    assert port is not None
+    proxy = TcpProxy(port)
+    replica = tmp_path / "replica.npz"
+    try:
+        robot_url = proxy.url(pg_url)
+        with PostgresMemory.open(robot_url, connect_timeout=2, replica=replica) as robot:
+            robot.learn_one(np.full(8, 1.0), "cup")
+            robot.learn_one(np.full(8, 5.0), "ball")
+        assert replica.is_file()
+        proxy.cut()
+        # the server is away at start: the memory opens from the file, recognition only
+        robot = PostgresMemory.open(robot_url, connect_timeout=1, replica=replica)
+        try:
+            assert not robot.online and robot.labels() == ["ball", "cup"]
+            assert robot.predict_one(np.full(8, 4.8)) == "ball"
+            with pytest.raises(MemoryUnavailableError, match="cannot learn right now"):
+                robot.learn_one(np.full(8, 9.0), "plate")
+            with PostgresMemory.open(pg_url) as other:  # the fleet goes on meanwhile
+                other.learn_one(np.full(8, 20.0), "lamp")
+                other.forget("cup")
+            proxy.restore()
+            time.sleep(1.1)  # the replica tries the server again after a second
+            assert robot.labels() == ["ball", "lamp"] and robot.online
+            robot.learn_one(np.full(8, 9.0), "plate")
+            assert robot.differences() == []
+        finally:
+            robot.close()
+        # the file followed: another start with the server away knows the plate
+        proxy.cut()
+        with PostgresMemory.open(robot_url, connect_timeout=1, replica=replica) as again:
+            assert again.labels() == ["ball", "lamp", "plate"]
+    finally:
+        proxy.close()
+
+
+def test_a_replica_file_of_another_memory_is_refused(
+    tmp_path: Path, pg_server: PgServer, pg_url: str
+) -> None:
+    from memory.replica import load_replica, save_replica
+
+    replica = tmp_path / "replica.npz"
+    with PostgresMemory.open(pg_url, replica=replica) as memory:
+        memory.learn_one(np.full(8, 1.0), "cup")
+    with pytest.raises(MemoryStoreError, match="a replica of"):
+        load_replica(replica, "postgresql://postgres@127.0.0.1:9/other")
+    bad = tmp_path / "bad.npz"
+    bad.write_bytes(b"not a replica")
+    with pytest.raises(MemoryStoreError, match="unreadable replica"):
+        load_replica(bad, pg_url)
+    # a replica of a memory the server has made anew since (another creation stamp): on
+    # reconnection it is reloaded whole, never merged with the old one
+    port = urlsplit(pg_url).port
+    assert port is not None
+    proxy = TcpProxy(port)
+    try:
+        robot_url = proxy.url(pg_url)
+        ghost = make_learner("incremental")
+        ghost.learn_one(np.full(8, 7.0), "ghost")
+        old = tmp_path / "old.npz"
+        save_replica(old, robot_url, "another creation", ghost, "incremental", None, 10**6)
+        proxy.cut()
+        with PostgresMemory.open(robot_url, connect_timeout=1, replica=old) as robot:
+            assert robot.labels() == ["ghost"]
+            proxy.restore()
+            time.sleep(1.1)
+            assert robot.labels() == ["cup"] and robot.differences() == []
+    finally:
+        proxy.close()
+
+
+def test_the_replica_file_follows_the_config(
+    tmp_path: Path, pg_url: str, capsys, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from tests.test_cli import write_image
+
+    monkeypatch.setenv("TEACHBOT_CACHE_DIR", str(tmp_path / "cache"))
+    red = write_image(tmp_path / "red.png", (220, 30, 30))
+    code, _, err = run_cli(
+        capsys, "memory", "--memory", pg_url, "learn", str(red), "--label", "apple"
+    )
+    assert code == 0, err
+    (auto,) = (tmp_path / "cache" / "replicas").glob("*.npz")  # memory.replica: auto
+    config = tmp_path / "c.yaml"
+    mine = tmp_path / "robot-replica.npz"
+    for value, made in (("none", None), (str(mine), mine)):
+        config.write_text(f"memory:\n  path: {pg_url}\n  replica: {value}\n")
+        auto.unlink(missing_ok=True)
+        code, _, err = run_cli(
+            capsys, "memory", "--config", str(config), "learn", str(red), "--label", "pear"
+        )
+        assert code == 0, err
+        assert not auto.exists() and (made is None or made.is_file())
+    config.write_text(f"memory:\n  path: {pg_url}\n  replica: ' '\n")
+    code, _, err = run_cli(capsys, "memory", "--config", str(config), "list")
+    assert code == 2 and "memory.replica" in err
