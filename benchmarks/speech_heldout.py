@@ -3,6 +3,10 @@
 Written on 2026-12-16 before any whisper tuning or biasing was tried, and not tuned on: the
 names are new to the project's other phrase sets (many multi-word, several rare words a
 recogniser's prompt never saw). Each entry: (what the person says, intent, label).
+
+``HELDOUT_2`` was written on 2026-12-17 before the second round of tuning (name confidence,
+endpointer, text normalisation), with names in no other phrase set and other phrasings
+(openers, "i am holding", "call it", "that's"); it is the untouched number of that round.
 """
 
 from __future__ import annotations
@@ -56,4 +60,51 @@ HELDOUT_PHRASES: list[tuple[str, str, str | None]] = [
     ("this is a pencil sharpener", "teach", "pencil sharpener"),
     ("forget the padlock", "forget", "padlock"),
     ("this is a clothes peg", "teach", "clothes peg"),
+]
+
+HELDOUT_2: list[tuple[str, str, str | None]] = [
+    ("this is a stopwatch", "teach", "stopwatch"),
+    ("okay this is a salt shaker", "teach", "salt shaker"),
+    ("what's this", "query", None),
+    ("i am holding a tin opener", "teach", "tin opener"),
+    ("is this a corkscrew", "verify", "corkscrew"),
+    ("no it's a bottle opener", "correct", "bottle opener"),
+    ("yes", "confirm", None),
+    ("this is called a trowel", "teach", "trowel"),
+    ("that's a pair of tweezers", "teach", "pair of tweezers"),
+    ("forget the trowel", "forget", "trowel"),
+    ("this is a shoe horn", "teach", "shoe horn"),
+    ("what am i showing you", "query", None),
+    ("this is a nail clipper", "teach", "nail clipper"),
+    ("this is my alarm clock", "teach", "alarm clock"),
+    ("no", "deny", None),
+    ("this is a compass", "teach", "compass"),
+    ("is this a magnifying glass", "verify", "magnifying glass"),
+    ("this is a ping pong paddle", "teach", "ping pong paddle"),
+    ("look this is a soap dish", "teach", "soap dish"),
+    ("what do you know so far", "list", None),
+    ("this is a bread knife", "teach", "bread knife"),
+    ("no it is a butter knife", "correct", "butter knife"),
+    ("this is a pot holder", "teach", "pot holder"),
+    ("this is a jigsaw puzzle", "teach", "jigsaw puzzle"),
+    ("call it a stress ball", "teach", "stress ball"),
+    ("what is this called", "query", None),
+    ("this is a sewing kit", "teach", "sewing kit"),
+    ("this is a highlighter", "teach", "highlighter"),
+    ("forget the highlighter", "forget", "highlighter"),
+    ("this is a coaster", "teach", "coaster"),
+    ("yes that's right", "confirm", None),
+    ("this is an ice cream scoop", "teach", "ice cream scoop"),
+    ("this is a bottle of glue", "teach", "bottle of glue"),
+    ("this is a night light", "teach", "night light"),
+    ("is this a coaster", "verify", "coaster"),
+    ("this is a tape measure", "teach", "tape measure"),
+    ("this is a jump rope", "teach", "jump rope"),
+    ("i am holding a door wedge", "teach", "door wedge"),
+    ("this is a pizza cutter", "teach", "pizza cutter"),
+    ("no that's wrong", "deny", None),
+    ("this is a thimble", "teach", "thimble"),
+    ("this is a hand mirror", "teach", "hand mirror"),
+    ("this is a toilet brush", "teach", "toilet brush"),
+    ("forget the thimble", "forget", "thimble"),
 ]
