@@ -24,6 +24,7 @@ from memory.errors import TeachbotError
 from memory.learners import LEARNERS
 from perception.descriptors import DESCRIPTOR_NAMES
 from perception.speech.engines import ASR_ENGINES, DEFAULT_ENGINE
+from perception.speech.streaming import ENDPOINTERS
 
 __all__ = [
     "DESCRIPTOR_CHOICES",
@@ -130,6 +131,9 @@ class SpeechConfig:
     trailing_silence: float = field(default=0.25, metadata={"min": 0.05})
     """Seconds of silence that end an utterance (0.25 measured: no phrase split, end of speech
     to reply 288 ms median; 0.3 gave 319 ms)."""
+    endpointer: str = field(default="webrtc", metadata={"choices": tuple(ENDPOINTERS)})
+    """The voice-activity detector that cuts utterances: webrtc (pocketsphinx's) | silero
+    (faster-whisper's bundled neural VAD; docs/speech.md)."""
     second_pass: str = field(default="grammar", metadata={"choices": ("grammar", "always", "none")})
     """pocketsphinx only: when the open model's text is not a command, decode the utterance
     again with the dialogue's own grammar (known names + the first pass's words); always: on

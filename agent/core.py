@@ -27,6 +27,7 @@ from dialogue.understanding import Intent, Parse, UtteranceParser
 from memory.distances import auto_distance
 from memory.learners import learner_params
 from perception.events import Interaction, InteractionKind, ObjectView, Utterance
+from perception.speech.base import name_confidence
 
 if TYPE_CHECKING:
     from memory.persistence import PersistentMemory
@@ -240,7 +241,13 @@ class Agent:
         selected = fuse(intent, self._interactions, utterance.start, utterance.end, self.window)
         fusion, late_errors = self._described(selected)
         errors += late_errors
-        heard = min((w.conf for w in utterance.words), default=1.0)
+        # The doubt rule judges the words that would change memory: the name taught,
+        # corrected or forgotten (its probability; the dialogue holds a turn with a name to
+        # dialogue.confirm_name_below), not a doubtful "this"; without a name, or one not
+        # found among the words, the least sure word (docs/speech.md).
+        heard = name_confidence(utterance.words, (parse.label, parse.wrong_label))
+        if heard is None:
+            heard = min((w.conf for w in utterance.words), default=1.0)
         decision = conversation.handle(parse, fusion, now, heard)
         decisions.append(decision)
         if selected.views and decision.action not in ("wait_for_view", "ask_which", "chat"):
@@ -428,7 +435,9 @@ class Agent:
                 recognizer.prompt = bias
             else:
                 recognizer.hotwords = bias
-        return StreamingTranscriber(recognizer, trailing_silence=sc.trailing_silence).setup()
+        return StreamingTranscriber(
+            recognizer, trailing_silence=sc.trailing_silence, endpointer=sc.endpointer
+        ).setup()
 
     def _refresh_known(self) -> None:
         """The names in memory, kept here for the recogniser's biasing: a recogniser may run on

@@ -13,9 +13,10 @@ through the product's own path, ``teachbot replay --audio FILE --json`` with a c
 the engine, and the session log gives each utterance's words and confidences.
 
 Per row: acceptance (a phrase heard as exactly one utterance whose intent and label are
-right), split/merged utterances, false teaches (a teach or correction with a wrong name whose
-every word is at least ``dialogue.confirm_heard_below`` sure: with a view at hand it would be
-learned unchecked), doubtful right teaches (asked back needlessly), end of speech to reply
+right), split/merged utterances, false teaches (a teach or correction with a wrong name that
+the agent's doubt rule would not ask back: the name's probability, its words' confidences
+multiplied, at least ``dialogue.confirm_name_below``; with a view at hand it would be learned
+unchecked), doubtful right teaches (asked back needlessly), end of speech to reply
 (median/p95 of the replay's ``latency_ms``) and replay wall time / audio length (including
 the engine's start-up). Prints markdown tables.
 """
@@ -37,16 +38,21 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from speech_heldout import HELDOUT_PHRASES  # noqa: E402
+from speech_heldout import HELDOUT_2, HELDOUT_PHRASES  # noqa: E402
 
-from perception.speech import SAMPLE_RATE, read_audio, write_wav  # noqa: E402
+from dialogue.config import DialogueConfig  # noqa: E402
+from perception.events import Word  # noqa: E402
+from perception.speech import SAMPLE_RATE, name_confidence, read_audio, write_wav  # noqa: E402
 
 VOICES = ["flite:slt", "flite:rms", "flite:awb", "flite:kal", "espeak-ng:en-us"]
 LIBRIVOX = ROOT.parent.parent / "shared" / "data" / "speech" / "librivox"
 if not LIBRIVOX.is_dir():
     LIBRIVOX = Path("/work/shared/data/speech/librivox")
-CONFIRM_BELOW = 0.6
+#: The dialogue's doubt threshold for a turn that names an object (the agent's rule).
+CONFIRM_BELOW = DialogueConfig().confirm_name_below
 SHOW = False
+#: More ``speech:`` keys for every replay (``--speech "endpointer: silero"``).
+EXTRA = ""
 
 
 def synthesise(voice: str, text: str, out: Path) -> np.ndarray:
@@ -103,8 +109,11 @@ def replay(
     log.unlink(missing_ok=True)
     cfg = tmp / "config.yaml"
     speech = f"speech:\n  asr: {engine}\n"
-    if engine == "whisper":
-        speech += f"  bias: {bias}\n  whisper_window: {window}\n"
+    if engine == "whisper" and bias != "-":
+        speech += f"  bias: {bias}\n"
+    if engine == "whisper" and window != "-":
+        speech += f"  whisper_window: {window}\n"
+    speech += EXTRA
     cfg.write_text(speech + f"session:\n  log: {log}\n", encoding="utf-8")
     memory = tmp / "memory.sqlite"
     memory.unlink(missing_ok=True)
@@ -125,6 +134,15 @@ def replay(
     records = [json.loads(line) for line in log.read_text(encoding="utf-8").splitlines()]
     utterances = [r for r in records if "utterance" in r]
     return turns, utterances, wall
+
+
+def heard(rec: dict) -> float:
+    """The agent's doubt rule on a logged utterance: the name's probability (the lowest word
+    when the name is not among the words)."""
+    words = [Word(w["word"], w["start"], w["end"], w["conf"]) for w in rec["utterance"]["words"]]
+    parse = rec.get("parse") or {}
+    named = name_confidence(words, [parse.get("label"), parse.get("wrong_label")])
+    return named if named is not None else min((w.conf for w in words), default=1.0)
 
 
 def score(
@@ -156,7 +174,7 @@ def score(
         got_intent, got_label = parse.get("intent"), parse.get("label")
         right = got_intent == intent and got_label == label
         accepted += right
-        conf = min((w["conf"] for w in rec["utterance"]["words"]), default=1.0)
+        conf = heard(rec)
         if got_intent in ("teach", "correct") and got_label:
             if got_label != label:
                 if conf >= CONFIRM_BELOW:
@@ -180,23 +198,32 @@ def main() -> None:
     ap.add_argument("--engines", default="whisper,pocketsphinx")
     ap.add_argument("--voices", default=",".join(VOICES))
     ap.add_argument("--noise", default="clean")
-    ap.add_argument("--bias", default="none", help="whisper: none,prompt,hotwords")
-    ap.add_argument("--window", default="3", help="whisper: encoder seconds, 0 = 30 s")
+    ap.add_argument("--bias", default="-", help="whisper: none,prompt,hotwords; -: the config's")
+    ap.add_argument(
+        "--window", default="-", help="whisper: encoder seconds, 0 = 30 s; -: the config's"
+    )
+    ap.add_argument("--speech", default="", help="more speech: keys, 'key: value; key: value'")
+    ap.add_argument("--dump", type=Path, help="write every phrase's utterance records (JSON)")
     ap.add_argument("--gap", type=float, default=1.2)
     ap.add_argument("--limit", type=int, default=0)
     ap.add_argument(
-        "--set", default="held", choices=("held", "dev"), help="dev: speech_phrases.py's sets"
+        "--set",
+        default="held",
+        choices=("held", "held2", "dev"),
+        help="held: HELDOUT_PHRASES, held2: HELDOUT_2, dev: speech_phrases.py's sets",
     )
     ap.add_argument("--show", action="store_true", help="each phrase and what was heard")
     args = ap.parse_args()
-    global SHOW
+    global SHOW, EXTRA
     SHOW = args.show
+    EXTRA = "".join(f"  {kv.strip()}\n" for kv in args.speech.split(";") if kv.strip())
     if args.set == "dev":
         from speech_phrases import HELDOUT, PHRASES
 
         phrases = (PHRASES + HELDOUT)[: args.limit or None]
     else:
-        phrases = HELDOUT_PHRASES[: args.limit or None]
+        phrases = (HELDOUT_2 if args.set == "held2" else HELDOUT_PHRASES)[: args.limit or None]
+    dump: list[dict] = []
     print(
         "| engine | bias | voice | noise | acceptance | split | merged | false teaches | "
         "wrong, asked back | right, asked back | latency median ms | p95 ms | replay/audio |"
@@ -218,6 +245,18 @@ def main() -> None:
                     for bias, window in variants:
                         turns, utterances, wall = replay(wav, engine, bias, window, tmp)
                         row = score(phrases, spans, utterances)
+                        dump.append(
+                            {
+                                "engine": engine,
+                                "bias": bias,
+                                "window": window,
+                                "voice": voice,
+                                "noise": noise,
+                                "phrases": phrases,
+                                "spans": spans,
+                                "utterances": utterances,
+                            }
+                        )
                         lat = [t["latency_ms"] for t in turns if t.get("latency_ms") is not None]
                         row["median"] = float(np.median(lat)) if lat else float("nan")
                         row["p95"] = float(np.percentile(lat, 95)) if lat else float("nan")
@@ -231,6 +270,8 @@ def main() -> None:
                             f"{row['median']:.0f} | {row['p95']:.0f} | {row['rtf']:.2f} |",
                             flush=True,
                         )
+    if args.dump:
+        args.dump.write_text(json.dumps(dump), encoding="utf-8")
     print()
     print(
         "| engine | bias | noise | acceptance (all voices) | weakest voice | false teaches | "

@@ -36,6 +36,10 @@ class DialogueConfig:
     confirm_heard_below: float = field(default=0.6, metadata={"min": 0.0, "max": 1.0})
     """Words heard with less speech confidence than this change no memory unchecked (a teach
     is asked back, a yes/no/correction/name/forget must be said again)."""
+    confirm_name_below: float = field(default=0.8, metadata={"min": 0.0, "max": 1.0})
+    """The same for a turn that names an object: the name's probability (the product of its
+    words' confidences) must reach this (0.8: fewest wrong names learned unchecked on the
+    dev phrases, docs/speech.md)."""
     guess_within: float = field(default=1.5, metadata={"min": 1.0})
     """A view the memory calls unknown, but nearer its best object than this many times that
     object's open-set threshold, is asked about as a guess ("I think it's a pear, am I

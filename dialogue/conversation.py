@@ -394,7 +394,9 @@ class Conversation:
         return self._doubt is not None
 
     def misheard_maybe(self) -> bool:
-        return self._turn.heard < self.settings.confirm_heard_below
+        s = self.settings
+        below = s.confirm_name_below if self._turn.name else s.confirm_heard_below
+        return self._turn.heard < below
 
     def names_the_guess(self) -> bool:
         return self._guess is not None and self._turn.name == self._guess

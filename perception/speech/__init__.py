@@ -25,7 +25,13 @@ from perception.speech.audio import (
     to_int16,
     write_wav,
 )
-from perception.speech.base import SpeechRecognizer, Transcript, transcribe, word_errors
+from perception.speech.base import (
+    SpeechRecognizer,
+    Transcript,
+    name_confidence,
+    transcribe,
+    word_errors,
+)
 from perception.speech.engines import (
     ASR_ENGINES,
     DEFAULT_ENGINE,
@@ -59,6 +65,7 @@ __all__ = [
     "WhisperOptions",
     "WhisperRecognizer",
     "make_recognizer",
+    "name_confidence",
     "read_audio",
     "resample",
     "to_int16",

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import math
+import re
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol, runtime_checkable
@@ -12,7 +15,10 @@ import numpy as np
 from perception.events import Utterance, Word
 from perception.speech.audio import SAMPLE_RATE, read_audio
 
-__all__ = ["SpeechRecognizer", "Transcript", "transcribe", "word_errors"]
+__all__ = ["SpeechRecognizer", "Transcript", "name_confidence", "transcribe", "word_errors"]
+
+#: A word's letters and digits: "ping-pong" is "ping" "pong", "that's" is "that" "s".
+_PIECE = re.compile(r"[^\W_]+")
 
 
 @dataclass(frozen=True)
@@ -67,6 +73,30 @@ def word_errors(reference: str, hypothesis: str) -> int:
             best = min(row[j] + 1, row[j - 1] + 1, diagonal + (ref[i - 1] != hyp[j - 1]))
             diagonal, row[j] = row[j], best
     return row[len(hyp)]
+
+
+def name_confidence(words: Sequence[Word], names: Sequence[str | None]) -> float | None:
+    """How sure the recogniser was of the words that change memory: the probability of each
+    name in ``names`` (the name taught or corrected, the wrong one) as the product of its
+    words' confidences, found as a run in the utterance (the last such run); the lowest of
+    those. None when no name is given or one is not found among the words (the caller
+    judges the whole utterance then). A doubtful "this" does not make a clear name doubtful;
+    a two-word name heard at 0.9 and 0.85 is 0.77 sure (measured on the dev phrases, a
+    product asks back fewer right names than the lowest word for as few wrong ones)."""
+    pieces = [(piece, k) for k, w in enumerate(words) for piece in _PIECE.findall(w.word.lower())]
+    spelled = [_PIECE.findall(n.lower()) for n in names if n]
+    if not spelled:
+        return None
+    sure = 1.0
+    for name in spelled:
+        n = len(name)
+        runs = [i for i in range(len(pieces) - n + 1) if [p for p, _ in pieces[i : i + n]] == name]
+        if not name or not runs:
+            return None
+        # a word in pieces ("ping-pong") counts once: its pieces share its confidence
+        spoken = {k for _, k in pieces[runs[-1] : runs[-1] + n]}
+        sure = min(sure, math.prod(words[k].conf for k in spoken))
+    return sure
 
 
 def transcribe(

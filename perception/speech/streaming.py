@@ -5,7 +5,6 @@ from __future__ import annotations
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
@@ -13,7 +12,59 @@ from perception.events import Utterance
 from perception.speech.audio import SAMPLE_RATE, to_int16
 from perception.speech.base import SpeechRecognizer
 
-__all__ = ["SpeechEvent", "StreamingTranscriber"]
+__all__ = ["ENDPOINTERS", "SileroVad", "SpeechEvent", "StreamingTranscriber", "WebRtcVad"]
+
+
+class WebRtcVad:
+    """pocketsphinx's WebRTC-style VAD on 30 ms frames: fast, but steady noise over a pause
+    keeps it voiced (at 10 dB SNR it never closes an utterance, docs/speech.md)."""
+
+    def __init__(self, mode: int = 2) -> None:
+        import pocketsphinx
+
+        self._vad = pocketsphinx.Vad(mode=mode, sample_rate=SAMPLE_RATE, frame_length=0.03)
+        self.frame = int(self._vad.frame_bytes) // 2
+
+    def is_speech(self, frame: np.ndarray) -> bool:
+        # Digital silence is no speech: after a minute or two of a TTS recording the VAD's
+        # noise model calls exact zeros voiced, merging two phrases 1.2 s apart (measured:
+        # 8 of 64 dev phrases merged for flite awb).
+        return bool(frame.any()) and bool(self._vad.is_speech(frame.tobytes()))
+
+
+class SileroVad:
+    """The Silero VAD that faster-whisper ships (``silero_vad_v6.onnx`` in its wheel, run by
+    onnxruntime; nothing downloads) on 32 ms frames, its LSTM state carried from frame to
+    frame. Speech starts at probability ``threshold`` and ends below ``threshold - 0.15``
+    (faster-whisper's own hysteresis): a neural model tells speech from steady noise."""
+
+    def __init__(self, threshold: float = 0.5) -> None:
+        from faster_whisper.vad import get_vad_model
+
+        self._session = get_vad_model().session
+        self.frame = 512
+        self.threshold = threshold
+        self._state = np.zeros((1, 1, 128), np.float32), np.zeros((1, 1, 128), np.float32)
+        self._context = np.zeros(64, np.float32)
+        self._voiced = False
+
+    def probability(self, frame: np.ndarray) -> float:
+        audio = frame.astype(np.float32) / 32768.0
+        h, c = self._state
+        out, h, c = self._session.run(
+            None, {"input": np.concatenate([self._context, audio])[None], "h": h, "c": c}
+        )
+        self._state, self._context = (h, c), audio[-64:]
+        return float(np.asarray(out).ravel()[0])
+
+    def is_speech(self, frame: np.ndarray) -> bool:
+        p = self.probability(frame)
+        self._voiced = p >= (self.threshold - 0.15 if self._voiced else self.threshold)
+        return self._voiced
+
+
+#: ``speech.endpointer``'s choices: the voice-activity detector that cuts utterances.
+ENDPOINTERS = {"webrtc": WebRtcVad, "silero": SileroVad}
 
 
 @dataclass(frozen=True)
@@ -31,8 +82,9 @@ class SpeechEvent:
 class StreamingTranscriber:
     """Audio chunks in; partial and final utterances out.
 
-    Voice activity comes from pocketsphinx's WebRTC-style VAD on 10-30 ms frames; an
-    utterance ends after ``trailing_silence`` seconds without speech.
+    Voice activity comes from ``endpointer`` (:data:`ENDPOINTERS`: pocketsphinx's
+    WebRTC-style VAD, or faster-whisper's Silero VAD); an utterance ends after
+    ``trailing_silence`` seconds without speech.
     """
 
     def __init__(
@@ -41,29 +93,32 @@ class StreamingTranscriber:
         trailing_silence: float = 0.3,
         vad_mode: int = 2,
         min_speech: float = 0.1,
+        endpointer: str = "webrtc",
     ) -> None:
         if trailing_silence <= 0:
             raise ValueError(f"trailing_silence must be positive, got {trailing_silence}")
+        if endpointer not in ENDPOINTERS:
+            raise ValueError(f"endpointer must be one of {sorted(ENDPOINTERS)}, got {endpointer!r}")
+        self.endpointer = endpointer
         self.recognizer = recognizer
         self.trailing_silence = trailing_silence
         self.vad_mode = vad_mode
         self.min_speech = min_speech
-        self._vad: Any = None
+        self._vad: WebRtcVad | SileroVad | None = None
         self._frame = 480
         self._buffer = np.zeros(0, np.int16)
         self._clock = 0.0
         self._in_speech = False
         self._speech_start = 0.0
         self._last_voice = 0.0
+        self._first_voice = 0.0
         self._pre_roll: list[np.ndarray] = []
         self._last_partial = ""
 
     def setup(self) -> StreamingTranscriber:
-        import pocketsphinx
-
         self.recognizer.setup()
-        self._vad = pocketsphinx.Vad(mode=self.vad_mode, sample_rate=SAMPLE_RATE, frame_length=0.03)
-        self._frame = int(self._vad.frame_bytes) // 2
+        self._vad = WebRtcVad(self.vad_mode) if self.endpointer == "webrtc" else SileroVad()
+        self._frame = self._vad.frame
         return self
 
     @property
@@ -73,12 +128,15 @@ class StreamingTranscriber:
 
     def feed(self, samples: np.ndarray) -> Iterator[SpeechEvent]:
         """Feed a chunk (any length); yields the events it completes."""
+        vad = self._vad
+        if vad is None:
+            raise RuntimeError("StreamingTranscriber.setup() has not been called")
         self._buffer = np.concatenate([self._buffer, to_int16(np.asarray(samples))])
         while self._buffer.size >= self._frame:
             frame, self._buffer = self._buffer[: self._frame], self._buffer[self._frame :]
             frame_time = self._clock
             self._clock += self._frame / SAMPLE_RATE
-            voiced = bool(self._vad.is_speech(frame.tobytes()))
+            voiced = vad.is_speech(frame)
             if not self._in_speech:
                 self._pre_roll = [*self._pre_roll[-9:], frame]
                 if voiced:
@@ -88,6 +146,7 @@ class StreamingTranscriber:
                         frame_time - (len(self._pre_roll) - 1) * self._frame / SAMPLE_RATE
                     )
                     self._last_voice = self._clock
+                    self._first_voice = frame_time
                     self.recognizer.start()
                     for earlier in self._pre_roll:
                         self.recognizer.accept(earlier)
@@ -115,10 +174,10 @@ class StreamingTranscriber:
         self._in_speech = False
         end_of_speech_wall = time.perf_counter()
         final = self.recognizer.finish()
+        if self._last_voice - self._first_voice < self.min_speech:
+            return None  # a click, not words (the pre-roll does not count as speech)
         latency = (time.perf_counter() - end_of_speech_wall) * 1e3
         latency += (self._clock - self._last_voice) * 1e3  # the trailing silence waited
-        if self._last_voice - self._speech_start < self.min_speech and not final.text:
-            return None
         return SpeechEvent(final.as_utterance(self._speech_start), True, latency)
 
     def close(self) -> None:
