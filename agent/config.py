@@ -131,6 +131,10 @@ class SpeechConfig:
     trailing_silence: float = field(default=0.25, metadata={"min": 0.05})
     """Seconds of silence that end an utterance (0.25 measured: no phrase split, end of speech
     to reply 288 ms median; 0.3 gave 319 ms)."""
+    speculate_after: float = field(default=0.1, metadata={"min": 0.0})
+    """whisper: seconds of silence after which the utterance is decoded while the rest of
+    trailing_silence is waited for (kept if the silence holds; at most half of
+    trailing_silence; 0: decode at the end; docs/speech.md)."""
     endpointer: str = field(default="webrtc", metadata={"choices": tuple(ENDPOINTERS)})
     """The voice-activity detector that cuts utterances: webrtc (pocketsphinx's) | silero
     (faster-whisper's bundled neural VAD; docs/speech.md)."""

@@ -436,7 +436,10 @@ class Agent:
             else:
                 recognizer.hotwords = bias
         return StreamingTranscriber(
-            recognizer, trailing_silence=sc.trailing_silence, endpointer=sc.endpointer
+            recognizer,
+            trailing_silence=sc.trailing_silence,
+            endpointer=sc.endpointer,
+            speculate_after=min(sc.speculate_after, sc.trailing_silence / 2),
         ).setup()
 
     def _refresh_known(self) -> None:

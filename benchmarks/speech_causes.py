@@ -8,8 +8,6 @@ For every phrase of every recording in the dump (``speech_replay.py --dump``), o
 - ``ok``: one utterance, intent and name right;
 - ``merged``: its utterance also covers the phrase before or after (the endpointer did not
   close between them); ``split``: heard as more than one utterance; ``missed``: no utterance;
-- ``cut``: one utterance that starts more than 0.15 s after or ends more than 0.15 s before
-  the phrase's audio (the endpointer lost speech);
 - ``text right, parse wrong``: the words are the phrase's (after the dialogue's own
   normalisation), the parse is not (a dialogue matter, not hearing);
 - ``name wrong`` / ``intent wrong``: the recogniser's words differ where it matters.
@@ -34,7 +32,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from speech_replay import heard  # noqa: E402
+from speech_replay import how_sure  # noqa: E402
 
 from dialogue.understanding import UtteranceParser  # noqa: E402
 
@@ -43,7 +41,6 @@ CAUSES = [
     "merged",
     "split",
     "missed",
-    "cut",
     "text right, parse wrong",
     "name wrong",
     "intent wrong",
@@ -63,9 +60,7 @@ def assign(run: dict[str, Any]) -> list[list[dict[str, Any]]]:
     return heard
 
 
-def cause(
-    parser: UtteranceParser, phrase: list[Any], span: list[float], recs: list[dict[str, Any]]
-) -> str:
+def cause(parser: UtteranceParser, phrase: list[Any], recs: list[dict[str, Any]]) -> str:
     text, intent, label = phrase
     if not recs:
         return "missed"
@@ -77,11 +72,7 @@ def cause(
     parse = rec.get("parse") or {}
     if parse.get("intent") == intent and parse.get("label") == label:
         return "ok"
-    u = rec["utterance"]
-    same = parser.normalize(u["text"]) == parser.normalize(text)
-    if (u["start"] > span[0] + 0.15 or u["end"] < span[1] - 0.15) and not same:
-        return "cut"
-    if same:
+    if parser.normalize(rec["utterance"]["text"]) == parser.normalize(text):
         return "text right, parse wrong"
     return "name wrong" if parse.get("intent") == intent else "intent wrong"
 
@@ -89,7 +80,7 @@ def cause(
 def confidences(rec: dict[str, Any]) -> dict[str, float]:
     return {
         "utterance": min((w["conf"] for w in rec["utterance"]["words"]), default=1.0),
-        "name": heard(rec),
+        "name": how_sure(rec),
     }
 
 
@@ -108,8 +99,8 @@ def main() -> None:
             voice = run["voice"] + ("" if run["noise"] == "clean" else f" {run['noise']}")
             heard = assign(run)
             row = counts.setdefault(voice, Counter())
-            for phrase, span, recs in zip(run["phrases"], run["spans"], heard, strict=True):
-                c = cause(parser, phrase, span, recs)
+            for phrase, recs in zip(run["phrases"], heard, strict=True):
+                c = cause(parser, phrase, recs)
                 row[c] += 1
                 if args.show and c != "ok":
                     got = [

@@ -1,16 +1,18 @@
-"""End of speech -> final result -> reply, and the real-time factor, through a real session path.
+"""End of speech -> reply, and the real-time factor, engines side by side in one run.
 
-    OMP_NUM_THREADS=1 python benchmarks/speech_latency.py [--voices flite:rms,flite:kal]
-                                                           [--silences 0.3,0.25,0.2]
+    python benchmarks/speech_latency.py [--voices flite:rms,flite:kal]
+                                        [--variants whisper:0.1,whisper:0,pocketsphinx]
 
-Each teaching phrase (the held-out set of ``speech_phrases.py``) is synthesised, padded with
-0.5 s of silence before and 1 s after, and streamed in 0.1 s chunks through
-``Agent.make_transcriber()`` (VAD endpointing, the open model, the grammar pass when needed);
-each final utterance goes to ``Agent.hear`` with a view shown just before, on a temporary
-SQLite memory. End of speech to final result is the transcriber's latency (the trailing
-silence it waited plus the decoding after it); to reply adds ``hear()``. RTF = decoding time
-over audio time (the whole stream, silence included). Medians, split by which pass gave the
-result. Run it on a quiet machine: the numbers are wall-clock.
+Each teaching phrase (the second phrase set of ``speech_phrases.py``, 40 phrases) is
+synthesised, padded with 0.5 s of silence before and 1 s after, and streamed in 0.1 s chunks
+through each variant's ``Agent.make_transcriber()`` (endpointing and decoding as sessions
+do), the variants taking turns phrase by phrase so that they share the machine's load; each
+final utterance goes to ``Agent.hear`` with a view shown just before, on a temporary SQLite
+memory. End of speech to reply = the transcriber's latency (the trailing silence, or the
+speculative decoding when it took longer, plus any decoding after it) + ``hear()``.
+``whisper:0.1`` decodes from 0.1 s into the trailing silence (``speech.speculate_after``),
+``whisper:0`` only at its end. RTF = time inside ``feed`` over audio time. Wall-clock: say
+what the machine's load was.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ import statistics
 import sys
 import tempfile
 import time
+from contextlib import ExitStack
 from dataclasses import replace
 from pathlib import Path
 
@@ -39,80 +42,65 @@ from perception.speech import SAMPLE_RATE, read_audio  # noqa: E402
 VIEW = ROOT / "scenarios" / "views" / "apple_1.png"
 
 
-def run(voice: str, silence: float, tmp: Path) -> list[tuple[str, float, float, float]]:
-    """(pass, to-final ms, to-reply ms, rtf) per utterance."""
+def variants(spec: str) -> dict[str, TeachbotConfig]:
+    """``whisper:0.1`` = the whisper engine decoding from 0.1 s into the trailing silence;
+    ``pocketsphinx`` = that engine (grammar pass on); each with the config's other defaults."""
     base = TeachbotConfig()
-    config = replace(
-        base,
-        speech=replace(base.speech, trailing_silence=silence),
-        descriptor=replace(base.descriptor, cache=False),
-    )
-    rows = []
-    with Agent(config, memory_path=tmp / f"memory-{voice}-{silence}.sqlite") as agent:
-        transcriber = agent.make_transcriber()
-        clock = 0.0
-        for i, (text, _, _) in enumerate(HELDOUT):
-            path = tmp / f"{voice}-{i}.wav"
-            if not path.exists():
-                synthesise(voice, text, path)
-            audio = read_audio(path)
-            stream = np.concatenate(
-                [np.zeros(SAMPLE_RATE // 2, np.int16), audio, np.zeros(SAMPLE_RATE, np.int16)]
-            )
-            agent.see(Interaction(InteractionKind.SHOW, clock + 0.4, (ObjectView(str(VIEW)),)))
-            busy = 0.0
-            for j in range(0, stream.size, SAMPLE_RATE // 10):
-                t0 = time.perf_counter()
-                events = list(transcriber.feed(stream[j : j + SAMPLE_RATE // 10]))
-                busy += time.perf_counter() - t0
-                for event in events:
-                    if not event.final:
-                        continue
-                    t1 = time.perf_counter()
-                    agent.hear(event.utterance)
-                    hear_ms = (time.perf_counter() - t1) * 1e3
-                    used = (
-                        "grammar"
-                        if event.utterance.words
-                        and min(w.conf for w in event.utterance.words) < 1.0
-                        else "open"
-                    )
-                    rows.append((used, event.latency_ms, event.latency_ms + hear_ms, 0.0))
-            rows.append(("rtf", 0.0, 0.0, busy / (stream.size / SAMPLE_RATE)))
-            clock += stream.size / SAMPLE_RATE
-        transcriber.close()
-    return rows
+    out = {}
+    for item in spec.split(","):
+        engine, _, after = item.partition(":")
+        speech = replace(base.speech, asr=engine)
+        if after:
+            speech = replace(speech, speculate_after=float(after))
+        out[item] = replace(base, speech=speech, descriptor=replace(base.descriptor, cache=False))
+    return out
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--voices", default="flite:rms,flite:kal")
-    ap.add_argument("--silences", default="0.3,0.25,0.2")
+    ap.add_argument("--variants", default="whisper:0.1,whisper:0,pocketsphinx")
     args = ap.parse_args()
-    print(
-        "| voice | trailing silence s | utterances (open / grammar pass) | "
-        "to final result ms, open / grammar | to reply ms, open / grammar | "
-        "to reply ms, all | RTF |"
-    )
-    print("|---|---|---|---|---|---|---|")
-    with tempfile.TemporaryDirectory() as tmp:
+    configs = variants(args.variants)
+    lat: dict[str, list[float]] = {k: [] for k in configs}
+    busy: dict[str, float] = dict.fromkeys(configs, 0.0)
+    audio_s = 0.0
+    with tempfile.TemporaryDirectory() as name, ExitStack() as stack:
+        tmp = Path(name)
+        agents = {
+            k: stack.enter_context(Agent(c, memory_path=tmp / f"memory-{i}.sqlite"))
+            for i, (k, c) in enumerate(configs.items())
+        }
+        transcribers = {k: a.make_transcriber() for k, a in agents.items()}
+        clock = 0.0
         for voice in args.voices.split(","):
-            for silence in (float(s) for s in args.silences.split(",")):
-                rows = run(voice, silence, Path(tmp))
-                opened = [r for r in rows if r[0] == "open"]
-                grammar = [r for r in rows if r[0] == "grammar"]
-                rtf = [r[3] for r in rows if r[0] == "rtf"]
-
-                def med(rs: list[tuple[str, float, float, float]], k: int) -> str:
-                    return f"{statistics.median(r[k] for r in rs):.0f}" if rs else "-"
-
-                print(
-                    f"| {voice} | {silence} | {len(opened)} / {len(grammar)} | "
-                    f"{med(opened, 1)} / {med(grammar, 1)} | {med(opened, 2)} / "
-                    f"{med(grammar, 2)} | {med(opened + grammar, 2)} | "
-                    f"{statistics.median(rtf):.3f} |",
-                    flush=True,
-                )
+            for i, (text, _, _) in enumerate(HELDOUT):
+                path = tmp / f"{voice}-{i}.wav"
+                synthesise(voice, text, path)
+                pad = np.zeros(SAMPLE_RATE // 2, np.int16)
+                stream = np.concatenate([pad, read_audio(path), pad, pad])
+                audio_s += stream.size / SAMPLE_RATE
+                for k, agent in agents.items():  # the variants in turn, phrase by phrase
+                    show = Interaction(InteractionKind.SHOW, clock + 0.4, (ObjectView(str(VIEW)),))
+                    agent.see(show)
+                    for j in range(0, stream.size, SAMPLE_RATE // 10):
+                        t0 = time.perf_counter()
+                        events = list(transcribers[k].feed(stream[j : j + SAMPLE_RATE // 10]))
+                        busy[k] += time.perf_counter() - t0
+                        for event in (e for e in events if e.final):
+                            t1 = time.perf_counter()
+                            agent.hear(event.utterance)
+                            lat[k].append(event.latency_ms + (time.perf_counter() - t1) * 1e3)
+                clock += stream.size / SAMPLE_RATE
+        for t in transcribers.values():
+            t.close()
+    print("| variant | utterances | end of speech to reply ms, median | p95 | RTF |")
+    print("|---|---|---|---|---|")
+    for k, ms in lat.items():
+        print(
+            f"| {k} | {len(ms)} | {statistics.median(ms):.0f} | "
+            f"{np.percentile(ms, 95):.0f} | {busy[k] / audio_s:.3f} |"
+        )
 
 
 if __name__ == "__main__":

@@ -13,7 +13,8 @@ through the product's own path, ``teachbot replay --audio FILE --json`` with a c
 the engine, and the session log gives each utterance's words and confidences.
 
 Per row: acceptance (a phrase heard as exactly one utterance whose intent and label are
-right), split/merged utterances, false teaches (a teach or correction with a wrong name that
+right), not asked back (accepted, and the doubt rule would not ask it back or to be said
+again: what a person gets without an extra turn), split/merged utterances, false teaches (a teach or correction with a wrong name that
 the agent's doubt rule would not ask back: the name's probability, its words' confidences
 multiplied, at least ``dialogue.confirm_name_below``; with a view at hand it would be learned
 unchecked), doubtful right teaches (asked back needlessly), end of speech to reply
@@ -48,8 +49,11 @@ VOICES = ["flite:slt", "flite:rms", "flite:awb", "flite:kal", "espeak-ng:en-us"]
 LIBRIVOX = ROOT.parent.parent / "shared" / "data" / "speech" / "librivox"
 if not LIBRIVOX.is_dir():
     LIBRIVOX = Path("/work/shared/data/speech/librivox")
-#: The dialogue's doubt threshold for a turn that names an object (the agent's rule).
+#: The dialogue's doubt thresholds: a turn that names an object, and any other (the agent's rule).
 CONFIRM_BELOW = DialogueConfig().confirm_name_below
+REPEAT_BELOW = DialogueConfig().confirm_heard_below
+#: The intents the dialogue's doubt rule applies to (dialogue/conversation.py's misheard_maybe).
+DOUBTED = ("teach", "correct", "forget", "confirm", "deny")
 SHOW = False
 #: More ``speech:`` keys for every replay (``--speech "endpointer: silero"``).
 EXTRA = ""
@@ -136,7 +140,7 @@ def replay(
     return turns, utterances, wall
 
 
-def heard(rec: dict) -> float:
+def how_sure(rec: dict) -> float:
     """The agent's doubt rule on a logged utterance: the name's probability (the lowest word
     when the name is not among the words)."""
     words = [Word(w["word"], w["start"], w["end"], w["conf"]) for w in rec["utterance"]["words"]]
@@ -163,7 +167,7 @@ def score(
         for (text, _, _), recs in zip(phrases, heard, strict=True):
             got = [(r["utterance"]["text"], (r.get("parse") or {}).get("label")) for r in recs]
             print(f"    {text!r} -> {got}", file=sys.stderr)
-    accepted = split = false_teach = needless_ask = doubted_wrong = 0
+    accepted = unasked = split = false_teach = needless_ask = doubted_wrong = 0
     for (_, intent, label), recs in zip(phrases, heard, strict=True):
         if len(recs) > 1:
             split += 1
@@ -174,7 +178,9 @@ def score(
         got_intent, got_label = parse.get("intent"), parse.get("label")
         right = got_intent == intent and got_label == label
         accepted += right
-        conf = heard(rec)
+        conf = how_sure(rec)
+        asked = got_intent in DOUBTED and conf < (CONFIRM_BELOW if got_label else REPEAT_BELOW)
+        unasked += right and not asked
         if got_intent in ("teach", "correct") and got_label:
             if got_label != label:
                 if conf >= CONFIRM_BELOW:
@@ -185,6 +191,7 @@ def score(
                 needless_ask += 1
     return {
         "acceptance": accepted / len(phrases),
+        "unasked": unasked / len(phrases),
         "split": split,
         "merged": merged,
         "false_teach": false_teach,
@@ -225,10 +232,11 @@ def main() -> None:
         phrases = (HELDOUT_2 if args.set == "held2" else HELDOUT_PHRASES)[: args.limit or None]
     dump: list[dict] = []
     print(
-        "| engine | bias | voice | noise | acceptance | split | merged | false teaches | "
+        "| engine | bias | voice | noise | acceptance | not asked back | split | merged | "
+        "false teaches | "
         "wrong, asked back | right, asked back | latency median ms | p95 ms | replay/audio |"
     )
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     summary: dict[tuple[str, str, str], list[dict[str, float]]] = {}
     with tempfile.TemporaryDirectory() as name:
         tmp = Path(name)
@@ -265,7 +273,8 @@ def main() -> None:
                         summary.setdefault((tag, bias, noise), []).append(row)
                         print(
                             f"| {tag} | {bias} | {voice} | {noise} | {row['acceptance']:.2f} "
-                            f"| {row['split']} | {row['merged']} | {row['false_teach']} | "
+                            f"| {row['unasked']:.2f} | {row['split']} | {row['merged']} | "
+                            f"{row['false_teach']} | "
                             f"{row['doubted_wrong']} | {row['needless_ask']} | "
                             f"{row['median']:.0f} | {row['p95']:.0f} | {row['rtf']:.2f} |",
                             flush=True,
@@ -274,14 +283,15 @@ def main() -> None:
         args.dump.write_text(json.dumps(dump), encoding="utf-8")
     print()
     print(
-        "| engine | bias | noise | acceptance (all voices) | weakest voice | false teaches | "
-        "split+merged | latency median ms | p95 ms | replay/audio |"
+        "| engine | bias | noise | acceptance (all voices) | weakest voice | not asked back | "
+        "false teaches | split+merged | latency median ms | p95 ms | replay/audio |"
     )
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for (engine, bias, noise), rows in summary.items():
         acc = [r["acceptance"] for r in rows]
         print(
             f"| {engine} | {bias} | {noise} | {np.mean(acc):.2f} | {min(acc):.2f} | "
+            f"{np.mean([r['unasked'] for r in rows]):.2f} | "
             f"{sum(r['false_teach'] for r in rows):.0f} | "
             f"{sum(r['split'] + r['merged'] for r in rows):.0f} | "
             f"{np.median([r['median'] for r in rows]):.0f} | "

@@ -162,3 +162,30 @@ def test_the_agent_uses_whisper_by_default() -> None:
     assert isinstance(transcriber.recognizer, WhisperRecognizer)
     assert transcriber.recognizer.prompt is not None  # speech.bias: prompt
     transcriber.close()
+
+
+def test_decoding_during_the_trailing_silence_gives_the_same_words_sooner(
+    whisper: WhisperRecognizer, tmp_path: Path
+) -> None:
+    """The speculative result is the final one when the silence holds, and is thrown away
+    when the person speaks on after a pause shorter than the trailing silence."""
+    from perception.speech import StreamingTranscriber
+
+    def trimmed(text: str) -> np.ndarray:  # without flite's own leading/trailing silence
+        clip = say(tmp_path, text)
+        loud = np.flatnonzero(np.abs(clip.astype(np.int32)) > 300)
+        return clip[loud[0] : loud[-1] + 1]
+
+    silence = np.zeros(8000, np.int16)
+    pause = np.zeros(int(0.16 * 16000), np.int16)  # > speculate_after, < trailing_silence
+    audio = np.concatenate([silence, trimmed("this is a"), pause, trimmed("rubber duck"), silence])
+    finals = {}
+    for after in (0.0, 0.1):
+        stream = StreamingTranscriber(whisper, trailing_silence=0.25, speculate_after=after)
+        stream.setup()
+        events = [e for i in range(0, audio.size, 1600) for e in stream.feed(audio[i : i + 1600])]
+        finals[after] = [e for e in [*events, *stream.flush()] if e.final]
+    assert len(finals[0.1]) == 1 and len(finals[0.0]) == 1
+    assert "rubber" in finals[0.1][0].utterance.text  # the words after the pause are in it
+    assert finals[0.1][0].utterance.text == finals[0.0][0].utterance.text
+    assert finals[0.1][0].latency_ms >= 250  # never before the trailing silence has passed

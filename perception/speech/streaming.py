@@ -10,7 +10,7 @@ import numpy as np
 
 from perception.events import Utterance
 from perception.speech.audio import SAMPLE_RATE, to_int16
-from perception.speech.base import SpeechRecognizer
+from perception.speech.base import SpeechRecognizer, Transcript
 
 __all__ = ["ENDPOINTERS", "SileroVad", "SpeechEvent", "StreamingTranscriber", "WebRtcVad"]
 
@@ -85,6 +85,12 @@ class StreamingTranscriber:
     Voice activity comes from ``endpointer`` (:data:`ENDPOINTERS`: pocketsphinx's
     WebRTC-style VAD, or faster-whisper's Silero VAD); an utterance ends after
     ``trailing_silence`` seconds without speech.
+
+    ``speculate_after``: a recogniser that can decode what it has so far (``peek()``, and
+    ``discard()`` to end an utterance undecoded: whisper) decodes once this much silence has
+    passed, while the rest of the trailing silence is still being waited for; when the
+    silence holds, that result is the final one (no decoding left at the end), and when the
+    person speaks on, it is thrown away. 0: decode only at the end.
     """
 
     def __init__(
@@ -94,13 +100,24 @@ class StreamingTranscriber:
         vad_mode: int = 2,
         min_speech: float = 0.1,
         endpointer: str = "webrtc",
+        speculate_after: float = 0.0,
     ) -> None:
         if trailing_silence <= 0:
             raise ValueError(f"trailing_silence must be positive, got {trailing_silence}")
         if endpointer not in ENDPOINTERS:
             raise ValueError(f"endpointer must be one of {sorted(ENDPOINTERS)}, got {endpointer!r}")
+        if not 0 <= speculate_after < trailing_silence:
+            raise ValueError(
+                f"speculate_after must be in [0, trailing_silence), got {speculate_after}"
+            )
         self.endpointer = endpointer
+        self.speculate_after = speculate_after
         self.recognizer = recognizer
+        peek, discard = getattr(recognizer, "peek", None), getattr(recognizer, "discard", None)
+        self._peek = peek if speculate_after > 0 and callable(discard) else None
+        self._discard = discard if callable(discard) else None
+        #: (result, its decoding seconds, silence seconds when it started)
+        self._early: tuple[Transcript, float, float] | None = None
         self.trailing_silence = trailing_silence
         self.vad_mode = vad_mode
         self.min_speech = min_speech
@@ -155,6 +172,15 @@ class StreamingTranscriber:
             partial = self.recognizer.accept(frame)
             if voiced:
                 self._last_voice = self._clock
+                self._early = None  # the person speaks on: a speculative result is stale
+            elif (
+                self._peek is not None
+                and self._early is None
+                and self._clock - self._last_voice >= self.speculate_after
+            ):
+                t0 = time.perf_counter()
+                early = self._peek()
+                self._early = (early, time.perf_counter() - t0, self._clock - self._last_voice)
             if partial is not None and partial.text != self._last_partial:
                 self._last_partial = partial.text
                 yield SpeechEvent(partial.as_utterance(self._speech_start), final=False)
@@ -172,12 +198,21 @@ class StreamingTranscriber:
 
     def _end(self) -> SpeechEvent | None:
         self._in_speech = False
-        end_of_speech_wall = time.perf_counter()
-        final = self.recognizer.finish()
+        early, self._early = self._early, None
+        waited = self._clock - self._last_voice  # the trailing silence
         if self._last_voice - self._first_voice < self.min_speech:
-            return None  # a click, not words (the pre-roll does not count as speech)
-        latency = (time.perf_counter() - end_of_speech_wall) * 1e3
-        latency += (self._clock - self._last_voice) * 1e3  # the trailing silence waited
+            # a click, not words (the pre-roll does not count as speech)
+            self._discard() if self._discard is not None else self.recognizer.finish()
+            return None
+        if early is not None and self._discard is not None:
+            self._discard()
+            final, decoding, started = early
+            # decoded while the silence was waited for: ready when both are done
+            latency = max(waited, started + decoding) * 1e3
+        else:
+            end_of_speech_wall = time.perf_counter()
+            final = self.recognizer.finish()
+            latency = (time.perf_counter() - end_of_speech_wall + waited) * 1e3
         return SpeechEvent(final.as_utterance(self._speech_start), True, latency)
 
     def close(self) -> None:

@@ -7,9 +7,10 @@ points at any other CTranslate2 Whisper folder (e.g. small.en); ``speech.asr_mod
 pins that one too. Nothing downloads: the folder is opened with ``local_files_only``.
 
 Whisper is not a streaming decoder: ``accept`` buffers the utterance and ``finish`` decodes it
-in one piece (the encoder always sees a 30 s window, ~0.4 s on 2 cores for tiny.en). Word
+in one piece (on a short encoder window, ``speech.whisper_window``); ``peek`` decodes it so
+far, which the endpointer uses to decode during the trailing silence. Word
 confidences are Whisper's word probabilities, so the dialogue's doubt rule
-(``dialogue.confirm_heard_below``) asks a doubtful teach back.
+(``dialogue.confirm_name_below``) asks a doubtful teach back.
 """
 
 from __future__ import annotations
@@ -229,9 +230,20 @@ class WhisperRecognizer:
         return None
 
     def finish(self) -> Transcript:
-        audio = np.concatenate(self._audio) if self._audio else np.zeros(0, np.int16)
+        result = self.peek()
         self._audio = []
+        return result
+
+    def peek(self) -> Transcript:
+        """The utterance so far, decoded; it goes on (the endpointer's speculative decoding
+        during the trailing silence)."""
+        audio = np.concatenate(self._audio) if self._audio else np.zeros(0, np.int16)
+        self._audio = [audio]
         return self.decode(audio)
+
+    def discard(self) -> None:
+        """End the utterance without decoding it (a speculative result was kept)."""
+        self._audio = []
 
     def decode(self, samples: np.ndarray) -> Transcript:
         """One utterance (16 kHz mono int16) in one piece."""
