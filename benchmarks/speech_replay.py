@@ -14,12 +14,13 @@ the engine, and the session log gives each utterance's words and confidences.
 
 Per row: acceptance (a phrase heard as exactly one utterance whose intent and label are
 right), not asked back (accepted, and the doubt rule would not ask it back or to be said
-again: what a person gets without an extra turn), split/merged utterances, false teaches
-(a teach or correction with a wrong name that the agent's doubt rule would not ask back:
-the name's probability, its words' confidences multiplied, at least ``dialogue.confirm_name_below``; with a view at hand it would be learned
-unchecked), doubtful right teaches (asked back needlessly), end of speech to reply
-(median/p95 of the replay's ``latency_ms``) and replay wall time / audio length (including
-the engine's start-up). Prints markdown tables.
+again: what a person gets without an extra turn), split/merged utterances, false teaches (a
+teach or correction with a wrong name that the agent's doubt rule would not ask back: the
+name's probability, its words' confidences multiplied, at least
+``dialogue.confirm_name_below``; with a view at hand it would be learned unchecked),
+doubtful right teaches (asked back needlessly), end of speech to reply (median/p95 of the
+replay's ``latency_ms``) and replay wall time / audio length (including the engine's start-
+up). Prints markdown tables.
 """
 
 from __future__ import annotations
