@@ -131,13 +131,17 @@ class SpeechConfig:
     trailing_silence: float = field(default=0.25, metadata={"min": 0.05})
     """Seconds of silence that end an utterance (0.25 measured: no phrase split, end of speech
     to reply 288 ms median; 0.3 gave 319 ms)."""
+    rescore: str = field(default="commands", metadata={"choices": ("commands", "none")})
+    """whisper: keep the first of the beam's hypotheses that the dialogue understands as a
+    command (measured on the dev phrases, docs/speech.md); none: the beam's best."""
     speculate_after: float = field(default=0.1, metadata={"min": 0.0})
     """whisper: seconds of silence after which the utterance is decoded while the rest of
     trailing_silence is waited for (kept if the silence holds; at most half of
     trailing_silence; 0: decode at the end; docs/speech.md)."""
-    endpointer: str = field(default="webrtc", metadata={"choices": tuple(ENDPOINTERS)})
-    """The voice-activity detector that cuts utterances: webrtc (pocketsphinx's) | silero
-    (faster-whisper's bundled neural VAD; docs/speech.md)."""
+    endpointer: str = field(default="silero", metadata={"choices": tuple(ENDPOINTERS)})
+    """The voice-activity detector that cuts utterances: silero (faster-whisper's bundled
+    neural VAD: ends utterances in white noise, where webrtc never does) | webrtc
+    (pocketsphinx's; docs/speech.md)."""
     second_pass: str = field(default="grammar", metadata={"choices": ("grammar", "always", "none")})
     """pocketsphinx only: when the open model's text is not a command, decode the utterance
     again with the dialogue's own grammar (known names + the first pass's words); always: on

@@ -429,6 +429,8 @@ class Agent:
         recognizer = make_recognizer(sc.asr, sc.asr_model, **options)
         if isinstance(recognizer, PocketSphinxRecognizer) and sc.second_pass != "none":
             recognizer = self._two_pass(recognizer)
+        if isinstance(recognizer, WhisperRecognizer) and sc.rescore == "commands":
+            recognizer.choose = self._first_command
         if isinstance(recognizer, WhisperRecognizer) and sc.bias != "none":
             bias = self._bias_text
             if sc.bias == "prompt":
@@ -456,6 +458,15 @@ class Agent:
         known = list(self._known)
         return bias_prompt(self.parser.grammar, known)
 
+    def _is_command(self, text: str) -> bool:
+        parsed = self.parser.parse(text)
+        return parsed.intent != Intent.OTHER or parsed.kind is not None
+
+    def _first_command(self, texts: list[str]) -> int:
+        """Whisper's beam re-scored against the dialogue: the first hypothesis that is a
+        command ("this is a pillow" below "this is it. no."), else the best."""
+        return next((k for k, text in enumerate(texts) if self._is_command(text)), 0)
+
     def _two_pass(self, first: Any) -> Any:
         """The open model, then the dialogue grammar with the names this memory knows."""
         from dialogue.speech_grammar import carrier_words, dialogue_jsgf, name_candidates
@@ -464,10 +475,6 @@ class Agent:
         grammar = self.parser.grammar
         carrier = carrier_words(grammar)
         recognizer: TwoPassRecognizer
-
-        def is_command(text: str) -> bool:
-            parsed = self.parser.parse(text)
-            return parsed.intent != Intent.OTHER or parsed.kind is not None
 
         def grammar_for(text: str) -> str | None:
             known = list(self._known)
@@ -478,7 +485,7 @@ class Agent:
             return dialogue_jsgf(grammar, names, spell)
 
         always = self.config.speech.second_pass == "always"
-        recognizer = TwoPassRecognizer(first, is_command, grammar_for, always=always)
+        recognizer = TwoPassRecognizer(first, self._is_command, grammar_for, always=always)
         return recognizer
 
     def reset_conversation(self) -> None:

@@ -62,7 +62,8 @@ def _words(text: str, start: float, end: float, probability: float) -> list[Word
 
 def _once(tokenizer: Any, tokens: list[int]) -> list[int]:
     """Tokens of an utterance the decoder said more than once ("yes yes yes ...", "this is a
-    cup this is a") cut back to the first time: a short encoder window lets greedy decoding
+    cup this is a", "... toothbrush this is the tooth": the token budget may end the last
+    time inside a word) cut back to the first time: a short encoder window lets decoding
     loop, and one endpointed utterance is one command."""
     pieces, piece_tokens = tokenizer.split_to_word_tokens([*tokens, tokenizer.eot])
     flat: list[tuple[int, str]] = [
@@ -72,7 +73,10 @@ def _once(tokenizer: Any, tokens: list[int]) -> list[int]:
     ]
     words = [w for _, w in flat]
     for period in range(1, len(words)):
-        if all(words[i] == words[i % period] for i in range(len(words))):
+        n = len(words)
+        if all(words[i] == words[i % period] for i in range(n - 1)) and words[
+            (n - 1) % period
+        ].startswith(words[-1]):
             last_piece = flat[period - 1][0]
             return [t for group in piece_tokens[: last_piece + 1] for t in group]
     return tokens
@@ -136,6 +140,8 @@ class WhisperRecognizer:
 
     ``prompt`` is called once per utterance and may return text for Whisper's
     ``initial_prompt`` (the dialogue's biasing: known names, the grammar's words), or None.
+    ``choose`` (short window only) re-scores the beam: it gets the beam's texts, best first,
+    and returns the index of the one to keep (the dialogue's: the first that is a command).
     """
 
     name = "whisper"
@@ -147,12 +153,14 @@ class WhisperRecognizer:
         sha256: str | None = None,
         prompt: Callable[[], str | None] | None = None,
         hotwords: Callable[[], str | None] | None = None,
+        choose: Callable[[list[str]], int] | None = None,
     ) -> None:
         self.model_path = model
         self.options = options or WhisperOptions()
         self.sha256 = sha256
         self.prompt = prompt
         self.hotwords = hotwords
+        self.choose = choose
         self._model: Any = None
         self._kwargs: dict[str, Any] = {}
         self._audio: list[np.ndarray] = []
@@ -301,10 +309,12 @@ class WhisperRecognizer:
         tokens_prompt = model.get_prompt(
             tokenizer, previous, without_timestamps=True, hotwords=hotwords
         )
+        hypotheses = self.options.beam_size if self.choose is not None else 1
         result = model.model.generate(
             encoded,
             [tokens_prompt],
             beam_size=self.options.beam_size,
+            num_hypotheses=hypotheses,
             # a short utterance has few tokens; a loop that repeats it is cut here
             max_length=min(448, len(tokens_prompt) + 6 + int(6 * seconds)),
             return_scores=True,
@@ -312,12 +322,18 @@ class WhisperRecognizer:
             suppress_blank=True,
             suppress_tokens=self._suppress,
         )[0]
-        tokens = [t for t in result.sequences_ids[0] if t < tokenizer.eot]
-        if not tokens:
-            return []
         if result.no_speech_prob > self.options.max_no_speech:
             return []  # silence or noise: Whisper's "you" / "Thank you." is not words
-        tokens = _once(tokenizer, tokens)
+        beam = [
+            _once(tokenizer, [t for t in ids if t < tokenizer.eot]) for ids in result.sequences_ids
+        ]
+        pick = 0
+        if self.choose is not None and len(beam) > 1:
+            pick = self.choose([tokenizer.decode(ids).strip() for ids in beam])
+            pick = pick if 0 <= pick < len(beam) else 0
+        tokens = beam[pick]
+        if not tokens:
+            return []
         content = int(seconds * 100)
         aligned = model.find_alignment(tokenizer, [tokens], encoded, content)[0]
         words: list[Word] = []
