@@ -27,6 +27,7 @@ from dialogue.understanding import Intent, Parse, UtteranceParser
 from memory.distances import auto_distance
 from memory.learners import learner_params
 from perception.events import Interaction, InteractionKind, ObjectView, Utterance
+from perception.speech.base import name_confidence
 
 if TYPE_CHECKING:
     from memory.persistence import PersistentMemory
@@ -242,7 +243,13 @@ class Agent:
         selected = fuse(intent, self._interactions, utterance.start, utterance.end, self.window)
         fusion, late_errors = self._described(selected)
         errors += late_errors
-        heard = min((w.conf for w in utterance.words), default=1.0)
+        # The doubt rule judges the words that would change memory: the name taught,
+        # corrected or forgotten (its probability; the dialogue holds a turn with a name to
+        # dialogue.confirm_name_below), not a doubtful "this"; without a name, or one not
+        # found among the words, the least sure word (docs/speech.md).
+        heard = name_confidence(utterance.words, (parse.label, parse.wrong_label))
+        if heard is None:
+            heard = min((w.conf for w in utterance.words), default=1.0)
         decision = conversation.handle(parse, fusion, now, heard)
         decisions.append(decision)
         if selected.views and decision.action not in ("wait_for_view", "ask_which", "chat"):
@@ -424,13 +431,20 @@ class Agent:
         recognizer = make_recognizer(sc.asr, sc.asr_model, **options)
         if isinstance(recognizer, PocketSphinxRecognizer) and sc.second_pass != "none":
             recognizer = self._two_pass(recognizer)
+        if isinstance(recognizer, WhisperRecognizer) and sc.rescore == "commands":
+            recognizer.choose = self._first_command
         if isinstance(recognizer, WhisperRecognizer) and sc.bias != "none":
             bias = self._bias_text
             if sc.bias == "prompt":
                 recognizer.prompt = bias
             else:
                 recognizer.hotwords = bias
-        return StreamingTranscriber(recognizer, trailing_silence=sc.trailing_silence).setup()
+        return StreamingTranscriber(
+            recognizer,
+            trailing_silence=sc.trailing_silence,
+            endpointer=sc.endpointer,
+            speculate_after=min(sc.speculate_after, sc.trailing_silence / 2),
+        ).setup()
 
     def _refresh_known(self) -> None:
         """The names in memory, kept here for the recogniser's biasing: a recogniser may run on
@@ -446,6 +460,15 @@ class Agent:
         known = list(self._known)
         return bias_prompt(self.parser.grammar, known)
 
+    def _is_command(self, text: str) -> bool:
+        parsed = self.parser.parse(text)
+        return parsed.intent != Intent.OTHER or parsed.kind is not None
+
+    def _first_command(self, texts: list[str]) -> int:
+        """Whisper's beam re-scored against the dialogue: the first hypothesis that is a
+        command ("this is a pillow" below "this is it. no."), else the best."""
+        return next((k for k, text in enumerate(texts) if self._is_command(text)), 0)
+
     def _two_pass(self, first: Any) -> Any:
         """The open model, then the dialogue grammar with the names this memory knows."""
         from dialogue.speech_grammar import carrier_words, dialogue_jsgf, name_candidates
@@ -454,10 +477,6 @@ class Agent:
         grammar = self.parser.grammar
         carrier = carrier_words(grammar)
         recognizer: TwoPassRecognizer
-
-        def is_command(text: str) -> bool:
-            parsed = self.parser.parse(text)
-            return parsed.intent != Intent.OTHER or parsed.kind is not None
 
         def grammar_for(text: str) -> str | None:
             known = list(self._known)
@@ -468,7 +487,7 @@ class Agent:
             return dialogue_jsgf(grammar, names, spell)
 
         always = self.config.speech.second_pass == "always"
-        recognizer = TwoPassRecognizer(first, is_command, grammar_for, always=always)
+        recognizer = TwoPassRecognizer(first, self._is_command, grammar_for, always=always)
         return recognizer
 
     def reset_conversation(self) -> None:

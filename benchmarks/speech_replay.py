@@ -13,11 +13,14 @@ through the product's own path, ``teachbot replay --audio FILE --json`` with a c
 the engine, and the session log gives each utterance's words and confidences.
 
 Per row: acceptance (a phrase heard as exactly one utterance whose intent and label are
-right), split/merged utterances, false teaches (a teach or correction with a wrong name whose
-every word is at least ``dialogue.confirm_heard_below`` sure: with a view at hand it would be
-learned unchecked), doubtful right teaches (asked back needlessly), end of speech to reply
-(median/p95 of the replay's ``latency_ms``) and replay wall time / audio length (including
-the engine's start-up). Prints markdown tables.
+right), not asked back (accepted, and the doubt rule would not ask it back or to be said
+again: what a person gets without an extra turn), split/merged utterances, false teaches (a
+teach or correction with a wrong name that the agent's doubt rule would not ask back: the
+name's probability, its words' confidences multiplied, at least
+``dialogue.confirm_name_below``; with a view at hand it would be learned unchecked),
+doubtful right teaches (asked back needlessly), end of speech to reply (median/p95 of the
+replay's ``latency_ms``) and replay wall time / audio length (including the engine's start-
+up). Prints markdown tables.
 """
 
 from __future__ import annotations
@@ -37,16 +40,24 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from speech_heldout import HELDOUT_PHRASES  # noqa: E402
+from speech_heldout import HELDOUT_2, HELDOUT_PHRASES  # noqa: E402
 
-from perception.speech import SAMPLE_RATE, read_audio, write_wav  # noqa: E402
+from dialogue.config import DialogueConfig  # noqa: E402
+from perception.events import Word  # noqa: E402
+from perception.speech import SAMPLE_RATE, name_confidence, read_audio, write_wav  # noqa: E402
 
 VOICES = ["flite:slt", "flite:rms", "flite:awb", "flite:kal", "espeak-ng:en-us"]
 LIBRIVOX = ROOT.parent.parent / "shared" / "data" / "speech" / "librivox"
 if not LIBRIVOX.is_dir():
     LIBRIVOX = Path("/work/shared/data/speech/librivox")
-CONFIRM_BELOW = 0.6
+#: The dialogue's doubt thresholds: a turn that names an object, and any other (the agent's rule).
+CONFIRM_BELOW = DialogueConfig().confirm_name_below
+REPEAT_BELOW = DialogueConfig().confirm_heard_below
+#: The intents the dialogue's doubt rule applies to (dialogue/conversation.py's misheard_maybe).
+DOUBTED = ("teach", "correct", "forget", "confirm", "deny")
 SHOW = False
+#: More ``speech:`` keys for every replay (``--speech "endpointer: silero"``).
+EXTRA = ""
 
 
 def synthesise(voice: str, text: str, out: Path) -> np.ndarray:
@@ -103,8 +114,11 @@ def replay(
     log.unlink(missing_ok=True)
     cfg = tmp / "config.yaml"
     speech = f"speech:\n  asr: {engine}\n"
-    if engine == "whisper":
-        speech += f"  bias: {bias}\n  whisper_window: {window}\n"
+    if engine == "whisper" and bias != "-":
+        speech += f"  bias: {bias}\n"
+    if engine == "whisper" and window != "-":
+        speech += f"  whisper_window: {window}\n"
+    speech += EXTRA
     cfg.write_text(speech + f"session:\n  log: {log}\n", encoding="utf-8")
     memory = tmp / "memory.sqlite"
     memory.unlink(missing_ok=True)
@@ -127,6 +141,15 @@ def replay(
     return turns, utterances, wall
 
 
+def how_sure(rec: dict) -> float:
+    """The agent's doubt rule on a logged utterance: the name's probability (the lowest word
+    when the name is not among the words)."""
+    words = [Word(w["word"], w["start"], w["end"], w["conf"]) for w in rec["utterance"]["words"]]
+    parse = rec.get("parse") or {}
+    named = name_confidence(words, [parse.get("label"), parse.get("wrong_label")])
+    return named if named is not None else min((w.conf for w in words), default=1.0)
+
+
 def score(
     phrases: list[tuple[str, str, str | None]],
     spans: list[tuple[float, float]],
@@ -145,7 +168,7 @@ def score(
         for (text, _, _), recs in zip(phrases, heard, strict=True):
             got = [(r["utterance"]["text"], (r.get("parse") or {}).get("label")) for r in recs]
             print(f"    {text!r} -> {got}", file=sys.stderr)
-    accepted = split = false_teach = needless_ask = doubted_wrong = 0
+    accepted = unasked = split = false_teach = needless_ask = doubted_wrong = 0
     for (_, intent, label), recs in zip(phrases, heard, strict=True):
         if len(recs) > 1:
             split += 1
@@ -156,7 +179,9 @@ def score(
         got_intent, got_label = parse.get("intent"), parse.get("label")
         right = got_intent == intent and got_label == label
         accepted += right
-        conf = min((w["conf"] for w in rec["utterance"]["words"]), default=1.0)
+        conf = how_sure(rec)
+        asked = got_intent in DOUBTED and conf < (CONFIRM_BELOW if got_label else REPEAT_BELOW)
+        unasked += right and not asked
         if got_intent in ("teach", "correct") and got_label:
             if got_label != label:
                 if conf >= CONFIRM_BELOW:
@@ -167,6 +192,7 @@ def score(
                 needless_ask += 1
     return {
         "acceptance": accepted / len(phrases),
+        "unasked": unasked / len(phrases),
         "split": split,
         "merged": merged,
         "false_teach": false_teach,
@@ -180,28 +206,38 @@ def main() -> None:
     ap.add_argument("--engines", default="whisper,pocketsphinx")
     ap.add_argument("--voices", default=",".join(VOICES))
     ap.add_argument("--noise", default="clean")
-    ap.add_argument("--bias", default="none", help="whisper: none,prompt,hotwords")
-    ap.add_argument("--window", default="3", help="whisper: encoder seconds, 0 = 30 s")
+    ap.add_argument("--bias", default="-", help="whisper: none,prompt,hotwords; -: the config's")
+    ap.add_argument(
+        "--window", default="-", help="whisper: encoder seconds, 0 = 30 s; -: the config's"
+    )
+    ap.add_argument("--speech", default="", help="more speech: keys, 'key: value; key: value'")
+    ap.add_argument("--dump", type=Path, help="write every phrase's utterance records (JSON)")
     ap.add_argument("--gap", type=float, default=1.2)
     ap.add_argument("--limit", type=int, default=0)
     ap.add_argument(
-        "--set", default="held", choices=("held", "dev"), help="dev: speech_phrases.py's sets"
+        "--set",
+        default="held",
+        choices=("held", "held2", "dev"),
+        help="held: HELDOUT_PHRASES, held2: HELDOUT_2, dev: speech_phrases.py's sets",
     )
     ap.add_argument("--show", action="store_true", help="each phrase and what was heard")
     args = ap.parse_args()
-    global SHOW
+    global SHOW, EXTRA
     SHOW = args.show
+    EXTRA = "".join(f"  {kv.strip()}\n" for kv in args.speech.split(";") if kv.strip())
     if args.set == "dev":
         from speech_phrases import HELDOUT, PHRASES
 
         phrases = (PHRASES + HELDOUT)[: args.limit or None]
     else:
-        phrases = HELDOUT_PHRASES[: args.limit or None]
+        phrases = (HELDOUT_2 if args.set == "held2" else HELDOUT_PHRASES)[: args.limit or None]
+    dump: list[dict] = []
     print(
-        "| engine | bias | voice | noise | acceptance | split | merged | false teaches | "
+        "| engine | bias | voice | noise | acceptance | not asked back | split | merged | "
+        "false teaches | "
         "wrong, asked back | right, asked back | latency median ms | p95 ms | replay/audio |"
     )
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     summary: dict[tuple[str, str, str], list[dict[str, float]]] = {}
     with tempfile.TemporaryDirectory() as name:
         tmp = Path(name)
@@ -218,6 +254,18 @@ def main() -> None:
                     for bias, window in variants:
                         turns, utterances, wall = replay(wav, engine, bias, window, tmp)
                         row = score(phrases, spans, utterances)
+                        dump.append(
+                            {
+                                "engine": engine,
+                                "bias": bias,
+                                "window": window,
+                                "voice": voice,
+                                "noise": noise,
+                                "phrases": phrases,
+                                "spans": spans,
+                                "utterances": utterances,
+                            }
+                        )
                         lat = [t["latency_ms"] for t in turns if t.get("latency_ms") is not None]
                         row["median"] = float(np.median(lat)) if lat else float("nan")
                         row["p95"] = float(np.percentile(lat, 95)) if lat else float("nan")
@@ -226,21 +274,25 @@ def main() -> None:
                         summary.setdefault((tag, bias, noise), []).append(row)
                         print(
                             f"| {tag} | {bias} | {voice} | {noise} | {row['acceptance']:.2f} "
-                            f"| {row['split']} | {row['merged']} | {row['false_teach']} | "
+                            f"| {row['unasked']:.2f} | {row['split']} | {row['merged']} | "
+                            f"{row['false_teach']} | "
                             f"{row['doubted_wrong']} | {row['needless_ask']} | "
                             f"{row['median']:.0f} | {row['p95']:.0f} | {row['rtf']:.2f} |",
                             flush=True,
                         )
+    if args.dump:
+        args.dump.write_text(json.dumps(dump), encoding="utf-8")
     print()
     print(
-        "| engine | bias | noise | acceptance (all voices) | weakest voice | false teaches | "
-        "split+merged | latency median ms | p95 ms | replay/audio |"
+        "| engine | bias | noise | acceptance (all voices) | weakest voice | not asked back | "
+        "false teaches | split+merged | latency median ms | p95 ms | replay/audio |"
     )
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for (engine, bias, noise), rows in summary.items():
         acc = [r["acceptance"] for r in rows]
         print(
             f"| {engine} | {bias} | {noise} | {np.mean(acc):.2f} | {min(acc):.2f} | "
+            f"{np.mean([r['unasked'] for r in rows]):.2f} | "
             f"{sum(r['false_teach'] for r in rows):.0f} | "
             f"{sum(r['split'] + r['merged'] for r in rows):.0f} | "
             f"{np.median([r['median'] for r in rows]):.0f} | "
