@@ -21,6 +21,7 @@ import json
 import logging
 import socket
 from collections.abc import AsyncIterator, Callable
+from concurrent.futures import Future
 from pathlib import Path
 from typing import Any
 
@@ -29,9 +30,11 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
 from starlette.concurrency import run_in_threadpool
+from starlette.datastructures import Headers
 from starlette.exceptions import HTTPException
+from starlette.types import ASGIApp, Receive, Scope, Send
 
-from agent.service.shared import BadRequest, ServiceError, SharedAgent
+from agent.service.shared import BadRequest, ServiceError, SharedAgent, Timing
 from memory.errors import TeachbotError
 from perception.events import InteractionKind
 
@@ -90,6 +93,16 @@ def is_loopback(host: str) -> bool:
 
 def _digest(text: str) -> bytes:
     return hashlib.sha256(text.encode("utf-8")).digest()
+
+
+async def _answer(start: Callable[[Timing], Future[Any]]) -> JSONResponse:
+    """Await an agent call's future on the event loop (no thread waits for it) and answer it
+    with ``Server-Timing: queue;dur=MS, agent;dur=MS``: the wait behind other turns and the
+    turn itself, apart from the time the HTTP layer and the network take."""
+    timing = Timing()
+    out = await asyncio.wrap_future(start(timing))
+    server_timing = f"queue;dur={timing.wait_ms:.2f}, agent;dur={timing.run_ms:.2f}"
+    return JSONResponse(out, headers={"Server-Timing": server_timing})
 
 
 def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
@@ -158,18 +171,13 @@ def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
         scheme, _, given = (header or "").partition(" ")
         return scheme.lower() == "bearer" and hmac.compare_digest(_digest(given.strip()), expected)
 
-    def auth(request: Request) -> None:
+    async def auth(request: Request) -> None:  # async: FastAPI runs a sync one on a thread
         if not authorised(request.headers.get("authorization")):
             raise HTTPException(
                 401, "missing or wrong bearer token", {"WWW-Authenticate": "Bearer"}
             )
 
-    @app.middleware("http")
-    async def same_origin(request: Request, call_next: Callable[[Request], Any]) -> Any:
-        if request.method not in ("GET", "HEAD", "OPTIONS") and not _same_origin(request):
-            return error(403, "cross-origin request refused (the live view is same-origin)")
-        return await call_next(request)
-
+    app.add_middleware(_SameOrigin)
     guarded = [Depends(auth)]
 
     async def body(request: Request, limit: int) -> bytes:
@@ -233,7 +241,8 @@ def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
                 raise BadRequest(f"the body is not JSON ({exc})") from None
             if not isinstance(payload, dict) or set(payload) - {"text"} or "text" not in payload:
                 raise BadRequest('the JSON body must be {"text": "..."}')
-            return await run_in_threadpool(service.say, payload["text"])
+            text = payload["text"]
+            return await _answer(lambda timing: service.submit_say(text, timing))
         if kind in (
             "audio/wav",
             "audio/x-wav",
@@ -297,11 +306,12 @@ def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
         request: Request, interaction: str = Query("show", pattern="^(show|point)$")
     ) -> Any:
         view = await image(request)
-        return await run_in_threadpool(service.see_view, view, InteractionKind(interaction))
+        kind = InteractionKind(interaction)
+        return await _answer(lambda timing: service.submit_view(view, kind, timing))
 
     @app.get("/objects", summary="the memory: [{label, views}]", dependencies=guarded)
     async def objects() -> Any:
-        return await run_in_threadpool(service.objects)
+        return JSONResponse(service.objects())  # a snapshot: no thread, no queue
 
     @app.get(
         "/objects/{label}/thumbnail",
@@ -318,7 +328,7 @@ def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
         "/objects/{label}", summary="forget an object", dependencies=guarded, responses=_ERRORS
     )
     async def forget(label: str) -> Any:
-        return await run_in_threadpool(service.forget, label)
+        return await _answer(lambda timing: service.submit_forget(label, timing))
 
     @app.patch(
         "/objects/{label}",
@@ -348,11 +358,12 @@ def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
             raise BadRequest(f"the body is not JSON ({exc})") from None
         if not isinstance(payload, dict) or not isinstance(payload.get("label"), str):
             raise BadRequest('the JSON body must be {"label": "new name"}')
-        return await run_in_threadpool(service.rename, label, payload["label"])
+        new = payload["label"]
+        return await _answer(lambda timing: service.submit_rename(label, new, timing))
 
     @app.get("/state", summary="dialogue state, latest frame, the memory", dependencies=guarded)
     async def state() -> Any:
-        return await run_in_threadpool(service.status)
+        return JSONResponse(service.status())  # snapshots
 
     @app.get(
         "/frames/latest",
@@ -368,7 +379,7 @@ def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
     @app.websocket("/events")
     async def events(ws: WebSocket, token: str | None = None) -> None:
         header = ws.headers.get("authorization") or (f"Bearer {token}" if token else None)
-        if not authorised(header) or not _same_origin(ws):
+        if not authorised(header) or not _same_origin(ws.headers):
             await ws.close(code=1008, reason="missing or wrong bearer token")
             return
         await ws.accept()
@@ -394,15 +405,35 @@ def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
     return app
 
 
-def _same_origin(request: Request | WebSocket) -> bool:
+def _same_origin(headers: Headers) -> bool:
     """A browser names the page that sends a request in ``Origin``: another site's page must
     not teach the robot or read its events (programs send no Origin and pass)."""
-    origin = request.headers.get("origin")
+    origin = headers.get("origin")
     if origin is None:
         return True
     from urllib.parse import urlparse
 
-    return urlparse(origin).netloc == request.headers.get("host", "")
+    return urlparse(origin).netloc == headers.get("host", "")
+
+
+class _SameOrigin:
+    """A page from another origin may not post, patch or delete (403). Plain ASGI: Starlette's
+    ``@app.middleware("http")`` runs every request through task groups and memory streams, a
+    cost measured on every answer under load (docs/embedding.md)."""
+
+    def __init__(self, app: ASGIApp) -> None:
+        self.app = app
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if (
+            scope["type"] == "http"
+            and scope["method"] not in ("GET", "HEAD", "OPTIONS")
+            and not _same_origin(Headers(scope=scope))
+        ):
+            refused = {"error": "cross-origin request refused (the live view is same-origin)"}
+            await JSONResponse(refused, status_code=403)(scope, receive, send)
+            return
+        await self.app(scope, receive, send)
 
 
 async def _drain(ws: WebSocket) -> None:

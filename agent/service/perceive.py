@@ -3,7 +3,9 @@
 A frame takes ~70-200 ms of MediaPipe and numpy; in the server's own process that time is
 contended by the event loop and the agent's thread, and every text turn waits behind it. Each
 worker process owns one :class:`~perception.vision.perceiver.Perceiver` (``spawn``ed: the
-models are never forked from a threaded server).
+models are never forked from a threaded server) and runs at a lower CPU priority
+(:data:`PERCEIVER_NICE`): when the cores are short, answers and turns go first and a frame
+waits (it is dropped for a newer one anyway); measured in docs/embedding.md.
 """
 
 from __future__ import annotations
@@ -19,16 +21,21 @@ import numpy as np
 
 from agent.config import PerceptionConfig
 
-__all__ = ["PerceiverPool"]
+__all__ = ["PERCEIVER_NICE", "PerceiverPool"]
+
+#: Added to a perception worker's niceness (``os.nice``) when it starts.
+PERCEIVER_NICE = 10
 
 _perceiver: Any = None
 
 
-def _start(config: PerceptionConfig, parent: int) -> None:
+def _start(config: PerceptionConfig, parent: int, nice: int) -> None:
     global _perceiver
     from perception.vision.perceiver import Perceiver
 
     threading.Thread(target=_orphan_watch, args=(parent,), daemon=True).start()
+    if nice:
+        os.nice(nice)
     _perceiver = Perceiver(
         video=False,
         process_size=config.process_size,
@@ -58,9 +65,12 @@ def _perceive(frame: np.ndarray, now: float, source: str) -> tuple[Any, Any, flo
 class PerceiverPool:
     """``workers`` perception processes; :meth:`perceive` blocks until one has the frame."""
 
-    def __init__(self, config: PerceptionConfig, workers: int = 1) -> None:
+    def __init__(
+        self, config: PerceptionConfig, workers: int = 1, nice: int = PERCEIVER_NICE
+    ) -> None:
         self.config = config
         self.workers = workers
+        self.nice = nice
         self._pool: ProcessPoolExecutor | None = None
 
     def setup(self) -> PerceiverPool:
@@ -69,7 +79,7 @@ class PerceiverPool:
             self.workers,
             mp_context=multiprocessing.get_context("spawn"),
             initializer=_start,
-            initargs=(self.config, os.getpid()),
+            initargs=(self.config, os.getpid(), self.nice),
         )
         for ready in [self._pool.submit(_warm) for _ in range(self.workers)]:
             ready.result()

@@ -5,8 +5,11 @@ camera process and an utterance posted by the speech process must meet in the sa
 window, so every client talks to the same :class:`~agent.core.Agent` (the interfaces' API has no
 session id). The agent, its dialogue state and its SQLite memory live on one worker thread (a
 serial executor: the lock, and SQLite's thread affinity kept); perception (MediaPipe, ~100 ms a
-frame) and speech recognition run on their own threads beforehand, so a text turn never waits
-behind a frame's body tracking, only behind other agent turns (milliseconds).
+frame, in worker processes) and speech recognition run beforehand, so a text turn never waits
+behind a frame's body tracking, only behind other agent turns (milliseconds). Whatever need not
+be serial stays off that thread: reads (the memory listing, the dialogue state, the live view's
+status) come from snapshots it refreshes, gallery thumbnails are encoded and written on a
+thread of their own, and the overlay is drawn on the caller's thread.
 """
 
 from __future__ import annotations
@@ -20,6 +23,7 @@ import time
 from collections import OrderedDict
 from collections.abc import Callable
 from concurrent.futures import Future, ThreadPoolExecutor
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypeVar, cast
 
@@ -39,6 +43,7 @@ __all__ = [
     "NotFound",
     "ServiceError",
     "SharedAgent",
+    "Timing",
     "turn_json",
 ]
 
@@ -69,6 +74,15 @@ class NotFound(ServiceError):
     """No such object in the memory (or nothing to show yet)."""
 
     status = 404
+
+
+@dataclass
+class Timing:
+    """Where a call's time went on the agent's thread: queued behind other turns, and its own
+    turn (the HTTP answer's ``Server-Timing``, so a slow answer says which it was)."""
+
+    wait_ms: float = 0.0
+    run_ms: float = 0.0
 
 
 def turn_json(result: TurnResult, state: str, heard: str | None = None) -> dict[str, Any]:
@@ -170,6 +184,8 @@ class SharedAgent:
         self.listeners: list[Callable[[dict[str, Any]], None]] = []
         self._agent: Agent | None = None
         self._worker = ThreadPoolExecutor(1, thread_name_prefix="teachbot-agent")
+        # the ThumbnailStore lives on this thread (its SQLite connection, the JPEG encoding)
+        self._thumbnailer = ThreadPoolExecutor(1, thread_name_prefix="teachbot-thumbs")
         self._asr = ThreadPoolExecutor(1, thread_name_prefix="teachbot-asr")
         self._perceivers: Any = None  # the PerceiverPool, started on the first frame
         self._perceivers_lock = threading.Lock()
@@ -184,12 +200,15 @@ class SharedAgent:
         self._count = 0
         self._count_lock = threading.Lock()
         self._patches: OrderedDict[str, np.ndarray] = OrderedDict()
-        self._thumbs: Any = None
+        self._thumbs: Any = None  # touched on the thumbnailer's thread only
+        self._keeps_thumbs = False
+        self._state = "idle"  # the dialogue state after the latest agent call (a snapshot)
         self._latest: tuple[int, np.ndarray, Any] | None = None
         self._report: dict[str, Any] | None = None
         self._listing: list[dict[str, Any]] = []  # GET /objects, refreshed on every change
         self._listing_lock = threading.Lock()
         self._overlay: tuple[int, bytes] | None = None
+        self._overlay_lock = threading.Lock()
         self._stop = threading.Event()
         self._ticker: threading.Thread | None = None
 
@@ -210,15 +229,24 @@ class SharedAgent:
 
         agent = Agent(self.config, memory_path=self.memory_path).setup()
         self._agent = agent
+        self._state = agent.state
+        listing = self._objects()
         if agent.memory_path is not None:
             where = agent.memory_path
-            self._thumbs = ThumbnailStore(
+            path = (
                 ThumbnailStore.path_for(where)
                 if isinstance(where, Path)
                 else data_dir() / "server-memory.thumbnails"  # a fleet memory: kept per robot
             )
-            self._thumbs.keep_only(agent.memory.labels())
-        self._objects()
+            labels = [o["label"] for o in listing]
+            self._thumbnailer.submit(self._open_thumbs, path, labels).result()
+            self._keeps_thumbs = True
+
+    def _open_thumbs(self, path: Path, labels: list[str]) -> None:
+        from agent.service.thumbnails import ThumbnailStore
+
+        self._thumbs = ThumbnailStore(path)
+        self._thumbs.keep_only(labels)
 
     def close(self) -> None:
         """Stop the ticker, close the agent (its memory is already on disk) and the engines."""
@@ -229,6 +257,9 @@ class SharedAgent:
         with contextlib.suppress(RuntimeError):
             self._call(self._close)
         self._worker.shutdown(wait=True)
+        with contextlib.suppress(RuntimeError):  # after the agent's last thumbnail writes
+            self._thumbnailer.submit(self._close_thumbs).result()
+        self._thumbnailer.shutdown(wait=True)
         with contextlib.suppress(RuntimeError):
             self._asr.submit(self._close_asr).result()
         self._asr.shutdown(wait=True)
@@ -241,6 +272,8 @@ class SharedAgent:
         if self._agent is not None:
             self._agent.close()
             self._agent = None
+
+    def _close_thumbs(self) -> None:
         if self._thumbs is not None:
             self._thumbs.close()
             self._thumbs = None
@@ -262,15 +295,32 @@ class SharedAgent:
         """Session time: seconds since the service started."""
         return time.monotonic() - self._origin
 
-    def submit(self, fn: Callable[..., T], *args: Any) -> Future[T]:
-        """Run ``fn`` on the agent's thread (every agent and memory access goes through here)."""
-        return self._worker.submit(fn, *args)
+    def submit(self, fn: Callable[..., T], *args: Any, timing: Timing | None = None) -> Future[T]:
+        """Run ``fn`` on the agent's thread (every agent and memory access goes through here);
+        ``timing`` gets its wait and its run time added."""
+        queued = time.perf_counter()
+
+        def job() -> T:
+            start = time.perf_counter()
+            try:
+                return fn(*args)
+            finally:
+                if self._agent is not None:
+                    self._state = self._agent.state
+                if timing is not None:
+                    timing.wait_ms += (start - queued) * 1e3
+                    timing.run_ms += (time.perf_counter() - start) * 1e3
+
+        return self._worker.submit(job)
 
     def _call(self, fn: Callable[..., T], *args: Any) -> T:
         return self.submit(fn, *args).result()
 
     @property
     def agent(self) -> Agent:
+        return self._require()
+
+    def _require(self) -> Agent:
         if self._agent is None:
             raise ServiceError("the service's agent is not set up (or is closed)")
         return self._agent
@@ -313,11 +363,15 @@ class SharedAgent:
 
     def say(self, text: str) -> dict[str, Any]:
         """A typed (or externally recognised) utterance."""
+        return self.submit_say(text).result()
+
+    def submit_say(self, text: str, timing: Timing | None = None) -> Future[dict[str, Any]]:
+        """:meth:`say`, answered by a future (an event loop awaits it without a thread)."""
         if not isinstance(text, str) or not text.strip():
             raise BadRequest('"text" must be a non-empty string')
         if len(text) > 2000:
             raise BadRequest(f'"text" is {len(text)} characters; at most 2000')
-        return self._call(self._say, text)
+        return self.submit(self._say, text, timing=timing)
 
     def _say(self, text: str) -> dict[str, Any]:
         now = self.now()
@@ -400,8 +454,7 @@ class SharedAgent:
                 self._slots.notify_all()
 
     def _dropped(self, source: str) -> dict[str, Any]:
-        state = self._call(lambda: self.agent.state)
-        out = turn_json(TurnResult("interaction", self.now()), state)
+        out = turn_json(TurnResult("interaction", self.now()), self._state)
         out.update(
             dropped=True,
             errors=[f"{source} dropped: a newer frame arrived while perception was busy"],
@@ -437,10 +490,16 @@ class SharedAgent:
 
     def see_view(self, image: np.ndarray, kind: InteractionKind) -> dict[str, Any]:
         """An object view the gesture ``kind`` (show or point) selects."""
+        return self.submit_view(image, kind).result()
+
+    def submit_view(
+        self, image: np.ndarray, kind: InteractionKind, timing: Timing | None = None
+    ) -> Future[dict[str, Any]]:
+        """:meth:`see_view`, answered by a future."""
         if kind not in (InteractionKind.SHOW, InteractionKind.POINT):
             raise BadRequest(f"interaction must be show or point, got {kind}")
         view = ObjectView(self._next("view"), image=image)
-        return self._call(self._see_view, view, kind)
+        return self.submit(self._see_view, view, kind, timing=timing)
 
     def _see_view(self, view: ObjectView, kind: InteractionKind) -> dict[str, Any]:
         self._remember((view,))
@@ -467,54 +526,69 @@ class SharedAgent:
         return [dict(o) for o in listing]
 
     def thumbnail(self, label: str) -> bytes:
-        return self._call(self._thumbnail_of, label)
-
-    def _thumbnail_of(self, label: str) -> bytes:
-        self._known(label)
-        jpeg = self._thumbs.get(label) if self._thumbs is not None else None
+        """The object's gallery JPEG: its name checked against the listing, the picture read on
+        the thumbnailer's thread (after every write a turn already answered for)."""
+        label = _checked(label)
+        if label not in {o["label"] for o in self.objects()}:
+            raise NotFound(f"unknown object {label!r}")
+        jpeg = self._thumbnailer.submit(self._thumb_get, label).result()
         if jpeg is None:
             raise NotFound(f"no thumbnail for {label!r} (learned before the service kept them)")
-        return bytes(jpeg)
+        return jpeg
+
+    def _thumb_get(self, label: str) -> bytes | None:
+        return self._thumbs.get(label) if self._thumbs is not None else None
+
+    def _thumb_put(self, label: str, patch: np.ndarray) -> None:
+        if self._thumbs is not None:
+            self._thumbs.put(label, _thumbnail(patch))
+
+    def _thumb(self, op: str, *args: Any) -> None:
+        """On the agent's thread: a ThumbnailStore write, queued for the thumbnailer."""
+        if self._keeps_thumbs:
+            self._thumbnailer.submit(self._thumb_op, op, *args)
+
+    def _thumb_op(self, op: str, *args: Any) -> None:
+        if self._thumbs is not None:
+            getattr(self._thumbs, op)(*args)
 
     def forget(self, label: str) -> dict[str, Any]:
-        return self._call(self._forget, label)
+        return self.submit_forget(label).result()
+
+    def submit_forget(self, label: str, timing: Timing | None = None) -> Future[dict[str, Any]]:
+        """:meth:`forget`, answered by a future."""
+        return self.submit(self._forget, label, timing=timing)
 
     def _forget(self, label: str) -> dict[str, Any]:
         label = self._known(label)
         self.agent.memory.forget(label)
-        if self._thumbs is not None:
-            self._thumbs.delete(label)
+        self._thumb("delete", label)
         out = {"forgot": label, "objects": self._objects()}
         self._publish({"type": "memory", "op": "forget", "label": label, **out})
         return out
 
     def rename(self, old: str, new: str) -> dict[str, Any]:
-        return self._call(self._rename, old, new)
+        return self.submit_rename(old, new).result()
+
+    def submit_rename(
+        self, old: str, new: str, timing: Timing | None = None
+    ) -> Future[dict[str, Any]]:
+        """:meth:`rename`, answered by a future."""
+        return self.submit(self._rename, old, new, timing=timing)
 
     def _rename(self, old: str, new: str) -> dict[str, Any]:
-        from memory.base import MemoryInputError, check_label
-
         old = self._known(old)
-        try:
-            new = check_label(new)
-        except MemoryInputError as exc:
-            raise BadRequest(str(exc)) from None
+        new = _checked(new)
         if new == old:
             raise BadRequest(f"{old!r} is already called that")
         self.agent.memory.relabel(old, new)
-        if self._thumbs is not None:
-            self._thumbs.rename(old, new)
+        self._thumb("rename", old, new)
         out = {"renamed": old, "as": new, "objects": self._objects()}
         self._publish({"type": "memory", "op": "rename", "label": new, "old_label": old, **out})
         return out
 
     def _known(self, label: str) -> str:
-        from memory.base import MemoryInputError, check_label
-
-        try:
-            label = check_label(label)
-        except MemoryInputError as exc:
-            raise BadRequest(str(exc)) from None
+        label = _checked(label)
         if label not in self.agent.memory.labels():
             raise NotFound(f"unknown object {label!r}")
         return label
@@ -528,50 +602,61 @@ class SharedAgent:
             self._patches.popitem(last=False)
 
     def _record_changes(self, result: TurnResult) -> None:
-        if self._thumbs is None or not result.changes:
+        if not result.changes:
             return
         for change in result.changes:
             if change.op == "learn":
                 patch = next(
                     (self._patches[s] for s in reversed(change.views) if s in self._patches), None
                 )
-                if patch is not None:
-                    self._thumbs.put(change.label, _thumbnail(patch))
+                if patch is not None and self._keeps_thumbs:
+                    self._thumbnailer.submit(self._thumb_put, change.label, patch)
             elif change.op == "relabel" and change.old_label is not None:
-                self._thumbs.rename(change.old_label, change.label)
-        self._thumbs.keep_only(self.agent.memory.labels())
-        self._publish({"type": "memory", "op": "turn", "objects": self._objects()})
+                self._thumb("rename", change.old_label, change.label)
+        listing = self._objects()
+        self._thumb("keep_only", [o["label"] for o in listing])
+        self._publish({"type": "memory", "op": "turn", "objects": listing})
 
     # -- the live view --------------------------------------------------------------------
 
     def status(self) -> dict[str, Any]:
-        return self._call(self._status)
-
-    def _status(self) -> dict[str, Any]:
+        """The live view's status, from the snapshots (it never queues behind turns)."""
+        self._require()
+        latest = self._latest
         return {
-            "state": self.agent.state,
-            "frame": None if self._latest is None else f"frame-{self._latest[0]}",
+            "state": self._state,
+            "frame": None if latest is None else f"frame-{latest[0]}",
             "perception": self._report,
             "objects": self.objects(),
             "asr": self.config.speech.asr,
         }
 
     def overlay(self) -> bytes:
-        """The latest frame with skeleton, hands, ray and target drawn, as JPEG."""
-        return self._call(self._overlay_jpeg)
-
-    def _overlay_jpeg(self) -> bytes:
+        """The latest frame with skeleton, hands, ray and target drawn, as JPEG (drawn on the
+        caller's thread: the frame and its perception are never changed once posted)."""
         import cv2
 
         from perception.vision.perceiver import draw_overlay
 
-        if self._latest is None:
+        latest = self._latest
+        if latest is None:
             raise NotFound("no frame has been posted yet")
-        number, frame, perception = self._latest
-        if self._overlay is None or self._overlay[0] != number:
-            drawn = draw_overlay(frame, perception)
-            ok, jpeg = cv2.imencode(".jpg", cv2.cvtColor(drawn, cv2.COLOR_RGB2BGR))
-            if not ok:  # pragma: no cover
-                raise RuntimeError("cannot encode the overlay")
-            self._overlay = (number, jpeg.tobytes())
-        return self._overlay[1]
+        number, frame, perception = latest
+        with self._overlay_lock:
+            if self._overlay is None or self._overlay[0] != number:
+                drawn = draw_overlay(frame, perception)
+                ok, jpeg = cv2.imencode(".jpg", cv2.cvtColor(drawn, cv2.COLOR_RGB2BGR))
+                if not ok:  # pragma: no cover
+                    raise RuntimeError("cannot encode the overlay")
+                self._overlay = (number, jpeg.tobytes())
+            return self._overlay[1]
+
+
+def _checked(label: str) -> str:
+    """The memory's own label check, as a 400."""
+    from memory.base import MemoryInputError, check_label
+
+    try:
+        return check_label(label)
+    except MemoryInputError as exc:
+        raise BadRequest(str(exc)) from None

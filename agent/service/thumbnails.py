@@ -2,7 +2,10 @@
 
 The memory keeps descriptors, not pictures; the service keeps one small JPEG per object (the
 last view it learned) in a sidecar SQLite file next to it, so the live view can show what the
-robot knows. The memory stays the truth: thumbnails of labels it no longer has are dropped.
+robot knows. The memory stays the truth: thumbnails of labels it no longer has are dropped. A
+picture is not worth an fsync per teach (~4-8 ms on the agent's critical path, measured in
+docs/embedding.md): the file is ``synchronous=NORMAL``, kept across a kill of the server, not
+necessarily across a power loss.
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ class ThumbnailStore:
         self.path = Path(path)
         self._db = sqlite3.connect(self.path, isolation_level=None, timeout=10.0)
         self._db.execute("PRAGMA journal_mode=WAL")
+        self._db.execute("PRAGMA synchronous=NORMAL")
         self._db.execute(
             "CREATE TABLE IF NOT EXISTS thumbnails "
             "(label TEXT PRIMARY KEY, jpeg BLOB NOT NULL, updated REAL NOT NULL)"
@@ -54,9 +58,9 @@ class ThumbnailStore:
     def keep_only(self, labels: Iterable[str]) -> None:
         keep = set(labels)
         rows = self._db.execute("SELECT label FROM thumbnails").fetchall()
-        for (label,) in rows:
-            if label not in keep:
-                self.delete(label)
+        gone = [(label,) for (label,) in rows if label not in keep]
+        if gone:
+            self._db.executemany("DELETE FROM thumbnails WHERE label = ?", gone)
 
     def close(self) -> None:
         self._db.close()
