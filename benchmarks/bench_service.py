@@ -2,6 +2,7 @@
 server on 127.0.0.1 (a child process), then every memory change accounted for.
 
     python benchmarks/bench_service.py [--clients 20] [--requests 100] [--data ../shared/data]
+        [--synchronous FULL|NORMAL] [--perceivers 1]
 
 Each client (its own thread and HTTP connection) runs a seeded mix: text turns (greetings,
 "what do you know?", "what is this?"), object views followed by a teach with a label unique
@@ -14,7 +15,11 @@ memory reads (GET /objects), forgets of its own labels, and health checks. After
   be in the memory's audit trail exactly once (one event per view learned), and the memory's
   labels must be exactly those learned and not forgotten;
 - latency per endpoint (client side, p50/p95), next to the CLI's own per-frame time for the
-  same frames (`teachbot perceive`, run before the load on the same machine).
+  same frames (`teachbot perceive`, run before the load on the same machine);
+- where an agent call's time went (the answers' ``Server-Timing``): queued behind other turns,
+  the turn itself, and the rest (HTTP, the event loop, the client, the network);
+- CPU seconds of the server (with its perception workers) and of this client during the load,
+  against the wall time x cores (what the closed loop can get out of the machine).
 
 The traffic goes to 127.0.0.1 only; the run is bounded (requests x clients, 120 s a request).
 """
@@ -115,6 +120,31 @@ def static_frame_ms(images: list[np.ndarray]) -> list[float]:
     return out
 
 
+def cpu_seconds(pid: int) -> float:
+    """User + system CPU of a process and its descendants so far (Linux /proc)."""
+    total = 0.0
+    tick = os.sysconf("SC_CLK_TCK")
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+        total += (int(fields[11]) + int(fields[12])) / tick
+        for task in Path(f"/proc/{pid}/task").iterdir():
+            for child in (task / "children").read_text().split():
+                total += cpu_seconds(int(child))
+    except (OSError, IndexError, ValueError):
+        pass
+    return total
+
+
+def server_timing(response: httpx.Response) -> dict[str, float]:
+    """``Server-Timing: queue;dur=1.2, agent;dur=3.4`` -> {"queue": 1.2, "agent": 3.4}."""
+    out = {}
+    for part in response.headers.get("server-timing", "").split(","):
+        name, _, dur = part.strip().partition(";dur=")
+        if dur:
+            out[name] = float(dur)
+    return out
+
+
 def pct(values: list[float], q: float) -> float:
     if not values:
         return float("nan")
@@ -128,6 +158,8 @@ def main() -> int:
     parser.add_argument("--requests", type=int, default=100)
     parser.add_argument("--data", type=Path, default=ROOT.parent / "shared" / "data")
     parser.add_argument("--perceivers", type=int, default=1)
+    parser.add_argument("--synchronous", choices=("FULL", "NORMAL"), default="FULL",
+                        help="the memory's memory.synchronous (FULL: the default)")  # fmt: skip
     args = parser.parse_args()
     if not (1 <= args.clients <= 64 and 1 <= args.requests <= 1000):
         raise SystemExit("--clients 1..64, --requests 1..1000 (a bounded load)")
@@ -142,15 +174,18 @@ def main() -> int:
     alone_ms = static_frame_ms(images)
     view_bytes = views(64)
     memory = tmp / "memory.sqlite"
+    config = tmp / "teachbot.yaml"
+    config.write_text(f"memory:\n  synchronous: {args.synchronous}\n")
     proc = subprocess.Popen(
-        [sys.executable, "-m", "agent", "serve", "--port", "0", "--memory", str(memory),
-         "--perceivers", str(args.perceivers)],
+        [sys.executable, "-m", "agent", "--config", str(config), "serve", "--port", "0",
+         "--memory", str(memory), "--perceivers", str(args.perceivers)],
         stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, cwd=ROOT, env=env,
     )  # fmt: skip
     assert proc.stdout is not None
     url = json.loads(proc.stdout.readline())["url"]
 
     latencies: dict[str, list[float]] = defaultdict(list)
+    split: dict[str, dict[str, list[float]]] = defaultdict(lambda: defaultdict(list))
     errors: list[str] = []
     not_found = Counter()
     reported_learns: Counter[str] = Counter()
@@ -173,6 +208,11 @@ def main() -> int:
             if response.status_code >= 300:
                 errors.append(f"{kind}: {response.status_code} {response.text[:120]}")
                 return
+            timing = server_timing(response)
+            if timing:
+                for name, value in timing.items():
+                    split[kind][name].append(value)
+                split[kind]["rest"].append(ms - sum(timing.values()))
             body = response.json()
             if isinstance(body, dict):
                 for change in body.get("changes", []):
@@ -237,12 +277,15 @@ def main() -> int:
                     request(client, "GET /health", "GET", "/health")
 
     t0 = time.perf_counter()
+    cpu0 = cpu_seconds(proc.pid), time.process_time()
     threads = [threading.Thread(target=client_run, args=(i,)) for i in range(args.clients)]
     for t in threads:
         t.start()
     for t in threads:
         t.join()
     wall = time.perf_counter() - t0
+    server_cpu = cpu_seconds(proc.pid) - cpu0[0]
+    client_cpu = time.process_time() - cpu0[1]
     with httpx.Client(base_url=url, timeout=60) as client:
         served_objects = {o["label"]: o["views"] for o in client.get("/objects").json()}
     proc.terminate()
@@ -267,13 +310,33 @@ def main() -> int:
     total = sum(len(v) for v in latencies.values())
     print(f"teachbot serve under load: {args.clients} clients x {args.requests} requests "
           f"({total} requests in {wall:.1f} s, {total / wall:.0f} req/s), 127.0.0.1, "
-          f"{os.cpu_count()} cores, perceivers={args.perceivers}")  # fmt: skip
+          f"{os.cpu_count()} cores, perceivers={args.perceivers}, "
+          f"synchronous={args.synchronous}")  # fmt: skip
     print()
     print("| endpoint | n | p50 ms | p95 ms | max ms |")
     print("|---|---:|---:|---:|---:|")
     for kind in sorted(latencies):
         v = latencies[kind]
         print(f"| {kind} | {len(v)} | {pct(v, 0.5):.1f} | {pct(v, 0.95):.1f} | {max(v):.1f} |")
+    print()
+    print("where an agent call's time went (Server-Timing), ms p50 / p95:")
+    print()
+    print("| endpoint | queued behind turns | the turn | the rest (HTTP, loop, client) |")
+    print("|---|---:|---:|---:|")
+    for kind in sorted(split):
+        parts = split[kind]
+        cells = [f"{pct(parts[n], 0.5):.1f} / {pct(parts[n], 0.95):.1f}"
+                 for n in ("queue", "agent", "rest")]  # fmt: skip
+        print(f"| {kind} | {' | '.join(cells)} |")
+    busy = sum(sum(parts["agent"]) for parts in split.values()) / 1e3
+    print()
+    print(f"the agent's thread ran these calls {busy:.1f} s of the {wall:.1f} s "
+          f"({100 * busy / wall:.0f}% busy; frames' turns and the ticks not counted)")  # fmt: skip
+    print()
+    cores = os.cpu_count() or 1
+    print(f"CPU during the load: server {server_cpu:.1f} s (with its perception workers), "
+          f"this client {client_cpu:.1f} s, of {wall * cores:.1f} core-seconds "
+          f"({wall:.1f} s x {cores} cores); load average {os.getloadavg()[0]:.1f}")  # fmt: skip
     print()
     cli = statistics.median(cli_ms)
     alone = statistics.median(alone_ms)
