@@ -346,9 +346,12 @@ def main() -> int:
         f"{EVERY}` median {cli:.1f} ms (tracking mode); one frame at a time as the server "
         f"perceives (no load) median {alone:.1f} ms, p95 {pct(alone_ms, 0.95):.1f} ms"
     )
+    waited = [total - own for total, own in zip(seen_frame_ms, frame_server_ms, strict=True)]
     print(
-        f"in the server under load (perception alone, its own clock): median "
-        f"{statistics.median(frame_server_ms):.1f} ms"
+        f"perceived frames under load: perception alone (its own clock) p50 "
+        f"{pct(frame_server_ms, 0.5):.1f} / p95 {pct(frame_server_ms, 0.95):.1f} ms; the rest "
+        f"(waiting for the perceiver, the turn, HTTP) p50 {pct(waited, 0.5):.1f} / p95 "
+        f"{pct(waited, 0.95):.1f} ms"
     )
     print(
         f"POST /frames: {len(seen_frame_ms)} perceived (p50 {pct(seen_frame_ms, 0.5):.1f} ms, "
@@ -358,6 +361,12 @@ def main() -> int:
     print(
         f"perceived frame p95 under load / CLI per-frame median: {frame_p95 / cli:.2f}x "
         f"(target <= 1.5x); / the same per-frame perception alone: {frame_p95 / alone:.2f}x"
+    )
+    all_p95 = pct(latencies["POST /frames (640x480)"], 0.95)
+    print(
+        f"every POST /frames answer, dropped ones counted: p95 {all_p95:.1f} ms, "
+        f"{all_p95 / cli:.2f}x the CLI; perception alone under load p95 / CLI: "
+        f"{pct(frame_server_ms, 0.95) / cli:.2f}x"
     )
     text_p95 = pct(latencies["POST /utterances (text)"], 0.95)
     print(f"text turn p95: {text_p95:.1f} ms (target <= 50 ms)")
