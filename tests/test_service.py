@@ -298,13 +298,18 @@ def _children(pid: int) -> list[int]:
     return out
 
 
+@pytest.mark.parametrize("synchronous", ["FULL", "NORMAL"])  # NORMAL: the latency choice
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])
-def test_the_memory_survives_the_server_being_killed(tmp_path: Path, sig: signal.Signals) -> None:
+def test_the_memory_survives_the_server_being_killed(
+    tmp_path: Path, sig: signal.Signals, synchronous: str
+) -> None:
     from memory.store import MemoryStore
 
     memory = tmp_path / "memory.sqlite"
     env = {"TEACHBOT_CACHE_DIR": str(tmp_path / "cache"), "XDG_DATA_HOME": str(tmp_path / "d")}
-    proc, url = serve_process(memory, env=env)
+    config = tmp_path / "teachbot.yaml"
+    config.write_text(f"memory:\n  synchronous: {synchronous}\n")
+    proc, url = serve_process(memory, "--config", str(config), env=env)
     workers: list[int] = []
     try:
         with httpx.Client(base_url=url, timeout=120) as client:
@@ -328,7 +333,7 @@ def test_the_memory_survives_the_server_being_killed(tmp_path: Path, sig: signal
         assert not Path(f"{memory}-wal").exists()
     with MemoryStore.open(memory, read_only=True) as store:
         assert store.labels() == ["red cup"] and store.integrity_check() == "ok"
-    proc, url = serve_process(memory, env=env)
+    proc, url = serve_process(memory, "--config", str(config), env=env)
     try:
         with httpx.Client(base_url=url, timeout=60) as client:
             assert client.get("/objects").json() == [{"label": "red cup", "views": 1}]
@@ -413,7 +418,7 @@ def test_reads_answer_while_the_agent_is_busy_and_turns_say_how_long_they_queued
                 target=lambda: answers.append(client.post("/utterances", json={"text": "hi"}))
             )
             waiting.start()
-            time.sleep(0.4)
+            time.sleep(1.0)
             assert not answers  # a turn does wait
         finally:
             release.set()
@@ -421,7 +426,7 @@ def test_reads_answer_while_the_agent_is_busy_and_turns_say_how_long_they_queued
         waiting.join(10)
         timing = _server_timing(answers[0])
         assert answers[0].status_code == 200
-        assert timing["queue"] >= 300 and 0 <= timing["agent"] < timing["queue"]
+        assert timing["queue"] >= 500 and 0 <= timing["agent"] < timing["queue"]
 
 
 def test_perception_workers_run_at_a_lower_priority(tmp_path: Path) -> None:
