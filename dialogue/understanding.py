@@ -401,7 +401,8 @@ class UtteranceParser:
           a saucepan"; "no, it's a cup, sorry, a mug" corrects to "mug"), else the person's own
           repair ("this is a cup, no wait, a mug" teaches "mug").
         - Otherwise the first teach or correction wins ("this is an apple, a red one"), then
-          the last clause that means anything ("see this? it's a cheese grater").
+          the last clause that means anything ("see this? it's a cheese grater"); a yes or a no
+          only as the first clause ("this is it. no." is no denial: misheard words, perhaps).
         - A clause said as a question never teaches or corrects ("what is this, a pear?")."""
         parts = [self._parse_one(clause) for clause, _ in clauses]
         naming = [
@@ -426,6 +427,8 @@ class UtteranceParser:
             part = parts[i]
             if part.intent in (Intent.TEACH, Intent.CORRECT):
                 continue  # a question's name
+            if part.intent in (Intent.CONFIRM, Intent.DENY) and i > 0:
+                continue  # a yes or no comes first ("yes, ..."); after words, it is no answer
             if part.intent is not Intent.OTHER or part.surprising:
                 return part
         return None

@@ -241,6 +241,8 @@ def test_chatter_shaped_like_teaching_never_teaches() -> None:
         ("this is a cup, no wait, a mug", "teach", "mug"),  # the person's own repair
         ("this is a cup. no, a mug", "teach", "mug"),
         ("no, it's a cup, sorry, a mug", "correct", "mug"),
+        ("this is it. no.", "other", None),
+        ("the weather is nice today. yes.", "other", None),
         ("this is an apple, a red one", "teach", "apple"),
         ("this is an apple, you know, the fruit", "teach", "apple"),
         ("no no no, that is a saucepan", "correct", "saucepan"),
