@@ -1,7 +1,7 @@
 """End of speech -> reply, and the real-time factor, engines side by side in one run.
 
     python benchmarks/speech_latency.py [--voices flite:rms,flite:kal]
-                                        [--variants whisper:0.1,whisper:0,pocketsphinx]
+                                        [--variants whisper:0.1,whisper:0,whisper:0.1:1,pocketsphinx]
 
 Each teaching phrase (the second phrase set of ``speech_phrases.py``, 40 phrases) is
 synthesised, padded with 0.5 s of silence before and 1 s after, and streamed in 0.1 s chunks
@@ -44,14 +44,22 @@ VIEW = ROOT / "scenarios" / "views" / "apple_1.png"
 
 def variants(spec: str) -> dict[str, TeachbotConfig]:
     """``whisper:0.1`` = the whisper engine decoding from 0.1 s into the trailing silence;
-    ``pocketsphinx`` = that engine (grammar pass on); each with the config's other defaults."""
+    ``whisper:0.1:1`` the same with beam size 1 (no beam to re-score), ``whisper:0.1:1:none``
+    also without the biasing prompt (``speech.bias``); ``pocketsphinx`` = that engine (grammar
+    pass on); each with the config's other defaults."""
     base = TeachbotConfig()
     out = {}
     for item in spec.split(","):
-        engine, _, after = item.partition(":")
+        engine, _, rest = item.partition(":")
+        after, _, rest = rest.partition(":")
+        beam, _, bias = rest.partition(":")
         speech = replace(base.speech, asr=engine)
         if after:
             speech = replace(speech, speculate_after=float(after))
+        if beam:
+            speech = replace(speech, whisper_beam_size=int(beam))
+        if bias:
+            speech = replace(speech, bias=bias)
         out[item] = replace(base, speech=speech, descriptor=replace(base.descriptor, cache=False))
     return out
 
