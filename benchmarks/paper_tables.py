@@ -5,6 +5,11 @@ report to results/eval/*.json and prints the markdown tables docs/results.md quo
 
     python benchmarks/paper_tables.py                      # everything (CNN features cached)
     python benchmarks/paper_tables.py --datasets coil100 --descriptors hcrgb
+    python benchmarks/paper_tables.py --margins results/eval/issue15/*.json   # no new runs
+
+``--margins`` reads saved reports (several files of one dataset, descriptor and seed are
+joined, e.g. the peers' run and ours) and prints, per row, ours against the best peer at 50%
+and 100% of the stream, then the spread of that margin over the seeds.
 """
 
 from __future__ import annotations
@@ -12,6 +17,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from collections import defaultdict
 from pathlib import Path
 from typing import Any
 
@@ -73,6 +79,60 @@ def cost_table(reports: list[dict[str, Any]]) -> str:
     return "\n".join(lines)
 
 
+OURS = "incremental-lda"
+PEERS = ("offline-knn", "offline-svm", "ncm", "slda", "offline-finetuned")
+FRACTIONS = ("0.5", "1.0")
+
+
+def join_reports(paths: list[Path]) -> dict[tuple[str, str, int], dict[str, Any]]:
+    """(dataset, descriptor, seed) -> method -> result, over every report given."""
+    rows: dict[tuple[str, str, int], dict[str, Any]] = defaultdict(dict)
+    for path in paths:
+        report = json.loads(path.read_text())
+        key = (report["dataset"], report["descriptor"], int(report["seed"]))
+        rows[key].update(report["methods"])
+    return dict(rows)
+
+
+def margin_table(rows: dict[tuple[str, str, int], dict[str, Any]]) -> str:
+    """Ours against the best peer present, per fraction; a negative margin is a miss."""
+    lines = [
+        "| dataset | descriptor | seed | ours (incremental-lda) | best peer | margin | met |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    spread: dict[tuple[str, str], list[list[float]]] = defaultdict(list)
+    for (dataset, descriptor, seed), methods in sorted(rows.items()):
+        if OURS not in methods:
+            continue
+        ours = [methods[OURS]["accuracy"][f] for f in FRACTIONS]
+        best, margins = [], []
+        for i, fraction in enumerate(FRACTIONS):
+            peers = {p: methods[p]["accuracy"][fraction] for p in PEERS if p in methods}
+            name = max(peers, key=lambda p: peers[p])
+            best.append(f"{name} {peers[name]:.3f}")
+            margins.append(ours[i] - peers[name])
+        spread[(dataset, descriptor)].append(margins)
+        met = "yes" if min(margins) > 0 else "no"
+        lines.append(
+            f"| {dataset} | {descriptor} | {seed} | {ours[0]:.3f} / {ours[1]:.3f} | "
+            f"{' / '.join(best)} | {margins[0]:+.3f} / {margins[1]:+.3f} | {met} |"
+        )
+    lines += [
+        "",
+        "| dataset | descriptor | seeds | margin@0.5 mean [min, max] "
+        "| margin@1.0 mean [min, max] |",
+        "|---|---|---|---|---|",
+    ]
+    for (dataset, descriptor), values in sorted(spread.items()):
+        cells = []
+        for column in zip(*values, strict=True):
+            cells.append(
+                f"{sum(column) / len(column):+.3f} [{min(column):+.3f}, {max(column):+.3f}]"
+            )
+        lines.append(f"| {dataset} | {descriptor} | {len(values)} | {' | '.join(cells)} |")
+    return "\n".join(lines)
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--datasets", nargs="+", default=["coil100", "icub", "core50"])
@@ -83,7 +143,11 @@ def main() -> int:
     parser.add_argument("--jobs", type=int, default=1)
     parser.add_argument("--skip-sweep", action="store_true")
     parser.add_argument("--sweep-only", action="store_true")
+    parser.add_argument("--margins", nargs="+", type=Path, help="saved reports to compare")
     args = parser.parse_args()
+    if args.margins:
+        print(margin_table(join_reports(args.margins)))
+        return 0
     if not DATA.is_dir():
         print(f"needs the real data in {DATA}", file=sys.stderr)
         return 2

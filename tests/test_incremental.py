@@ -296,3 +296,10 @@ def test_cli_recognises_the_single_view_object_on_its_own_image(tmp_path, capsys
     answer = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert answer["label"] == "duck" and answer["distance"] == pytest.approx(0.0, abs=1e-3)
     assert answer["confidence"] > 0.5 and not answer["unknown"]
+
+
+def test_incremental_lda_cluster_weights_are_checked_and_kept() -> None:
+    with pytest.raises(ValueError, match="cluster_weights"):
+        make_learner("incremental-lda", cluster_weights="loudest")
+    memory = make_learner("incremental-lda", distance="hellinger", cluster_weights="uniform")
+    assert memory.params()["cluster_weights"] == "uniform"

@@ -17,6 +17,10 @@ from memory.distances import check_distance, convert_distance, embed
 from memory.learners.incremental import IncrementalClusterMemory
 from memory.learners.scored import _ScoredLearner
 
+CLUSTER_WEIGHTS = ("views", "uniform")
+"""How the clusters' part of an object's score weighs its clusters: by the views each
+merged, or all alike (a cluster of a rarely seen side counts as much as the common one)."""
+
 
 class IncrementalLDA(IncrementalClusterMemory):
     """Ours: the paper's cluster memory, read through a streaming LDA metric.
@@ -57,6 +61,7 @@ class IncrementalLDA(IncrementalClusterMemory):
         tau: float = 0.25,
         mean_weight: float = 0.5,
         refresh_every: int = 1,
+        cluster_weights: str = "views",
         unknown_threshold: float | None = None,
         unknown_quantile: float = 0.95,
         unknown_margin: float = 1.15,
@@ -74,6 +79,9 @@ class IncrementalLDA(IncrementalClusterMemory):
             raise ValueError(f"mean_weight must be in (0, 1), got {mean_weight}")
         if refresh_every < 1:
             raise ValueError(f"refresh_every must be at least 1, got {refresh_every}")
+        if cluster_weights not in CLUSTER_WEIGHTS:
+            choices = ", ".join(CLUSTER_WEIGHTS)
+            raise ValueError(f"cluster_weights must be one of {choices}, got {cluster_weights!r}")
         super().__init__(
             cap=None if cap is None else cap - 1,
             n=n,
@@ -93,6 +101,7 @@ class IncrementalLDA(IncrementalClusterMemory):
         self.tau = tau
         self.mean_weight = mean_weight
         self.refresh_every = refresh_every
+        self.cluster_weights = cluster_weights
         self._class_means: dict[str, tuple[np.ndarray, int]] = {}
         self._cov: np.ndarray | None = None
         self._n_seen = 0
@@ -111,6 +120,7 @@ class IncrementalLDA(IncrementalClusterMemory):
             tau=self.tau,
             mean_weight=self.mean_weight,
             refresh_every=self.refresh_every,
+            cluster_weights=self.cluster_weights,
         )
         return params
 
@@ -171,6 +181,8 @@ class IncrementalLDA(IncrementalClusterMemory):
             for index, label in enumerate(labels):
                 clusters = self._clusters[label]
                 counts = np.array([c.n_views for c in clusters], dtype=np.float64)
+                if self.cluster_weights == "uniform":
+                    counts = np.ones_like(counts)
                 centroids.extend(c.centroid for c in clusters)
                 owners.extend([index] * len(clusters))
                 log_weights.extend(np.log(counts / counts.sum()))
