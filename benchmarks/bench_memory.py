@@ -6,7 +6,8 @@ iCub patches, the variance of the j-th principal direction falls as j^-1.37 and 
 within-class variance is 0.74 of the between-class variance; both are reproduced here,
 then the vectors are L2-normalised and compared by cosine distance, as the CNN descriptor is.
 
-Three searches are measured side by side in one run, on the same vectors and queries: the
+Three searches are measured side by side in one run, on one filled memory and the same
+queries (the memory is filled once; only the search switches): the
 approximate index (faiss HNSW candidates ranked exactly, what the memory uses from
 ``memory.distances.APPROX_MIN_ROWS`` vectors on), exact pruned search and brute force. The
 ratio is the number to trust on a noisy machine; 'same' is the share of queries whose answer
@@ -31,6 +32,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from memory import IncrementalClusterMemory, MemoryStore
+from memory.distances import VectorTable
 
 DIM = 1280
 CAP = 20
@@ -64,6 +66,14 @@ class Row:
     build_s: float = float("nan")
 
 
+SEARCHES = ("brute", "pruned", "approximate")
+
+
+def _set_search(table: VectorTable, search: str) -> None:
+    table.prune = search == "pruned"
+    table.approximate_above = 1 if search == "approximate" else None
+
+
 def measure(n_objects: int, queries: int, seed: int) -> list[Row]:
     rng = np.random.default_rng(seed)
     std = np.sqrt(np.arange(1, DIM + 1, dtype=np.float64) ** SPECTRUM_SLOPE)
@@ -77,15 +87,20 @@ def measure(n_objects: int, queries: int, seed: int) -> list[Row]:
     learn_views = make_views(rng, centres, learn_labels)
     names = [f"object {i}" for i in range(n_objects)]
 
-    rows: list[Row] = []
-    answers_of: dict[str, list[str | None]] = {}
-    for search in ("brute", "pruned", "approximate"):
-        memory = IncrementalClusterMemory(cap=CAP, distance="cosine")
-        table = memory._table  # speed knobs only: the exact searches answer identically
-        table.prune = search == "pruned"
-        table.approximate_above = 1 if search == "approximate" else None
-        for x, label in zip(fill, fill_labels, strict=True):
-            memory.learn_one(x, names[label])
+    memory = IncrementalClusterMemory(cap=CAP, distance="cosine")
+    fill_start = time.perf_counter()
+    for x, label in zip(fill, fill_labels, strict=True):
+        memory.learn_one(x, names[label])
+    print(
+        f"# {n_objects} objects filled in {time.perf_counter() - fill_start:.0f} s",
+        file=sys.stderr,
+        flush=True,
+    )
+    table = memory._table  # speed knobs only: the exact searches answer identically
+    vectors = memory.stats().stored_vectors
+    measured: dict[str, tuple[list[float], list[str | None], float]] = {}
+    for search in SEARCHES:  # one memory, three searches, the same queries
+        _set_search(table, search)
         start = time.perf_counter()
         memory.predict_one(query_views[0])  # fits the pruning basis / builds the index
         build_s = time.perf_counter() - start
@@ -94,29 +109,40 @@ def measure(n_objects: int, queries: int, seed: int) -> list[Row]:
             start = time.perf_counter()
             answers.append(memory.predict_one(x))
             predict_times.append(time.perf_counter() - start)
-        answers_of[search] = answers
+        measured[search] = (predict_times, answers, build_s)
+        print(f"# {search} measured", file=sys.stderr, flush=True)
+    # learning never searches the whole table (brute and pruned learn alike); with the
+    # index each new vector also joins the graph. Half the learns each, after every query.
+    learn_of: dict[str, tuple[float, float]] = {}
+    for search, half in (
+        ("pruned", slice(0, queries // 2)),
+        ("approximate", slice(queries // 2, None)),
+    ):
+        _set_search(table, search)
         learn_times = []
-        for x, label in zip(learn_views, learn_labels, strict=True):
+        for x, label in zip(learn_views[half], learn_labels[half], strict=True):
             start = time.perf_counter()
             memory.learn_one(x, names[label])  # at the cap: merge / vote / replace
             learn_times.append(time.perf_counter() - start)
-        accuracy = float(
-            np.mean([a == names[t] for a, t in zip(answers, query_labels, strict=True)])
-        )
-        same = float(np.mean([a == b for a, b in zip(answers, answers_of["brute"], strict=True)]))
+        learn_of[search] = percentiles(learn_times)
+    del memory, table
+    brute_answers = measured["brute"][1]
+    rows: list[Row] = []
+    for search, (predict_times, answers, build_s) in measured.items():
+        hits = [a == names[t] for a, t in zip(answers, query_labels, strict=True)]
+        same = [a == b for a, b in zip(answers, brute_answers, strict=True)]
         rows.append(
             Row(
                 n_objects,
-                memory.stats().stored_vectors,
+                vectors,
                 search,
-                percentiles(learn_times),
+                learn_of.get(search, (float("nan"), float("nan"))),
                 percentiles(predict_times),
-                accuracy,
-                same,
+                float(np.mean(hits)),
+                float(np.mean(same)),
                 build_s if search == "approximate" else float("nan"),
             )
         )
-        del memory, table
     if n_objects <= 1000:
         with tempfile.TemporaryDirectory() as folder:
             store = MemoryStore.open(

@@ -8,6 +8,7 @@ read off the same memory. Accuracy per option at 50% / 100% of the stream, avera
 leave-one-group-out folds, as ``teachbot eval`` reports it; the default row is marked.
 
     python benchmarks/lda_options.py --dataset icub --descriptor hcrgb --seed 7   # dev seed
+    python benchmarks/lda_options.py --seed 0 --criteria paper --options 0.5,0.75,1e-3,uniform
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ MEAN_WEIGHTS = (0.25, 0.5, 0.75)
 SHRINKAGES = (1e-4, 1e-3, 1e-2)
 CLUSTER_WEIGHTS = ("views", "uniform")
 FRACTIONS = (0.5, 1.0)
-DEFAULT = (0.25, 0.5, 1e-4, "views")
+DEFAULT: tuple[float, float, float, str] = (0.25, 0.5, 1e-4, "views")
 
 
 def _set_option(
@@ -47,23 +48,43 @@ def _set_option(
     learner._packed = None
 
 
+Option = tuple[float, float, float, str]
+
+
+def parse_option(text: str) -> Option:
+    """``tau,mean_weight,shrinkage,weights``, e.g. ``0.5,0.75,1e-3,uniform``."""
+    tau, mean_weight, shrinkage, weights = text.split(",")
+    if weights not in CLUSTER_WEIGHTS:
+        raise argparse.ArgumentTypeError(f"cluster weights must be one of {CLUSTER_WEIGHTS}")
+    return float(tau), float(mean_weight), float(shrinkage), weights
+
+
 def measure(
-    dataset: str, descriptor: str, seed: int, criteria: list[str]
+    dataset: str,
+    descriptor: str,
+    seed: int,
+    criteria: list[str],
+    options: list[Option] | None = None,
 ) -> dict[tuple[object, ...], list[float]]:
-    """(criterion, tau, mean_weight, shrinkage, weights) -> accuracy at each fraction."""
+    """(criterion, tau, mean_weight, shrinkage, weights) -> accuracy at each fraction;
+    ``options`` None: the whole grid."""
     xs, labels, groups = features(dataset, descriptor)
     unique_groups = sorted(set(groups.tolist()))
-    options = list(itertools.product(TAUS, MEAN_WEIGHTS, SHRINKAGES, CLUSTER_WEIGHTS))
+    if options is None:
+        options = list(itertools.product(TAUS, MEAN_WEIGHTS, SHRINKAGES, CLUSTER_WEIGHTS))
+    elif DEFAULT not in options:
+        options = [DEFAULT, *options]
     sums: dict[tuple[object, ...], np.ndarray] = {}
     for fold in range(len(unique_groups)):
         stream = _fold_stream(groups, unique_groups, fold, seed)
         test = np.flatnonzero(groups == unique_groups[fold])
         points = _checkpoints(len(stream), FRACTIONS)
         for criterion in criteria:
-            learner = make_learner("incremental-lda", distance=auto_distance(descriptor))
+            learner = make_learner(
+                "incremental-lda", distance=auto_distance(descriptor), criterion=criterion
+            )
             if not isinstance(learner, IncrementalLDA):
                 raise TypeError("incremental-lda is not an IncrementalLDA")
-            learner.criterion = criterion
             column = 0
             for position, index in enumerate(stream, start=1):
                 learner.learn_one(xs[index], str(labels[index]))
@@ -87,8 +108,14 @@ def main() -> int:
     parser.add_argument("--seed", type=int, default=7)
     parser.add_argument("--criteria", nargs="+", default=["paper", "mindist"])
     parser.add_argument("--top", type=int, default=15)
+    parser.add_argument(
+        "--options",
+        nargs="+",
+        type=parse_option,
+        help="only these (tau,mean_weight,shrinkage,weights) and the default; default: grid",
+    )
     args = parser.parse_args()
-    results = measure(args.dataset, args.descriptor, args.seed, args.criteria)
+    results = measure(args.dataset, args.descriptor, args.seed, args.criteria, args.options)
     ranked = sorted(results.items(), key=lambda kv: -(kv[1][0] + kv[1][1]))
     print(f"{args.dataset} / {args.descriptor}, seed {args.seed}: incremental-lda options")
     print("| criterion | tau | mean_weight | shrinkage | cluster weights | acc@0.5 | acc@1.0 |")

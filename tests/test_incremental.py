@@ -303,3 +303,15 @@ def test_incremental_lda_cluster_weights_are_checked_and_kept() -> None:
         make_learner("incremental-lda", cluster_weights="loudest")
     memory = make_learner("incremental-lda", distance="hellinger", cluster_weights="uniform")
     assert memory.params()["cluster_weights"] == "uniform"
+
+
+def test_incremental_lda_takes_the_reorganisation_criterion() -> None:
+    """incremental-lda keeps its clusters by any of the paper's criteria (mindist: merge)."""
+    rng = np.random.default_rng(3)
+    memory = make_learner("incremental-lda", cap=4, criterion="mindist", distance="hellinger")
+    for view in np.abs(rng.normal(size=(9, 16))):
+        memory.learn_one(view, "cup")
+    assert memory.params()["criterion"] == "mindist"
+    assert memory.stats().max_vectors_per_class == 4  # 3 clusters + the mean
+    with pytest.raises(ValueError, match="criterion"):
+        make_learner("incremental-lda", criterion="best")

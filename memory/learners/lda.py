@@ -27,8 +27,9 @@ class IncrementalLDA(IncrementalClusterMemory):
 
     Three things are learnt from the stream, all incrementally:
 
-    - per object, up to ``cap - 1`` clusters kept by the paper's schedule (criterion
-      ``paper``), plus the object's running mean: at most ``cap`` vectors per object;
+    - per object, up to ``cap - 1`` clusters kept by a reorganisation ``criterion`` (the
+      paper's schedule by default, see ``IncrementalClusterMemory``), plus the object's
+      running mean: at most ``cap`` vectors per object;
     - one within-class covariance shared by all objects, updated exactly per view (SLDA's
       published update adds a new class's first view uncentred and weighs by the global
       count; here each view adds count/(count+1) of its deviation from its class mean),
@@ -56,6 +57,7 @@ class IncrementalLDA(IncrementalClusterMemory):
         n: int = 3,
         k: int = 3,
         distance: str = "euclidean",
+        criterion: str = "paper",
         seed: int = 0,
         shrinkage: float = 1e-4,
         tau: float = 0.25,
@@ -87,7 +89,7 @@ class IncrementalLDA(IncrementalClusterMemory):
             n=n,
             k=k,
             distance="euclidean",
-            criterion="paper",
+            criterion=criterion,
             seed=seed,
             unknown_threshold=unknown_threshold,
             unknown_quantile=unknown_quantile,
@@ -111,7 +113,7 @@ class IncrementalLDA(IncrementalClusterMemory):
 
     def params(self) -> dict[str, Any]:
         params = super().params()
-        for key in ("criterion", "distance", "vote"):
+        for key in ("distance", "vote"):
             del params[key]
         params.update(
             cap=self.cap,
