@@ -16,6 +16,7 @@ fill builds the index; its time is reported as 'build s', outside the query timi
 
     python benchmarks/bench_memory.py                  # 10, 100, 1000, 10000 objects
     python benchmarks/bench_memory.py --objects 10 100 --queries 100
+    python benchmarks/bench_memory.py --objects 10000 --no-brute --beams 128:128 256:256
 """
 
 from __future__ import annotations
@@ -33,6 +34,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from memory import IncrementalClusterMemory, MemoryStore
 from memory.distances import VectorTable
+from memory.index import ApproximateIndex
 
 DIM = 1280
 CAP = 20
@@ -74,7 +76,18 @@ def _set_search(table: VectorTable, search: str) -> None:
     table.approximate_above = 1 if search == "approximate" else None
 
 
-def measure(n_objects: int, queries: int, seed: int) -> list[Row]:
+def measure(
+    n_objects: int,
+    queries: int,
+    seed: int,
+    brute: bool = True,
+    beams: tuple[tuple[int, int], ...] = (),
+    pca_dim: int | None = None,
+) -> list[Row]:
+    """The rows for one memory size; ``beams`` are further (ef_search, candidates) settings
+    of the approximate index, measured on the same graph after the default one; without
+    ``brute`` the exact reference is the pruned search (the same answers, measured faster);
+    ``pca_dim`` replaces the index's projection width (default: the shipped one)."""
     rng = np.random.default_rng(seed)
     std = np.sqrt(np.arange(1, DIM + 1, dtype=np.float64) ** SPECTRUM_SLOPE)
     centres = rng.normal(size=(n_objects, DIM)) * std
@@ -97,10 +110,16 @@ def measure(n_objects: int, queries: int, seed: int) -> list[Row]:
         flush=True,
     )
     table = memory._table  # speed knobs only: the exact searches answer identically
+    if pca_dim is not None:  # built at the first approximate query, with these settings
+        table._index = ApproximateIndex(pca_dim=pca_dim)
     vectors = memory.stats().stored_vectors
     measured: dict[str, tuple[list[float], list[str | None], float]] = {}
-    for search in SEARCHES:  # one memory, three searches, the same queries
+    settings = [(s, None) for s in SEARCHES if brute or s != "brute"]
+    settings += [("approximate", beam) for beam in beams]
+    for search, beam in settings:  # one memory, every search, the same queries
         _set_search(table, search)
+        if beam is not None and table._index is not None:
+            table._index.set_search(*beam)
         start = time.perf_counter()
         memory.predict_one(query_views[0])  # fits the pruning basis / builds the index
         build_s = time.perf_counter() - start
@@ -109,8 +128,9 @@ def measure(n_objects: int, queries: int, seed: int) -> list[Row]:
             start = time.perf_counter()
             answers.append(memory.predict_one(x))
             predict_times.append(time.perf_counter() - start)
-        measured[search] = (predict_times, answers, build_s)
-        print(f"# {search} measured", file=sys.stderr, flush=True)
+        name = search if beam is None else f"approx {beam[0]}:{beam[1]}"
+        measured[name] = (predict_times, answers, build_s)
+        print(f"# {name} measured", file=sys.stderr, flush=True)
     # learning never searches the whole table (brute and pruned learn alike); with the
     # index each new vector also joins the graph. Half the learns each, after every query.
     learn_of: dict[str, tuple[float, float]] = {}
@@ -126,7 +146,7 @@ def measure(n_objects: int, queries: int, seed: int) -> list[Row]:
             learn_times.append(time.perf_counter() - start)
         learn_of[search] = percentiles(learn_times)
     del memory, table
-    brute_answers = measured["brute"][1]
+    brute_answers = measured["brute" if brute else "pruned"][1]
     rows: list[Row] = []
     for search, (predict_times, answers, build_s) in measured.items():
         hits = [a == names[t] for a, t in zip(answers, query_labels, strict=True)]
@@ -171,24 +191,36 @@ def main() -> int:
     parser.add_argument("--objects", type=int, nargs="+", default=[10, 100, 1000, 10000])
     parser.add_argument("--queries", type=int, default=300)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument(
+        "--no-brute", action="store_true", help="the pruned exact search is the reference"
+    )
+    parser.add_argument(
+        "--beams",
+        nargs="*",
+        default=[],
+        help="more approximate settings on the same graph, as EF_SEARCH:CANDIDATES",
+    )
+    parser.add_argument("--pca", type=int, help="the index's projection width (default 128)")
     args = parser.parse_args()
+    beams = tuple((int(b.split(":")[0]), int(b.split(":")[1])) for b in args.beams)
+    reference = "pruned" if args.no_brute else "brute"
     header = (
-        f"{'objects':>8} {'vectors':>8} {'search':>13} {'learn med':>10} {'learn p95':>10} "
+        f"{'objects':>8} {'vectors':>8} {'search':>16} {'learn med':>10} {'learn p95':>10} "
         f"{'pred med':>9} {'pred p95':>9} {'pred x':>7} {'acc':>5} {'same':>5} {'build s':>8}"
     )
     print(
-        f"incremental memory, cap {CAP}, {DIM}-d, cosine; times in ms; 'pred x' = brute/this; "
-        "'same' = answers equal to brute force's"
+        f"incremental memory, cap {CAP}, {DIM}-d, cosine; times in ms; "
+        f"'pred x' = {reference}/this; 'same' = answers equal to {reference}'s"
     )
     print(header)
     for n in args.objects:
-        rows = measure(n, args.queries, args.seed)
-        brute = next(r for r in rows if r.search == "brute")
+        rows = measure(n, args.queries, args.seed, not args.no_brute, beams, args.pca)
+        ref = next(r for r in rows if r.search == reference)
         for row in rows:
-            speedup = brute.predict[0] / row.predict[0] if row.search != "brute" else float("nan")
+            speedup = ref.predict[0] / row.predict[0] if row.search != reference else float("nan")
             vectors = "-" if row.vectors is None else str(row.vectors)
             print(
-                f"{row.objects:>8} {vectors:>8} {row.search:>13} {row.learn[0]:>10.3f} "
+                f"{row.objects:>8} {vectors:>8} {row.search:>16} {row.learn[0]:>10.3f} "
                 f"{row.learn[1]:>10.3f} {row.predict[0]:>9.3f} {row.predict[1]:>9.3f} "
                 f"{speedup:>7.1f} {row.accuracy:>5.2f} {row.same:>5.3f} {row.build_s:>8.1f}",
                 flush=True,

@@ -64,6 +64,7 @@ class ApproximateIndex:
         self.candidates = candidates
         self.seed = seed
         self._index: Any = None
+        self._graph: Any = None
         self._row_of_id = np.zeros(0, dtype=np.int64)
         self._id_of_row: dict[int, int] = {}
         self._n_ids = 0
@@ -101,10 +102,19 @@ class ApproximateIndex:
             index = faiss.IndexPreTransform(pca, graph)
         index.add(vectors)
         self._index = index
+        self._graph = graph
         self._row_of_id = np.asarray(rows, dtype=np.int64).copy()
         self._id_of_row = {int(r): i for i, r in enumerate(self._row_of_id.tolist())}
         self._n_ids = len(self._row_of_id)
         logger.info("built an approximate index over %d vectors", self._n_ids)
+
+    def set_search(self, ef_search: int, candidates: int) -> None:
+        """Change the search beam and the re-ranked candidates; the graph is kept."""
+        if min(ef_search, candidates) < 1:
+            raise ValueError("index sizes must be positive")
+        self.ef_search, self.candidates = ef_search, candidates
+        if self._graph is not None:
+            self._graph.hnsw.efSearch = ef_search
 
     def upsert(self, row: int, vector: np.ndarray) -> None:
         """The row now holds ``vector`` (added or replaced)."""
