@@ -296,3 +296,22 @@ def test_cli_recognises_the_single_view_object_on_its_own_image(tmp_path, capsys
     answer = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert answer["label"] == "duck" and answer["distance"] == pytest.approx(0.0, abs=1e-3)
     assert answer["confidence"] > 0.5 and not answer["unknown"]
+
+
+def test_incremental_lda_cluster_weights_are_checked_and_kept() -> None:
+    with pytest.raises(ValueError, match="cluster_weights"):
+        make_learner("incremental-lda", cluster_weights="loudest")
+    memory = make_learner("incremental-lda", distance="hellinger", cluster_weights="uniform")
+    assert memory.params()["cluster_weights"] == "uniform"
+
+
+def test_incremental_lda_takes_the_reorganisation_criterion() -> None:
+    """incremental-lda keeps its clusters by any of the paper's criteria (mindist: merge)."""
+    rng = np.random.default_rng(3)
+    memory = make_learner("incremental-lda", cap=4, criterion="mindist", distance="hellinger")
+    for view in np.abs(rng.normal(size=(9, 16))):
+        memory.learn_one(view, "cup")
+    assert memory.params()["criterion"] == "mindist"
+    assert memory.stats().max_vectors_per_class == 4  # 3 clusters + the mean
+    with pytest.raises(ValueError, match="criterion"):
+        make_learner("incremental-lda", criterion="best")

@@ -17,14 +17,19 @@ from memory.distances import check_distance, convert_distance, embed
 from memory.learners.incremental import IncrementalClusterMemory
 from memory.learners.scored import _ScoredLearner
 
+CLUSTER_WEIGHTS = ("views", "uniform")
+"""How the clusters' part of an object's score weighs its clusters: by the views each
+merged, or all alike (a cluster of a rarely seen side counts as much as the common one)."""
+
 
 class IncrementalLDA(IncrementalClusterMemory):
     """Ours: the paper's cluster memory, read through a streaming LDA metric.
 
     Three things are learnt from the stream, all incrementally:
 
-    - per object, up to ``cap - 1`` clusters kept by the paper's schedule (criterion
-      ``paper``), plus the object's running mean: at most ``cap`` vectors per object;
+    - per object, up to ``cap - 1`` clusters kept by a reorganisation ``criterion`` (the
+      paper's schedule by default, see ``IncrementalClusterMemory``), plus the object's
+      running mean: at most ``cap`` vectors per object;
     - one within-class covariance shared by all objects, updated exactly per view (SLDA's
       published update adds a new class's first view uncentred and weighs by the global
       count; here each view adds count/(count+1) of its deviation from its class mean),
@@ -52,11 +57,13 @@ class IncrementalLDA(IncrementalClusterMemory):
         n: int = 3,
         k: int = 3,
         distance: str = "euclidean",
+        criterion: str = "paper",
         seed: int = 0,
         shrinkage: float = 1e-4,
         tau: float = 0.25,
         mean_weight: float = 0.5,
         refresh_every: int = 1,
+        cluster_weights: str = "views",
         unknown_threshold: float | None = None,
         unknown_quantile: float = 0.95,
         unknown_margin: float = 1.15,
@@ -74,12 +81,15 @@ class IncrementalLDA(IncrementalClusterMemory):
             raise ValueError(f"mean_weight must be in (0, 1), got {mean_weight}")
         if refresh_every < 1:
             raise ValueError(f"refresh_every must be at least 1, got {refresh_every}")
+        if cluster_weights not in CLUSTER_WEIGHTS:
+            choices = ", ".join(CLUSTER_WEIGHTS)
+            raise ValueError(f"cluster_weights must be one of {choices}, got {cluster_weights!r}")
         super().__init__(
             cap=None if cap is None else cap - 1,
             n=n,
             k=k,
             distance="euclidean",
-            criterion="paper",
+            criterion=criterion,
             seed=seed,
             unknown_threshold=unknown_threshold,
             unknown_quantile=unknown_quantile,
@@ -93,6 +103,7 @@ class IncrementalLDA(IncrementalClusterMemory):
         self.tau = tau
         self.mean_weight = mean_weight
         self.refresh_every = refresh_every
+        self.cluster_weights = cluster_weights
         self._class_means: dict[str, tuple[np.ndarray, int]] = {}
         self._cov: np.ndarray | None = None
         self._n_seen = 0
@@ -102,7 +113,7 @@ class IncrementalLDA(IncrementalClusterMemory):
 
     def params(self) -> dict[str, Any]:
         params = super().params()
-        for key in ("criterion", "distance", "vote"):
+        for key in ("distance", "vote"):
             del params[key]
         params.update(
             cap=self.cap,
@@ -111,6 +122,7 @@ class IncrementalLDA(IncrementalClusterMemory):
             tau=self.tau,
             mean_weight=self.mean_weight,
             refresh_every=self.refresh_every,
+            cluster_weights=self.cluster_weights,
         )
         return params
 
@@ -171,6 +183,8 @@ class IncrementalLDA(IncrementalClusterMemory):
             for index, label in enumerate(labels):
                 clusters = self._clusters[label]
                 counts = np.array([c.n_views for c in clusters], dtype=np.float64)
+                if self.cluster_weights == "uniform":
+                    counts = np.ones_like(counts)
                 centroids.extend(c.centroid for c in clusters)
                 owners.extend([index] * len(clusters))
                 log_weights.extend(np.log(counts / counts.sum()))
