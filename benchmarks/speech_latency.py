@@ -1,7 +1,7 @@
 """End of speech -> reply, and the real-time factor, engines side by side in one run.
 
     python benchmarks/speech_latency.py [--voices flite:rms,flite:kal]
-                                        [--variants whisper:0.1,whisper:0,whisper:0.1:1,pocketsphinx]
+                                        [--variants whisper:0.1,whisper:0.1:1,pocketsphinx]
 
 Each teaching phrase (the second phrase set of ``speech_phrases.py``, 40 phrases) is
 synthesised, padded with 0.5 s of silence before and 1 s after, and streamed in 0.1 s chunks
