@@ -74,6 +74,7 @@ SEARCHES = ("brute", "pruned", "approximate")
 def _set_search(table: VectorTable, search: str) -> None:
     table.prune = search == "pruned"
     table.approximate_above = 1 if search == "approximate" else None
+    table.index_in_background = False  # the first query waits for the build, timed apart
 
 
 def measure(

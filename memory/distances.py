@@ -7,9 +7,12 @@ matrix-vector product ranks them all. Chi-square has no such map and is computed
 
 from __future__ import annotations
 
+import copy
 import logging
 import math
+import threading
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -150,12 +153,18 @@ class VectorTable:
         dim: int | None = None,
         prune: bool = True,
         approximate_above: int | None = APPROX_MIN_ROWS,
+        index_in_background: bool = True,
     ) -> None:
         self.distance = check_distance(distance)
         self.prune = prune and distance != "chi2"
         #: rows from which search() uses the approximate index (None: always exact)
         self.approximate_above = None if distance == "chi2" else approximate_above
+        #: build the index on a thread (faiss releases the GIL) and search exactly meanwhile:
+        #: a build over 200,000 vectors takes a minute or more, no conversation waits that long
+        self.index_in_background = index_in_background
         self._index: ApproximateIndex | None = None
+        self._build: tuple[threading.Thread, ApproximateIndex, dict[str, Any]] | None = None
+        self._pending: list[tuple[int, np.ndarray | None]] = []  # changes during a build
         self._no_faiss = False
         self._basis: np.ndarray | None = None  # d x PRUNE_DIM, orthonormal columns
         self._proj = np.zeros((0, 0), dtype=np.float32)
@@ -204,8 +213,10 @@ class VectorTable:
     def set(self, row: int, vector: np.ndarray) -> None:
         e = embed(vector, self.distance).astype(np.float32)
         self._emb[row] = e
-        if self._index is not None:
+        if self._index is not None and self._index.built:
             self._index.upsert(row, e)
+        if self._build is not None:
+            self._pending.append((row, e))
         self._sqnorm[row] = float(np.dot(e.astype(np.float64), e.astype(np.float64)))
         if self._basis is not None:
             p = e @ self._basis
@@ -227,6 +238,8 @@ class VectorTable:
     def remove(self, row: int) -> None:
         if self._index is not None:
             self._index.discard(row)
+        if self._build is not None:
+            self._pending.append((row, None))
         self._sqnorm[row] = np.inf
         if self._basis is not None:
             self._projnorm[row] = np.inf
@@ -287,8 +300,11 @@ class VectorTable:
         )
 
     def _ensure_index(self) -> ApproximateIndex | None:
-        """The approximate index, (re)built when missing or mostly stale."""
-        if self._index is not None and not self._index.needs_rebuild():
+        """The approximate index, (re)built when missing or mostly stale. A build runs on its
+        own thread (``index_in_background``); until it is done the old graph answers (its
+        stale rows are skipped), or nothing does and the search is exact."""
+        self._swap_in_built()
+        if self._index is not None and self._index.built and not self._index.needs_rebuild():
             return self._index
         if not faiss_available():
             self._no_faiss = True
@@ -298,11 +314,66 @@ class VectorTable:
                 self.count,
             )
             return None
+        if self._build is None:
+            self._start_build()
+            if not self.index_in_background:
+                self.wait_for_index()
+        return self._index if self._index is not None and self._index.built else None
+
+    def _start_build(self) -> None:
         alive = np.flatnonzero(np.isfinite(self._sqnorm[: self._size]))
-        index = self._index or ApproximateIndex()
-        index.build(self._emb[alive], alive)
-        self._index = index
-        return index
+        vectors = self._emb[alive].copy()  # the thread reads its own copy, never the table
+        new = (self._index or ApproximateIndex()).unbuilt()
+        outcome: dict[str, Any] = {}
+
+        def build() -> None:
+            try:
+                new.build(vectors, alive)
+            except Exception as exc:  # reported on the table's thread, at the swap
+                outcome["error"] = exc
+
+        thread = threading.Thread(target=build, name="teachbot-index", daemon=True)
+        self._build, self._pending = (thread, new, outcome), []
+        logger.info("building the approximate index over %d vectors", len(alive))
+        thread.start()
+
+    def wait_for_index(self) -> None:
+        """Wait for a build in progress and put its index in use."""
+        if self._build is not None:
+            self._build[0].join()
+            self._swap_in_built()
+
+    def _swap_in_built(self) -> None:
+        """A finished build replaces the index, with the changes made while it ran."""
+        if self._build is None or self._build[0].is_alive():
+            return
+        _, new, outcome = self._build
+        self._build = None
+        pending, self._pending = self._pending, []
+        if "error" in outcome:
+            self._no_faiss = True
+            logger.warning("approximate index failed (%s): exact search", outcome["error"])
+            return
+        for row, e in pending:
+            if e is None:
+                new.discard(row)
+            else:
+                new.upsert(row, e)
+        self._index = new
+
+    def __deepcopy__(self, memo: dict[int, Any]) -> VectorTable:
+        """A copy without the index and its build (a copy builds its own when it needs one)."""
+        clone = object.__new__(type(self))
+        memo[id(self)] = clone
+        for key, value in self.__dict__.items():
+            if key in ("_index", "_build"):
+                value = None
+            elif key == "_pending":
+                value = []
+            else:
+                value = copy.deepcopy(value, memo)
+            setattr(clone, key, value)
+        return clone
 
     def _wants_basis(self) -> bool:
         if not self.prune or self.count < PRUNE_MIN_ROWS or self._emb.shape[1] <= 2 * PRUNE_DIM:

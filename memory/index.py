@@ -12,6 +12,9 @@ candidates, and the exact re-rank repairs the rest). Rows added or replaced afte
 are added to the graph; a replaced or removed row's old entry stays in the graph but is
 ignored, and the graph is rebuilt when such stale entries outnumber the live ones.
 
+The vector table builds the graph on a thread of its own and searches exactly until it is
+done (faiss releases the GIL while it builds); see ``VectorTable.index_in_background``.
+
 faiss is imported here only, when a table first grows past the threshold
 (``pip install faiss-cpu==1.15.1``; without it the table keeps searching exactly). faiss runs
 single-threaded here: its OpenMP threads spin at every barrier when other processes share the
@@ -68,6 +71,12 @@ class ApproximateIndex:
         self._row_of_id = np.zeros(0, dtype=np.int64)
         self._id_of_row: dict[int, int] = {}
         self._n_ids = 0
+
+    def unbuilt(self) -> ApproximateIndex:
+        """A new index with these settings and no graph yet."""
+        index = ApproximateIndex(self.pca_dim, self.m, self.ef_construction, self.ef_search,
+                                 self.candidates, self.seed)  # fmt: skip
+        return index
 
     @property
     def built(self) -> bool:

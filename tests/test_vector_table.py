@@ -66,7 +66,7 @@ def test_approximate_search_agrees_with_exact_and_follows_updates() -> None:
     rng = np.random.default_rng(8)
     spectrum = np.arange(1, 161) ** -0.7
     centres = rng.normal(size=(100, 160)) * spectrum
-    approx = VectorTable("cosine", approximate_above=500)
+    approx = VectorTable("cosine", approximate_above=500, index_in_background=False)
     exact = VectorTable("cosine", approximate_above=None)
     rows = []
     for i in range(2000):
@@ -96,3 +96,44 @@ def test_approximate_search_agrees_with_exact_and_follows_updates() -> None:
     assert set(rows_near.tolist()) <= set(rows[1:100:5]) and set(owners_near.tolist()) <= {
         r % 100 for r in rows[1:100:5]
     }
+
+
+def test_the_index_is_built_in_the_background_and_follows_changes_made_meanwhile() -> None:
+    """The first search past the threshold answers exactly at once and starts the build on a
+    thread; rows removed or replaced while it runs are applied to it before it is used; a
+    deep copy (a checkpoint of the memory) takes no index or thread along."""
+    import copy
+
+    pytest.importorskip("faiss", reason="faiss-cpu is not installed")
+    rng = np.random.default_rng(9)
+    centres = rng.normal(size=(50, 64))
+    table = VectorTable("cosine", approximate_above=500)
+    exact = VectorTable("cosine", approximate_above=None)
+    rows = []
+    for i in range(1500):
+        x = centres[i % 50] + 0.2 * rng.normal(size=64)
+        rows.append(table.add(x, i % 50))
+        exact.add(x, i % 50)
+    q = centres[3] + 0.2 * rng.normal(size=64)
+    got = table.search(q, 3)
+    want = exact.search(q, 3)
+    np.testing.assert_array_equal(got[0], want[0])  # exact while the index is built
+    assert table._build is not None
+    clone = copy.deepcopy(table)
+    assert clone._index is None and clone._build is None and clone.count == table.count
+    for row in rows[::7]:  # during the build
+        table.remove(row)
+        exact.remove(row)
+    moved = centres[11] + 0.01 * rng.normal(size=64)
+    for row in rows[2:200:7]:
+        table.set(row, moved)
+        exact.set(row, moved)
+    table.wait_for_index()
+    assert table._index is not None and table._index.built and table._build is None
+    near, _, _ = table.search(moved, 5)
+    assert set(near.tolist()) <= set(rows[2:200:7])
+    for _ in range(50):
+        q = centres[rng.integers(50)] + 0.2 * rng.normal(size=64)
+        got, want = table.search(q, 3), exact.search(q, 3)
+        assert not set(got[0].tolist()) & set(rows[::7])
+        assert got[1][0] == want[1][0]
