@@ -10,6 +10,7 @@ import io
 import json
 import math
 import os
+import threading
 import zipfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -288,7 +289,8 @@ class ObjectLearner:
         """Write the whole learner to one portable file (an npz archive, no pickle).
 
         ``extra`` goes into the file's meta (the store puts the descriptor's name there).
-        The file is written beside the target and renamed, so a crash leaves the old one.
+        The file is written to a temporary file of its own beside the target, fsynced and
+        renamed, so a crash (or another process saving the same file) leaves one whole file.
         """
         arrays: dict[str, Any] = {
             "meta": _json_array(
@@ -308,12 +310,17 @@ class ObjectLearner:
         target = Path(path)
         if target.is_dir():
             raise MemoryInputError(f"{target}: is a folder, not a file to export to")
-        tmp = target.with_name(target.name + ".tmp")
-        with open(tmp, "wb") as handle:
-            np.savez(handle, **arrays)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp, target)
+        # one temporary name per process and thread; opened as the target would be (umask)
+        tmp = target.with_name(f"{target.name}.{os.getpid()}.{threading.get_ident()}.tmp")
+        try:
+            with open(tmp, "wb") as handle:
+                np.savez(handle, **arrays)
+                handle.flush()
+                os.fsync(handle.fileno())
+            os.replace(tmp, target)
+        except BaseException:
+            tmp.unlink(missing_ok=True)
+            raise
 
     # -- for subclasses -------------------------------------------------------------------
 

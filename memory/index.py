@@ -74,9 +74,8 @@ class ApproximateIndex:
 
     def unbuilt(self) -> ApproximateIndex:
         """A new index with these settings and no graph yet."""
-        index = ApproximateIndex(self.pca_dim, self.m, self.ef_construction, self.ef_search,
-                                 self.candidates, self.seed)  # fmt: skip
-        return index
+        return ApproximateIndex(self.pca_dim, self.m, self.ef_construction, self.ef_search,
+                                self.candidates, self.seed)  # fmt: skip
 
     @property
     def built(self) -> bool:

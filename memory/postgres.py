@@ -34,7 +34,7 @@ from urllib.parse import urlsplit, urlunsplit
 
 import numpy as np
 
-from memory.base import ObjectLearner
+from memory.base import MemoryInputError, ObjectLearner
 from memory.learners import LEARNERS, make_learner
 from memory.persistence import (
     SCHEMA_VERSION,
@@ -364,7 +364,7 @@ class PostgresMemory(PersistentMemory):
                 self._replica, self.path, self._created, self.learner, self.learner_name,
                 self.descriptor, self.cursor,
             )  # fmt: skip
-        except OSError as exc:  # the server still has everything: say so and go on
+        except (OSError, MemoryInputError) as exc:  # the server still has it all: say so
             log.warning("%s: cannot save the replica to %s (%s)", self.path, self._replica, exc)
             return
         self._saved_cursor = self.cursor

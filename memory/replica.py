@@ -6,31 +6,24 @@ when it closes) and reads it back when the server cannot be reached at start: th
 recognises what the fleet knew at the last save, refuses to learn ("cannot learn right now"),
 and catches up from the saved event cursor once the server answers.
 
-The file is one ``.npz`` archive: a JSON header (format, server URL without password, the
-server memory's creation stamp, learner, descriptor, cursor, labels) and one byte array per
-state, encoded as the memory's own rows are (:func:`memory.persistence.encode_state`). It is
-written to a temporary file beside the target, fsynced, then renamed over it, so a crash
-leaves the old snapshot or the new one, never half of one. No pickles are read.
+The file is the learner's own portable file (``ObjectLearner.save``, what ``teachbot memory
+export`` writes: an npz archive, no pickle, written beside the target and renamed, so a crash
+leaves the old snapshot or the new one), its meta carrying a ``replica`` record: the server URL
+without password, the server memory's creation stamp, the learner's registry name, the
+descriptor and the event cursor.
 """
 
 from __future__ import annotations
 
-import json
 import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
+from memory.base import MemoryInputError, ObjectLearner
+from memory.learners import load_learner_and_meta
+from memory.persistence import MemoryStoreError
 
-from memory.base import ObjectLearner
-from memory.learners import make_learner
-from memory.persistence import MemoryStoreError, decode_state, encode_state
-
-__all__ = ["FORMAT", "Replica", "load_replica", "save_replica"]
-
-#: The header's ``format``: a file of another format is refused, not guessed at.
-FORMAT = "teachbot-replica/1"
+__all__ = ["Replica", "load_replica", "save_replica"]
 
 
 @dataclass(frozen=True)
@@ -60,36 +53,12 @@ def save_replica(
     descriptor: str | None,
     cursor: int,
 ) -> None:
-    """Write the replica atomically (temporary file, fsync, rename)."""
+    """Write the replica atomically (the learner's portable file, with the replica record)."""
     target = Path(path)
     target.parent.mkdir(parents=True, exist_ok=True)
-    labels = sorted(learner.labels())
-    header = {
-        "format": FORMAT,
-        "url": url,
-        "created": created,
-        "learner": learner_name,
-        "params": learner.params(),
-        "descriptor": descriptor,
-        "cursor": cursor,
-        "labels": labels,
-    }
-    arrays: dict[str, np.ndarray] = {
-        "header": np.frombuffer(json.dumps(header).encode("utf-8"), dtype=np.uint8),
-        "global": np.frombuffer(encode_state(learner.global_state()), dtype=np.uint8),
-    }
-    for i, label in enumerate(labels):
-        arrays[f"l{i}"] = np.frombuffer(encode_state(learner.label_state(label)), dtype=np.uint8)
-    fd, tmp = tempfile.mkstemp(prefix=target.name + ".", suffix=".tmp", dir=target.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            np.savez(f, **arrays)  # type: ignore[arg-type]
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    record = {"url": url, "created": created, "learner": learner_name, "descriptor": descriptor,
+              "cursor": cursor}  # fmt: skip
+    learner.save(target, extra={"replica": record})
 
 
 def load_replica(path: str | os.PathLike[str], url: str) -> Replica:
@@ -97,25 +66,22 @@ def load_replica(path: str | os.PathLike[str], url: str) -> Replica:
     file that is not one, or one of another server's memory."""
     source = Path(path)
     try:
-        with np.load(source, allow_pickle=False) as data:
-            header = json.loads(bytes(data["header"]).decode("utf-8"))
-            if header.get("format") != FORMAT:
-                raise MemoryStoreError(f"{source}: not a teachbot replica")
-            if header["url"] != url:
-                raise MemoryStoreError(f"{source}: a replica of {header['url']}, not of {url}")
-            learner = make_learner(header["learner"], **header["params"])
-            learner.set_global_state(decode_state(bytes(data["global"])))
-            for i, label in enumerate(header["labels"]):
-                learner.set_label_state(label, decode_state(bytes(data[f"l{i}"])))
-    except MemoryStoreError:
-        raise
-    except (OSError, ValueError, KeyError, TypeError) as exc:
+        learner, meta = load_learner_and_meta(source)
+    except MemoryInputError as exc:
         raise MemoryStoreError(f"{source}: unreadable replica ({exc})") from None
-    return Replica(
-        url=header["url"],
-        created=str(header["created"]),
-        learner=learner,
-        learner_name=str(header["learner"]),
-        descriptor=header["descriptor"],
-        cursor=int(header["cursor"]),
-    )
+    record = meta.get("replica")
+    if not isinstance(record, dict):
+        raise MemoryStoreError(f"{source}: not a teachbot replica")
+    if record.get("url") != url:
+        raise MemoryStoreError(f"{source}: a replica of {record.get('url')}, not of {url}")
+    try:
+        return Replica(
+            url=url,
+            created=str(record["created"]),
+            learner=learner,
+            learner_name=str(record["learner"]),  # the registry's name, as the server has it
+            descriptor=record["descriptor"],
+            cursor=int(record["cursor"]),
+        )
+    except (KeyError, TypeError, ValueError) as exc:
+        raise MemoryStoreError(f"{source}: unreadable replica ({exc})") from None

@@ -44,6 +44,7 @@ __all__ = [
     "input_descriptor",
     "learner_params",
     "load_learner",
+    "load_learner_and_meta",
     "make_learner",
 ]
 
@@ -123,9 +124,14 @@ def make_learner(name: str, **params: Any) -> ObjectLearner:
 
 def load_learner(path: str | os.PathLike[str]) -> ObjectLearner:
     """Rebuild a learner saved with ``ObjectLearner.save``."""
+    return load_learner_and_meta(path)[0]
+
+
+def load_learner_and_meta(path: str | os.PathLike[str]) -> tuple[ObjectLearner, dict[str, Any]]:
+    """The learner saved with ``ObjectLearner.save``, and the file's meta (with its ``extra``)."""
     meta, global_state, states = read_portable(path)
     learner = make_learner(meta["learner"], **meta["params"])
     learner.set_global_state(global_state)
     for label, state in zip(meta["labels"], states, strict=True):
         learner.set_label_state(label, state)
-    return learner
+    return learner, meta
