@@ -2,12 +2,19 @@
 server on 127.0.0.1 (a child process), then every memory change accounted for.
 
     python benchmarks/bench_service.py [--clients 20] [--requests 100] [--data ../shared/data]
-        [--synchronous FULL|NORMAL] [--perceivers 1]
+        [--synchronous FULL|NORMAL] [--perceivers 1] [--rate 0]
 
 Each client (its own thread and HTTP connection) runs a seeded mix: text turns (greetings,
 "what do you know?", "what is this?"), object views followed by a teach with a label unique
 to that request, 640x480 camera frames (gestureimt show_tissue_box.mp4) through perception,
-memory reads (GET /objects), forgets of its own labels, and health checks. Afterwards:
+memory reads (GET /objects), forgets of its own labels, and health checks.
+
+By default each client sends its next request as soon as the last is answered (a closed loop
+with no pause: the server is saturated and the latencies measure its capacity). ``--rate R``
+paces every client instead: after an answer it waits for its next Poisson arrival (R a second
+per client; a client whose answer came after that arrival sends at once, it never catches up
+with a burst), so the server sees about R x clients requests a second below its capacity.
+Afterwards:
 
 - errors: any non-2xx answer (a DELETE of a label another turn already took back is 404 by
   design and counted apart), any transport error or timeout;
@@ -158,11 +165,15 @@ def main() -> int:
     parser.add_argument("--requests", type=int, default=100)
     parser.add_argument("--data", type=Path, default=ROOT.parent / "shared" / "data")
     parser.add_argument("--perceivers", type=int, default=1)
+    parser.add_argument("--rate", type=float, default=0.0,
+                        help="per-client requests/s, Poisson (0: closed loop)")  # fmt: skip
     parser.add_argument("--synchronous", choices=("FULL", "NORMAL"), default="FULL",
                         help="the memory's memory.synchronous (FULL: the default)")  # fmt: skip
     args = parser.parse_args()
     if not (1 <= args.clients <= 64 and 1 <= args.requests <= 1000):
         raise SystemExit("--clients 1..64, --requests 1..1000 (a bounded load)")
+    if not 0 <= args.rate <= 1000:
+        raise SystemExit("--rate 0..1000 requests a second per client (0: closed loop)")
 
     tmp = Path(tempfile.mkdtemp(prefix="teachbot-bench-service-"))
     env = {**os.environ, "TEACHBOT_CACHE_DIR": str(tmp / "cache"), "XDG_DATA_HOME": str(tmp)}
@@ -246,8 +257,12 @@ def main() -> int:
         rng = random.Random(number)
         mine: list[str] = []
         taught = 0
+        due = time.perf_counter()
         with httpx.Client(base_url=url, timeout=120) as client:
             for _ in range(args.requests):
+                if args.rate:
+                    due = max(due, time.perf_counter()) + rng.expovariate(args.rate)
+                    time.sleep(max(0.0, due - time.perf_counter()))
                 roll = rng.random()
                 if roll < 0.30:
                     text = rng.choice(["hello", "what do you know?", "thanks", "what is this?"])
@@ -311,7 +326,9 @@ def main() -> int:
     print(f"teachbot serve under load: {args.clients} clients x {args.requests} requests "
           f"({total} requests in {wall:.1f} s, {total / wall:.0f} req/s), 127.0.0.1, "
           f"{os.cpu_count()} cores, perceivers={args.perceivers}, "
-          f"synchronous={args.synchronous}")  # fmt: skip
+          f"synchronous={args.synchronous}, "
+          + (f"paced: {args.rate:g} req/s per client, {args.rate * args.clients:g} offered"
+             if args.rate else "closed loop"))  # fmt: skip
     print()
     print("| endpoint | n | p50 ms | p95 ms | max ms |")
     print("|---|---:|---:|---:|---:|")
