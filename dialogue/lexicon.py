@@ -48,6 +48,15 @@ OBJECT_FILES = frozenset({5, 6, 13, 17, 20, 27})
 #: communication, event, feeling, location, motive, phenomenon, process, relation, state, time).
 ABSTRACT_FILES = frozenset({4, 7, 9, 10, 11, 12, 15, 16, 19, 22, 24, 26, 28})
 
+#: Synsets of places, not things (WordNet 3.0 offsets): building.n.01 (house, garage, shed)
+#: and room.n.01 (kitchen, bedroom, office). A name whose commonest sense is a kind of either
+#: ("this is my kitchen") tells the robot where it is, not what it sees: asked back.
+PLACE_SYNSETS = frozenset({2913152, 4105893})
+#: plaything.n.01: a place that is also a toy in one of its senses (dollhouse) is a thing.
+TOY_SYNSETS = frozenset({3964744})
+#: How far up the hypernym chain a place is looked for (kitchen -> room -> area -> ...).
+_PLACE_DEPTH = 6
+
 #: WordNet's own detachment rules for noun plurals (morphy).
 _NOUN_SUFFIXES = (("ses", "s"), ("xes", "x"), ("zes", "z"), ("ches", "ch"), ("shes", "sh"),
                   ("men", "man"), ("ies", "y"), ("s", ""))  # fmt: skip
@@ -134,22 +143,54 @@ class WordNetLexicon:
         return None
 
     @lru_cache(maxsize=4096)  # noqa: B019 - one lexicon per parser, kept for its life
-    def _senses(self, lemma: str) -> tuple[int, ...]:
-        """The lexicographer file of each noun sense of ``lemma``, most frequent first."""
+    def _senses(self, lemma: str) -> tuple[tuple[int, int], ...]:
+        """(lexicographer file, synset offset) of each noun sense of ``lemma``, most frequent
+        first."""
         line = self._index_line("index.noun", lemma)
         if line is None:
             return ()
         fields = line.split()
         count = int(fields[2])
-        offsets = fields[-count:]
         data = self._maps["data.noun"]
-        files = []
-        for offset in offsets:
+        senses = []
+        for offset in fields[-count:]:
             pos = int(offset)
-            files.append(int(data[pos : data.find(b" ", data.find(b" ", pos) + 1)].split()[1]))
-        return tuple(files)
+            file = int(data[pos : data.find(b" ", data.find(b" ", pos) + 1)].split()[1])
+            senses.append((file, pos))
+        return tuple(senses)
 
-    def _noun_senses(self, word: str) -> tuple[int, ...]:
+    def _hypernyms(self, offset: int) -> list[int]:
+        """The synset offsets a noun synset is a kind (or an instance) of."""
+        data = self._maps["data.noun"]
+        line = data[offset : data.find(b"\n", offset)].split(b" | ")[0].split()
+        words = int(line[3], 16)
+        pointers = line[4 + 2 * words + 1 :]
+        return [
+            int(pointers[i + 1])
+            for i in range(0, len(pointers) - 3, 4)
+            if pointers[i] in (b"@", b"@i") and pointers[i + 2] == b"n"
+        ]
+
+    def _reaches(self, offset: int, targets: frozenset[int]) -> bool:
+        """Whether the synset is (a kind of a kind of ...) one of ``targets``."""
+        frontier: set[int] = {offset}
+        seen: set[int] = set()
+        for _ in range(_PLACE_DEPTH):
+            if frontier & targets:
+                return True
+            seen |= frontier
+            frontier = {h for o in frontier for h in self._hypernyms(o)} - seen
+            if not frontier:
+                return False
+        return bool(frontier & targets)
+
+    def _is_place(self, senses: tuple[tuple[int, int], ...]) -> bool:
+        """The commonest sense is a building or a room, and no sense is a toy."""
+        return self._reaches(senses[0][1], PLACE_SYNSETS) and not any(
+            self._reaches(offset, TOY_SYNSETS) for _, offset in senses
+        )
+
+    def _noun_senses(self, word: str) -> tuple[tuple[int, int], ...]:
         senses = self._senses(word)
         if senses:
             return senses
@@ -178,9 +219,12 @@ class WordNetLexicon:
         for start in range(max(0, len(words) - 3), len(words)):
             senses = self._noun_senses("_".join(words[start:]))
             if senses:
+                files = tuple(file for file, _ in senses)
+                if start == 0 and self._is_place(senses):
+                    return NameKind.SURPRISING  # "my kitchen": a place, not a thing
                 if strict:
-                    return NameKind.OBJECT if senses[0] in OBJECT_FILES else NameKind.SURPRISING
-                return _judge(senses)
+                    return NameKind.OBJECT if files[0] in OBJECT_FILES else NameKind.SURPRISING
+                return _judge(files)
         head = words[-1]
         if self._index_line("index.adj", head) is not None:
             return NameKind.SURPRISING  # "this is so tricky": an adjective, not a thing

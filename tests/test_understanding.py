@@ -55,6 +55,8 @@ def _acceptance(name: str) -> tuple[float, list[str]]:
         # only the last, 39/42, was held out). Misses left: "say hi to the garden gnome"
         # (WordNet files gnome under communication: asked back), "you think this is a kettle?".
         ("phrasings_en_lead17.yaml", 0.98),
+        # 46 phrasings, batch D (session 18): 42/46 before the changes they led to.
+        ("phrasings_en_lead18.yaml", 0.97),
     ],
 )
 def test_acceptance_on_a_phrasing_set(name: str, least: float) -> None:
@@ -230,6 +232,30 @@ def test_chatter_shaped_like_teaching_never_teaches() -> None:
     assert len(lines) >= 40
     teaches = [t for t in lines if parse(t).intent in NAMED_INTENTS and parse(t).label]
     assert teaches == []
+
+
+@needs_wordnet
+@pytest.mark.xfail(strict=True, reason="praise of the robot: WordNet files robot as a thing")
+def test_praise_of_the_robot_is_not_a_teach() -> None:
+    p = parse("this is a good robot")
+    assert not (p.intent in NAMED_INTENTS and p.label)
+
+
+@needs_wordnet
+@pytest.mark.parametrize("text", ["this is my kitchen", "this is the living room", "it's a garage"])
+def test_a_room_or_a_building_is_asked_back(text: str) -> None:
+    p = parse(text)
+    assert p.label is None and p.surprising is not None
+
+
+@needs_wordnet
+@pytest.mark.parametrize(
+    ("text", "label"),
+    [("this is a toy house", "toy house"), ("this is a dollhouse", "dollhouse"),
+     ("this is the door", "door"), ("this is a tent", "tent")],
+)  # fmt: skip
+def test_things_named_like_places_are_still_taught(text: str, label: str) -> None:
+    assert parse(text).label == label
 
 
 @pytest.mark.parametrize(

@@ -152,7 +152,7 @@ expansion_rules:
   plural_demo: "(these|those|the things)"
   neg: "(no [no|wait|sorry|actually|no]|wait no|nope|nah|wrong|actually|sorry|oops|wait|incorrect|not (quite|really|exactly)|that (is|was) (wrong|not right|incorrect|not correct)|you are wrong)"
   agree: "(yes [it is|that is right|that is correct|indeed|exactly|you are right|please]|yeah|yep|yup|yea|ya|sure|correct|right|exactly|indeed|absolutely|of course|definitely|precisely|affirmative|true|that is (right|correct|true|it|the one)|you are right|you got it|got it|bingo|spot on|it is|that is|uh huh|mhm)"
-  disagree: "(no [it is not|it is not that|that is wrong|that is not right|that is not it|way|you are wrong|not really|no|wait]|wait [wait] no|hold on no|[oops|sorry|no] that was (wrong|not right|a mistake|not it)|you got it wrong|no that was wrong|nope [wrong]|nah|wrong [answer]|incorrect|not (really|quite|at all|that)|it is not [that]|that is (not it|wrong|not right|incorrect|not correct)|you are wrong|negative|guess again|try again)"
+  disagree: "(no [it is not|it is not that|that is wrong|that is not right|that is not it|way|you are wrong|not really|no|wait]|wait [wait] no|hold on no|[oops|sorry|no] that was (wrong|not right|a mistake|not it)|you got it wrong|no that was wrong|nope [wrong]|nah|wrong [answer|one]|incorrect|not (really|quite|at all|that)|it is not [that]|that is (not it|wrong|not right|incorrect|not correct)|you are wrong|negative|guess again|try again)"
   call_verb: "(is called|is named|is known as|is what we call|is what i call|we call|i call|you call|they call|people call)"
 
 lists:
@@ -173,8 +173,8 @@ intents:
           - "i am (holding|showing you|pointing at|pointing to|carrying|holding up) [<det>] {name}"
           - "you are (looking at|seeing) [<det>] {name}"
           - "i (hold|have|got) [<det>] {name} [in my hand|in my hands]"
-          - "(here is|here are|meet|behold|say hello to|say hi to|look at|check out|this is my friend) [<det>] {name}"
-          - "(we|you|people|they) call (this|that|it|these|those) [<det>] {name}"
+          - "(here is|here are|here we have|here you have|meet|behold|say hello to|say hi to|look at|check out|this is my friend) [<det>] {name}"
+          - "(i|we|you|people|they) call (this|that|it|these|those) [<det>] {name}"
           - "(the|this|that) name of (this|that|it) is [<det>] {name}"
           - "(this|that|it) is (known as|what i call|what you call) [<det>] {name}"
           - "(call|name) (this|that|it) [<det>] {name}"
@@ -296,7 +296,7 @@ intents:
     data:
       - sentences:
           - "what (do|did) you know [so far|now|already|about]"
-          - "(what|which) (objects|things|items) (do|can|did) you (know|recognize|remember) [so far|now|already]"
+          - "(what|which) (objects|things|items) (do|can|did) you (know|recognize|remember) [about] [so far|now|already]"
           - "(what|which) (objects|things|items) (have|did) i (taught|shown|teach|show) you [so far|today]"
           - "what (have|did) i (taught|teach|shown|show) you [so far|today]"
           - "[can you|could you|please] (list|name|tell me) (everything|all) you (have learned|learned|have learnt|know|remember) [so far]"
