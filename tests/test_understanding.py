@@ -133,6 +133,10 @@ def test_bare_answer_names() -> None:
     assert parser.parse_name("a pear") == "pear"
     assert parser.parse_name("it's called a garlic press") == "garlic press"
     assert parser.parse_name("great") is None
+    # a clause is no name: "would be a teapot" was once learned from "that would be a teapot"
+    assert parser.parse_name("that would be a teapot") == "teapot"
+    assert parser.parse_name("would be nice") is None
+    assert parser.parse_name("should be fine") is None
     assert parser.parse_name("") is None
 
 

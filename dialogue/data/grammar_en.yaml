@@ -86,7 +86,8 @@ normalize:
   # A name that starts with one of these is a clause, not an object ("it is what it is").
   not_name_starts: [what, who, where, when, why, how, which, if, because, so, very, really,
                     too, not, just, going, gonna, i, you, he, she, we, they, it, there, getting,
-                    being, is, are, was, were, to, for, about, and, but, or]
+                    being, is, are, was, were, to, for, about, and, but, or, would, will,
+                    should, could, might, must, be, been, had, does, did, am]
   # Phrases said in one spelling only, so templates need fewer alternatives.
   rewrite:
     "this thing right here": this
@@ -142,7 +143,8 @@ normalize:
   # Dropped from the front of a bare answer to "what is it?" ("it's called a pear").
   answer_prefixes: ["it is called", "it is", "that is", "this is", "it is a kind of", "i think",
                     "i think it is", "it is named", "we call it", "i call it", "call it",
-                    "that is called", "this is called", "they are", "those are", "these are"]
+                    "that is called", "this is called", "they are", "those are", "these are",
+                    "that would be", "it would be", "this would be", "that will be", "it will be"]
   # Names longer than this are taken as chatter.
   max_name_words: 5
 
@@ -179,6 +181,7 @@ intents:
           - "(this|that|it) is (known as|what i call|what you call) [<det>] {name}"
           - "(call|name) (this|that|it) [<det>] {name}"
           - "(this|that) is going to be [<det>] {name}"
+          - "(this|that|it) (would|will) be [<det>] {name}"
           - "i (want|would like) to (show you|teach you) [<det>] {name}"
           - "let me (show you|introduce) [<det>] {name}"
           - "(there is|there are) [<det>] {name} (here|over here|over there|right here)"
@@ -221,6 +224,7 @@ intents:
           - "(it|this|that) is (actually|really|in fact) [<det>] {name}"
           - "actually [<demo> is] [<det>] {name}"
           - "<neg> (i said|i told you|i meant|i mean) [it is] [<det>] {name}"
+          - "i meant [to say] [it is] [<det>] {name}"
           - "<neg> (you are wrong|that is wrong|wrong) (it is|this is|that is) [<det>] {name}"
           - "<neg> (it|this|that) (is|was) [<det>] {name} [actually]"
           - "<neg> <det> {name}"
