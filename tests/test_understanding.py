@@ -137,6 +137,18 @@ def test_bare_answer_names() -> None:
     assert parser.parse_name("that would be a teapot") == "teapot"
     assert parser.parse_name("would be nice") is None
     assert parser.parse_name("should be fine") is None
+
+
+@pytest.mark.parametrize(
+    "text",
+    # non-answers to "what is it?" (session 18: the first five were taken as names)
+    ["umm well", "same as before", "sorry what", "huh", "dunno", "let me think", "no idea",
+     "i don't know", "not sure", "give me a second", "whatever", "hang on a sec"],
+)  # fmt: skip
+def test_a_non_answer_is_no_name(text: str) -> None:
+    parser = UtteranceParser()
+    parser.setup()
+    assert parser.parse_name(text) is None
     assert parser.parse_name("") is None
 
 

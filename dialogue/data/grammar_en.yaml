@@ -78,7 +78,8 @@ normalize:
               something, everything, anything, all, time, today, tomorrow, yesterday, now,
               later, soon, better, worse, best, worst, more, less, much, many, lot, "a lot",
               "going", "over", "fair", "unfair", "taking so long", "taking forever", thing, things,
-              stuff, object, objects, item, items]
+              stuff, object, objects, item, items, well, huh, dunno, duh, meh, eh, hmm, pardon,
+              same, whatever, idea, clue, sorry]
   # Nor one that ends with one of these ("it's cold in here", "this is taking forever").
   not_name_ends: [instead, in, "on", at, of, to, for, with, from, by, outside, inside, today, tonight,
                   forever, already, yet, again, anymore, is, are, was, a, an, the, and, or, but,
@@ -87,7 +88,8 @@ normalize:
   not_name_starts: [what, who, where, when, why, how, which, if, because, so, very, really,
                     too, not, just, going, gonna, i, you, he, she, we, they, it, there, getting,
                     being, is, are, was, were, to, for, about, and, but, or, would, will,
-                    should, could, might, must, be, been, had, does, did, am]
+                    should, could, might, must, be, been, had, does, did, am, same, sorry,
+                    pardon, dunno, whatever]
   # Phrases said in one spelling only, so templates need fewer alternatives.
   rewrite:
     "this thing right here": this
