@@ -310,6 +310,8 @@ class ObjectLearner:
         target = Path(path)
         if target.is_dir():
             raise MemoryInputError(f"{target}: is a folder, not a file to export to")
+        if not target.parent.is_dir():
+            raise MemoryInputError(f"{target}: no folder {target.parent} to write it in")
         # one temporary name per process and thread; opened as the target would be (umask)
         tmp = target.with_name(f"{target.name}.{os.getpid()}.{threading.get_ident()}.tmp")
         try:
@@ -369,7 +371,10 @@ def read_portable(path: str | os.PathLike[str]) -> tuple[dict[str, Any], State, 
     except FileNotFoundError:
         raise MemoryInputError(f"{path}: no such file") from None
     except (OSError, ValueError, KeyError, TypeError, EOFError, zipfile.BadZipFile) as exc:
-        raise MemoryInputError(f"{path}: not a teachbot memory export ({exc})") from None
+        why = "not an .npz file" if "pickle" in str(exc) else str(exc)  # numpy's advice misleads
+        raise MemoryInputError(
+            f"{path}: not a teachbot memory export ({why}; write one with teachbot memory export)"
+        ) from None
     if not isinstance(meta, dict) or meta.get("format") != FORMAT_VERSION:
         found = meta.get("format") if isinstance(meta, dict) else type(meta).__name__
         raise MemoryInputError(f"{path}: unsupported memory export format {found!r}")

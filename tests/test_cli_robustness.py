@@ -170,3 +170,26 @@ def test_every_argument_has_plain_help() -> None:
 
     walk(build_parser(), "teachbot")
     assert missing == []
+
+
+def test_wrong_memory_commands_change_nothing(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A rename to the same name, an export into a missing folder and an import of the memory
+    file itself are exit 2 with one line, and the memory file is byte for byte as it was."""
+    from PIL import Image
+
+    image = tmp_path / "red.png"
+    Image.new("RGB", (32, 32), (200, 30, 30)).save(image)
+    memory = tmp_path / "m.sqlite"
+    assert main(["memory", "--memory", str(memory), "learn", "--label", "cup", str(image)]) == 0
+    capsys.readouterr()
+    before = memory.read_bytes()
+    err = one_line_error(capsys, ["memory", "--memory", str(memory), "relabel", "cup", "cup"])
+    assert "already called" in err
+    missing = tmp_path / "no" / "such" / "x.npz"
+    err = one_line_error(capsys, ["memory", "--memory", str(memory), "export", str(missing)])
+    assert str(missing.parent) in err and ".tmp" not in err
+    err = one_line_error(capsys, ["memory", "--memory", str(memory), "import", str(memory)])
+    assert "not a teachbot memory export" in err and "pickle" not in err
+    assert memory.read_bytes() == before

@@ -58,8 +58,8 @@ def _cmd_memory(args: argparse.Namespace, config: TeachbotConfig) -> int:
                 if name not in known:
                     listing = ", ".join(sorted(known)[:10]) or "nothing yet"
                     raise LabelError(f"unknown label {name!r} (known: {listing})")
-            if action == "relabel":
-                check_label(args.new)
+            if action == "relabel" and check_label(args.new) == check_label(args.old):
+                raise UsageError(f"{args.old!r} is already called that; nothing to rename")
         label: str | None = None
         vectors: np.ndarray | None = None
         if action in ("learn", "recognize"):
