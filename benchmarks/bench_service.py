@@ -34,6 +34,7 @@ The traffic goes to 127.0.0.1 only; the run is bounded (requests x clients, 120 
 from __future__ import annotations
 
 import argparse
+import http.client
 import json
 import os
 import random
@@ -45,9 +46,10 @@ import threading
 import time
 from collections import Counter, defaultdict
 from pathlib import Path
+from typing import Any
+from urllib.parse import quote, urlencode, urlsplit
 
 import cv2
-import httpx
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -142,7 +144,84 @@ def cpu_seconds(pid: int) -> float:
     return total
 
 
-def server_timing(response: httpx.Response) -> dict[str, float]:
+_dumps = json.dumps  # LeanClient.request takes a ``json=`` argument, as httpx does
+
+
+class Answer:
+    """The parts of an HTTP answer the benchmark reads."""
+
+    def __init__(self, status: int, body: bytes, headers: dict[str, str]) -> None:
+        self.status_code = status
+        self.content = body
+        self.headers = headers
+
+    @property
+    def text(self) -> str:
+        return self.content.decode("utf-8", "replace")
+
+    def json(self) -> Any:
+        return json.loads(self.content)
+
+
+class LeanClient:
+    """One keep-alive HTTP/1.1 connection (the standard library's ``http.client``).
+
+    The load generator shares the 2 cores with the server, so it must cost little: httpx took
+    2.0 ms of client CPU per request here, this 0.8 ms."""
+
+    def __init__(self, url: str, timeout: float) -> None:
+        parts = urlsplit(url)
+        self.host, self.port = parts.hostname or "127.0.0.1", parts.port or 80
+        self.timeout = timeout
+        self._conn: http.client.HTTPConnection | None = None
+
+    def request(
+        self,
+        method: str,
+        path: str,
+        *,
+        json: object = None,
+        content: bytes | None = None,
+        headers: dict[str, str] | None = None,
+        params: dict[str, str] | None = None,
+    ) -> Answer:
+        head = dict(headers or {})
+        body = content
+        if json is not None:
+            body = _dumps(json).encode()
+            head["content-type"] = "application/json"
+        if params:
+            path = f"{path}?{urlencode(params)}"
+        if self._conn is None:
+            self._conn = http.client.HTTPConnection(self.host, self.port, timeout=self.timeout)
+        try:
+            self._conn.request(method, path, body=body, headers=head)
+            response = self._conn.getresponse()
+            data = response.read()
+        except BaseException:
+            self.close()  # the next request opens a new connection
+            raise
+        return Answer(response.status, data, {k.lower(): v for k, v in response.getheaders()})
+
+    def get(self, path: str) -> Answer:
+        return self.request("GET", path)
+
+    def post(self, path: str, **kw: Any) -> Answer:
+        return self.request("POST", path, **kw)
+
+    def close(self) -> None:
+        if self._conn is not None:
+            self._conn.close()
+            self._conn = None
+
+    def __enter__(self) -> LeanClient:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def server_timing(response: Answer) -> dict[str, float]:
     """``Server-Timing: queue;dur=1.2, agent;dur=3.4`` -> {"queue": 1.2, "agent": 3.4}."""
     out = {}
     for part in response.headers.get("server-timing", "").split(","):
@@ -207,7 +286,7 @@ def main() -> int:
     seen_frame_ms: list[float] = []  # POST /frames answers whose frame was perceived
     dropped_frame_ms: list[float] = []  # ... and those dropped for a newer frame
 
-    def record(kind: str, ms: float, response: httpx.Response | None, problem: str = "") -> None:
+    def record(kind: str, ms: float, response: Answer | None, problem: str = "") -> None:
         with lock:
             latencies[kind].append(ms)
             if response is None:
@@ -240,16 +319,16 @@ def main() -> int:
                     reported_forgets[body["forgot"]] += 1
                     deleted.append(body["forgot"])
 
-    def request(client: httpx.Client, kind: str, method: str, path: str, **kw: object) -> None:
+    def request(client: LeanClient, kind: str, method: str, path: str, **kw: Any) -> None:
         t0 = time.perf_counter()
         try:
-            r = client.request(method, path, **kw)  # type: ignore[arg-type]
-        except httpx.HTTPError as exc:
+            r = client.request(method, path, **kw)
+        except (OSError, http.client.HTTPException) as exc:
             record(kind, (time.perf_counter() - t0) * 1e3, None, repr(exc))
             return
         record(kind, (time.perf_counter() - t0) * 1e3, r)
 
-    with httpx.Client(base_url=url, timeout=120) as warm:  # load the models once
+    with LeanClient(url, timeout=120) as warm:  # load the models once
         warm.post("/frames", content=frame_bytes[0], headers={"content-type": "image/jpeg"})
         warm.post("/utterances", json={"text": "hello"})
 
@@ -258,7 +337,7 @@ def main() -> int:
         mine: list[str] = []
         taught = 0
         due = time.perf_counter()
-        with httpx.Client(base_url=url, timeout=120) as client:
+        with LeanClient(url, timeout=120) as client:
             for _ in range(args.requests):
                 if args.rate:
                     due = max(due, time.perf_counter()) + rng.expovariate(args.rate)
@@ -287,7 +366,7 @@ def main() -> int:
                     request(client, "GET /objects", "GET", "/objects")
                 elif roll < 0.95 and mine:
                     label = mine.pop(rng.randrange(len(mine)))
-                    request(client, "DELETE /objects/{label}", "DELETE", f"/objects/{label}")
+                    request(client, "DELETE /objects/{label}", "DELETE", f"/objects/{quote(label)}")
                 else:
                     request(client, "GET /health", "GET", "/health")
 
@@ -301,7 +380,7 @@ def main() -> int:
     wall = time.perf_counter() - t0
     server_cpu = cpu_seconds(proc.pid) - cpu0[0]
     client_cpu = time.process_time() - cpu0[1]
-    with httpx.Client(base_url=url, timeout=60) as client:
+    with LeanClient(url, timeout=60) as client:
         served_objects = {o["label"]: o["views"] for o in client.get("/objects").json()}
     proc.terminate()
     proc.wait(60)
