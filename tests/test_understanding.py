@@ -55,7 +55,8 @@ def _acceptance(name: str) -> tuple[float, list[str]]:
         # only the last, 39/42, was held out). Misses left: "say hi to the garden gnome"
         # (WordNet files gnome under communication: asked back), "you think this is a kettle?".
         ("phrasings_en_lead17.yaml", 0.98),
-        # 46 phrasings, batch D (session 18): 42/46 before the changes they led to.
+        # batch D (46 phrasings, session 18): 42/46 before the changes they led to; batch E
+        # (30 in the way Whisper writes them): 30/30 on first run.
         ("phrasings_en_lead18.yaml", 0.97),
     ],
 )

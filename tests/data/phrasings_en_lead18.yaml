@@ -4,6 +4,8 @@
 # coin" is asked back (WordNet files coin under possession). The file now guards against
 # regressions; its chatter lines are in chatter_en.yaml (18/20 safe at first run: "this is my
 # kitchen" now asked back, a room or a building is a place; "this is a good robot" still teaches).
+# Batch E (the last 30): the same intents written as Whisper writes them (capitals, full stops,
+# "Um,", "Okay."), 30/30 on first run.
 phrasings:
   - {text: "okay robot, this is a coffee mug", intent: teach, label: coffee mug}
   - {text: "so this here is my phone charger", intent: teach, label: phone charger}
@@ -51,3 +53,33 @@ phrasings:
   - {text: "list everything you know", intent: list, label: null}
   - {text: "which objects have i shown you", intent: list, label: null}
   - {text: "how many objects do you know?", intent: list, label: null}
+  - {text: "Okay. This is a coffee grinder.", intent: teach, label: coffee grinder}
+  - {text: "Um, this is a lunch box.", intent: teach, label: lunch box}
+  - {text: "This is a, uh, garlic press.", intent: teach, label: garlic press}
+  - {text: "So, this is my water bottle.", intent: teach, label: water bottle}
+  - {text: "This is the TV remote.", intent: teach, label: tv remote}
+  - {text: "This is a tape measure. Okay?", intent: teach, label: tape measure}
+  - {text: "Right, so this one is a pepper mill.", intent: teach, label: pepper mill}
+  - {text: "Alright. And this is a toothbrush.", intent: teach, label: toothbrush}
+  - {text: "What is this?", intent: query, label: null}
+  - {text: "Okay, what is this one?", intent: query, label: null}
+  - {text: "And what about this?", intent: query, label: null}
+  - {text: "Do you know what this is?", intent: query, label: null}
+  - {text: "Is this a mug?", intent: verify, label: mug}
+  - {text: "Is this the stapler?", intent: verify, label: stapler}
+  - {text: "No, it's a bowl.", intent: correct, label: bowl}
+  - {text: "No. It's a bowl.", intent: correct, label: bowl}
+  - {text: "No, no. That's a whisk.", intent: correct, label: whisk}
+  - {text: "Nope. It's actually a ladle.", intent: correct, label: ladle}
+  - {text: "Yes.", intent: confirm, label: null}
+  - {text: "Yes, that's right.", intent: confirm, label: null}
+  - {text: "Yeah, exactly.", intent: confirm, label: null}
+  - {text: "No.", intent: deny, label: null}
+  - {text: "No, that's not right.", intent: deny, label: null}
+  - {text: "Forget the whisk.", intent: forget, label: whisk}
+  - {text: "Please forget the lunch box.", intent: forget, label: lunch box}
+  - {text: "What do you know?", intent: list, label: null}
+  - {text: "What objects do you know?", intent: list, label: null}
+  - {text: "Thank you.", intent: other, label: null}
+  - {text: "Hello there.", intent: other, label: null}
+  - {text: "This is a pen. This is a pen.", intent: teach, label: pen}
