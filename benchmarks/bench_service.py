@@ -167,13 +167,19 @@ class LeanClient:
     """One keep-alive HTTP/1.1 connection (the standard library's ``http.client``).
 
     The load generator shares the 2 cores with the server, so it must cost little: httpx took
-    2.0 ms of client CPU per request here, this 0.8 ms."""
+    2.0 ms of client CPU per request here, this 0.8 ms. A connection idle for longer than
+    :data:`IDLE` is opened afresh before the next request (uvicorn closes idle keep-alive
+    connections after 5 s, and a request sent on a closed one never reached the server: it
+    is not retried, since a POST must not be sent twice)."""
+
+    IDLE = 4.0
 
     def __init__(self, url: str, timeout: float) -> None:
         parts = urlsplit(url)
         self.host, self.port = parts.hostname or "127.0.0.1", parts.port or 80
         self.timeout = timeout
         self._conn: http.client.HTTPConnection | None = None
+        self._last = 0.0
 
     def request(
         self,
@@ -192,6 +198,8 @@ class LeanClient:
             head["content-type"] = "application/json"
         if params:
             path = f"{path}?{urlencode(params)}"
+        if self._conn is not None and time.perf_counter() - self._last > self.IDLE:
+            self.close()
         if self._conn is None:
             self._conn = http.client.HTTPConnection(self.host, self.port, timeout=self.timeout)
         try:
@@ -201,6 +209,8 @@ class LeanClient:
         except BaseException:
             self.close()  # the next request opens a new connection
             raise
+        finally:
+            self._last = time.perf_counter()
         return Answer(response.status, data, {k.lower(): v for k, v in response.getheaders()})
 
     def get(self, path: str) -> Answer:
