@@ -193,6 +193,24 @@ class PersistentMemory:
 
     # -- the write path -----------------------------------------------------------------
 
+    def _check(
+        self, where: object, learner: str | None, descriptor: str | None, dim: int | None
+    ) -> None:
+        """Refuse a memory that is not the one asked for (None: anything goes); ``where``
+        names it (its file, or its URL without a password)."""
+        if learner is not None and learner != self.learner_name:
+            raise MemoryStoreError(
+                f"{where}: holds a {self.learner_name!r} memory, not {learner!r}"
+            )
+        if descriptor is not None and self.descriptor not in (None, descriptor):
+            raise MemoryStoreError(
+                f"{where}: made with descriptor {self.descriptor!r}, not {descriptor!r}"
+            )
+        if dim is not None and self.learner.dim not in (None, dim):
+            raise MemoryStoreError(
+                f"{where}: holds vectors of length {self.learner.dim}, not {dim}"
+            )
+
     def _writable(self) -> None:
         if self.read_only:
             raise MemoryStoreError(f"{self.location}: opened read-only")

@@ -337,18 +337,7 @@ class PostgresMemory(PersistentMemory):
     ) -> PostgresMemory:
         """This memory, if it is the one asked for; closed and refused otherwise."""
         try:
-            if check_learner and learner is not None and learner != self.learner_name:
-                raise MemoryStoreError(
-                    f"{self.path}: holds a {self.learner_name!r} memory, not {learner!r}"
-                )
-            if descriptor is not None and self.descriptor not in (None, descriptor):
-                raise MemoryStoreError(
-                    f"{self.path}: made with descriptor {self.descriptor!r}, not {descriptor!r}"
-                )
-            if dim is not None and self.learner.dim not in (None, dim):
-                raise MemoryStoreError(
-                    f"{self.path}: holds vectors of length {self.learner.dim}, not {dim}"
-                )
+            self._check(self.path, learner if check_learner else None, descriptor, dim)
         except BaseException:
             self._replica = None  # not the memory asked for: its file is left as it is
             self.close()

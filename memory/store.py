@@ -226,25 +226,11 @@ class MemoryStore(PersistentMemory):
         else:
             store = cls._open_writable(target, fresh, name, made_for, synchronous)
         try:
-            store._check(learner if check_learner else None, descriptor, dim)
+            store._check(store.path, learner if check_learner else None, descriptor, dim)
         except BaseException:
             store.close()
             raise
         return store
-
-    def _check(self, learner: str | None, descriptor: str | None, dim: int | None) -> None:
-        if learner is not None and learner != self.learner_name:
-            raise MemoryStoreError(
-                f"{self.path}: holds a {self.learner_name!r} memory, not {learner!r}"
-            )
-        if descriptor is not None and self.descriptor not in (None, descriptor):
-            raise MemoryStoreError(
-                f"{self.path}: made with descriptor {self.descriptor!r}, not {descriptor!r}"
-            )
-        if dim is not None and self.learner.dim not in (None, dim):
-            raise MemoryStoreError(
-                f"{self.path}: holds vectors of length {self.learner.dim}, not {dim}"
-            )
 
     @classmethod
     def _open_read_only(
