@@ -8,15 +8,19 @@ then the vectors are L2-normalised and compared by cosine distance, as the CNN d
 
 Three searches are measured side by side in one run, on one filled memory and the same
 queries (the memory is filled once; only the search switches): the
-approximate index (faiss HNSW candidates ranked exactly, what the memory uses from
+approximate index (faiss candidates ranked exactly, what the memory uses from
 ``memory.distances.APPROX_MIN_ROWS`` vectors on), exact pruned search and brute force. The
 ratio is the number to trust on a noisy machine; 'same' is the share of queries whose answer
 (the recognised label) is the one brute force gives. The first approximate query after the
 fill builds the index; its time is reported as 'build s', outside the query timings.
+``--beams`` adds settings of the shipped index (same build), ``--variants`` other kinds of
+index, each built once on the same memory. ``--within-between`` sets how far apart the
+synthetic objects are (the default 0.74 was measured on iCub, 0.34 on COIL-100).
 
     python benchmarks/bench_memory.py                  # 10, 100, 1000, 10000 objects
     python benchmarks/bench_memory.py --objects 10 100 --queries 100
     python benchmarks/bench_memory.py --objects 10000 --no-brute --beams 128:128 256:256
+    python benchmarks/bench_memory.py --objects 10000 --no-brute --variants hnsw:64:48 hnsw:128:64
 """
 
 from __future__ import annotations
@@ -40,11 +44,17 @@ DIM = 1280
 CAP = 20
 SPECTRUM_SLOPE = -1.37  # variance of principal direction j ~ j^slope (iCub, EfficientNet-Lite0)
 WITHIN_BETWEEN = 0.74  # within-class / between-class variance (iCub, EfficientNet-Lite0)
+WITHIN_BETWEEN_COIL = 0.34  # the same on COIL-100's 99 objects (better separated)
 
 
-def make_views(rng: np.random.Generator, centres: np.ndarray, labels: np.ndarray) -> np.ndarray:
+def make_views(
+    rng: np.random.Generator,
+    centres: np.ndarray,
+    labels: np.ndarray,
+    within_between: float = WITHIN_BETWEEN,
+) -> np.ndarray:
     std = np.sqrt(np.arange(1, DIM + 1, dtype=np.float64) ** SPECTRUM_SLOPE)
-    noise = rng.normal(size=(len(labels), DIM)) * std * np.sqrt(WITHIN_BETWEEN)
+    noise = rng.normal(size=(len(labels), DIM)) * std * np.sqrt(within_between)
     views = centres[labels] + noise
     return views / np.linalg.norm(views, axis=1, keepdims=True)
 
@@ -71,6 +81,21 @@ class Row:
 SEARCHES = ("brute", "pruned", "approximate")
 
 
+#: one approximate setting: the index's settings, or None for the memory's own index and
+#: (beam, candidates) applied to it
+Variant = tuple[ApproximateIndex | None, tuple[int, int] | None]
+
+
+def parse_variant(text: str) -> ApproximateIndex:
+    """KIND:BEAM:CANDIDATES, e.g. hnsw:64:48 or ivf:96:64 (the other settings shipped)."""
+    kind, beam, candidates = text.split(":")
+    return ApproximateIndex(kind, beam=int(beam), candidates=int(candidates))
+
+
+def variant_name(index: ApproximateIndex) -> str:
+    return f"{index.kind} {index.beam}:{index.candidates}"
+
+
 def _set_search(table: VectorTable, search: str) -> None:
     table.prune = search == "pruned"
     table.approximate_above = 1 if search == "approximate" else None
@@ -84,21 +109,24 @@ def measure(
     brute: bool = True,
     beams: tuple[tuple[int, int], ...] = (),
     pca_dim: int | None = None,
+    variants: tuple[ApproximateIndex, ...] = (),
+    within_between: float = WITHIN_BETWEEN,
 ) -> list[Row]:
-    """The rows for one memory size; ``beams`` are further (ef_search, candidates) settings
-    of the approximate index, measured on the same graph after the default one; without
-    ``brute`` the exact reference is the pruned search (the same answers, measured faster);
-    ``pca_dim`` replaces the index's projection width (default: the shipped one)."""
+    """The rows for one memory size; ``beams`` are further (beam, candidates) settings of
+    the shipped approximate index, measured on the same build after the default one;
+    ``variants`` other indexes, each built on the same memory; without ``brute`` the exact
+    reference is the pruned search (the same answers, measured faster); ``pca_dim`` replaces
+    the index's projection width (default: the shipped one)."""
     rng = np.random.default_rng(seed)
     std = np.sqrt(np.arange(1, DIM + 1, dtype=np.float64) ** SPECTRUM_SLOPE)
     centres = rng.normal(size=(n_objects, DIM)) * std
     centres[:, 0] += 3.0  # real pooled features share a large common component
     fill_labels = np.repeat(np.arange(n_objects), CAP)
-    fill = make_views(rng, centres, fill_labels)
+    fill = make_views(rng, centres, fill_labels, within_between)
     query_labels = rng.integers(n_objects, size=queries)
-    query_views = make_views(rng, centres, query_labels)
+    query_views = make_views(rng, centres, query_labels, within_between)
     learn_labels = rng.integers(n_objects, size=queries)
-    learn_views = make_views(rng, centres, learn_labels)
+    learn_views = make_views(rng, centres, learn_labels, within_between)
     names = [f"object {i}" for i in range(n_objects)]
 
     memory = IncrementalClusterMemory(cap=CAP, distance="cosine")
@@ -111,25 +139,36 @@ def measure(
         flush=True,
     )
     table = memory._table  # speed knobs only: the exact searches answer identically
+    shipped = table.index_settings
     if pca_dim is not None:  # built at the first approximate query, with these settings
-        table._index = ApproximateIndex(pca_dim=pca_dim)
+        shipped.pca_dim = pca_dim
     vectors = memory.stats().stored_vectors
     measured: dict[str, tuple[list[float], list[str | None], float]] = {}
-    settings = [(s, None) for s in SEARCHES if brute or s != "brute"]
-    settings += [("approximate", beam) for beam in beams]
-    for search, beam in settings:  # one memory, every search, the same queries
+    settings: list[tuple[str, Variant]] = [(s, (None, None)) for s in SEARCHES[:-1]]
+    settings = [s for s in settings if brute or s[0] != "brute"]
+    settings += [("approximate", (index, None)) for index in variants]
+    settings += [("approximate", (None, None))] + [("approximate", (None, b)) for b in beams]
+    for search, (index, beam) in settings:  # one memory, every search, the same queries
         _set_search(table, search)
+        if search == "approximate" and beam is None:  # an index built anew on this memory
+            table._index, table.index_settings = None, index or shipped
         if beam is not None and table._index is not None:
             table._index.set_search(*beam)
         start = time.perf_counter()
         memory.predict_one(query_views[0])  # fits the pruning basis / builds the index
-        build_s = time.perf_counter() - start
+        built = search == "approximate" and beam is None
+        build_s = time.perf_counter() - start if built else float("nan")
         predict_times, answers = [], []
         for x in query_views:
             start = time.perf_counter()
             answers.append(memory.predict_one(x))
             predict_times.append(time.perf_counter() - start)
-        name = search if beam is None else f"approx {beam[0]}:{beam[1]}"
+        if index is not None:
+            name = variant_name(index)
+        elif beam is not None:
+            name = f"{shipped.kind} {beam[0]}:{beam[1]}"
+        else:
+            name = search if search != "approximate" else f"approx {variant_name(shipped)}"
         measured[name] = (predict_times, answers, build_s)
         print(f"# {name} measured", file=sys.stderr, flush=True)
     # learning never searches the whole table (brute and pruned learn alike); with the
@@ -145,7 +184,9 @@ def measure(
             start = time.perf_counter()
             memory.learn_one(x, names[label])  # at the cap: merge / vote / replace
             learn_times.append(time.perf_counter() - start)
-        learn_of[search] = percentiles(learn_times)
+        learn_of[search if search == "pruned" else f"approx {variant_name(shipped)}"] = percentiles(
+            learn_times
+        )
     del memory, table
     brute_answers = measured["brute" if brute else "pruned"][1]
     rows: list[Row] = []
@@ -161,7 +202,7 @@ def measure(
                 percentiles(predict_times),
                 float(np.mean(hits)),
                 float(np.mean(same)),
-                build_s if search == "approximate" else float("nan"),
+                build_s,
             )
         )
     if n_objects <= 1000:
@@ -199,29 +240,52 @@ def main() -> int:
         "--beams",
         nargs="*",
         default=[],
-        help="more approximate settings on the same graph, as EF_SEARCH:CANDIDATES",
+        help="more settings of the shipped index on the same build, as BEAM:CANDIDATES",
+    )
+    parser.add_argument(
+        "--variants",
+        nargs="*",
+        default=[],
+        help="other indexes, each built on the same memory, as KIND:BEAM:CANDIDATES",
     )
     parser.add_argument("--pca", type=int, help="the index's projection width (default 128)")
+    parser.add_argument(
+        "--within-between",
+        type=float,
+        default=WITHIN_BETWEEN,
+        help=f"objects' spread (default {WITHIN_BETWEEN}, iCub; {WITHIN_BETWEEN_COIL}: COIL-100)",
+    )
     args = parser.parse_args()
     beams = tuple((int(b.split(":")[0]), int(b.split(":")[1])) for b in args.beams)
+    variants = tuple(parse_variant(v) for v in args.variants)
     reference = "pruned" if args.no_brute else "brute"
     header = (
-        f"{'objects':>8} {'vectors':>8} {'search':>16} {'learn med':>10} {'learn p95':>10} "
+        f"{'objects':>8} {'vectors':>8} {'search':>18} {'learn med':>10} {'learn p95':>10} "
         f"{'pred med':>9} {'pred p95':>9} {'pred x':>7} {'acc':>5} {'same':>5} {'build s':>8}"
     )
     print(
-        f"incremental memory, cap {CAP}, {DIM}-d, cosine; times in ms; "
+        f"incremental memory, cap {CAP}, {DIM}-d, cosine, within/between "
+        f"{args.within_between}; times in ms; "
         f"'pred x' = {reference}/this; 'same' = answers equal to {reference}'s"
     )
     print(header)
     for n in args.objects:
-        rows = measure(n, args.queries, args.seed, not args.no_brute, beams, args.pca)
+        rows = measure(
+            n,
+            args.queries,
+            args.seed,
+            not args.no_brute,
+            beams,
+            args.pca,
+            variants,
+            args.within_between,
+        )
         ref = next(r for r in rows if r.search == reference)
         for row in rows:
             speedup = ref.predict[0] / row.predict[0] if row.search != reference else float("nan")
             vectors = "-" if row.vectors is None else str(row.vectors)
             print(
-                f"{row.objects:>8} {vectors:>8} {row.search:>16} {row.learn[0]:>10.3f} "
+                f"{row.objects:>8} {vectors:>8} {row.search:>18} {row.learn[0]:>10.3f} "
                 f"{row.learn[1]:>10.3f} {row.predict[0]:>9.3f} {row.predict[1]:>9.3f} "
                 f"{speedup:>7.1f} {row.accuracy:>5.2f} {row.same:>5.3f} {row.build_s:>8.1f}",
                 flush=True,

@@ -128,7 +128,7 @@ def pair_distances(points: np.ndarray, distance: str) -> np.ndarray:
 PRUNE_MIN_ROWS = 4096
 #: Width of the projection used for lower bounds in pruned searches.
 PRUNE_DIM = 64
-#: From this many rows a single-query search asks an approximate index (faiss HNSW, see
+#: From this many rows a single-query search asks an approximate index (faiss IVF, see
 #: memory.index) for candidates and ranks them exactly; below it, search is exact.
 APPROX_MIN_ROWS = 50_000
 
@@ -154,6 +154,7 @@ class VectorTable:
         prune: bool = True,
         approximate_above: int | None = APPROX_MIN_ROWS,
         index_in_background: bool = True,
+        index: ApproximateIndex | None = None,
     ) -> None:
         self.distance = check_distance(distance)
         self.prune = prune and distance != "chi2"
@@ -162,6 +163,8 @@ class VectorTable:
         #: build the index on a thread (faiss releases the GIL) and search exactly meanwhile:
         #: a build over 200,000 vectors takes a minute or more, no conversation waits that long
         self.index_in_background = index_in_background
+        #: the approximate index's settings (built from these when first needed)
+        self.index_settings = (index or ApproximateIndex()).unbuilt()
         self._index: ApproximateIndex | None = None
         self._build: tuple[threading.Thread, ApproximateIndex, dict[str, Any]] | None = None
         self._pending: list[tuple[int, np.ndarray | None]] = []  # changes during a build
@@ -323,7 +326,7 @@ class VectorTable:
     def _start_build(self) -> None:
         alive = np.flatnonzero(np.isfinite(self._sqnorm[: self._size]))
         vectors = self._emb[alive].copy()  # the thread reads its own copy, never the table
-        new = (self._index or ApproximateIndex()).unbuilt()
+        new = (self._index or self.index_settings).unbuilt()
         outcome: dict[str, Any] = {}
 
         def build() -> None:

@@ -7,6 +7,7 @@ import pytest
 
 import memory.distances as distances
 from memory.distances import VectorTable
+from memory.index import ApproximateIndex
 
 
 @pytest.mark.parametrize("distance", ["euclidean", "cosine", "hellinger"])
@@ -58,7 +59,15 @@ def test_removed_rows_are_never_found_and_recycled() -> None:
     assert table.add(np.array([1.0, 1.0]), 3) == a
 
 
-def test_approximate_search_agrees_with_exact_and_follows_updates() -> None:
+@pytest.mark.parametrize(
+    "index",
+    [
+        ApproximateIndex("ivf", pca_dim=64, beam=16, cell_size=20),  # 100 cells, 16 scanned
+        ApproximateIndex("hnsw", pca_dim=64, beam=64, candidates=48),
+    ],
+    ids=["ivf", "hnsw"],
+)
+def test_approximate_search_agrees_with_exact_and_follows_updates(index: ApproximateIndex) -> None:
     """Above the threshold the faiss index proposes candidates, ranked exactly: the nearest
     row agrees with exact search on (nearly) every query, and removed or replaced rows are
     never returned with their old vectors."""
@@ -66,7 +75,7 @@ def test_approximate_search_agrees_with_exact_and_follows_updates() -> None:
     rng = np.random.default_rng(8)
     spectrum = np.arange(1, 161) ** -0.7
     centres = rng.normal(size=(100, 160)) * spectrum
-    approx = VectorTable("cosine", approximate_above=500, index_in_background=False)
+    approx = VectorTable("cosine", approximate_above=500, index_in_background=False, index=index)
     exact = VectorTable("cosine", approximate_above=None)
     rows = []
     for i in range(2000):
@@ -77,6 +86,8 @@ def test_approximate_search_agrees_with_exact_and_follows_updates() -> None:
     for q in queries:
         approx.search(q, 3)  # builds the index
     assert approx._index is not None and approx._index.built
+    if index.kind == "ivf":  # a part of the cells is scanned, not every row
+        assert approx._index._inner.nlist == 100 and approx._index._inner.nprobe == 16
     for row in rows[::5]:  # after the build: removals and replacements
         approx.remove(row)
         exact.remove(row)
@@ -137,3 +148,32 @@ def test_the_index_is_built_in_the_background_and_follows_changes_made_meanwhile
         got, want = table.search(q, 3), exact.search(q, 3)
         assert not set(got[0].tolist()) & set(rows[::7])
         assert got[1][0] == want[1][0]
+
+
+def test_the_cells_are_rebuilt_when_the_rows_have_doubled() -> None:
+    """An ivf index sized its cells for the rows it was built on; past twice as many, the
+    table builds it anew (else each cell would hold ever more rows and a search would slow)."""
+    pytest.importorskip("faiss", reason="faiss-cpu is not installed")
+    rng = np.random.default_rng(10)
+    table = VectorTable(
+        "cosine",
+        approximate_above=400,
+        index_in_background=False,
+        index=ApproximateIndex("ivf", pca_dim=16, cell_size=20),
+    )
+    for i in range(400):
+        table.add(rng.normal(size=32), i % 40)
+    table.search(rng.normal(size=32), 3)
+    assert table._index is not None and table._index._inner.nlist == 20
+    for i in range(401):
+        table.add(rng.normal(size=32), i % 40)
+    assert table._index.needs_rebuild()
+    table.search(rng.normal(size=32), 3)
+    assert table._index._inner.nlist == 40 and not table._index.needs_rebuild()
+
+
+def test_index_settings_are_checked() -> None:
+    with pytest.raises(ValueError, match="unknown index kind"):
+        ApproximateIndex("lsh")
+    with pytest.raises(ValueError, match="positive"):
+        ApproximateIndex(beam=0)

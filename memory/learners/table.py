@@ -49,6 +49,16 @@ def _decide(owners: np.ndarray, dists: np.ndarray, vote: str) -> tuple[int, floa
     return winner, score[winner] / sum(score.values()), nearest[winner]
 
 
+def _quantile(values: Sequence[float], q: float) -> float:
+    """``np.quantile(values, q)`` (linear), without numpy's overhead on a few dozen values:
+    a label's threshold is computed on every recognition."""
+    ordered = sorted(values)
+    h = (len(ordered) - 1) * q
+    lo = math.floor(h)
+    hi = min(lo + 1, len(ordered) - 1)
+    return ordered[lo] + (h - lo) * (ordered[hi] - ordered[lo])
+
+
 class _OpenSetCalibration:
     """Learns how far a new view of a known object lands from that object's vectors.
 
@@ -112,7 +122,7 @@ class _OpenSetCalibration:
         shared = self.threshold()
         if len(records) < 2:
             return shared
-        own = float(np.quantile(np.asarray(records, dtype=float), self.quantile)) * self.margin
+        own = _quantile(records, self.quantile) * self.margin
         if shared is None:
             return own if len(records) >= self.min_samples else None
         n = len(records)
