@@ -109,8 +109,9 @@ class SpeechConfig:
     measured best, docs/speech.md) | pocketsphinx (English, bundled model) | vosk (needs
     asr_model) | text (typed input)."""
     asr_model: str | None = None
-    """A model folder (whisper: any CTranslate2 Whisper folder, e.g. small.en; vosk's; or a
-    pocketsphinx acoustic model); None: the engine's default."""
+    """A model folder (whisper: any CTranslate2 Whisper folder, e.g. small.en, or a model from
+    the registry: bundled:tiny.en, bundled:base; vosk's; or a pocketsphinx acoustic model);
+    None: the engine's default (whisper: bundled:tiny.en)."""
     asr_model_sha256: str | None = None
     """whisper: the sha256 ``model.bin`` in asr_model must have (the bundled model is always
     pinned); None: an own folder is not checked."""
@@ -141,6 +142,10 @@ class SpeechConfig:
     """whisper: seconds of silence after which the utterance is decoded while the rest of
     trailing_silence is waited for (kept if the silence holds; at most half of
     trailing_silence; 0: decode at the end; docs/speech.md)."""
+    partial_every: float = field(default=0.0, metadata={"min": 0.0})
+    """whisper: while the person speaks, decode the open utterance on a worker thread every
+    this many seconds of speech and show it as a partial result (the final result is the
+    same with or without); 0: no partial results (docs/speech.md)."""
     endpointer: str = field(default="silero", metadata={"choices": tuple(ENDPOINTERS)})
     """The voice-activity detector that cuts utterances: silero (faster-whisper's bundled
     neural VAD: ends utterances in white noise, where webrtc never does) | webrtc

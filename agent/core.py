@@ -444,6 +444,7 @@ class Agent:
             trailing_silence=sc.trailing_silence,
             endpointer=sc.endpointer,
             speculate_after=min(sc.speculate_after, sc.trailing_silence / 2),
+            partial_every=sc.partial_every,
         ).setup()
 
     def _refresh_known(self) -> None:

@@ -1,7 +1,7 @@
 """End of speech -> reply, and the real-time factor, engines side by side in one run.
 
     python benchmarks/speech_latency.py [--voices flite:rms,flite:kal]
-                                        [--variants whisper:0.1,whisper:0.1:1,pocketsphinx]
+                                        [--variants whisper:0.1,whisper@base:0.1,pocketsphinx]
 
 Each teaching phrase (the second phrase set of ``speech_phrases.py``, 40 phrases) is
 synthesised, padded with 0.5 s of silence before and 1 s after, and streamed in 0.1 s chunks
@@ -33,6 +33,7 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from speech_phrases import HELDOUT, synthesise  # noqa: E402
+from speech_replay import engine_model  # noqa: E402
 
 from agent.config import TeachbotConfig  # noqa: E402
 from agent.core import Agent  # noqa: E402
@@ -45,15 +46,21 @@ VIEW = ROOT / "scenarios" / "views" / "apple_1.png"
 def variants(spec: str) -> dict[str, TeachbotConfig]:
     """``whisper:0.1`` = the whisper engine decoding from 0.1 s into the trailing silence;
     ``whisper:0.1:1`` the same with beam size 1 (no beam to re-score), ``whisper:0.1:1:none``
-    also without the biasing prompt (``speech.bias``); ``pocketsphinx`` = that engine (grammar
-    pass on); each with the config's other defaults."""
+    also without the biasing prompt (``speech.bias``), ``whisper:0.1:5:prompt:1`` with a
+    partial result every 1 s of speech (``speech.partial_every``); ``whisper@base:0.1`` the
+    bundled Whisper base; ``pocketsphinx`` = that engine (grammar pass on); each with the
+    config's other defaults."""
     base = TeachbotConfig()
     out = {}
     for item in spec.split(","):
         engine, _, rest = item.partition(":")
         after, _, rest = rest.partition(":")
-        beam, _, bias = rest.partition(":")
-        speech = replace(base.speech, asr=engine)
+        beam, _, rest = rest.partition(":")
+        bias, _, partial = rest.partition(":")
+        engine, model = engine_model(engine)
+        speech = replace(base.speech, asr=engine, asr_model=model)
+        if partial:
+            speech = replace(speech, partial_every=float(partial))
         if after:
             speech = replace(speech, speculate_after=float(after))
         if beam:

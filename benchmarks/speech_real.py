@@ -7,7 +7,8 @@ LibriVox: 5 read sentences, open model, WER ("mr" counted as "mister", whisper's
 punctuation normalised). FSDD: every 5th of the 300 test clips (8 kHz, resampled), exact
 match with the open model (and, for pocketsphinx, a digits JSGF grammar). One recogniser per
 engine, as a session would use it. ``whisper`` is the default (8 s encoder window),
-``whisper-30s`` the same model with Whisper's own 30 s window.
+``whisper-30s`` the same model with Whisper's own 30 s window, ``whisper@base`` the bundled
+Whisper base (``speech.asr_model: bundled:base``).
 """
 
 from __future__ import annotations
@@ -51,6 +52,8 @@ def engine(name: str, grammar: str | None = None) -> Any:
         recognizer: Any = PocketSphinxRecognizer(grammar=grammar)
     elif name == "whisper":
         recognizer = WhisperRecognizer()
+    elif name.startswith("whisper@"):
+        recognizer = WhisperRecognizer("bundled:" + name.partition("@")[2])
     elif name == "whisper-30s":
         recognizer = WhisperRecognizer(options=WhisperOptions(window=0.0))
     else:

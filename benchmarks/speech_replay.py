@@ -1,6 +1,8 @@
 """The held-out teaching phrases as continuous recordings through ``teachbot replay --audio``.
 
-    python benchmarks/speech_replay.py [--engines whisper,pocketsphinx] [--voices ...]
+    python benchmarks/speech_replay.py [--engines whisper,whisper@base,whisper+partial_every=1,
+        pocketsphinx]
+        [--voices ...]
         [--noise clean,white20,white10,white5,babble20,babble10,babble5] [--bias none]
         [--limit N]
 
@@ -60,6 +62,15 @@ SHOW = False
 EXTRA = ""
 
 
+def engine_model(spec: str) -> tuple[str, str | None]:
+    """``whisper@base`` -> (whisper, bundled:base); ``whisper@/a/folder`` -> (whisper, that
+    folder); ``pocketsphinx`` -> (pocketsphinx, None): an engine with another model."""
+    engine, _, model = spec.partition("@")
+    if model and "/" not in model and not model.startswith("bundled:"):
+        model = "bundled:" + model
+    return engine, model or None
+
+
 def synthesise(voice: str, text: str, out: Path) -> np.ndarray:
     engine, name = voice.split(":")
     if engine == "flite":
@@ -113,7 +124,10 @@ def replay(
     log = tmp / "session.jsonl"
     log.unlink(missing_ok=True)
     cfg = tmp / "config.yaml"
-    speech = f"speech:\n  asr: {engine}\n"
+    engine, *keys = engine.split("+")  # whisper+partial_every=1: one more speech key
+    engine, model = engine_model(engine)
+    speech = f"speech:\n  asr: {engine}\n" + (f"  asr_model: {model}\n" if model else "")
+    speech += "".join(f"  {key.replace('=', ': ', 1)}\n" for key in keys)
     if engine == "whisper" and bias != "-":
         speech += f"  bias: {bias}\n"
     if engine == "whisper" and window != "-":
@@ -248,7 +262,7 @@ def main() -> None:
                 for engine in args.engines.split(","):
                     variants = (
                         [(b, w) for b in args.bias.split(",") for w in args.window.split(",")]
-                        if engine == "whisper"
+                        if engine.startswith("whisper")
                         else [("-", "-")]
                     )
                     for bias, window in variants:

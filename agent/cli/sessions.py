@@ -18,6 +18,7 @@ def _turn_printer(args: argparse.Namespace) -> Any:
             print_json(
                 {
                     "time": round(turn.time, 3),
+                    "event": turn.event,
                     "heard": turn.heard,
                     "intent": turn.intent,
                     "label": turn.label,

@@ -32,7 +32,8 @@ class SessionTurn:
     time: float
     """Session time (seconds)."""
     event: str
-    """``utterance``, ``interaction`` or ``tick``."""
+    """``utterance``, ``interaction``, ``tick``, or ``partial`` (the words so far of an
+    utterance still being spoken: shown, not heard)."""
     heard: str | None
     """The recognised text (utterances only)."""
     intent: str | None
@@ -59,6 +60,8 @@ class SessionTurn:
         return out
 
     def line(self) -> str:
+        if self.event == "partial":
+            return f'{self.time:8.2f}  (hearing) "{self.heard} ..."'
         said = f'heard "{self.heard}"' if self.heard is not None else f"({self.event})"
         intent = f" [{self.intent}{': ' + self.label if self.label else ''}]" if self.intent else ""
         reply = f" -> {self.reply}" if self.reply else " -> (no reply)"
@@ -196,6 +199,7 @@ class Session:
         results = []
         for event in events:
             if not event.final:
+                self._partial(event.utterance.shifted(self._audio_origin or 0.0))
                 continue
             utterance = event.utterance.shifted(self._audio_origin or 0.0)
             t0 = time.perf_counter()
@@ -205,6 +209,15 @@ class Session:
             self._emit(result, utterance.text, latency)
             results.append(result)
         return results
+
+    def _partial(self, utterance: Any) -> None:
+        """The words so far of an utterance still being spoken (``speech.partial_every``):
+        shown through ``on_turn`` as a ``partial`` turn; the agent hears only the final one,
+        so it is not in the summary's turns."""
+        if self.on_turn is not None and utterance.text:
+            self.on_turn(
+                SessionTurn(utterance.end, "partial", utterance.text, None, None, "", None, None)
+            )
 
     def feed_frame(self, stamp: float, frame: np.ndarray) -> TurnResult | None:
         """One camera frame; None when the fps limit drops it."""

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import logging
 import time
 from collections.abc import Iterator
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -13,6 +15,8 @@ from perception.speech.audio import SAMPLE_RATE, to_int16
 from perception.speech.base import SpeechRecognizer, Transcript
 
 __all__ = ["ENDPOINTERS", "SileroVad", "SpeechEvent", "StreamingTranscriber", "WebRtcVad"]
+
+log = logging.getLogger(__name__)
 
 
 class WebRtcVad:
@@ -91,6 +95,13 @@ class StreamingTranscriber:
     passed, while the rest of the trailing silence is still being waited for; when the
     silence holds, that result is the final one (no decoding left at the end), and when the
     person speaks on, it is thrown away. 0: decode only at the end.
+
+    ``partial_every``: a recogniser without partial results of its own that can decode the
+    open utterance (``decode_partial(samples)``: whisper) is asked to, on a worker thread of
+    this transcriber, each time the person has spoken this many more seconds; the result comes
+    out of a later ``feed`` as a partial event, never holding up the frame loop. None is
+    started once the trailing silence has begun, a result for an utterance that has ended is
+    dropped, and the final result is decoded as without partials. 0: no partial results.
     """
 
     def __init__(
@@ -101,6 +112,7 @@ class StreamingTranscriber:
         min_speech: float = 0.1,
         endpointer: str = "webrtc",
         speculate_after: float = 0.0,
+        partial_every: float = 0.0,
     ) -> None:
         if trailing_silence <= 0:
             raise ValueError(f"trailing_silence must be positive, got {trailing_silence}")
@@ -110,8 +122,19 @@ class StreamingTranscriber:
             raise ValueError(
                 f"speculate_after must be in [0, trailing_silence), got {speculate_after}"
             )
+        if partial_every < 0:
+            raise ValueError(f"partial_every must be >= 0, got {partial_every}")
         self.endpointer = endpointer
         self.speculate_after = speculate_after
+        decode_partial = getattr(recognizer, "decode_partial", None)
+        self._decode_partial = decode_partial if partial_every > 0 else None
+        self.partial_every = partial_every
+        self._worker: ThreadPoolExecutor | None = None
+        #: (the utterance number it belongs to, the decoding) of the partial in flight
+        self._pending: tuple[int, Future[Transcript]] | None = None
+        self._utterance = 0
+        self._samples: list[np.ndarray] = []
+        self._next_partial = 0.0
         self.recognizer = recognizer
         peek, discard = getattr(recognizer, "peek", None), getattr(recognizer, "discard", None)
         self._peek = peek if speculate_after > 0 and callable(discard) else None
@@ -167,12 +190,23 @@ class StreamingTranscriber:
                     self.recognizer.start()
                     for earlier in self._pre_roll:
                         self.recognizer.accept(earlier)
+                    if self._decode_partial is not None:
+                        self._utterance += 1
+                        self._samples = list(self._pre_roll)
+                        self._next_partial = self.partial_every
                     self._pre_roll = []
                 continue
             partial = self.recognizer.accept(frame)
+            if self._decode_partial is not None:
+                self._samples.append(frame)
+                ready = self._partial_ready()
+                if ready is not None:
+                    partial = ready
             if voiced:
                 self._last_voice = self._clock
                 self._early = None  # the person speaks on: a speculative result is stale
+                if self._decode_partial is not None:
+                    self._request_partial()
             elif (
                 self._peek is not None
                 and self._early is None
@@ -189,6 +223,32 @@ class StreamingTranscriber:
                 if event is not None:
                     yield event
 
+    def _request_partial(self) -> None:
+        """Start decoding the open utterance on the worker when the person has spoken
+        ``partial_every`` more seconds and no partial is being decoded."""
+        decode = self._decode_partial
+        spoken = self._clock - self._first_voice
+        if decode is None or self._pending is not None or spoken < self._next_partial:
+            return
+        self._next_partial = spoken + self.partial_every
+        if self._worker is None:
+            self._worker = ThreadPoolExecutor(1, thread_name_prefix="partial-asr")
+        audio = np.concatenate(self._samples)
+        self._pending = (self._utterance, self._worker.submit(decode, audio))
+
+    def _partial_ready(self) -> Transcript | None:
+        """A finished partial of the open utterance (None: none, or one of an ended one)."""
+        if self._pending is None or not self._pending[1].done():
+            return None
+        number, future = self._pending
+        self._pending = None
+        if future.exception() is not None:
+            log.warning("partial decoding failed: %s", future.exception())
+            return None
+        if number != self._utterance or not self._in_speech:
+            return None
+        return future.result()
+
     def flush(self) -> Iterator[SpeechEvent]:
         """End of stream: finish a pending utterance."""
         if self._in_speech:
@@ -198,6 +258,7 @@ class StreamingTranscriber:
 
     def _end(self) -> SpeechEvent | None:
         self._in_speech = False
+        self._samples = []
         early, self._early = self._early, None
         waited = self._clock - self._last_voice  # the trailing silence
         if self._last_voice - self._first_voice < self.min_speech:
@@ -216,4 +277,7 @@ class StreamingTranscriber:
         return SpeechEvent(final.as_utterance(self._speech_start), True, latency)
 
     def close(self) -> None:
+        if self._worker is not None:
+            self._worker.shutdown(wait=True)
+            self._worker = None
         self.recognizer.close()
