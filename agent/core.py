@@ -18,6 +18,7 @@ import numpy as np
 
 from agent.config import TeachbotConfig
 from agent.paths import memory_path as resolve_memory_path
+from agent.paths import whisper_cache_dir
 from agent.session_log import SessionLog
 from agent.views import ViewDescriber
 from dialogue.conversation import Conversation, Decision, DialogueMemory, MemoryChange
@@ -427,6 +428,7 @@ class Agent:
                 "compute_type": sc.whisper_compute_type,
                 "window": sc.whisper_window,
                 "sha256": sc.asr_model_sha256,
+                "cache": whisper_cache_dir(),
             }
         recognizer = make_recognizer(sc.asr, sc.asr_model, **options)
         if isinstance(recognizer, PocketSphinxRecognizer) and sc.second_pass != "none":

@@ -20,6 +20,7 @@ __all__ = [
     "is_memory_url",
     "memory_path",
     "replica_path",
+    "whisper_cache_dir",
 ]
 
 
@@ -39,6 +40,11 @@ def cache_dir() -> Path:
     if explicit:
         return Path(explicit).expanduser()
     return _xdg("XDG_CACHE_HOME", Path.home() / ".cache") / "teachbot"
+
+
+def whisper_cache_dir() -> Path:
+    """Where a Whisper model split over wheels is assembled (``bundled:base``)."""
+    return cache_dir() / "whisper"
 
 
 def descriptor_cache_path() -> Path:

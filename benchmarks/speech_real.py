@@ -24,6 +24,7 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from agent.paths import whisper_cache_dir  # noqa: E402
 from perception.speech import (  # noqa: E402
     PocketSphinxRecognizer,
     WhisperOptions,
@@ -53,7 +54,9 @@ def engine(name: str, grammar: str | None = None) -> Any:
     elif name == "whisper":
         recognizer = WhisperRecognizer()
     elif name.startswith("whisper@"):
-        recognizer = WhisperRecognizer("bundled:" + name.partition("@")[2])
+        recognizer = WhisperRecognizer(
+            "bundled:" + name.partition("@")[2], cache=whisper_cache_dir()
+        )
     elif name == "whisper-30s":
         recognizer = WhisperRecognizer(options=WhisperOptions(window=0.0))
     else:

@@ -80,6 +80,9 @@ def test_an_unknown_bundled_model_or_missing_wheels_name_the_config_key(
     with pytest.raises(AudioError, match=r"^speech.asr_model: bundled:base needs nothing==1"):
         WhisperRecognizer("bundled:base", cache=tmp_path).setup()
     assert list(tmp_path.iterdir()) == []
+    # perception never guesses the agent's cache folder: the agent passes it in
+    with pytest.raises(AudioError, match=r"^speech.asr_model: bundled:base is assembled"):
+        WhisperRecognizer("bundled:base").setup()
 
 
 def test_joining_checks_the_hash_before_the_folder_takes_its_name(tmp_path: Path) -> None:

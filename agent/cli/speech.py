@@ -12,6 +12,7 @@ from perception.speech.engines import ASR_ENGINES
 
 
 def _cmd_transcribe(args: argparse.Namespace, config: TeachbotConfig) -> int:
+    from agent.paths import whisper_cache_dir
     from perception.speech import make_recognizer, transcribe
 
     engine = args.engine or config.speech.asr
@@ -34,6 +35,7 @@ def _cmd_transcribe(args: argparse.Namespace, config: TeachbotConfig) -> int:
             "compute_type": sc.whisper_compute_type,
             "window": sc.whisper_window,
             "sha256": sc.asr_model_sha256 if args.model is None else None,
+            "cache": whisper_cache_dir(),
         }
     recognizer = make_recognizer(engine, model, grammar, **options)
     recognizer.setup()

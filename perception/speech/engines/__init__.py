@@ -42,7 +42,8 @@ def _whisper(model: str | None, grammar: Any, **options: Any) -> SpeechRecognize
     if grammar is not None:
         raise AudioError("the whisper engine takes no grammar (it is open-vocabulary)")
     sha256 = options.pop("sha256", None)
-    return WhisperRecognizer(model, WhisperOptions(**options), sha256=sha256)
+    cache = options.pop("cache", None)
+    return WhisperRecognizer(model, WhisperOptions(**options), sha256=sha256, cache=cache)
 
 
 def _text(model: str | None, grammar: Any, **options: Any) -> SpeechRecognizer:
@@ -64,7 +65,8 @@ def make_recognizer(
     engine: str, model: str | None = None, grammar: Any = None, **options: Any
 ) -> SpeechRecognizer:
     """An engine by name (``asr`` in the config); ``options`` go to the whisper engine
-    (:class:`WhisperOptions` fields and ``sha256``)."""
+    (:class:`WhisperOptions` fields, ``sha256``, and ``cache``: where a bundled model split
+    over wheels is assembled)."""
     try:
         factory = ENGINES[engine]
     except KeyError:

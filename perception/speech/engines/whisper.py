@@ -142,14 +142,6 @@ BUNDLED = "bundled:"
 DEFAULT_BUNDLED = "tiny.en"
 
 
-def _cache_root() -> Path:
-    """The project's cache folder (``agent.paths``: ``$TEACHBOT_CACHE_DIR`` or XDG's), where
-    a model split over wheels is assembled; imported here so its rule stays written once."""
-    from agent.paths import cache_dir
-
-    return cache_dir() / "whisper"
-
-
 def _assemble(model: BundledModel, root: Path) -> Path:
     """The folder of a model split over wheels, assembled into ``root`` on first use: the
     parts joined in a temporary folder beside it, the result's sha256 checked, then renamed
@@ -202,7 +194,8 @@ def _assemble(model: BundledModel, root: Path) -> Path:
 
 
 def bundled_folder(name: str, root: Path | None = None) -> Path:
-    """The folder of ``bundled:NAME`` (assembled into ``root``, default the cache, if split)."""
+    """The folder of ``bundled:NAME``; a model split over wheels is assembled into ``root``
+    (the caller's cache folder: the agent gives its own, ``agent.paths.cache_dir()``)."""
     try:
         model = BUNDLED_MODELS[name]
     except KeyError:
@@ -212,7 +205,12 @@ def bundled_folder(name: str, root: Path | None = None) -> Path:
         ) from None
     if not model.parts:
         return bundled_model_path()
-    return _assemble(model, root or _cache_root())
+    if root is None:
+        raise AudioError(
+            f"speech.asr_model: {BUNDLED}{name} is assembled from its wheels into a cache "
+            "folder, and none was given (WhisperRecognizer(cache=...))"
+        )
+    return _assemble(model, root)
 
 
 def file_sha256(path: Path) -> str:
@@ -278,7 +276,7 @@ class WhisperRecognizer:
     ) -> None:
         self.model_path = model
         self.cache = cache
-        """Where a model split over wheels is assembled (None: the project's cache folder)."""
+        """Where a model split over wheels is assembled (the agent passes its cache folder)."""
         self.options = options or WhisperOptions()
         self.sha256 = sha256
         self.prompt = prompt
