@@ -48,10 +48,11 @@ OBJECT_FILES = frozenset({5, 6, 13, 17, 20, 27})
 #: communication, event, feeling, location, motive, phenomenon, process, relation, state, time).
 ABSTRACT_FILES = frozenset({4, 7, 9, 10, 11, 12, 15, 16, 19, 22, 24, 26, 28})
 
-#: Synsets of places, not things (WordNet 3.0 offsets): building.n.01 (house, garage, shed)
-#: and room.n.01 (kitchen, bedroom, office). A name whose commonest sense is a kind of either
-#: ("this is my kitchen") tells the robot where it is, not what it sees: asked back.
-PLACE_SYNSETS = frozenset({2913152, 4105893})
+#: Synsets of places, not things (WordNet 3.0 offsets): room.n.01 (kitchen, bedroom,
+#: bathroom). A name whose commonest sense is a kind of room ("this is my kitchen") tells the
+#: robot where it is, not what it sees: asked back. Not building.n.01: a temple, a house or a
+#: castle is shown as a photo, a model or a toy often enough (the demo teaches a temple).
+PLACE_SYNSETS = frozenset({4105893})
 #: plaything.n.01: a place that is also a toy in one of its senses (dollhouse) is a thing.
 TOY_SYNSETS = frozenset({3964744})
 #: How far up the hypernym chain a place is looked for (kitchen -> room -> area -> ...).
@@ -185,7 +186,7 @@ class WordNetLexicon:
         return bool(frontier & targets)
 
     def _is_place(self, senses: tuple[tuple[int, int], ...]) -> bool:
-        """The commonest sense is a building or a room, and no sense is a toy."""
+        """The commonest sense is a room, and no sense is a toy."""
         return self._reaches(senses[0][1], PLACE_SYNSETS) and not any(
             self._reaches(offset, TOY_SYNSETS) for _, offset in senses
         )

@@ -259,8 +259,8 @@ def test_praise_of_the_robot_is_not_a_teach() -> None:
 
 
 @needs_wordnet
-@pytest.mark.parametrize("text", ["this is my kitchen", "this is the living room", "it's a garage"])
-def test_a_room_or_a_building_is_asked_back(text: str) -> None:
+@pytest.mark.parametrize("text", ["this is my kitchen", "this is the living room", "a bathroom"])
+def test_a_room_is_asked_back(text: str) -> None:
     p = parse(text)
     assert p.label is None and p.surprising is not None
 
@@ -269,7 +269,8 @@ def test_a_room_or_a_building_is_asked_back(text: str) -> None:
 @pytest.mark.parametrize(
     ("text", "label"),
     [("this is a toy house", "toy house"), ("this is a dollhouse", "dollhouse"),
-     ("this is the door", "door"), ("this is a tent", "tent")],
+     ("this is the door", "door"), ("this is a tent", "tent"), ("this is a temple", "temple"),
+     ("this is my house", "house")],
 )  # fmt: skip
 def test_things_named_like_places_are_still_taught(text: str, label: str) -> None:
     assert parse(text).label == label

@@ -3,7 +3,7 @@
 # this", "wrong one" as a denial, "what things do you know about". Left: "i call this my lucky
 # coin" is asked back (WordNet files coin under possession). The file now guards against
 # regressions; its chatter lines are in chatter_en.yaml (18/20 safe at first run: "this is my
-# kitchen" now asked back, a room or a building is a place; "this is a good robot" still teaches).
+# kitchen" now asked back, a room is a place; "this is a good robot" still teaches).
 # Batch E (the last 30): the same intents written as Whisper writes them (capitals, full stops,
 # "Um,", "Okay."), 30/30 on first run.
 phrasings:
