@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
-from memory import IncrementalClusterMemory, OfflineKNN, make_learner
+from memory import IncrementalClusterMemory, OfflineKNN, load_learner, make_learner
 from memory.distances import open_set_prior
 
 
@@ -315,3 +317,39 @@ def test_incremental_lda_takes_the_reorganisation_criterion() -> None:
     assert memory.stats().max_vectors_per_class == 4  # 3 clusters + the mean
     with pytest.raises(ValueError, match="criterion"):
         make_learner("incremental-lda", criterion="best")
+
+
+@pytest.mark.parametrize("name", ["incremental-lda", "slda"])
+def test_lda_covariance_matches_the_per_view_update(name: str, tmp_path: Path) -> None:
+    """The batched rank-one updates give what the per-view update gave, across a save and
+    load in the middle of a block and across more views than one block holds; for ours
+    that is the textbook pooled within-class covariance."""
+    from memory.learners.lda import PooledCovariance
+
+    rng = np.random.default_rng(5)
+    views = rng.normal(size=(600, 6))
+    labels = [f"obj{i % 7}" for i in range(600)]
+    memory = make_learner(name, distance="euclidean")
+    for view, label in zip(views[:300], labels[:300], strict=True):
+        memory.learn_one(view, label)
+    memory.save(tmp_path / "m.npz")
+    memory = load_learner(tmp_path / "m.npz")
+    for view, label in zip(views[300:], labels[300:], strict=True):
+        memory.learn_one(view, label)
+    assert isinstance(memory._cov, PooledCovariance)
+    cov = memory._cov.matrix()
+
+    # the update as it was written before the batching, one view at a time
+    expected = np.zeros((6, 6))
+    means: dict[str, tuple[np.ndarray, int]] = {}
+    for seen, (x, label) in enumerate(zip(views, labels, strict=True)):
+        start = x if name == "incremental-lda" else np.zeros_like(x)
+        mean, count = means.get(label, (start, 0))
+        delta = x - mean
+        weight = count / (count + 1) if name == "incremental-lda" else seen / (seen + 1)
+        expected = (seen * expected + weight * np.outer(delta, delta)) / (seen + 1)
+        means[label] = (mean + delta / (count + 1), count + 1)
+    np.testing.assert_allclose(cov, expected, rtol=1e-9, atol=1e-12)
+    if name == "incremental-lda":
+        deviations = views - np.stack([views[np.array(labels) == lab].mean(0) for lab in labels])
+        np.testing.assert_allclose(cov, deviations.T @ deviations / len(views), rtol=1e-9)

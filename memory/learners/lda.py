@@ -22,6 +22,77 @@ CLUSTER_WEIGHTS = ("views", "uniform")
 merged, or all alike (a cluster of a rarely seen side counts as much as the common one)."""
 
 
+class PooledCovariance:
+    """A within-class covariance built one view at a time, its rank-one updates batched.
+
+    ``add(delta, weight)`` counts one view whose deviation ``delta`` adds ``weight * delta
+    delta^T`` to the scatter; the covariance is the scatter over the views counted. The
+    rank-one terms wait in a block of ``block`` rows and join the scatter as one matrix
+    product when the block fills or the covariance is read: the same sum, but one pass over
+    the d x d matrix per block instead of two per view (1792-d: ~25 ms a view before).
+    """
+
+    def __init__(self, block: int = 256) -> None:
+        if block < 1:
+            raise ValueError(f"block must be at least 1, got {block}")
+        self.block = block
+        self.n = 0
+        self._scatter: np.ndarray | None = None
+        self._pending: np.ndarray | None = None
+        self._filled = 0
+
+    def add(self, delta: np.ndarray, weight: float) -> None:
+        if self._scatter is None:
+            self._scatter = np.zeros((delta.size, delta.size))
+            self._pending = np.empty((self.block, delta.size))
+        if self._pending is None:
+            raise RuntimeError("the covariance has a scatter but no pending block")
+        self.n += 1
+        if weight == 0.0:
+            return
+        self._pending[self._filled] = delta * math.sqrt(weight)
+        self._filled += 1
+        if self._filled == self.block:
+            self._flush()
+
+    def _flush(self) -> None:
+        if self._filled and self._scatter is not None and self._pending is not None:
+            rows = self._pending[: self._filled]
+            self._scatter += rows.T @ rows
+            self._filled = 0
+
+    def matrix(self) -> np.ndarray | None:
+        """The covariance (None before the first view; zeros after one)."""
+        if self._scatter is None:
+            return None
+        self._flush()
+        return self._scatter / max(1, self.n)
+
+    def set(self, cov: np.ndarray | None, n: int) -> None:
+        """Start again from a stored covariance over ``n`` views."""
+        self.n = n
+        self._filled = 0
+        if cov is None or cov.size == 0:
+            self._scatter = self._pending = None
+            return
+        self._scatter = np.asarray(cov, dtype=np.float64) * n
+        self._pending = np.empty((self.block, cov.shape[0]))
+
+    def state(self) -> State:
+        cov = self.matrix()
+        return {
+            "cov": np.zeros((0, 0)) if cov is None else cov,
+            "n_seen": np.array(self.n, dtype=np.int64),
+        }
+
+    def merge(self, state: State) -> None:
+        """Pool with another memory's covariance (disjoint objects)."""
+        cov, n = _pool_covariances(
+            self.matrix(), self.n, np.asarray(state["cov"]), int(state["n_seen"])
+        )
+        self.set(cov, n)
+
+
 class IncrementalLDA(IncrementalClusterMemory):
     """Ours: the paper's cluster memory, read through a streaming LDA metric.
 
@@ -105,8 +176,7 @@ class IncrementalLDA(IncrementalClusterMemory):
         self.refresh_every = refresh_every
         self.cluster_weights = cluster_weights
         self._class_means: dict[str, tuple[np.ndarray, int]] = {}
-        self._cov: np.ndarray | None = None
-        self._n_seen = 0
+        self._cov = PooledCovariance()
         self._whitener: np.ndarray | None = None
         self._since_refresh = 0
         self._packed: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, list[str]] | None = None
@@ -130,17 +200,12 @@ class IncrementalLDA(IncrementalClusterMemory):
 
     def _learn(self, x: np.ndarray, label: str) -> None:
         x = embed(x, self.metric)
-        if self._cov is None:
-            self._cov = np.zeros((x.size, x.size))
         mean, count = self._class_means.get(label, (x, 0))
         delta = x - mean
-        seen = self._n_seen
         # pooled within-class covariance, exactly: the scatter grows by
         # count / (count + 1) * delta delta^T (nothing for a class's first view)
-        self._cov *= seen / (seen + 1)
-        self._cov += np.multiply.outer(delta * (count / ((count + 1) * (seen + 1))), delta)
+        self._cov.add(delta, count / (count + 1))
         self._class_means[label] = (mean + delta / (count + 1), count + 1)
-        self._n_seen += 1
         self._since_refresh += 1
         self._packed = None
         super()._learn(x, label)
@@ -166,11 +231,12 @@ class IncrementalLDA(IncrementalClusterMemory):
 
     def _pack(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, list[str]]:
         """Whitened centroids and means, with each centroid's owner and log weight."""
-        if self._cov is None:
+        cov = self._cov.matrix()
+        if cov is None:
             raise RuntimeError("incremental-lda has no covariance yet")
         if self._whitener is None or self._since_refresh >= self.refresh_every:
-            d = self._cov.shape[0]
-            shrunk = (1.0 - self.shrinkage) * self._cov + self.shrinkage * np.eye(d)
+            d = cov.shape[0]
+            shrunk = (1.0 - self.shrinkage) * cov + self.shrinkage * np.eye(d)
             values, vectors = np.linalg.eigh(shrunk)
             self._whitener = vectors / np.sqrt(np.maximum(values, 1e-12))
             self._since_refresh = 0
@@ -284,23 +350,18 @@ class IncrementalLDA(IncrementalClusterMemory):
 
     def _extra_global_state(self) -> State:
         state = super()._extra_global_state()
-        state["cov"] = np.zeros((0, 0)) if self._cov is None else self._cov
-        state["n_seen"] = np.array(self._n_seen, dtype=np.int64)
+        state.update(self._cov.state())
         return state
 
     def _set_extra_global_state(self, state: State) -> None:
         super()._set_extra_global_state(state)
-        cov = np.asarray(state["cov"], dtype=np.float64)
-        self._cov = None if cov.size == 0 else cov.copy()
-        self._n_seen = int(state["n_seen"])
+        self._cov.set(np.asarray(state["cov"]), int(state["n_seen"]))
         self._whitener = None
         self._packed = None
 
     def _merge_extra_global_state(self, state: State) -> None:
         super()._merge_extra_global_state(state)
-        self._cov, self._n_seen = _pool_covariances(
-            self._cov, self._n_seen, np.asarray(state["cov"]), int(state["n_seen"])
-        )
+        self._cov.merge(state)
         self._whitener = None
         self._packed = None
 
@@ -325,8 +386,7 @@ class StreamingLDA(_ScoredLearner):
         self.distance = check_distance(distance)
         self.cap = 1
         self._means: dict[str, tuple[np.ndarray, int]] = {}
-        self._cov: np.ndarray | None = None
-        self._n_seen = 0
+        self._cov = PooledCovariance()
         self._precision: np.ndarray | None = None
 
     def params(self) -> dict[str, Any]:
@@ -334,16 +394,13 @@ class StreamingLDA(_ScoredLearner):
 
     def _learn(self, x: np.ndarray, label: str) -> None:
         x = embed(x, self.distance)
-        if self._cov is None:
-            self._cov = np.zeros((x.size, x.size))
         mean, count = self._means.get(label, (np.zeros_like(x), 0))
         delta = x - mean
-        seen = self._n_seen
-        # cov <- (seen * cov + seen / (seen + 1) * delta delta^T) / (seen + 1), in place
-        self._cov *= seen / (seen + 1)
-        self._cov += np.multiply.outer(delta * (seen / (seen + 1) ** 2), delta)
+        # SLDA's published update: cov <- (seen * cov + seen / (seen + 1) delta delta^T) /
+        # (seen + 1), i.e. the scatter grows by seen / (seen + 1) delta delta^T
+        seen = self._cov.n
+        self._cov.add(delta, seen / (seen + 1))
         self._means[label] = (mean + delta / (count + 1), count + 1)
-        self._n_seen += 1
         self._precision = None
 
     def _forget(self, label: str) -> None:
@@ -360,11 +417,12 @@ class StreamingLDA(_ScoredLearner):
         return dict.fromkeys(self._means, 1)
 
     def _scores_many(self, xs: np.ndarray) -> tuple[np.ndarray, list[str]]:
-        if self._cov is None:
-            raise RuntimeError("slda has no covariance yet")
         if self._precision is None:
-            d = self._cov.shape[0]
-            shrunk = (1.0 - self.shrinkage) * self._cov + self.shrinkage * np.eye(d)
+            cov = self._cov.matrix()
+            if cov is None:
+                raise RuntimeError("slda has no covariance yet")
+            d = cov.shape[0]
+            shrunk = (1.0 - self.shrinkage) * cov + self.shrinkage * np.eye(d)
             self._precision = np.linalg.pinv(shrunk, hermitian=True)
         classes = sorted(self._means)
         means = np.stack([self._means[c][0] for c in classes], axis=1)  # d x C
@@ -385,19 +443,14 @@ class StreamingLDA(_ScoredLearner):
         self._precision = None
 
     def _extra_global_state(self) -> State:
-        cov = np.zeros((0, 0)) if self._cov is None else self._cov
-        return {"cov": cov, "n_seen": np.array(self._n_seen, dtype=np.int64)}
+        return self._cov.state()
 
     def _set_extra_global_state(self, state: State) -> None:
-        cov = np.asarray(state["cov"], dtype=np.float64)
-        self._cov = None if cov.size == 0 else cov
-        self._n_seen = int(state["n_seen"])
+        self._cov.set(np.asarray(state["cov"]), int(state["n_seen"]))
         self._precision = None
 
     def _merge_extra_global_state(self, state: State) -> None:
-        self._cov, self._n_seen = _pool_covariances(
-            self._cov, self._n_seen, np.asarray(state["cov"]), int(state["n_seen"])
-        )
+        self._cov.merge(state)
         self._precision = None
 
 
