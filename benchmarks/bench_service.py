@@ -2,7 +2,7 @@
 server on 127.0.0.1 (a child process), then every memory change accounted for.
 
     python benchmarks/bench_service.py [--clients 20] [--requests 100] [--data ../shared/data]
-        [--synchronous FULL|NORMAL] [--perceivers 1] [--rate 0]
+        [--synchronous FULL|NORMAL] [--perceivers 1] [--perceiver-nice 10] [--rate 0]
 
 Each client (its own thread and HTTP connection) runs a seeded mix: text turns (greetings,
 "what do you know?", "what is this?"), object views followed by a teach with a label unique
@@ -254,6 +254,7 @@ def main() -> int:
     parser.add_argument("--requests", type=int, default=100)
     parser.add_argument("--data", type=Path, default=ROOT.parent / "shared" / "data")
     parser.add_argument("--perceivers", type=int, default=1)
+    parser.add_argument("--perceiver-nice", type=int, default=10)
     parser.add_argument("--rate", type=float, default=0.0,
                         help="per-client requests/s, Poisson (0: closed loop)")  # fmt: skip
     parser.add_argument("--synchronous", choices=("FULL", "NORMAL"), default="FULL",
@@ -278,7 +279,8 @@ def main() -> int:
     config.write_text(f"memory:\n  synchronous: {args.synchronous}\n")
     proc = subprocess.Popen(
         [sys.executable, "-m", "agent", "--config", str(config), "serve", "--port", "0",
-         "--memory", str(memory), "--perceivers", str(args.perceivers)],
+         "--memory", str(memory), "--perceivers", str(args.perceivers),
+         "--perceiver-nice", str(args.perceiver_nice)],
         stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, cwd=ROOT, env=env,
     )  # fmt: skip
     assert proc.stdout is not None
@@ -415,6 +417,7 @@ def main() -> int:
     print(f"teachbot serve under load: {args.clients} clients x {args.requests} requests "
           f"({total} requests in {wall:.1f} s, {total / wall:.0f} req/s), 127.0.0.1, "
           f"{os.cpu_count()} cores, perceivers={args.perceivers}, "
+          f"perceiver nice {args.perceiver_nice}, "
           f"synchronous={args.synchronous}, "
           + (f"paced: {args.rate:g} req/s per client, {args.rate * args.clients:g} offered"
              if args.rate else "closed loop"))  # fmt: skip

@@ -352,6 +352,11 @@ def test_cli_refuses_a_non_loopback_host_without_a_token(tmp_path: Path) -> None
     assert code == 2 and not (tmp_path / "m.sqlite").exists()
     assert main(["serve", "--port", "70000", "--memory", str(tmp_path / "m.sqlite")]) == 2
     assert main(["serve", "--token", " ", "--memory", str(tmp_path / "m.sqlite")]) == 2
+    for nice in ("-1", "20"):
+        assert (
+            main(["serve", "--perceiver-nice", nice, "--memory", str(tmp_path / "m.sqlite")]) == 2
+        )
+    assert not (tmp_path / "m.sqlite").exists()
 
 
 def test_cli_refusal_is_one_line_on_stderr(

@@ -9,6 +9,7 @@ from typing import Any
 
 from agent.cli.common import UsageError, memory_path, print_json
 from agent.config import TeachbotConfig
+from agent.service.perceive import PERCEIVER_NICE
 
 
 def _cmd_serve(args: argparse.Namespace, config: TeachbotConfig) -> int:
@@ -27,11 +28,15 @@ def _cmd_serve(args: argparse.Namespace, config: TeachbotConfig) -> int:
         raise UsageError(f"--port must be 0..65535, got {args.port}")
     if args.perceivers < 1:
         raise UsageError(f"--perceivers must be at least 1, got {args.perceivers}")
+    if not 0 <= args.perceiver_nice <= 19:
+        raise UsageError(f"--perceiver-nice must be 0..19, got {args.perceiver_nice}")
     path = memory_path(args, config)
     sock = open_socket(args.host, args.port)
     host, port = sock.getsockname()[:2]
     shown = f"[{host}]" if ":" in host else host
-    service = SharedAgent(config, path, perceivers=args.perceivers)
+    service = SharedAgent(
+        config, path, perceivers=args.perceivers, perceiver_nice=args.perceiver_nice
+    )
     try:
         service.setup()  # a memory that cannot be opened fails here: exit 2, nothing served
     except BaseException:
@@ -82,6 +87,13 @@ def register(sub: Any) -> None:
     se.add_argument("--memory", help="the memory file (default from the config)")
     se.add_argument(
         "--perceivers", type=int, default=1, help="frames perceived at once (default 1)"
+    )
+    se.add_argument(
+        "--perceiver-nice",
+        type=int,
+        default=PERCEIVER_NICE,
+        help=f"CPU niceness added to the perception processes (default {PERCEIVER_NICE}: "
+        "turns and answers go first when the cores are short; 0: frames compete equally)",
     )
     se.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")
     se.set_defaults(handler=_cmd_serve)

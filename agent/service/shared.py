@@ -32,6 +32,7 @@ import numpy as np
 from agent.config import TeachbotConfig
 from agent.core import Agent, TurnResult
 from agent.paths import data_dir
+from agent.service.perceive import PERCEIVER_NICE, PerceiverPool
 from memory.base import ObjectMemory
 from memory.errors import TeachbotError
 from perception.events import Interaction, InteractionKind, ObjectView, Utterance
@@ -174,10 +175,13 @@ class SharedAgent:
         memory_path: str | Path | None = None,
         *,
         perceivers: int = 1,
+        perceiver_nice: int = PERCEIVER_NICE,
         tick_interval: float = 0.25,
     ) -> None:
         if perceivers < 1:
             raise ValueError(f"perceivers must be at least 1, got {perceivers}")
+        if not 0 <= perceiver_nice <= 19:
+            raise ValueError(f"perceiver_nice must be 0..19, got {perceiver_nice}")
         self.config = config or TeachbotConfig()
         self.memory_path = memory_path
         self.tick_interval = tick_interval
@@ -190,6 +194,7 @@ class SharedAgent:
         self._perceivers: Any = None  # the PerceiverPool, started on the first frame
         self._perceivers_lock = threading.Lock()
         self.perceivers = perceivers
+        self.perceiver_nice = perceiver_nice
         self._slots = threading.Condition()
         self._free = perceivers
         self._newest = 0  # the newest frame waiting for a perceiver
@@ -466,11 +471,11 @@ class SharedAgent:
         return self._call(self._see_frame, frame, perception, event, ms, source)
 
     def _pool(self) -> Any:
-        from agent.service.perceive import PerceiverPool
-
         with self._perceivers_lock:
             if self._perceivers is None:
-                self._perceivers = PerceiverPool(self.config.perception, self.perceivers).setup()
+                self._perceivers = PerceiverPool(
+                    self.config.perception, self.perceivers, self.perceiver_nice
+                ).setup()
             return self._perceivers
 
     def _see_frame(
