@@ -11,6 +11,11 @@ often the exact answer's object is among the C nearest means.
 
     python benchmarks/index_options.py --within-between 0.34 --cells 50 100 --beams 16 24 32 48
     python benchmarks/index_options.py --hnsw 40 200 --hnsw-beams 64 128 256 --centroids 10 50 200
+    python benchmarks/index_options.py --cells --factory IVF2000,PQ64x4fs:128:200 --beams 96 128
+
+``--factory SPEC:PCA:CANDIDATES`` measures a faiss ``index_factory`` index the memory does
+not ship (4-bit fast-scan product codes, a wider projection), built the same way: PCA to
+PCA dims, the index over the projected rows, CANDIDATES re-ranked exactly.
 """
 
 from __future__ import annotations
@@ -84,6 +89,48 @@ def measure_index(
     return rows
 
 
+def measure_factory(
+    spec: str,
+    beams: list[int],
+    stored: np.ndarray,
+    owners: np.ndarray,
+    queries: np.ndarray,
+    truth: np.ndarray,
+) -> list[tuple[str, float, int, float, float]]:
+    """As ``measure_index``, for ``FACTORY:PCA:CANDIDATES`` (an ivf factory string)."""
+    import faiss
+
+    factory, pca_dim, candidates = spec.rsplit(":", 2)
+    width, want = int(pca_dim), int(candidates)
+    faiss.omp_set_num_threads(1)
+    rng = np.random.default_rng(0)
+    start = time.perf_counter()
+    pca = faiss.PCAMatrix(DIM, width)
+    pca.train(stored[rng.choice(len(stored), 20000, replace=False)])
+    index = faiss.index_factory(width, factory)
+    ivf = faiss.extract_index_ivf(index)
+    ivf.cp.niter, ivf.cp.min_points_per_centroid = 10, 20  # as ApproximateIndex builds
+    projected = pca.apply(stored)
+    index.train(projected[rng.choice(len(stored), min(len(stored), 25 * ivf.nlist), replace=False)])
+    index.add(projected)
+    build_s = time.perf_counter() - start
+    rows = []
+    for beam in beams:
+        ivf.nprobe = beam
+        times, same = [], 0
+        for q, want_owner in zip(queries, truth, strict=True):
+            start = time.perf_counter()
+            _, ids = index.search(pca.apply(q[None, :]), want)
+            found = ids[0][ids[0] >= 0]
+            got = owners[found[np.argmax(stored[found] @ q)]]
+            times.append(time.perf_counter() - start)
+            same += int(got == want_owner)
+        name = f"{factory} pca {width} cand {want}"
+        rows.append((name, build_s, beam, float(np.median(times)) * 1000.0, same / len(queries)))
+        print(f"# {name} beam {beam} measured", file=sys.stderr, flush=True)
+    return rows
+
+
 def centroid_recall(
     stored: np.ndarray, owners: np.ndarray, queries: np.ndarray, truth: np.ndarray, tops: list[int]
 ) -> list[float]:
@@ -106,6 +153,7 @@ def main() -> int:
     parser.add_argument("--hnsw", type=int, nargs="*", default=[], help="efConstruction values")
     parser.add_argument("--hnsw-beams", type=int, nargs="*", default=[64, 128, 256])
     parser.add_argument("--centroids", type=int, nargs="*", default=[])
+    parser.add_argument("--factory", nargs="*", default=[], help="FACTORY:PCA:CANDIDATES")
     args = parser.parse_args()
     stored, owners, queries = make_memory(
         args.objects, args.queries, args.seed, args.within_between
@@ -122,6 +170,11 @@ def main() -> int:
     for index, beams in settings:
         for name, build_s, beam, ms, same in measure_index(
             index, beams, stored, owners, queries, truth
+        ):
+            print(f"| {name} | {build_s:.0f} | {beam} | {ms:.3f} | {same:.3f} |", flush=True)
+    for spec in args.factory:
+        for name, build_s, beam, ms, same in measure_factory(
+            spec, args.beams, stored, owners, queries, truth
         ):
             print(f"| {name} | {build_s:.0f} | {beam} | {ms:.3f} | {same:.3f} |", flush=True)
     if args.centroids:
