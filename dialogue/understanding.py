@@ -269,8 +269,9 @@ class UtteranceParser:
             changed = False
             for opener in self._openers:
                 n = len(opener)
-                if len(words) >= n + 2 and tuple(words[:n]) == opener:
-                    words, changed = words[n:], True
+                rest = words[n:]
+                if len(rest) >= 2 and tuple(words[:n]) == opener and not _bare_copula(rest):
+                    words, changed = rest, True
                     break
         return " ".join(words)
 
@@ -546,3 +547,9 @@ def _default_parser(language: str) -> UtteranceParser:
 def parse(text: str, language: str = "en") -> Parse:
     """Parse with the bundled grammar (loaded once per process)."""
     return _default_parser(language).parse(text)
+
+
+def _bare_copula(words: list[str]) -> bool:
+    """ "this is" alone is the end of an embedded question ("guess what this is"), so the
+    opener before it stays."""
+    return len(words) == 2 and words[1] in ("is", "are")

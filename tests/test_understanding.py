@@ -58,6 +58,8 @@ def _acceptance(name: str) -> tuple[float, list[str]]:
         # batch D (46 phrasings, session 18): 42/46 before the changes they led to; batch E
         # (30 in the way Whisper writes them): 30/30 on first run.
         ("phrasings_en_lead18.yaml", 0.97),
+        # batch F (44 phrasings, session 19): 39/44 before the changes they led to.
+        ("phrasings_en_lead19.yaml", 0.97),
     ],
 )
 def test_acceptance_on_a_phrasing_set(name: str, least: float) -> None:
@@ -251,11 +253,13 @@ def test_chatter_shaped_like_teaching_never_teaches() -> None:
     assert teaches == []
 
 
-@needs_wordnet
-@pytest.mark.xfail(strict=True, reason="praise of the robot: WordNet files robot as a thing")
-def test_praise_of_the_robot_is_not_a_teach() -> None:
-    p = parse("this is a good robot")
-    assert not (p.intent in NAMED_INTENTS and p.label)
+@pytest.mark.parametrize(
+    "text", ["this is a good robot", "you are such a clever robot", "that is a good boy"]
+)
+def test_praise_of_the_robot_is_not_a_teach(text: str) -> None:
+    p = parse(text)
+    assert not (p.intent in NAMED_INTENTS and p.label) and p.kind == "praise"
+    assert parse("this is a toy robot").label == "toy robot"
 
 
 @needs_wordnet

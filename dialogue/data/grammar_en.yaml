@@ -154,7 +154,7 @@ expansion_rules:
   det: "(a|an|the|my|your|his|her|our|their|some|another|one of my|one of the)"
   demo: "(this|that|it|the thing|the object|the one|what i am holding|the thing i am holding|the one i am holding|the thing in my hand|what i have here|what you see)"
   plural_demo: "(these|those|the things)"
-  neg: "(no [no|wait|sorry|actually|no]|wait no|nope|nah|wrong|actually|sorry|oops|wait|incorrect|not (quite|really|exactly)|that (is|was) (wrong|not right|incorrect|not correct)|you are wrong)"
+  neg: "(no [no|wait|sorry|actually|no|silly|robot|buddy|dear|dummy]|wait no|nope|nah|wrong|actually|sorry|oops|wait|incorrect|not (quite|really|exactly)|that (is|was) (wrong|not right|incorrect|not correct)|you are wrong)"
   agree: "(yes [it is|that is right|that is correct|indeed|exactly|you are right|please]|yeah|yep|yup|yea|ya|sure|correct|right|exactly|indeed|absolutely|of course|definitely|precisely|affirmative|true|that is (right|correct|true|it|the one)|you are right|you got it|got it|bingo|spot on|it is|that is|uh huh|mhm)"
   disagree: "(no [it is not|it is not that|that is wrong|that is not right|that is not it|way|you are wrong|not really|no|wait]|wait [wait] no|hold on no|[oops|sorry|no] that was (wrong|not right|a mistake|not it)|you got it wrong|no that was wrong|nope [wrong]|nah|wrong [answer|one]|incorrect|not (really|quite|at all|that)|it is not [that]|that is (not it|wrong|not right|incorrect|not correct)|you are wrong|negative|guess again|try again)"
   call_verb: "(is called|is named|is known as|is what we call|is what i call|we call|i call|you call|they call|people call)"
@@ -178,6 +178,7 @@ intents:
           - "you are (looking at|seeing) [<det>] {name}"
           - "i (hold|have|got) [<det>] {name} [in my hand|in my hands]"
           - "(here is|here are|here we have|here you have|meet|behold|say hello to|say hi to|look at|check out|this is my friend) [<det>] {name}"
+          - "[here is|this is|that is|it is|i have|i got] (a thing|something|an object|a thing that is|the thing) (called|named) [<det>] {name}"
           - "(i|we|you|people|they) call (this|that|it|these|those) [<det>] {name}"
           - "(the|this|that) name of (this|that|it) is [<det>] {name}"
           - "(this|that|it) is (known as|what i call|what you call) [<det>] {name}"
@@ -298,6 +299,7 @@ intents:
           - "(do not|dont) remember [<det>] {name} [anymore]"
           - "(you can|you may|you should) forget [about] [<det>] {name}"
           - "stop (remembering|recognizing) [<det>] {name}"
+          - "[please] [can you|could you] forget what [<det>] {name} (is|was|looks like)"
   list:
     data:
       - sentences:
@@ -341,6 +343,7 @@ intents:
           - "(good|great|nice|excellent) (job|work) [robot|buddy]"
           - "well done [robot|buddy]"
           - "(good|clever|smart) robot"
+          - "(you are|this is|that is) [such] (a|my) (good|clever|smart|nice|great|brilliant) (robot|boy|girl)"
           - "you are (doing great|doing well|so smart|smart|clever|good at this|great|amazing)"
           - "(that is|you are) (awesome|brilliant|excellent|impressive)"
         metadata: {kind: praise}
