@@ -238,9 +238,13 @@ class Agent:
         errors: tuple[str, ...] = ()
         if not utterance.text.strip():
             errors = ("empty utterance",)
-        # Talk shaped like a teach ("this is my favourite") looks for the object a teach
-        # would, so the robot can ask back about it.
-        intent = Intent.TEACH if parse.surprising is not None else parse.intent
+        # Talk shaped like a teach ("this is my favourite", "this is a ...") looks for the
+        # object a teach would, so the robot can ask back about it or ask for its name.
+        intent = (
+            Intent.TEACH
+            if parse.surprising is not None or parse.kind == "unfinished"
+            else parse.intent
+        )
         selected = fuse(intent, self._interactions, utterance.start, utterance.end, self.window)
         fusion, late_errors = self._described(selected)
         errors += late_errors

@@ -97,6 +97,9 @@ TRANSITIONS: list[tuple[str, list[str], str | None, list[str], str]] = [
     # more views of the object just taught, shown without words after "another side?"
     ("extra_view", ["idle"], None, ["wants_more_views", "extra_view_fits"], "learn_more_views"),
     ("extra_view", ["idle"], None, ["wants_more_views"], "stop_more_views"),
+    # "this is a ..." broken off before the name, with the object in view: ask for it
+    ("unfinished", _ANY, "awaiting_label", ["has_views"], "ask_label_unfinished"),
+    ("unfinished", _ANY, None, [], "chat"),
     # a bare name answering "what is it?"
     ("named", _WAITING, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
     ("named", _WAITING, "idle", ["has_pending_view"], "learn_pending_as_label"),
@@ -307,6 +310,8 @@ class Conversation:
                 trigger = "confirm"  # "well done!" after "am I right?"
             elif parse.surprising is not None:
                 trigger, name = "surprising", parse.surprising
+            elif parse.kind == "unfinished":
+                trigger = "unfinished"
             elif self.state in _WAITING:
                 name = self.parser.parse_name(parse.text)
                 if name is not None:
@@ -780,6 +785,14 @@ class Conversation:
     def ask_label(self) -> None:
         self._guess = None
         self._say("ask_label")
+
+    def ask_label_unfinished(self) -> None:
+        """The views wait for the name the person did not finish saying."""
+        self._clear_pending()
+        self._guess = None
+        self._pending_views = self._views
+        self._last_learned = None
+        self._say("ask_label_unfinished")
 
     def ask_label_again(self) -> None:
         self._say("ask_label")

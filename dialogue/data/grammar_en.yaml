@@ -353,3 +353,12 @@ intents:
           - "what is your name"
           - "help [me]"
         metadata: {kind: help}
+      # A teach broken off before the name ("this is a ..."): the robot asks for the name.
+      # "that is" and "it is" alone are a yes, so they need the article.
+      - sentences:
+          - "(this|this one|this thing|here) is [a|an|the|my|our|your|his|her]"
+          - "(that|that one|it|here) is (a|an|the|my|our|your|his|her)"
+          - "(these|those) are [the|my|our|your|some]"
+          - "i am (holding|showing you) (a|an|the|my)"
+          - "(it|this|that) is called"
+        metadata: {kind: unfinished}

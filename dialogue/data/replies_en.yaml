@@ -88,6 +88,9 @@ corrected_relabel:
 corrected_learned:
   - "Thanks, I've learned that this is {a_label}."
   - "I see, it's {a_label}. I'll remember."
+ask_label_unfinished:
+  - "A what? Tell me its name."
+  - "Sorry, a what? What is it called?"
 ask_label:
   - "What is it, then?"
   - "Oh. What is it?"
