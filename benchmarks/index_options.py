@@ -23,6 +23,7 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -77,16 +78,29 @@ def measure_index(
     rows = []
     for beam in beams:
         index.set_search(beam, index.candidates)
-        times, same = [], 0
-        for q, want in zip(queries, truth, strict=True):
-            start = time.perf_counter()
-            rows_found = index.search(q, 3)
-            got = owners[rows_found[np.argmax(stored[rows_found] @ q)]]
-            times.append(time.perf_counter() - start)
-            same += int(got == want)
-        rows.append((name, build_s, beam, float(np.median(times)) * 1000.0, same / len(queries)))
+        ms, same = time_queries(lambda q: index.search(q, 3), stored, owners, queries, truth)
+        rows.append((name, build_s, beam, ms, same))
         print(f"# {name} beam {beam} measured", file=sys.stderr, flush=True)
     return rows
+
+
+def time_queries(
+    search: Callable[[np.ndarray], np.ndarray],
+    stored: np.ndarray,
+    owners: np.ndarray,
+    queries: np.ndarray,
+    truth: np.ndarray,
+) -> tuple[float, float]:
+    """(median ms, share of same answers) of ``search`` (a query -> candidate rows) followed
+    by the exact re-rank of its candidates."""
+    times, same = [], 0
+    for q, want in zip(queries, truth, strict=True):
+        start = time.perf_counter()
+        found = search(q)
+        got = owners[found[np.argmax(stored[found] @ q)]]
+        times.append(time.perf_counter() - start)
+        same += int(got == want)
+    return float(np.median(times)) * 1000.0, same / len(queries)
 
 
 def measure_factory(
@@ -106,7 +120,7 @@ def measure_factory(
     rng = np.random.default_rng(0)
     start = time.perf_counter()
     pca = faiss.PCAMatrix(DIM, width)
-    pca.train(stored[rng.choice(len(stored), 20000, replace=False)])
+    pca.train(stored[rng.choice(len(stored), min(len(stored), 20000), replace=False)])
     index = faiss.index_factory(width, factory)
     ivf = faiss.extract_index_ivf(index)
     ivf.cp.niter, ivf.cp.min_points_per_centroid = 10, 20  # as ApproximateIndex builds
@@ -114,19 +128,17 @@ def measure_factory(
     index.train(projected[rng.choice(len(stored), min(len(stored), 25 * ivf.nlist), replace=False)])
     index.add(projected)
     build_s = time.perf_counter() - start
+
+    def search(q: np.ndarray) -> np.ndarray:
+        ids = index.search(pca.apply(q[None, :]), want)[1][0]
+        return np.asarray(ids[ids >= 0])
+
     rows = []
+    name = f"{factory} pca {width} cand {want}"
     for beam in beams:
         ivf.nprobe = beam
-        times, same = [], 0
-        for q, want_owner in zip(queries, truth, strict=True):
-            start = time.perf_counter()
-            _, ids = index.search(pca.apply(q[None, :]), want)
-            found = ids[0][ids[0] >= 0]
-            got = owners[found[np.argmax(stored[found] @ q)]]
-            times.append(time.perf_counter() - start)
-            same += int(got == want_owner)
-        name = f"{factory} pca {width} cand {want}"
-        rows.append((name, build_s, beam, float(np.median(times)) * 1000.0, same / len(queries)))
+        ms, same = time_queries(search, stored, owners, queries, truth)
+        rows.append((name, build_s, beam, ms, same))
         print(f"# {name} beam {beam} measured", file=sys.stderr, flush=True)
     return rows
 
