@@ -254,6 +254,25 @@ def test_chatter_shaped_like_teaching_never_teaches() -> None:
 
 
 @pytest.mark.parametrize(
+    ("text", "label"),
+    [
+        ("this is another view of the cup", "cup"),
+        ("here is the back of the cup", "cup"),
+        ("this is the other side of the mug", "mug"),
+        ("that is my cup as well", "cup"),
+        ("it is the same cup", "cup"),
+        ("another cup", "cup"),
+        ("this is a side table", "side table"),
+        ("this is a back scratcher", "back scratcher"),
+    ],
+)
+def test_more_views_of_an_object_name_the_object(text: str, label: str) -> None:
+    """Found by the lead (session 19) trying how people show a known object again: "view of
+    the cup" and "cup as well" were learned as names."""
+    assert parse(text).label == label
+
+
+@pytest.mark.parametrize(
     "text", ["this is a good robot", "you are such a clever robot", "that is a good boy"]
 )
 def test_praise_of_the_robot_is_not_a_teach(text: str) -> None:

@@ -58,12 +58,14 @@ normalize:
                 "type of", "a kind of", "a sort of", "a type of", "my friend", "my friend the",
                 "my little friend", "my little friend the", "our friend", "our friend the",
                 "friend the", "little friend the", "a lot of", "lot of", "lots of", "a bunch of",
-                "bunch of", "plenty of"]
+                "bunch of", "plenty of", "the same", "view of", "other view of",
+                "side of", "other side of", "back of", "front of", "angle of", "other angle of"]
   # Dropped from the end of a name: "a stapler right here" -> "stapler".
   trailing: [instead, here, "right here", "over here", there, "over there", "right there", please,
              "i think", "i guess", "i believe", now, "by the way", too, also, okay, ok,
              "you know", "for you", again, then, "if you like", "remember", "remember that",
-             "of mine", "of yours", "thank you", thanks, "in my hand", "in my hands"]
+             "of mine", "of yours", "thank you", thanks, "in my hand", "in my hands", "as well",
+             "once more", "one more time"]
   # A "name" made only of these words is chatter, not an object: "this is great".
   not_names: [nice, great, good, bad, cool, awesome, amazing, fun, funny, hard, easy, late,
               early, cold, hot, warm, wet, dry, raining, snowing, sunny, cloudy, windy, weird,
@@ -191,7 +193,7 @@ intents:
       # A bare indefinite name said with a gesture: "an orange", "look, a toy car". While the
       # robot waits for a name it is that name (the `named` trigger), as any bare answer is.
       - sentences:
-          - "(a|an) {name}"
+          - "(a|an|another) {name}"
         metadata: {kind: bare}
   verify:
     data:
