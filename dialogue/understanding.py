@@ -186,6 +186,8 @@ class UtteranceParser:
             self._not_name_starts = frozenset(
                 str(w).lower() for w in norm.get("not_name_starts", [])
             )
+            self._name_cut_at = frozenset(str(w).lower() for w in norm.get("name_cut_at", []))
+            self._hedges = frozenset(str(w).lower() for w in norm.get("hedges", []))
             self.max_name_words = int(norm.get("max_name_words", 5))
             # Templates without a {slot} go into an exact-match table, the rest to hassil.
             self._exact = self._expand_closed_templates(
@@ -340,6 +342,11 @@ class UtteranceParser:
                     break
         while len(words) > 1 and words[0].endswith("'s"):
             words = words[1:]  # "my grandmother's teacup" -> "teacup"
+        if any(w in self._hedges for w in words):
+            return None  # "a cup or maybe a mug", "kind of like a bowl": not sure what it is
+        cut = next((i for i, w in enumerate(words) if i > 0 and w in self._name_cut_at), None)
+        if cut is not None:
+            words = words[:cut]  # "cup for my coffee", "cup you saw before" -> "cup"
         if not words or len(words) > self.max_name_words or tuple(words) in self._determiners:
             return None
         if words[-1] in self._not_name_ends:

@@ -273,6 +273,26 @@ def test_more_views_of_an_object_name_the_object(text: str, label: str) -> None:
 
 
 @pytest.mark.parametrize(
+    ("text", "label"),
+    [
+        ("this is a cup for my coffee", "cup"),
+        ("this is a cup with a handle", "cup"),
+        ("that is the cup you saw before", "cup"),
+        ("this is a cup but it is broken", "cup"),
+        ("this is a cup that i bought yesterday", "cup"),
+        ("this is a glass of water", "glass of water"),
+        ("this is a cup or maybe a mug", None),
+        ("this is kind of like a bowl", None),
+    ],
+)
+def test_a_description_after_the_name_is_not_the_name(text: str, label: str | None) -> None:
+    """Found by the lead (session 19): "cup for my coffee" and "like a bowl" were learned as
+    names; a hedge ("or maybe", "like") means the person is not sure, so nothing is taught."""
+    p = parse(text)
+    assert p.label == label and (label is not None or p.intent not in NAMED_INTENTS)
+
+
+@pytest.mark.parametrize(
     "text", ["this is a good robot", "you are such a clever robot", "that is a good boy"]
 )
 def test_praise_of_the_robot_is_not_a_teach(text: str) -> None:

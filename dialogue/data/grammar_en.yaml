@@ -92,6 +92,13 @@ normalize:
                     being, is, are, was, were, to, for, about, and, but, or, would, will,
                     should, could, might, must, be, been, had, does, did, am, same, sorry,
                     pardon, dunno, whatever]
+  # A name ends before one of these ("a cup for my coffee", "the cup you saw before", "a cup
+  # but it's broken" -> "cup"): what follows describes the object.
+  name_cut_at: [for, with, from, that, which, who, you, i, we, he, she, they, but, because,
+                since, when, where, if]
+  # A name with one of these is no name: the person is not sure what the object is ("a cup or
+  # maybe a mug", "kind of like a bowl").
+  hedges: [or, maybe, perhaps, probably, like]
   # Phrases said in one spelling only, so templates need fewer alternatives.
   rewrite:
     "this thing right here": this
