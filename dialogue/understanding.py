@@ -424,6 +424,20 @@ class UtteranceParser:
             if (part.intent is Intent.DENY and not part.label)
             or self.normalize(clauses[i][0]) in _REPAIR_MARKERS
         ]
+        if denials:
+            # "no, pear": a bare name after a denial names the object
+            for i in range(denials[0] + 1, len(parts)):
+                part = parts[i]
+                if i in naming or part.intent is not Intent.OTHER or part.kind or part.surprising:
+                    continue
+                if "?" in clauses[i][1] or i in denials:
+                    continue
+                if tuple(self.normalize(clauses[i][0]).split()) in self._openers:
+                    continue  # "no, robot": a word said to the robot, not a name
+                name = self.parse_name(clauses[i][0])
+                if name is not None:
+                    parts[i] = replace(part, intent=Intent.CORRECT, label=name, kind="bare")
+                    naming = sorted([*naming, i])
         repaired = [d for d in denials if any(i > d for i in naming)]
         if repaired:
             i = min(i for i in naming if i > repaired[-1])  # after the last denial

@@ -227,6 +227,28 @@ def test_a_teach_heard_unsure_is_confirmed_before_it_is_learned(tmp_path: Path) 
         assert sorted(agent.memory.labels()) == ["apple", "pear"]
 
 
+@pytest.mark.parametrize(
+    ("answer", "labels"),
+    [
+        ("yes it is a pear", ["pear"]),  # was learned as "yes it is a pear"
+        ("it's a pear not a bear", ["pear"]),  # was learned as "pear not a bear"
+        ("no, pear", ["pear"]),  # was "What is it?" although the name was said
+        ("no, i said pear", ["pear"]),
+        ("pear", ["pear"]),
+        ("bear", ["bear"]),
+        ("no, robot", []),
+    ],
+)
+def test_answers_to_did_i_hear_that_right(tmp_path: Path, answer: str, labels: list[str]) -> None:
+    """Found by the lead (session 19) answering the robot's doubt as people do."""
+    with Agent(config(tmp_path), memory_path=tmp_path / "m.sqlite") as agent:
+        agent.see(shown(0.0, "pear_1.png"))
+        r = agent.hear(_heard("this is a bear", 0.1, 1.0, 0.5))
+        assert r.changes == () and agent.state == "awaiting_confirmation"
+        agent.hear(_heard(answer, 2.0, 2.5, 1.0))
+        assert sorted(agent.memory.labels()) == labels
+
+
 def test_a_forget_heard_unsure_forgets_nothing(tmp_path: Path) -> None:
     with Agent(config(tmp_path), memory_path=tmp_path / "m.sqlite") as agent:
         agent.see(shown(0.0, "apple_1.png"))

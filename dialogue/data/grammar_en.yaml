@@ -91,11 +91,11 @@ normalize:
                     too, not, just, going, gonna, i, you, he, she, we, they, it, there, getting,
                     being, is, are, was, were, to, for, about, and, but, or, would, will,
                     should, could, might, must, be, been, had, does, did, am, same, sorry,
-                    pardon, dunno, whatever]
+                    pardon, dunno, whatever, "yes", yeah, yep, "no", nope, nah]
   # A name ends before one of these ("a cup for my coffee", "the cup you saw before", "a cup
   # but it's broken" -> "cup"): what follows describes the object.
   name_cut_at: [for, with, from, that, which, who, you, i, we, he, she, they, but, because,
-                since, when, where, if]
+                since, when, where, if, not]
   # A name with one of these is no name: the person is not sure what the object is ("a cup or
   # maybe a mug", "kind of like a bowl").
   hedges: [or, maybe, perhaps, probably, like]
@@ -148,7 +148,8 @@ normalize:
             "can you learn this", "could you learn this", "please learn this", "learn this",
             "remember this", "i want you to remember this", "please remember this",
             "could you please remember that", "can you please remember that",
-            "could you remember that", "can you remember that", "could you please remember"]
+            "could you remember that", "can you remember that", "could you please remember",
+            "yes", yeah, yep, yup]
   # Dropped from the end before matching ("what is this please"), while words are left.
   closers: [please, "please robot", "for me please", "now please"]
   # Dropped from the front of a bare answer to "what is it?" ("it's called a pear").
