@@ -100,6 +100,9 @@ TRANSITIONS: list[tuple[str, list[str], str | None, list[str], str]] = [
     # "this is a ..." broken off before the name, with the object in view: ask for it
     ("unfinished", _ANY, "awaiting_label", ["has_views"], "ask_label_unfinished"),
     ("unfinished", _ANY, None, [], "chat"),
+    # "never mind", "i don't know": the robot stops waiting for a name or a view
+    ("dismiss", ["awaiting_label", "awaiting_view"], "idle", [], "stop_waiting"),
+    ("dismiss", _ANY, None, [], "chat"),
     # a bare name answering "what is it?"
     ("named", _WAITING, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
     ("named", _WAITING, "idle", ["has_pending_view"], "learn_pending_as_label"),
@@ -312,6 +315,8 @@ class Conversation:
                 trigger, name = "surprising", parse.surprising
             elif parse.kind == "unfinished":
                 trigger = "unfinished"
+            elif parse.kind == "dismiss":
+                trigger = "dismiss"
             elif self.state in _WAITING:
                 name = self.parser.parse_name(parse.text)
                 if name is not None:
@@ -824,6 +829,10 @@ class Conversation:
 
     def drop_pending(self) -> None:
         self._say("denied_nothing")
+        self._clear_pending()
+
+    def stop_waiting(self) -> None:
+        self._say("stopped_waiting")
         self._clear_pending()
 
     def forget_pending(self) -> None:

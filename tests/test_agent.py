@@ -249,6 +249,30 @@ def test_answers_to_did_i_hear_that_right(tmp_path: Path, answer: str, labels: l
         assert sorted(agent.memory.labels()) == labels
 
 
+@pytest.mark.parametrize(
+    ("answer", "labels", "state"),
+    [
+        ("i don't know", ["apple"], "idle"),
+        ("never mind", ["apple"], "idle"),
+        ("no idea what it is", ["apple"], "idle"),
+        ("something to eat", ["apple"], "awaiting_label"),  # was learned as a name
+        ("i think it's a pear", ["apple", "pear"], "idle"),
+        ("call it pear", ["apple", "pear"], "idle"),
+    ],
+)
+def test_answers_to_what_is_it(tmp_path: Path, answer: str, labels: list[str], state: str) -> None:
+    """Found by the lead (session 19): a person who cannot name it is let go, and a
+    description is not learned as a name."""
+    with Agent(config(tmp_path), memory_path=tmp_path / "m.sqlite") as agent:
+        agent.see(shown(0.0, "apple_1.png"))
+        agent.hear(_heard("this is an apple", 0.1, 1.0, 1.0))
+        agent.see(shown(3.0, "pear_1.png"))
+        agent.hear(_heard("what is this", 3.1, 3.5, 1.0))
+        assert agent.state == "awaiting_label"
+        agent.hear(_heard(answer, 5.0, 5.5, 1.0))
+        assert sorted(agent.memory.labels()) == labels and agent.state == state
+
+
 def test_a_forget_heard_unsure_forgets_nothing(tmp_path: Path) -> None:
     with Agent(config(tmp_path), memory_path=tmp_path / "m.sqlite") as agent:
         agent.see(shown(0.0, "apple_1.png"))

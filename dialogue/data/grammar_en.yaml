@@ -91,7 +91,8 @@ normalize:
                     too, not, just, going, gonna, i, you, he, she, we, they, it, there, getting,
                     being, is, are, was, were, to, for, about, and, but, or, would, will,
                     should, could, might, must, be, been, had, does, did, am, same, sorry,
-                    pardon, dunno, whatever, "yes", yeah, yep, "no", nope, nah]
+                    pardon, dunno, whatever, "yes", yeah, yep, "no", nope, nah, something,
+                    anything, nothing, everything, someone, somebody]
   # A name ends before one of these ("a cup for my coffee", "the cup you saw before", "a cup
   # but it's broken" -> "cup"): what follows describes the object.
   name_cut_at: [for, with, from, that, which, who, you, i, we, he, she, they, but, because,
@@ -363,6 +364,12 @@ intents:
           - "what is your name"
           - "help [me]"
         metadata: {kind: help}
+      # The person will not or cannot name it ("never mind", "i don't know"): while the robot
+      # waits for a name or a view, it stops waiting; otherwise it is small talk.
+      - sentences:
+          - "[oh|ok|okay|well|sorry] (never mind|forget it|forget about it|skip it|skip this one|let it be|leave it|pass)"
+          - "[oh|well|sorry|hmm] (i do not know|i dunno|dunno|no idea|not sure|i am not sure|i have no idea|i have no clue|no clue|beats me|who knows) [what it is|what that is|what this is|sorry]"
+        metadata: {kind: dismiss}
       # A teach broken off before the name ("this is a ..."): the robot asks for the name.
       # "that is" and "it is" alone are a yes, so they need the article.
       - sentences:

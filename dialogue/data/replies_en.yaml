@@ -99,6 +99,9 @@ nothing_to_correct:
 acknowledged:
   - "OK."
   - "Alright."
+stopped_waiting:
+  - "OK, never mind."
+  - "All right, another time."
 denied_nothing:
   - "OK, sorry."
 forgot:
