@@ -29,7 +29,7 @@ class PooledCovariance:
     delta^T`` to the scatter; the covariance is the scatter over the views counted. The
     rank-one terms wait in a block of ``block`` rows and join the scatter as one matrix
     product when the block fills or the covariance is read: the same sum, but one pass over
-    the d x d matrix per block instead of two per view (1792-d: ~25 ms a view before).
+    the d x d matrix per block instead of two per view (1792-d: ~20 ms a view before).
     """
 
     def __init__(self, block: int = 256) -> None:
@@ -60,6 +60,11 @@ class PooledCovariance:
             rows = self._pending[: self._filled]
             self._scatter += rows.T @ rows
             self._filled = 0
+
+    @property
+    def empty(self) -> bool:
+        """No view counted yet (no dimension known)."""
+        return self._scatter is None
 
     def matrix(self) -> np.ndarray | None:
         """The covariance (None before the first view; zeros after one)."""
@@ -231,10 +236,12 @@ class IncrementalLDA(IncrementalClusterMemory):
 
     def _pack(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, list[str]]:
         """Whitened centroids and means, with each centroid's owner and log weight."""
-        cov = self._cov.matrix()
-        if cov is None:
+        if self._cov.empty:
             raise RuntimeError("incremental-lda has no covariance yet")
         if self._whitener is None or self._since_refresh >= self.refresh_every:
+            cov = self._cov.matrix()
+            if cov is None:
+                raise RuntimeError("incremental-lda has no covariance yet")
             d = cov.shape[0]
             shrunk = (1.0 - self.shrinkage) * cov + self.shrinkage * np.eye(d)
             values, vectors = np.linalg.eigh(shrunk)
