@@ -103,6 +103,9 @@ TRANSITIONS: list[tuple[str, list[str], str | None, list[str], str]] = [
     # "never mind", "i don't know": the robot stops waiting for a name or a view
     ("dismiss", ["awaiting_label", "awaiting_view"], "idle", [], "stop_waiting"),
     ("dismiss", _ANY, None, [], "chat"),
+    # "sorry?", "what?" while the robot waits for an answer: it asks again
+    ("pardon", _WAITING, None, [], "say_again"),
+    ("pardon", _ANY, None, [], "chat"),
     # a bare name answering "what is it?"
     ("named", _WAITING, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
     ("named", _WAITING, "idle", ["has_pending_view"], "learn_pending_as_label"),
@@ -271,6 +274,7 @@ class Conversation:
         self._guessing = False
         self._pending_heard = 1.0
         self._doubt: tuple[str, str | None] | None = None
+        self._last_replies: tuple[Reply, ...] = ()  # what "pardon?" hears again
         self._asked_back = False
         self._state_before = "idle"
         self._more_for: tuple[str, float, int] | None = None  # label, until, views left
@@ -306,6 +310,8 @@ class Conversation:
             trigger = "undo"
         if parse.intent is Intent.CORRECT and parse.kind == "rename":
             trigger = "rename"
+        if parse.intent is Intent.QUERY and self.state in _WAITING and _is_bare_what(parse):
+            trigger = "pardon"  # "what?" to the robot's own question: say it again
         if parse.intent is Intent.TEACH and parse.kind == "bare" and self.state in _WAITING:
             trigger = "named"  # "a quince" after "what is it?": the answer, not a new teach
         if parse.intent is Intent.OTHER:
@@ -317,6 +323,8 @@ class Conversation:
                 trigger = "unfinished"
             elif parse.kind == "dismiss":
                 trigger = "dismiss"
+            elif parse.kind == "pardon":
+                trigger = "pardon"
             elif self.state in _WAITING:
                 name = self.parser.parse_name(parse.text)
                 if name is not None:
@@ -385,6 +393,8 @@ class Conversation:
         out = self._out
         if out.action not in ("ask_repeat", "ask_repeat_forget"):
             self._doubt = None
+        if out.action != "say_again":
+            self._last_replies = tuple(out.replies)
         return Decision(
             trigger=trigger,
             state_before=before,
@@ -831,6 +841,12 @@ class Conversation:
         self._say("denied_nothing")
         self._clear_pending()
 
+    def say_again(self) -> None:
+        if self._last_replies:
+            self._out.replies.extend(self._last_replies)
+        else:
+            self._say("ask_label")
+
     def stop_waiting(self) -> None:
         self._say("stopped_waiting")
         self._clear_pending()
@@ -907,3 +923,8 @@ def mermaid_diagram(title: str = "teachbot dialogue") -> str:
             unless=[g[1:] for g in guards if g.startswith("!")],
         )
     return str(model.get_graph().draw(None))  # type: ignore[attr-defined]
+
+
+def _is_bare_what(parse: Parse) -> bool:
+    """ "what?" alone: a question about the object only when the robot has not just asked."""
+    return parse.text.strip().strip("?!. ").lower() in ("what", "what was that")

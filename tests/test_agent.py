@@ -273,6 +273,19 @@ def test_answers_to_what_is_it(tmp_path: Path, answer: str, labels: list[str], s
         assert sorted(agent.memory.labels()) == labels and agent.state == state
 
 
+@pytest.mark.parametrize("pardon", ["what?", "sorry?", "pardon?", "say that again"])
+def test_what_to_the_robots_question_hears_it_again(tmp_path: Path, pardon: str) -> None:
+    """Found by the lead (session 19): "what?" to "Sorry, was that a bear?" got "Show me
+    which one you mean."; now the robot asks again and still waits for the answer."""
+    with Agent(config(tmp_path), memory_path=tmp_path / "m.sqlite") as agent:
+        agent.see(shown(0.0, "pear_1.png"))
+        asked = agent.hear(_heard("this is a bear", 0.1, 1.0, 0.5))
+        again = agent.hear(_heard(pardon, 2.0, 2.5, 1.0))
+        assert again.text == asked.text and agent.state == "awaiting_confirmation"
+        agent.hear(_heard("no it's a pear", 3.0, 3.5, 1.0))
+        assert agent.memory.labels() == ["pear"]
+
+
 def test_a_forget_heard_unsure_forgets_nothing(tmp_path: Path) -> None:
     with Agent(config(tmp_path), memory_path=tmp_path / "m.sqlite") as agent:
         agent.see(shown(0.0, "apple_1.png"))

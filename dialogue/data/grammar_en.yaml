@@ -370,6 +370,12 @@ intents:
           - "[oh|ok|okay|well|sorry] (never mind|forget it|forget about it|skip it|skip this one|let it be|leave it|pass)"
           - "[oh|well|sorry|hmm] (i do not know|i dunno|dunno|no idea|not sure|i am not sure|i have no idea|i have no clue|no clue|beats me|who knows) [what it is|what that is|what this is|sorry]"
         metadata: {kind: dismiss}
+      # The person did not catch what the robot said: while it waits, it asks again.
+      - sentences:
+          - "(sorry|pardon|pardon me|excuse me|come again|say again|huh) [what]"
+          - "[sorry] [can you|could you] (say that again|repeat that|repeat the question|say it again)"
+          - "[sorry] (what did you say|i did not catch that|i did not hear you|i did not hear that)"
+        metadata: {kind: pardon}
       # A teach broken off before the name ("this is a ..."): the robot asks for the name.
       # "that is" and "it is" alone are a yes, so they need the article.
       - sentences:
