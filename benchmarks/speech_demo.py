@@ -20,7 +20,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from speech_replay import VOICES, engine_model  # noqa: E402
+from speech_replay import VOICES, engine_model, speech_yaml  # noqa: E402
 
 
 def main() -> None:
@@ -39,10 +39,7 @@ def main() -> None:
         for voice in args.voices.split(","):
             for spec in args.engines.split(","):
                 engine, model = engine_model(spec)
-                config.write_text(
-                    f"speech:\n  asr: {engine}\n" + (f"  asr_model: {model}\n" if model else ""),
-                    encoding="utf-8",
-                )
+                config.write_text(speech_yaml(engine, model), encoding="utf-8")
                 out = subprocess.run(
                     [str(exe), "demo", "--voice", voice, "--json", "--config", str(config)],
                     capture_output=True,

@@ -23,6 +23,9 @@ from typing import Any
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from speech_replay import engine_model  # noqa: E402
 
 from agent.paths import whisper_cache_dir  # noqa: E402
 from perception.speech import (  # noqa: E402
@@ -54,9 +57,7 @@ def engine(name: str, grammar: str | None = None) -> Any:
     elif name == "whisper":
         recognizer = WhisperRecognizer()
     elif name.startswith("whisper@"):
-        recognizer = WhisperRecognizer(
-            "bundled:" + name.partition("@")[2], cache=whisper_cache_dir()
-        )
+        recognizer = WhisperRecognizer(engine_model(name)[1], cache=whisper_cache_dir())
     elif name == "whisper-30s":
         recognizer = WhisperRecognizer(options=WhisperOptions(window=0.0))
     else:

@@ -71,6 +71,11 @@ def engine_model(spec: str) -> tuple[str, str | None]:
     return engine, model or None
 
 
+def speech_yaml(engine: str, model: str | None) -> str:
+    """The config's ``speech:`` block naming the engine and its model."""
+    return f"speech:\n  asr: {engine}\n" + (f"  asr_model: {model}\n" if model else "")
+
+
 def synthesise(voice: str, text: str, out: Path) -> np.ndarray:
     engine, name = voice.split(":")
     if engine == "flite":
@@ -126,7 +131,7 @@ def replay(
     cfg = tmp / "config.yaml"
     engine, *keys = engine.split("+")  # whisper+partial_every=1: one more speech key
     engine, model = engine_model(engine)
-    speech = f"speech:\n  asr: {engine}\n" + (f"  asr_model: {model}\n" if model else "")
+    speech = speech_yaml(engine, model)
     speech += "".join(f"  {key.replace('=', ': ', 1)}\n" for key in keys)
     if engine == "whisper" and bias != "-":
         speech += f"  bias: {bias}\n"
