@@ -40,6 +40,10 @@ __all__ = [
 
 STATES = ["idle", "awaiting_view", "awaiting_confirmation", "awaiting_label"]
 
+#: Kinds of `other` (the grammar's metadata) that are triggers of the table under their own
+#: name: "this is a ..." (unfinished), "never mind" (dismiss), "sorry?" (pardon).
+_OWN_TRIGGER_KINDS = ("unfinished", "dismiss", "pardon")
+
 # One row per transition: trigger, source(s), destination (None: stay), guards, action.
 # For one trigger and source the first row whose guards pass is taken. Guards prefixed
 # with "!" must be false ("unless" in transitions' terms).
@@ -310,7 +314,11 @@ class Conversation:
             trigger = "undo"
         if parse.intent is Intent.CORRECT and parse.kind == "rename":
             trigger = "rename"
-        if parse.intent is Intent.QUERY and self.state in _WAITING and _is_bare_what(parse):
+        if (
+            parse.intent is Intent.QUERY
+            and self.state in _WAITING
+            and self.parser.normalize(parse.text) == "what"
+        ):
             trigger = "pardon"  # "what?" to the robot's own question: say it again
         if parse.intent is Intent.TEACH and parse.kind == "bare" and self.state in _WAITING:
             trigger = "named"  # "a quince" after "what is it?": the answer, not a new teach
@@ -319,12 +327,8 @@ class Conversation:
                 trigger = "confirm"  # "well done!" after "am I right?"
             elif parse.surprising is not None:
                 trigger, name = "surprising", parse.surprising
-            elif parse.kind == "unfinished":
-                trigger = "unfinished"
-            elif parse.kind == "dismiss":
-                trigger = "dismiss"
-            elif parse.kind == "pardon":
-                trigger = "pardon"
+            elif parse.kind in _OWN_TRIGGER_KINDS:
+                trigger = parse.kind
             elif self.state in _WAITING:
                 name = self.parser.parse_name(parse.text)
                 if name is not None:
@@ -923,8 +927,3 @@ def mermaid_diagram(title: str = "teachbot dialogue") -> str:
             unless=[g[1:] for g in guards if g.startswith("!")],
         )
     return str(model.get_graph().draw(None))  # type: ignore[attr-defined]
-
-
-def _is_bare_what(parse: Parse) -> bool:
-    """ "what?" alone: a question about the object only when the robot has not just asked."""
-    return parse.text.strip().strip("?!. ").lower() in ("what", "what was that")
