@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import os
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Any, Protocol, runtime_checkable
 
@@ -134,9 +135,13 @@ class MediaPipeBody:
         min_confidence: float = 0.5,
         pose: bool = True,
         max_hands: int = 2,
+        parallel: bool = True,
     ) -> None:
         """``video`` uses the models' tracking mode (consecutive frames of one stream);
-        otherwise every frame is detected afresh (still images)."""
+        otherwise every frame is detected afresh (still images). ``parallel`` runs the body
+        model on a thread of its own beside the hand model (MediaPipe releases the GIL while
+        a graph runs): a frame takes the longer of the two instead of their sum when a second
+        core is free (~100 -> ~65 ms here; docs/perception.md)."""
         if process_size < 64:
             raise ValueError(f"process_size must be at least 64, got {process_size}")
         self.video = video
@@ -145,8 +150,10 @@ class MediaPipeBody:
         self.min_confidence = min_confidence
         self.use_pose = pose
         self.max_hands = max_hands
+        self.parallel = parallel
         self._hands: Any = None
         self._pose: Any = None
+        self._pose_thread: ThreadPoolExecutor | None = None
 
     def setup(self) -> None:
         # MediaPipe's C++ side logs warnings for every graph it starts: keep stderr readable.
@@ -172,6 +179,8 @@ class MediaPipeBody:
                 model_complexity=self.model_complexity,
                 min_detection_confidence=self.min_confidence,
             )
+            if self.parallel:
+                self._pose_thread = ThreadPoolExecutor(1, thread_name_prefix="teachbot-pose")
 
     def observe(self, frame: np.ndarray, timestamp: float = 0.0) -> BodyObservation:
         if self._hands is None:
@@ -189,8 +198,15 @@ class MediaPipeBody:
             method = cv2.INTER_AREA if scale < 1.0 else cv2.INTER_LINEAR
             small = cv2.resize(frame, None, fx=scale, fy=scale, interpolation=method)
         t0 = time.perf_counter()
-        found = self._hands.process(small)
-        pose_result = self._pose.process(small) if self._pose is not None else None
+        if self._pose_thread is not None:
+            pending = self._pose_thread.submit(self._pose.process, small)
+            try:
+                found = self._hands.process(small)
+            finally:
+                pose_result = pending.result()  # never two frames in the body model at once
+        else:
+            found = self._hands.process(small)
+            pose_result = self._pose.process(small) if self._pose is not None else None
         ms = (time.perf_counter() - t0) * 1e3
         hands = []
         if found.multi_hand_landmarks:
@@ -218,6 +234,9 @@ class MediaPipeBody:
         return BodyObservation(timestamp, width, height, tuple(hands), pose, ms)
 
     def close(self) -> None:
+        if self._pose_thread is not None:
+            self._pose_thread.shutdown(wait=True)
+            self._pose_thread = None
         for model in (self._hands, self._pose):
             if model is not None:
                 model.close()
