@@ -395,7 +395,7 @@ def test_frames_posted_faster_than_perception_are_dropped_not_queued(tmp_path: P
     dropped = [a for a in answers if a.get("dropped")]
     assert len(perceived) + len(dropped) == 8 and perceived and dropped
     assert all(set(a) >= {"intent", "label", "reply", "answer", "state"} for a in answers)
-    assert all("newer frame" in a["errors"][0] for a in dropped)
+    assert all("busy with an earlier frame" in a["errors"][0] for a in dropped)
 
 
 def _server_timing(response: httpx.Response) -> dict[str, float]:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import time
 from pathlib import Path
 from typing import Any
 
@@ -12,6 +13,7 @@ from agent.config import TeachbotConfig
 
 
 def _cmd_perceive(args: argparse.Namespace, config: TeachbotConfig) -> int:
+    from perception.events import InteractionKind
     from perception.vision.frames import is_video, read_frames
     from perception.vision.perceiver import Perceiver, draw_overlay
 
@@ -43,9 +45,11 @@ def _cmd_perceive(args: argparse.Namespace, config: TeachbotConfig) -> int:
             result = p.process(frame.image, frame.time, frame.index)
             record = {"source": source, **result.as_dict()}
             speak: list[Any] = []
-            if not args.no_target and result.target is None:
+            if not args.no_target and result.interaction is InteractionKind.NONE:
                 # no gesture: the objects in view that speak-only teaching chooses from
+                t0 = time.perf_counter()
                 speak = p.candidates(frame.image, result.body)
+                record["candidates_ms"] = round((time.perf_counter() - t0) * 1e3, 1)
                 record["candidates"] = [
                     {"box": [int(v) for v in t.box], "score": round(float(t.score), 3)}
                     for t in speak

@@ -20,6 +20,7 @@ import ipaddress
 import json
 import logging
 import socket
+import time
 from collections.abc import AsyncIterator, Callable
 from concurrent.futures import Future
 from pathlib import Path
@@ -291,9 +292,24 @@ def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
         responses={**_TURN, **_ERRORS},
         openapi_extra=image_body,
     )
-    async def frames(request: Request) -> Any:
+    async def frames(
+        request: Request,
+        stream: str | None = Query(
+            None,
+            description="the camera stream this frame is the next frame of: tracked and "
+            "smoothed with that stream's earlier frames; without it, a still",
+        ),
+    ) -> Any:
+        t0 = time.perf_counter()
         frame = await image(request)
-        return await run_in_threadpool(service.see_frame, frame)
+        decode_ms = (time.perf_counter() - t0) * 1e3
+        timing = Timing()
+        out = await run_in_threadpool(service.see_frame, frame, stream, timing)
+        server_timing = (
+            f"decode;dur={decode_ms:.2f}, perceive;dur={timing.perceive_ms:.2f}, "
+            f"queue;dur={timing.wait_ms:.2f}, agent;dur={timing.run_ms:.2f}"
+        )  # the body read and decoded, perception in its process, the turn
+        return JSONResponse(out, headers={"Server-Timing": server_timing})
 
     @app.post(
         "/views",

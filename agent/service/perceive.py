@@ -2,10 +2,15 @@
 
 A frame takes ~70-200 ms of MediaPipe and numpy; in the server's own process that time is
 contended by the event loop and the agent's thread, and every text turn waits behind it. Each
-worker process owns one :class:`~perception.vision.perceiver.Perceiver` (``spawn``ed: the
-models are never forked from a threaded server) and runs at a lower CPU priority
-(:data:`PERCEIVER_NICE`): when the cores are short, answers and turns go first and a frame
-waits (it is dropped for a newer one anyway); measured in docs/embedding.md.
+worker process owns its perceivers (``spawn``ed: the models are never forked from a threaded
+server) and runs at a lower CPU priority (:data:`PERCEIVER_NICE`): when the cores are short,
+answers and turns go first and a frame takes longer (measured in docs/embedding.md).
+
+A worker has one perceiver for still frames (each detected afresh) and one per named camera
+stream (``POST /frames?stream=NAME``): the models' tracking mode and the interaction
+smoothing, as ``teachbot live`` and ``teachbot perceive VIDEO`` use them. A stream's frames
+must reach the same worker in order, so each worker is its own one-process pool and the
+caller says which one (:meth:`PerceiverPool.perceive`).
 """
 
 from __future__ import annotations
@@ -14,6 +19,7 @@ import multiprocessing
 import os
 import threading
 import time
+from collections import OrderedDict
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
@@ -21,27 +27,38 @@ import numpy as np
 
 from agent.config import PerceptionConfig
 
-__all__ = ["PERCEIVER_NICE", "PerceiverPool"]
+__all__ = ["MAX_STREAMS", "PERCEIVER_NICE", "PerceiverPool"]
 
 #: Added to a perception worker's niceness (``os.nice``) when it starts.
 PERCEIVER_NICE = 10
+#: Camera streams one worker keeps tracking; the least recently seen beyond this starts afresh.
+MAX_STREAMS = 2
 
-_perceiver: Any = None
+_config: PerceptionConfig | None = None
+_perceiver: Any = None  # still frames
+_streams: OrderedDict[str, Any] = OrderedDict()  # stream name -> its tracking Perceiver
+
+
+def _make(video: bool) -> Any:
+    from perception.vision.perceiver import Perceiver
+
+    if _config is None:
+        raise RuntimeError("the perception worker has not started")
+    return Perceiver(
+        video=video,
+        process_size=_config.process_size,
+        smooth_window=_config.smooth_window,
+        max_reach=_config.max_reach,
+    ).setup()
 
 
 def _start(config: PerceptionConfig, parent: int, nice: int) -> None:
-    global _perceiver
-    from perception.vision.perceiver import Perceiver
-
+    global _config, _perceiver
     threading.Thread(target=_orphan_watch, args=(parent,), daemon=True).start()
     if nice:
         os.nice(nice)
-    _perceiver = Perceiver(
-        video=False,
-        process_size=config.process_size,
-        smooth_window=config.smooth_window,
-        max_reach=config.max_reach,
-    ).setup()
+    _config = config
+    _perceiver = _make(video=False)
 
 
 def _orphan_watch(parent: int) -> None:
@@ -55,15 +72,28 @@ def _warm() -> bool:
     return _perceiver is not None
 
 
-def _perceive(frame: np.ndarray, now: float, source: str) -> tuple[Any, Any, float]:
+def _stream(name: str) -> Any:
+    perceiver = _streams.pop(name, None)
+    if perceiver is None:
+        perceiver = _make(video=True)
+        while len(_streams) >= MAX_STREAMS:
+            _streams.popitem(last=False)[1].close()
+    _streams[name] = perceiver  # the most recently seen last
+    return perceiver
+
+
+def _perceive(
+    frame: np.ndarray, now: float, source: str, stream: str | None
+) -> tuple[Any, Any, float]:
     t0 = time.perf_counter()
-    perception = _perceiver.process(frame, now)
-    event = _perceiver.interaction_event(perception, frame, source)
+    perceiver = _perceiver if stream is None else _stream(stream)
+    perception = perceiver.process(frame, now)
+    event = perceiver.interaction_event(perception, frame, source)
     return perception, event, (time.perf_counter() - t0) * 1e3
 
 
 class PerceiverPool:
-    """``workers`` perception processes; :meth:`perceive` blocks until one has the frame."""
+    """``workers`` perception processes; :meth:`perceive` blocks until its worker has the frame."""
 
     def __init__(
         self, config: PerceptionConfig, workers: int = 1, nice: int = PERCEIVER_NICE
@@ -71,27 +101,34 @@ class PerceiverPool:
         self.config = config
         self.workers = workers
         self.nice = nice
-        self._pool: ProcessPoolExecutor | None = None
+        self._pools: list[ProcessPoolExecutor] = []
 
     def setup(self) -> PerceiverPool:
         """Start the processes and wait until each has loaded the models."""
-        self._pool = ProcessPoolExecutor(
-            self.workers,
-            mp_context=multiprocessing.get_context("spawn"),
-            initializer=_start,
-            initargs=(self.config, os.getpid(), self.nice),
-        )
-        for ready in [self._pool.submit(_warm) for _ in range(self.workers)]:
+        context = multiprocessing.get_context("spawn")
+        self._pools = [
+            ProcessPoolExecutor(
+                1,
+                mp_context=context,
+                initializer=_start,
+                initargs=(self.config, os.getpid(), self.nice),
+            )
+            for _ in range(self.workers)
+        ]
+        for ready in [pool.submit(_warm) for pool in self._pools]:
             ready.result()
         return self
 
-    def perceive(self, frame: np.ndarray, now: float, source: str) -> tuple[Any, Any, float]:
-        """(Perception, the agent's Interaction event, ms of perception)."""
-        if self._pool is None:
+    def perceive(
+        self, frame: np.ndarray, now: float, source: str, worker: int = 0, stream: str | None = None
+    ) -> tuple[Any, Any, float]:
+        """(Perception, the agent's Interaction event, ms of perception) from worker
+        ``worker``; ``stream`` names the camera stream the frame is the next frame of."""
+        if not self._pools:
             raise RuntimeError("PerceiverPool.setup() has not been called")
-        return self._pool.submit(_perceive, frame, now, source).result()
+        return self._pools[worker].submit(_perceive, frame, now, source, stream).result()
 
     def close(self) -> None:
-        if self._pool is not None:
-            self._pool.shutdown(wait=True, cancel_futures=True)
-            self._pool = None
+        for pool in self._pools:
+            pool.shutdown(wait=True, cancel_futures=True)
+        self._pools = []

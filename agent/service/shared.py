@@ -17,6 +17,7 @@ from __future__ import annotations
 import contextlib
 import logging
 import os
+import re
 import tempfile
 import threading
 import time
@@ -32,7 +33,7 @@ import numpy as np
 from agent.config import TeachbotConfig
 from agent.core import Agent, TurnResult
 from agent.paths import data_dir
-from agent.service.perceive import PERCEIVER_NICE, PerceiverPool
+from agent.service.perceive import MAX_STREAMS, PERCEIVER_NICE, PerceiverPool
 from memory.base import ObjectMemory
 from memory.errors import TeachbotError
 from perception.events import Interaction, InteractionKind, ObjectView, Utterance
@@ -59,6 +60,8 @@ MAX_AUDIO_SECONDS = 120.0
 #: Patches kept so that a later teach can show what it learned (a gallery thumbnail).
 _RECENT_PATCHES = 256
 _THUMB_SIZE = 160
+#: A camera stream's name (``POST /frames?stream=NAME``).
+_STREAM_NAME = re.compile(r"[A-Za-z0-9_.:-]{1,64}")
 
 
 class ServiceError(TeachbotError, ValueError):
@@ -84,6 +87,8 @@ class Timing:
 
     wait_ms: float = 0.0
     run_ms: float = 0.0
+    perceive_ms: float = 0.0
+    """A frame's perception in its worker process (before its turn)."""
 
 
 def turn_json(result: TurnResult, state: str, heard: str | None = None) -> dict[str, Any]:
@@ -195,9 +200,9 @@ class SharedAgent:
         self._perceivers_lock = threading.Lock()
         self.perceivers = perceivers
         self.perceiver_nice = perceiver_nice
-        self._slots = threading.Condition()
-        self._free = perceivers
-        self._newest = 0  # the newest frame waiting for a perceiver
+        self._slots = threading.Lock()
+        self._busy = [False] * perceivers  # each perception worker has one frame at a time
+        self._stream_workers: OrderedDict[str, int] = OrderedDict()  # a stream stays on one
         self.frames_dropped = 0
         self._transcriber: Any = None
         self._asr_fed = 0.0  # seconds of audio the transcriber has had (its clock)
@@ -432,43 +437,82 @@ class SharedAgent:
         last["changes"] = [c for o in outs for c in o["changes"]]
         return last
 
-    def see_frame(self, frame: np.ndarray) -> dict[str, Any]:
-        """A camera frame: perception on a perceiver thread, then the agent's turn.
+    def see_frame(
+        self, frame: np.ndarray, stream: str | None = None, timing: Timing | None = None
+    ) -> dict[str, Any]:
+        """A camera frame: perception in a worker process, then the agent's turn.
 
-        Frames are dropped, never queued (as in a live session): a frame waiting for a busy
-        perceiver is answered ``{"dropped": true, ...}`` as soon as a newer one arrives, so a
-        camera posting faster than perception runs always gets its latest frame seen."""
+        Without ``stream`` the frame is a still, detected afresh. With it, the frame is the next
+        frame of that camera stream: perceived by the stream's own perceiver in the models'
+        tracking mode, with the interaction smoothed over its recent frames (as ``teachbot
+        live`` does), so it costs less and one odd frame does not decide the gesture.
+
+        A frame that finds its perceiver busy (any worker, for a still; the stream's own, for a
+        stream) is dropped at once, never queued, and answered ``{"dropped": true, ...}``: as
+        a camera's frame gate does (MediaPipe's live-stream mode, a robot's camera loop), so a
+        perceived frame never waits behind another one, a camera posting faster than perception
+        runs has its next frame seen as soon as the perceiver is free, and a stream's frames
+        are perceived in order."""
+        if stream is not None and not _STREAM_NAME.fullmatch(stream):
+            raise BadRequest(
+                "stream: 1-64 letters, digits, '.', '_', ':' or '-' (a camera's name), "
+                f"not {stream[:80]!r}"
+            )
         self._pool()  # the first frame waits for the models, and is stamped after them
         now = self.now()  # the frame's time: when it arrived, not when perception got to it
         source = self._next("frame")
-        number = int(source.split("-")[1])
         with self._slots:
-            self._newest = number
-            self._slots.notify_all()
-            while self._free == 0:
-                if self._newest != number:
-                    self.frames_dropped += 1
-                    return self._dropped(source)
-                self._slots.wait()
-            self._free -= 1
+            worker = self._free_worker(stream)
+            if worker is None:
+                self.frames_dropped += 1
+                return self._dropped(source)
+            self._busy[worker] = True
         try:
-            return self._perceive(frame, source, now)
+            return self._perceive(frame, source, now, worker, stream, timing)
         finally:
             with self._slots:
-                self._free += 1
-                self._slots.notify_all()
+                self._busy[worker] = False
+
+    def _free_worker(self, stream: str | None) -> int | None:
+        """A worker free for this frame (any, for a still; the stream's own, for a stream),
+        or None. Called under ``_slots``."""
+        if stream is None:
+            return next((i for i, busy in enumerate(self._busy) if not busy), None)
+        worker = self._stream_workers.get(stream)
+        if worker is None:
+            load = [0] * self.perceivers
+            for assigned in self._stream_workers.values():
+                load[assigned] += 1
+            worker = load.index(min(load))
+            if len(self._stream_workers) >= self.perceivers * MAX_STREAMS:
+                self._stream_workers.popitem(last=False)
+        self._stream_workers[stream] = worker
+        self._stream_workers.move_to_end(stream)
+        return None if self._busy[worker] else worker
 
     def _dropped(self, source: str) -> dict[str, Any]:
         out = turn_json(TurnResult("interaction", self.now()), self._state)
         out.update(
             dropped=True,
-            errors=[f"{source} dropped: a newer frame arrived while perception was busy"],
+            errors=[f"{source} dropped: perception was busy with an earlier frame"],
         )
         return out
 
-    def _perceive(self, frame: np.ndarray, source: str, now: float) -> dict[str, Any]:
-        perception, event, ms = self._pool().perceive(frame, now, source)
-        return self._call(self._see_frame, frame, perception, event, ms, source)
+    def _perceive(
+        self,
+        frame: np.ndarray,
+        source: str,
+        now: float,
+        worker: int,
+        stream: str | None,
+        timing: Timing | None,
+    ) -> dict[str, Any]:
+        t0 = time.perf_counter()
+        perception, event, ms = self._pool().perceive(frame, now, source, worker, stream)
+        if timing is not None:
+            timing.perceive_ms += (time.perf_counter() - t0) * 1e3
+        args = (frame, perception, event, ms, source, stream)
+        return self.submit(self._see_frame, *args, timing=timing).result()
 
     def _pool(self) -> Any:
         with self._perceivers_lock:
@@ -479,10 +523,17 @@ class SharedAgent:
             return self._perceivers
 
     def _see_frame(
-        self, frame: np.ndarray, perception: Any, event: Interaction, ms: float, source: str
+        self,
+        frame: np.ndarray,
+        perception: Any,
+        event: Interaction,
+        ms: float,
+        source: str,
+        stream: str | None,
     ) -> dict[str, Any]:
         self._latest = (int(source.split("-")[1]), frame, perception)
-        report = {"type": "perception", "source": source, **perception.as_dict()}
+        report: dict[str, Any] = {"type": "perception", "source": source, "stream": stream}
+        report.update(perception.as_dict())
         report["ms"] = round(ms, 1)
         report["size"] = [int(frame.shape[1]), int(frame.shape[0])]
         self._report = report

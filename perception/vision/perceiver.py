@@ -130,10 +130,17 @@ class Perceiver:
         self, perception: Perception, frame: np.ndarray, source: str
     ) -> Interaction:
         """The agent's event for this frame: the target view for point and show; for none,
-        the candidates in view (the dialogue's speak-only rule picks one or asks)."""
+        the candidates in view (the dialogue's speak-only rule picks one or asks).
+
+        A point or show whose target this frame did not find (a hand over the object, or a
+        frame its stream's smoothing overruled) is that gesture with no view: the person is
+        gesturing, so the objects lying in view are not what they mean (the gesture window
+        takes the view from a neighbouring frame, or asks), and the search for them is saved."""
         if perception.target is not None:
             views: tuple[ObjectView, ...] = (perception.target.view(frame, source),)
             kind = perception.interaction
+        elif perception.interaction in (InteractionKind.POINT, InteractionKind.SHOW):
+            views, kind = (), perception.interaction
         else:
             views = tuple(t.view(frame, source) for t in self.candidates(frame, perception.body))
             kind = InteractionKind.SPEAK
