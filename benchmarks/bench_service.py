@@ -3,11 +3,17 @@ server on 127.0.0.1 (a child process), then every memory change accounted for.
 
     python benchmarks/bench_service.py [--clients 20] [--requests 100] [--data ../shared/data]
         [--synchronous FULL|NORMAL] [--perceivers 1] [--perceiver-nice 10] [--rate 0]
+        [--stream NAME] [--camera]
 
 Each client (its own thread and HTTP connection) runs a seeded mix: text turns (greetings,
 "what do you know?", "what is this?"), object views followed by a teach with a label unique
-to that request, 640x480 camera frames (gestureimt show_tissue_box.mp4) through perception,
-memory reads (GET /objects), forgets of its own labels, and health checks.
+to that request, 640x480 camera frames (gestureimt show_tissue_box.mp4, every 10th frame, in
+the clip's order across all clients) through perception: stills, or with ``--stream NAME``
+the frames of one camera stream (``POST /frames?stream=NAME``: tracked, as the CLI does),
+memory reads (GET /objects), forgets of its own labels, and health checks. With ``--camera``
+the frames come instead from one more client, as a robot's camera process sends them: the
+clip's frames in order, each posted as soon as the last is answered, for as long as the
+clients run (the clients then poll ``GET /state`` where they posted frames).
 
 By default each client sends its next request as soon as the last is answered (a closed loop
 with no pause: the server is saturated and the latencies measure its capacity). ``--rate R``
@@ -35,6 +41,7 @@ from __future__ import annotations
 
 import argparse
 import http.client
+import itertools
 import json
 import os
 import random
@@ -104,15 +111,17 @@ def frames(clip: Path, n: int) -> tuple[list[bytes], list[np.ndarray]]:
 
 
 def cli_frame_ms(clip: Path, n: int, env: dict[str, str]) -> list[float]:
-    """`teachbot perceive CLIP --every EVERY` on the same frames: its own per-frame time (the
-    first frame, which loads the models, left out)."""
+    """`teachbot perceive CLIP --every EVERY` on the same frames: its own per-frame time, the
+    models and the target search plus, on a frame without a target, the speak-only candidates
+    it also finds (as the server's perception does; the first frame, which loads the models,
+    left out)."""
     run = subprocess.run(
         [sys.executable, "-m", "agent", "perceive", str(clip), "--every", str(EVERY),
          "--max-frames", str(n + 1)],
         capture_output=True, text=True, check=True, cwd=ROOT, env=env,
     )  # fmt: skip
-    ms = [json.loads(line)["ms"] for line in run.stdout.splitlines() if line.startswith("{")]
-    return ms[1:]
+    records = [json.loads(line) for line in run.stdout.splitlines() if line.startswith("{")]
+    return [r["ms"] + r.get("candidates_ms", 0.0) for r in records[1:]]
 
 
 def static_frame_ms(images: list[np.ndarray]) -> list[float]:
@@ -255,6 +264,17 @@ def main() -> int:
     parser.add_argument("--data", type=Path, default=ROOT.parent / "shared" / "data")
     parser.add_argument("--perceivers", type=int, default=1)
     parser.add_argument("--perceiver-nice", type=int, default=10)
+    parser.add_argument(
+        "--camera",
+        action="store_true",
+        help="the frames come from one more client, the robot's camera, in the clip's order, "
+        "one after the other; the clients' frame share polls GET /state instead",
+    )
+    parser.add_argument(
+        "--stream",
+        default=None,
+        help="post the frames as this camera stream (tracked) instead of stills",
+    )
     parser.add_argument("--rate", type=float, default=0.0,
                         help="per-client requests/s, Poisson (0: closed loop)")  # fmt: skip
     parser.add_argument("--synchronous", choices=("FULL", "NORMAL"), default="FULL",
@@ -295,8 +315,10 @@ def main() -> int:
     deleted: list[str] = []
     lock = threading.Lock()
     frame_server_ms: list[float] = []
+    frame_by_target: dict[bool, list[float]] = defaultdict(list)  # perception ms, target found?
+    frame_kinds: Counter[str] = Counter()  # perceived frames' interaction (+ target found)
     seen_frame_ms: list[float] = []  # POST /frames answers whose frame was perceived
-    dropped_frame_ms: list[float] = []  # ... and those dropped for a newer frame
+    dropped_frame_ms: list[float] = []  # ... and those dropped (perception busy)
 
     def record(kind: str, ms: float, response: Answer | None, problem: str = "") -> None:
         with lock:
@@ -322,8 +344,12 @@ def main() -> int:
                         reported_learns[change["label"]] += change["views"]
                     elif change["op"] == "forget":
                         reported_forgets[change["label"]] += 1
-                if body.get("perception"):
+                if kind.startswith("POST /frames") and body.get("perception"):
                     frame_server_ms.append(body["perception"]["ms"])
+                    found = body["perception"]["target"] is not None
+                    frame_by_target[found].append(body["perception"]["ms"])
+                    kind = body["perception"]["interaction"]
+                    frame_kinds[kind + (" + target" if found else "")] += 1
                     seen_frame_ms.append(ms)
                 if body.get("dropped"):
                     dropped_frame_ms.append(ms)
@@ -341,8 +367,13 @@ def main() -> int:
         record(kind, (time.perf_counter() - t0) * 1e3, r)
 
     with LeanClient(url, timeout=120) as warm:  # load the models once
-        warm.post("/frames", content=frame_bytes[0], headers={"content-type": "image/jpeg"})
+        for params in ({"stream": args.stream} if args.stream else None, None):
+            warm.post("/frames", content=frame_bytes[0], params=params,
+                      headers={"content-type": "image/jpeg"})  # fmt: skip
         warm.post("/utterances", json={"text": "hello"})
+
+    frame_order = itertools.count()  # the clip's frames in order, whichever client posts
+    stream = {"stream": args.stream} if args.stream else None
 
     def client_run(number: int) -> None:
         rng = random.Random(number)
@@ -370,9 +401,13 @@ def main() -> int:
                     mine.append(label)
                     request(client, "POST /utterances (text)", "POST", "/utterances",
                             json={"text": f"this is the {label}"})  # fmt: skip
+                elif roll < 0.62 and args.camera:
+                    request(client, "GET /state", "GET", "/state")
                 elif roll < 0.62:
+                    with lock:
+                        frame = frame_bytes[next(frame_order) % len(frame_bytes)]
                     request(client, "POST /frames (640x480)", "POST", "/frames",
-                            content=rng.choice(frame_bytes),
+                            content=frame, params=stream,
                             headers={"content-type": "image/jpeg"})  # fmt: skip
                 elif roll < 0.88:
                     request(client, "GET /objects", "GET", "/objects")
@@ -384,11 +419,28 @@ def main() -> int:
 
     t0 = time.perf_counter()
     cpu0 = cpu_seconds(proc.pid), time.process_time()
+    done = threading.Event()
+
+    def camera_run() -> None:
+        """The robot's camera: the clip's frames in order, each as soon as the last is
+        answered, for as long as the clients run."""
+        with LeanClient(url, timeout=120) as client:
+            for index in itertools.count():
+                if done.is_set():
+                    break
+                request(client, "POST /frames (640x480)", "POST", "/frames",
+                        content=frame_bytes[index % len(frame_bytes)], params=stream,
+                        headers={"content-type": "image/jpeg"})  # fmt: skip
+
     threads = [threading.Thread(target=client_run, args=(i,)) for i in range(args.clients)]
-    for t in threads:
+    camera = threading.Thread(target=camera_run) if args.camera else None
+    for t in [*threads, *([camera] if camera else [])]:
         t.start()
     for t in threads:
         t.join()
+    done.set()
+    if camera is not None:
+        camera.join()
     wall = time.perf_counter() - t0
     server_cpu = cpu_seconds(proc.pid) - cpu0[0]
     client_cpu = time.process_time() - cpu0[1]
@@ -418,6 +470,8 @@ def main() -> int:
           f"({total} requests in {wall:.1f} s, {total / wall:.0f} req/s), 127.0.0.1, "
           f"{os.cpu_count()} cores, perceivers={args.perceivers}, "
           f"perceiver nice {args.perceiver_nice}, "
+          f"frames as {'stream ' + repr(args.stream) if args.stream else 'stills'}"
+          f"{' from one camera client' if args.camera else ''}, "
           f"synchronous={args.synchronous}, "
           + (f"paced: {args.rate:g} req/s per client, {args.rate * args.clients:g} offered"
              if args.rate else "closed loop"))  # fmt: skip
@@ -430,14 +484,16 @@ def main() -> int:
     print()
     print("where an agent call's time went (Server-Timing), ms p50 / p95:")
     print()
-    print("| endpoint | queued behind turns | the turn | the rest (HTTP, loop, client) |")
-    print("|---|---:|---:|---:|")
+    print("| endpoint | body decoded | perception (its process) | queued behind turns | "
+          "the turn | the rest (HTTP, loop, client) |")  # fmt: skip
+    print("|---|---:|---:|---:|---:|---:|")
     for kind in sorted(split):
         parts = split[kind]
-        cells = [f"{pct(parts[n], 0.5):.1f} / {pct(parts[n], 0.95):.1f}"
-                 for n in ("queue", "agent", "rest")]  # fmt: skip
+        cells = [f"{pct(parts[n], 0.5):.1f} / {pct(parts[n], 0.95):.1f}" if parts[n] else "-"
+                 for n in ("decode", "perceive", "queue", "agent", "rest")]  # fmt: skip
         print(f"| {kind} | {' | '.join(cells)} |")
-    busy = sum(sum(parts["agent"]) for parts in split.values()) / 1e3
+    busy = sum(sum(p["agent"]) for k, p in split.items() if not k.startswith("POST /frames"))
+    busy /= 1e3
     print()
     print(f"the agent's thread ran these calls {busy:.1f} s of the {wall:.1f} s "
           f"({100 * busy / wall:.0f}% busy; frames' turns and the ticks not counted)")  # fmt: skip
@@ -452,8 +508,9 @@ def main() -> int:
     frame_p95 = pct(seen_frame_ms, 0.95)
     print(
         f"per 640x480 frame, same frames, before the load: `teachbot perceive CLIP --every "
-        f"{EVERY}` median {cli:.1f} ms (tracking mode); one frame at a time as the server "
-        f"perceives (no load) median {alone:.1f} ms, p95 {pct(alone_ms, 0.95):.1f} ms"
+        f"{EVERY}` median {cli:.1f} ms, p95 {pct(cli_ms, 0.95):.1f} ms (tracking mode); one "
+        f"frame at a time as a still (no load) median {alone:.1f} ms, "
+        f"p95 {pct(alone_ms, 0.95):.1f} ms"
     )
     waited = [total - own for total, own in zip(seen_frame_ms, frame_server_ms, strict=True)]
     print(
@@ -463,13 +520,22 @@ def main() -> int:
         f"{pct(waited, 0.95):.1f} ms"
     )
     print(
+        "... of which frames with a target p50 / p95 "
+        f"{pct(frame_by_target[True], 0.5):.1f} / {pct(frame_by_target[True], 0.95):.1f} ms "
+        f"({len(frame_by_target[True])}), without "
+        f"{pct(frame_by_target[False], 0.5):.1f} / {pct(frame_by_target[False], 0.95):.1f} ms "
+        f"({len(frame_by_target[False])}); interactions: "
+        + ", ".join(f"{k} {n}" for k, n in sorted(frame_kinds.items()))
+    )
+    print(
         f"POST /frames: {len(seen_frame_ms)} perceived (p50 {pct(seen_frame_ms, 0.5):.1f} ms, "
-        f"p95 {frame_p95:.1f} ms), {len(dropped_frame_ms)} dropped for a newer frame "
+        f"p95 {frame_p95:.1f} ms), {len(dropped_frame_ms)} dropped, perception busy "
         f"(answered in p50 {pct(dropped_frame_ms, 0.5):.1f} ms)"
     )
     print(
         f"perceived frame p95 under load / CLI per-frame median: {frame_p95 / cli:.2f}x "
-        f"(target <= 1.5x); / the same per-frame perception alone: {frame_p95 / alone:.2f}x"
+        f"(target <= 1.5x); / CLI per-frame p95: {frame_p95 / pct(cli_ms, 0.95):.2f}x; / the "
+        f"still perception alone: {frame_p95 / alone:.2f}x"
     )
     all_p95 = pct(latencies["POST /frames (640x480)"], 0.95)
     print(
