@@ -85,6 +85,8 @@ class NameLexicon(Protocol):
 
     def kind(self, name: str, strict: bool = False) -> NameKind: ...
 
+    def singular(self, word: str) -> str: ...
+
 
 class WordNetLexicon:
     """WordNet 3.0 noun senses from the ``dict`` folder of a WordNet installation."""
@@ -204,6 +206,24 @@ class WordNetLexicon:
                 if senses:
                     return senses
         return ()
+
+    def singular(self, word: str) -> str:
+        """The singular of a plural noun ("socks" -> "sock", "knives" -> "knife"); the word
+        itself when it is no plural, or when WordNet has the plural as a noun of its own
+        ("glasses", "scissors", "pants": the singular could mean something else)."""
+        if not self._maps:
+            raise RuntimeError("WordNetLexicon.setup() has not been called")
+        if self._senses(word):
+            return word
+        base = self._exceptions.get(word)
+        if base is not None:
+            return base if self._senses(base) else word
+        for suffix, repl in _NOUN_SUFFIXES:
+            if word.endswith(suffix) and len(word) > len(suffix) + 1:
+                base = word[: -len(suffix)] + repl
+                if self._senses(base):
+                    return base
+        return word
 
     def kind(self, name: str, strict: bool = False) -> NameKind:
         """OBJECT, SURPRISING or UNKNOWN for a cleaned name ("red mug", "beautiful day").

@@ -188,6 +188,12 @@ class UtteranceParser:
             )
             self._name_cut_at = frozenset(str(w).lower() for w in norm.get("name_cut_at", []))
             self._hedges = frozenset(str(w).lower() for w in norm.get("hedges", []))
+            self._partitives = [tuple(str(w).lower().split()) for w in norm.get("partitives", [])]
+            self._counts = sorted(
+                (tuple(str(w).lower().split()) for w in norm.get("counts", [])),
+                key=len,
+                reverse=True,
+            )
             self.max_name_words = int(norm.get("max_name_words", 5))
             # Templates without a {slot} go into an exact-match table, the rest to hassil.
             self._exact = self._expand_closed_templates(
@@ -329,6 +335,8 @@ class UtteranceParser:
         """The object name from a captured phrase, or None if it is not an object name."""
         self._require_setup()
         words = [w for w in self.normalize(name).split() if w not in self._fillers]
+        # "one of my socks": one of several, so the name is the singular ("sock")
+        one_of = any(tuple(words[: len(p)]) == p for p in self._partitives)
         changed = True
         while words and changed:
             changed = False
@@ -342,6 +350,10 @@ class UtteranceParser:
                     break
         while len(words) > 1 and words[0].endswith("'s"):
             words = words[1:]  # "my grandmother's teacup" -> "teacup"
+        if one_of:
+            count = next((c for c in self._counts if tuple(words[: len(c)]) == c), None)
+            if count is not None and len(words) > len(count):
+                words = words[len(count) :]  # "one of my three pencils" -> "pencils"
         if any(w in self._hedges for w in words):
             return None  # "a cup or maybe a mug", "kind of like a bowl": not sure what it is
         cut = next((i for i, w in enumerate(words) if i > 0 and w in self._name_cut_at), None)
@@ -355,6 +367,8 @@ class UtteranceParser:
             return None
         if len(words) == 1 and (words[0].endswith("ing") or words[0].endswith("ly")):
             return None  # "this is amazing", "it's raining", "that's lovely"
+        if one_of and self.lexicon is not None:
+            words[-1] = self.lexicon.singular(words[-1])  # "red socks" -> "red sock"
         return " ".join(words)
 
     def parse_name(self, text: str) -> str | None:

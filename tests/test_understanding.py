@@ -58,8 +58,11 @@ def _acceptance(name: str) -> tuple[float, list[str]]:
         # batch D (46 phrasings, session 18): 42/46 before the changes they led to; batch E
         # (30 in the way Whisper writes them): 30/30 on first run.
         ("phrasings_en_lead18.yaml", 0.97),
-        # batch F (44 phrasings, session 19): 39/44 before the changes they led to.
+        # batch F (44 phrasings, session 19): 39/44 before the changes they led to; 44/44
+        # since the partitive singular (session 20).
         ("phrasings_en_lead19.yaml", 0.97),
+        # batch G (18 phrasings, session 20: "one of my socks"): 4/18 before, 17/18 after.
+        ("phrasings_en_lead20.yaml", 0.94),
     ],
 )
 def test_acceptance_on_a_phrasing_set(name: str, least: float) -> None:
@@ -379,6 +382,25 @@ def test_the_lexicon_can_be_switched_off() -> None:
     p = UtteranceParser(lexicon="none")
     p.setup()
     assert p.parse("this is my favourite").label == "favourite"
+    assert p.parse("this is one of my socks").label == "socks"  # no singular without it
+
+
+@needs_wordnet
+def test_one_of_several_is_named_in_the_singular() -> None:
+    from dialogue.lexicon import WordNetLexicon
+
+    lexicon = WordNetLexicon()
+    lexicon.setup()
+    pairs = {"socks": "sock", "knives": "knife", "boxes": "box", "batteries": "battery",
+             "brushes": "brush", "sock": "sock", "glass": "glass", "bus": "bus",
+             "scissors": "scissors", "pants": "pants", "glasses": "glasses",
+             "zorbles": "zorbles"}  # fmt: skip
+    assert {w: lexicon.singular(w) for w in pairs} == pairs
+    # only a partitive makes the singular: "these are my socks" names the pair
+    assert parse("these are my socks").label == "socks"
+    assert parse("this is one of my socks").label == "sock"
+    assert parse("it's one of the many spoons").label == "spoon"
+    assert parse("this is one of those things").label is None
 
 
 @pytest.mark.parametrize(

@@ -58,7 +58,7 @@ normalize:
                 "type of", "a kind of", "a sort of", "a type of", "my friend", "my friend the",
                 "my little friend", "my little friend the", "our friend", "our friend the",
                 "friend the", "little friend the", "a lot of", "lot of", "lots of", "a bunch of",
-                "bunch of", "plenty of", "the same", "view of", "other view of",
+                "bunch of", "plenty of", "the same", "one more", "view of", "other view of",
                 "side of", "other side of", "back of", "front of", "angle of", "other angle of"]
   # Dropped from the end of a name: "a stapler right here" -> "stapler".
   trailing: [instead, here, "right here", "over here", there, "over there", "right there", please,
@@ -100,6 +100,13 @@ normalize:
   # A name with one of these is no name: the person is not sure what the object is ("a cup or
   # maybe a mug", "kind of like a bowl").
   hedges: [or, maybe, perhaps, probably, like]
+  # A name after one of these is one object of several: its last word is made singular with
+  # the lexicon ("one of my socks" -> "sock"; a plural WordNet lists as its own noun stays:
+  # "one of the scissors").
+  partitives: ["one of", "each of", "another of", "another one of", "just one of"]
+  # Dropped after a partitive, before the name ("one of my three pencils" -> "pencil").
+  counts: [many, several, few, "a few", both, two, three, four, five, six, seven, eight, nine,
+           ten, twenty, hundred, "a hundred"]
   # Phrases said in one spelling only, so templates need fewer alternatives.
   rewrite:
     "this thing right here": this
@@ -162,7 +169,7 @@ normalize:
   max_name_words: 5
 
 expansion_rules:
-  det: "(a|an|the|my|your|his|her|our|their|some|another|one of my|one of the)"
+  det: "(a|an|the|my|your|his|her|our|their|some|another)"
   demo: "(this|that|it|the thing|the object|the one|what i am holding|the thing i am holding|the one i am holding|the thing in my hand|what i have here|what you see)"
   plural_demo: "(these|those|the things)"
   neg: "(no [no|wait|sorry|actually|no|silly|robot|buddy|dear|dummy]|wait no|nope|nah|wrong|actually|sorry|oops|wait|incorrect|not (quite|really|exactly)|that (is|was) (wrong|not right|incorrect|not correct)|you are wrong)"

@@ -1,9 +1,9 @@
 # A new user's phrasings, batch F, written by the lead in session 19 before any change for
 # them (not looking at the grammar). First run: 39/44. Then fixed: "a thing called a whisk",
 # "guess what this is" (the opener "guess what" is kept before a bare "this is"), "no silly,
-# it's a carrot" (a vocative after "no"), "forget what the hair dryer is". Left: "this is one
-# of my socks" teaches "socks" (no singular is made from "one of my ..."). Now a regression
-# guard.
+# it's a carrot" (a vocative after "no"), "forget what the hair dryer is". Left then: "this is
+# one of my socks" taught "socks"; since session 20 (partitives) it teaches "sock". Now a
+# regression guard.
 phrasings:
   - {text: "robot look, a teapot", intent: teach, label: teapot}
   - {text: "see this? it's a measuring cup", intent: teach, label: measuring cup}
