@@ -401,6 +401,8 @@ def test_one_of_several_is_named_in_the_singular() -> None:
     assert parse("this is one of my socks").label == "sock"
     assert parse("it's one of the many spoons").label == "spoon"
     assert parse("this is one of those things").label is None
+    assert parse("this is another of my socks").label == "sock"
+    assert parse("it's a cup of course").label == "cup"
 
 
 @pytest.mark.parametrize(

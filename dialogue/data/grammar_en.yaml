@@ -54,8 +54,9 @@ normalize:
   fillers: [um, umm, uh, uhh, uhm, er, erm, err, hmm, hm, mm, mmm, ah, ahh, eh]
   # Dropped from the front of a name: "my red mug" -> "red mug".
   determiners: [also, a, an, the, my, your, his, her, our, their, its, this, that, these, those,
-                some, another, one, "one of", "one of my", "one of the", "kind of", "sort of",
-                "type of", "a kind of", "a sort of", "a type of", "my friend", "my friend the",
+                some, another, one, "one of", "one of my", "one of the", "another of",
+                "another one of", "each of", "just one of", "of", "of course", "kind of",
+                "sort of", "type of", "a kind of", "a sort of", "a type of", "my friend", "my friend the",
                 "my little friend", "my little friend the", "our friend", "our friend the",
                 "friend the", "little friend the", "a lot of", "lot of", "lots of", "a bunch of",
                 "bunch of", "plenty of", "the same", "one more", "view of", "other view of",
@@ -65,7 +66,7 @@ normalize:
              "i think", "i guess", "i believe", now, "by the way", too, also, okay, ok,
              "you know", "for you", again, then, "if you like", "remember", "remember that",
              "of mine", "of yours", "thank you", thanks, "in my hand", "in my hands", "as well",
-             "once more", "one more time"]
+             "once more", "one more time", "of course"]
   # A "name" made only of these words is chatter, not an object: "this is great".
   not_names: [nice, great, good, bad, cool, awesome, amazing, fun, funny, hard, easy, late,
               early, cold, hot, warm, wet, dry, raining, snowing, sunny, cloudy, windy, weird,
@@ -103,7 +104,8 @@ normalize:
   # A name after one of these is one object of several: its last word is made singular with
   # the lexicon ("one of my socks" -> "sock"; a plural WordNet lists as its own noun stays:
   # "one of the scissors").
-  partitives: ["one of", "each of", "another of", "another one of", "just one of"]
+  # ("of" alone: "another of my socks" reaches the name as "of my socks".)
+  partitives: ["one of", "each of", "another of", "another one of", "just one of", "of"]
   # Dropped after a partitive, before the name ("one of my three pencils" -> "pencil").
   counts: [many, several, few, "a few", both, two, three, four, five, six, seven, eight, nine,
            ten, twenty, hundred, "a hundred"]
