@@ -55,7 +55,7 @@ normalize:
   # Dropped from the front of a name: "my red mug" -> "red mug".
   determiners: [also, a, an, the, my, your, his, her, our, their, its, this, that, these, those,
                 some, another, one, "one of", "one of my", "one of the", "another of",
-                "another one of", "each of", "just one of", "of", "of course", "kind of",
+                "another one of", "each of", "just one of", "of course", "kind of",
                 "sort of", "type of", "a kind of", "a sort of", "a type of", "my friend", "my friend the",
                 "my little friend", "my little friend the", "our friend", "our friend the",
                 "friend the", "little friend the", "a lot of", "lot of", "lots of", "a bunch of",
@@ -104,8 +104,7 @@ normalize:
   # A name after one of these is one object of several: its last word is made singular with
   # the lexicon ("one of my socks" -> "sock"; a plural WordNet lists as its own noun stays:
   # "one of the scissors").
-  # ("of" alone: "another of my socks" reaches the name as "of my socks".)
-  partitives: ["one of", "each of", "another of", "another one of", "just one of", "of"]
+  partitives: ["one of", "each of", "another of", "another one of", "just one of"]
   # Dropped after a partitive, before the name ("one of my three pencils" -> "pencil").
   counts: [many, several, few, "a few", both, two, three, four, five, six, seven, eight, nine,
            ten, twenty, hundred, "a hundred"]
@@ -171,7 +170,9 @@ normalize:
   max_name_words: 5
 
 expansion_rules:
-  det: "(a|an|the|my|your|his|her|our|their|some|another)"
+  # No "one of" or "another" here: the name keeps them, so the name cleaner sees a partitive
+  # ("another of my socks" -> "sock") and drops them as determiners otherwise.
+  det: "(a|an|the|my|your|his|her|our|their|some)"
   demo: "(this|that|it|the thing|the object|the one|what i am holding|the thing i am holding|the one i am holding|the thing in my hand|what i have here|what you see)"
   plural_demo: "(these|those|the things)"
   neg: "(no [no|wait|sorry|actually|no|silly|robot|buddy|dear|dummy]|wait no|nope|nah|wrong|actually|sorry|oops|wait|incorrect|not (quite|really|exactly)|that (is|was) (wrong|not right|incorrect|not correct)|you are wrong)"
