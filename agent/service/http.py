@@ -102,8 +102,7 @@ async def _answer(start: Callable[[Timing], Future[Any]]) -> JSONResponse:
     turn itself, apart from the time the HTTP layer and the network take."""
     timing = Timing()
     out = await asyncio.wrap_future(start(timing))
-    server_timing = f"queue;dur={timing.wait_ms:.2f}, agent;dur={timing.run_ms:.2f}"
-    return JSONResponse(out, headers={"Server-Timing": server_timing})
+    return JSONResponse(out, headers={"Server-Timing": timing.header()})
 
 
 def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
@@ -302,14 +301,9 @@ def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
     ) -> Any:
         t0 = time.perf_counter()
         frame = await image(request)
-        decode_ms = (time.perf_counter() - t0) * 1e3
-        timing = Timing()
+        timing = Timing(decode_ms=(time.perf_counter() - t0) * 1e3)
         out = await run_in_threadpool(service.see_frame, frame, stream, timing)
-        server_timing = (
-            f"decode;dur={decode_ms:.2f}, perceive;dur={timing.perceive_ms:.2f}, "
-            f"queue;dur={timing.wait_ms:.2f}, agent;dur={timing.run_ms:.2f}"
-        )  # the body read and decoded, perception in its process, the turn
-        return JSONResponse(out, headers={"Server-Timing": server_timing})
+        return JSONResponse(out, headers={"Server-Timing": timing.header()})
 
     @app.post(
         "/views",

@@ -89,6 +89,16 @@ class Timing:
     run_ms: float = 0.0
     perceive_ms: float = 0.0
     """A frame's perception in its worker process (before its turn)."""
+    decode_ms: float | None = None
+    """A frame's body read and decoded (None: not a frame)."""
+
+    def header(self) -> str:
+        """The ``Server-Timing`` value: ``queue;dur=MS, agent;dur=MS``, after a frame's
+        ``decode;dur=MS, perceive;dur=MS``."""
+        parts = [("queue", self.wait_ms), ("agent", self.run_ms)]
+        if self.decode_ms is not None:
+            parts[:0] = [("decode", self.decode_ms), ("perceive", self.perceive_ms)]
+        return ", ".join(f"{name};dur={ms:.2f}" for name, ms in parts)
 
 
 def turn_json(result: TurnResult, state: str, heard: str | None = None) -> dict[str, Any]:
