@@ -348,8 +348,8 @@ def main() -> int:
                     frame_server_ms.append(body["perception"]["ms"])
                     found = body["perception"]["target"] is not None
                     frame_by_target[found].append(body["perception"]["ms"])
-                    kind = body["perception"]["interaction"]
-                    frame_kinds[kind + (" + target" if found else "")] += 1
+                    seen = body["perception"]["interaction"]
+                    frame_kinds[seen + (" + target" if found else "")] += 1
                     seen_frame_ms.append(ms)
                 if body.get("dropped"):
                     dropped_frame_ms.append(ms)
@@ -366,14 +366,19 @@ def main() -> int:
             return
         record(kind, (time.perf_counter() - t0) * 1e3, r)
 
+    stream = {"stream": args.stream} if args.stream else None
+
+    def post_frame(client: LeanClient, frame: bytes) -> None:
+        request(client, "POST /frames (640x480)", "POST", "/frames", content=frame,
+                params=stream, headers={"content-type": "image/jpeg"})  # fmt: skip
+
     with LeanClient(url, timeout=120) as warm:  # load the models once
-        for params in ({"stream": args.stream} if args.stream else None, None):
+        for params in (stream, None):
             warm.post("/frames", content=frame_bytes[0], params=params,
                       headers={"content-type": "image/jpeg"})  # fmt: skip
         warm.post("/utterances", json={"text": "hello"})
 
     frame_order = itertools.count()  # the clip's frames in order, whichever client posts
-    stream = {"stream": args.stream} if args.stream else None
 
     def client_run(number: int) -> None:
         rng = random.Random(number)
@@ -406,9 +411,7 @@ def main() -> int:
                 elif roll < 0.62:
                     with lock:
                         frame = frame_bytes[next(frame_order) % len(frame_bytes)]
-                    request(client, "POST /frames (640x480)", "POST", "/frames",
-                            content=frame, params=stream,
-                            headers={"content-type": "image/jpeg"})  # fmt: skip
+                    post_frame(client, frame)
                 elif roll < 0.88:
                     request(client, "GET /objects", "GET", "/objects")
                 elif roll < 0.95 and mine:
@@ -428,9 +431,7 @@ def main() -> int:
             for index in itertools.count():
                 if done.is_set():
                     break
-                request(client, "POST /frames (640x480)", "POST", "/frames",
-                        content=frame_bytes[index % len(frame_bytes)], params=stream,
-                        headers={"content-type": "image/jpeg"})  # fmt: skip
+                post_frame(client, frame_bytes[index % len(frame_bytes)])
 
     threads = [threading.Thread(target=client_run, args=(i,)) for i in range(args.clients)]
     camera = threading.Thread(target=camera_run) if args.camera else None
