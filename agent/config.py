@@ -17,14 +17,14 @@ from typing import Any, TypeVar
 
 import yaml
 
-from agent.voice import TTS_ENGINES
-from dialogue.config import DialogueConfig
-from memory.distances import DISTANCES
-from memory.errors import TeachbotError
-from memory.learners import LEARNERS
-from perception.descriptors import DESCRIPTOR_NAMES
-from perception.speech.engines import ASR_ENGINES, DEFAULT_ENGINE
-from perception.speech.streaming import ENDPOINTERS
+from teachbot.agent.voice import TTS_ENGINES
+from teachbot.common import TeachbotError
+from teachbot.dialogue.config import DialogueConfig
+from teachbot.memory.distances import DISTANCES
+from teachbot.memory.learners import LEARNERS
+from teachbot.perception.descriptors import DESCRIPTOR_NAMES
+from teachbot.perception.speech.engines import ASR_ENGINES, DEFAULT_ENGINE
+from teachbot.perception.speech.streaming import ENDPOINTERS
 
 __all__ = [
     "DESCRIPTOR_CHOICES",

@@ -16,23 +16,23 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from agent.config import TeachbotConfig
-from agent.paths import memory_path as resolve_memory_path
-from agent.paths import whisper_cache_dir
-from agent.session_log import SessionLog
-from agent.views import ViewDescriber
-from dialogue.conversation import Conversation, Decision, DialogueMemory, MemoryChange
-from dialogue.fusion import Fusion, GestureWindow, Mode, fuse
-from dialogue.replies import Replies, Reply
-from dialogue.understanding import Intent, Parse, UtteranceParser
-from memory.distances import auto_distance
-from memory.learners import learner_params
-from perception.events import Interaction, InteractionKind, ObjectView, Utterance
-from perception.speech.base import name_confidence
+from teachbot.agent.config import TeachbotConfig
+from teachbot.agent.paths import memory_path as resolve_memory_path
+from teachbot.agent.paths import whisper_cache_dir
+from teachbot.agent.session_log import SessionLog
+from teachbot.agent.views import ViewDescriber
+from teachbot.dialogue.conversation import Conversation, Decision, DialogueMemory, MemoryChange
+from teachbot.dialogue.fusion import Fusion, GestureWindow, Mode, fuse
+from teachbot.dialogue.replies import Replies, Reply
+from teachbot.dialogue.understanding import Intent, Parse, UtteranceParser
+from teachbot.memory.distances import auto_distance
+from teachbot.memory.learners import learner_params
+from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance
+from teachbot.perception.speech.base import name_confidence
 
 if TYPE_CHECKING:
-    from memory.persistence import PersistentMemory
-    from perception.vision.perceiver import Perceiver
+    from teachbot.memory.persistence import PersistentMemory
+    from teachbot.perception.vision.perceiver import Perceiver
 
 __all__ = ["Agent", "AgentError", "TurnResult", "open_memory"]
 
@@ -99,7 +99,7 @@ def open_memory(
 
     ``check_descriptor`` refuses an existing memory made with another descriptor than the
     config's (the agent needs that; ``teachbot memory list`` does not)."""
-    from agent.paths import is_memory_url
+    from teachbot.agent.paths import is_memory_url
 
     m = config.memory
     descriptor = config.descriptor.name
@@ -119,12 +119,12 @@ def open_memory(
         "read_only": not write,
     }
     if is_memory_url(path):
-        from agent.paths import replica_path
-        from memory.postgres import PostgresMemory
+        from teachbot.agent.paths import replica_path
+        from teachbot.memory.postgres import PostgresMemory
 
         replica = replica_path(str(path), config)
         return PostgresMemory.open(str(path), new_descriptor=descriptor, replica=replica, **options)
-    from memory.store import MemoryStore
+    from teachbot.memory.store import MemoryStore
 
     return MemoryStore.open(path, synchronous=m.synchronous, new_descriptor=descriptor, **options)
 
@@ -355,7 +355,7 @@ class Agent:
     ) -> TurnResult:
         """A whole camera frame: perception finds the interaction and the target, then as
         :meth:`see`. The body and hand models load on the first frame."""
-        from perception.vision.perceiver import Perceiver
+        from teachbot.perception.vision.perceiver import Perceiver
 
         if self._perceiver is None:
             pc = self.config.perception
@@ -413,10 +413,11 @@ class Agent:
         return result
 
     def make_transcriber(self) -> Any:
-        """A set-up :class:`~perception.speech.StreamingTranscriber` for this agent's speech
+        """A set-up :class:`~teachbot.perception.speech.StreamingTranscriber` for this agent's
+        speech
         config (engine, model, trailing silence); sessions feed it audio and pass its final
         utterances to :meth:`hear`."""
-        from perception.speech import (
+        from teachbot.perception.speech import (
             PocketSphinxRecognizer,
             StreamingTranscriber,
             WhisperRecognizer,
@@ -462,7 +463,7 @@ class Agent:
     def _bias_text(self) -> str:
         """What whisper is steered with: the names this memory knows, then the grammar's own
         words (a few teaching sentences' worth)."""
-        from dialogue.speech_grammar import bias_prompt
+        from teachbot.dialogue.speech_grammar import bias_prompt
 
         known = list(self._known)
         return bias_prompt(self.parser.grammar, known)
@@ -478,8 +479,8 @@ class Agent:
 
     def _two_pass(self, first: Any) -> Any:
         """The open model, then the dialogue grammar with the names this memory knows."""
-        from dialogue.speech_grammar import carrier_words, dialogue_jsgf, name_candidates
-        from perception.speech import TwoPassRecognizer
+        from teachbot.dialogue.speech_grammar import carrier_words, dialogue_jsgf, name_candidates
+        from teachbot.perception.speech import TwoPassRecognizer
 
         grammar = self.parser.grammar
         carrier = carrier_words(grammar)

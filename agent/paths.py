@@ -11,7 +11,7 @@ import hashlib
 import os
 from pathlib import Path
 
-from agent.config import ConfigError, TeachbotConfig
+from teachbot.agent.config import ConfigError, TeachbotConfig
 
 __all__ = [
     "cache_dir",
@@ -62,7 +62,7 @@ def replica_path(url: str, config: TeachbotConfig) -> Path | None:
         if not choice.strip():
             raise ConfigError("memory.replica: empty; say none to keep no replica file")
         return Path(choice).expanduser()
-    from memory.postgres import display_url
+    from teachbot.memory.postgres import display_url
 
     key = hashlib.sha256(display_url(url).encode("utf-8")).hexdigest()[:16]
     return cache_dir() / "replicas" / f"{key}.npz"

@@ -15,12 +15,12 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
-from memory.errors import TeachbotError
-from perception.events import Interaction, InteractionKind, ObjectView, Utterance, Word
+from teachbot.common import TeachbotError
+from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance, Word
 
 if TYPE_CHECKING:
-    from agent.config import TeachbotConfig
-    from agent.core import TurnResult
+    from teachbot.agent.config import TeachbotConfig
+    from teachbot.agent.core import TurnResult
 
 __all__ = ["LOG_VERSION", "SessionLog", "SessionLogError", "read_events", "read_log"]
 

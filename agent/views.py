@@ -15,15 +15,15 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from agent.config import TeachbotConfig
-from agent.paths import descriptor_cache_path
-from memory.errors import TeachbotError
-from perception.events import ObjectView
+from teachbot.agent.config import TeachbotConfig
+from teachbot.agent.paths import descriptor_cache_path
+from teachbot.common import TeachbotError
+from teachbot.perception.events import ObjectView
 
 if TYPE_CHECKING:
-    from memory.evaluation.dataset import ManifestDataset, ManifestEntry
-    from perception.descriptors import Descriptor
-    from perception.descriptors.cache import DescriptorCache
+    from teachbot.memory.evaluation.dataset import ManifestDataset, ManifestEntry
+    from teachbot.perception.descriptors import Descriptor
+    from teachbot.perception.descriptors.cache import DescriptorCache
 
 __all__ = ["PATCHES", "PatchError", "ViewDescriber"]
 
@@ -58,8 +58,8 @@ class ViewDescriber:
         return cls(config.descriptor.name, descriptor_cache_path() if use_cache else None)
 
     def setup(self) -> ViewDescriber:
-        from perception.descriptors import make_descriptor
-        from perception.descriptors.cache import DescriptorCache, DescriptorCacheError
+        from teachbot.perception.descriptors import make_descriptor
+        from teachbot.perception.descriptors.cache import DescriptorCache, DescriptorCacheError
 
         if self._descriptor is None:
             self._descriptor = make_descriptor(self.descriptor_name)
@@ -106,7 +106,7 @@ class ViewDescriber:
 
     def describe_view(self, view: ObjectView) -> ObjectView:
         """The view with its descriptor (loading the image from ``view.source`` if needed)."""
-        from perception.vision.images import crop_view, load_image
+        from teachbot.perception.vision.images import crop_view, load_image
 
         if view.vector is not None:
             return view
@@ -124,7 +124,7 @@ class ViewDescriber:
         mask: str | None = None,
     ) -> np.ndarray:
         """One row per image file, each cut by ``box`` and ``mask`` (a mask image file)."""
-        from perception.vision.images import crop_view, load_image, load_mask
+        from teachbot.perception.vision.images import crop_view, load_image, load_mask
 
         patches, masks = [], []
         for path in paths:
@@ -145,13 +145,13 @@ class ViewDescriber:
     ) -> tuple[np.ndarray, int]:
         """One row per manifest entry (manifest order), and how many manual patches fell back
         to the whole frame (an empty mask)."""
-        from perception.vision.images import load_image
+        from teachbot.perception.vision.images import load_image
 
         if patches not in PATCHES:
             raise PatchError(f"unknown patches {patches!r}; choose one of {', '.join(PATCHES)}")
         patcher = None
         if patches == "auto":
-            from perception.vision.autopatch import AutoPatcher
+            from teachbot.perception.vision.autopatch import AutoPatcher
 
             patch_cache = (
                 self.cache_path.parent / "auto_patches.sqlite"
@@ -183,7 +183,7 @@ class ViewDescriber:
 
 def _manual_view(entry: ManifestEntry, patches: str) -> tuple[np.ndarray, np.ndarray | None, bool]:
     """(patch, its mask, whether the manual patch fell back to the whole frame)."""
-    from perception.vision.images import ImageError, crop_view, load_image, load_mask
+    from teachbot.perception.vision.images import ImageError, crop_view, load_image, load_mask
 
     image = load_image(entry.path)
     if patches == "full":

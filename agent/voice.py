@@ -18,7 +18,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from memory.errors import TeachbotError
+from teachbot.common import TeachbotError
 
 __all__ = ["TTS_ENGINES", "EspeakSpeaker", "SilentSpeaker", "Speaker", "VoiceError", "make_speaker"]
 

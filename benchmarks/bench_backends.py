@@ -29,9 +29,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from memory import IncrementalClusterMemory, MemoryStore
-from memory.persistence import PersistentMemory
-from memory.postgres import PostgresMemory
+from teachbot.memory import IncrementalClusterMemory, MemoryStore
+from teachbot.memory.persistence import PersistentMemory
+from teachbot.memory.postgres import PostgresMemory
 
 CAP = 20
 

@@ -28,10 +28,10 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from agent.config import TeachbotConfig  # noqa: E402
-from agent.core import Agent  # noqa: E402
-from dialogue.understanding import UtteranceParser  # noqa: E402
-from perception.events import Interaction, InteractionKind, ObjectView, Utterance  # noqa: E402
+from teachbot.agent.config import TeachbotConfig  # noqa: E402
+from teachbot.agent.core import Agent  # noqa: E402
+from teachbot.dialogue.understanding import UtteranceParser  # noqa: E402
+from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance  # noqa: E402
 
 
 def _texts() -> tuple[list[str], list[str]]:

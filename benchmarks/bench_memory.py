@@ -9,7 +9,7 @@ then the vectors are L2-normalised and compared by cosine distance, as the CNN d
 Three searches are measured side by side in one run, on one filled memory and the same
 queries (the memory is filled once; only the search switches): the
 approximate index (faiss candidates ranked exactly, what the memory uses from
-``memory.distances.APPROX_MIN_ROWS`` vectors on), exact pruned search and brute force. The
+``teachbot.memory.distances.APPROX_MIN_ROWS`` vectors on), exact pruned search and brute force. The
 ratio is the number to trust on a noisy machine; 'same' is the share of queries whose answer
 (the recognised label) is the one brute force gives. The first approximate query after the
 fill builds the index; its time is reported as 'build s', outside the query timings.
@@ -36,9 +36,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from memory import IncrementalClusterMemory, MemoryStore
-from memory.distances import VectorTable
-from memory.index import ApproximateIndex
+from teachbot.memory import IncrementalClusterMemory, MemoryStore
+from teachbot.memory.distances import VectorTable
+from teachbot.memory.index import ApproximateIndex
 
 DIM = 1280
 CAP = 20

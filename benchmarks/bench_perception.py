@@ -30,12 +30,12 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 DATA = ROOT.parent / "shared" / "data"
 
-from perception.events import InteractionKind  # noqa: E402
-from perception.vision.body import MediaPipeBody  # noqa: E402
-from perception.vision.frames import read_frames  # noqa: E402
-from perception.vision.interaction import classify_frame  # noqa: E402
-from perception.vision.perceiver import Perceiver  # noqa: E402
-from perception.vision.targets import extract_target  # noqa: E402
+from teachbot.perception.events import InteractionKind  # noqa: E402
+from teachbot.perception.vision.body import MediaPipeBody  # noqa: E402
+from teachbot.perception.vision.frames import read_frames  # noqa: E402
+from teachbot.perception.vision.interaction import classify_frame  # noqa: E402
+from teachbot.perception.vision.perceiver import Perceiver  # noqa: E402
+from teachbot.perception.vision.targets import extract_target  # noqa: E402
 from tests.conftest import block_colour  # noqa: E402
 
 

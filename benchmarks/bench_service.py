@@ -116,7 +116,7 @@ def cli_frame_ms(clip: Path, n: int, env: dict[str, str]) -> list[float]:
     it also finds (as the server's perception does; the first frame, which loads the models,
     left out)."""
     run = subprocess.run(
-        [sys.executable, "-m", "agent", "perceive", str(clip), "--every", str(EVERY),
+        [sys.executable, "-m", "teachbot", "perceive", str(clip), "--every", str(EVERY),
          "--max-frames", str(n + 1)],
         capture_output=True, text=True, check=True, cwd=ROOT, env=env,
     )  # fmt: skip
@@ -126,7 +126,7 @@ def cli_frame_ms(clip: Path, n: int, env: dict[str, str]) -> list[float]:
 
 def static_frame_ms(images: list[np.ndarray]) -> list[float]:
     """The server's own per-frame perception (one frame at a time, no tracking) with no load."""
-    from perception.vision.perceiver import Perceiver
+    from teachbot.perception.vision.perceiver import Perceiver
 
     with Perceiver(video=False) as perceiver:
         perceiver.process(images[0], 0.0)
@@ -298,7 +298,7 @@ def main() -> int:
     config = tmp / "teachbot.yaml"
     config.write_text(f"memory:\n  synchronous: {args.synchronous}\n")
     proc = subprocess.Popen(
-        [sys.executable, "-m", "agent", "--config", str(config), "serve", "--port", "0",
+        [sys.executable, "-m", "teachbot", "--config", str(config), "serve", "--port", "0",
          "--memory", str(memory), "--perceivers", str(args.perceivers),
          "--perceiver-nice", str(args.perceiver_nice)],
         stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, cwd=ROOT, env=env,
@@ -450,7 +450,7 @@ def main() -> int:
     proc.terminate()
     proc.wait(60)
 
-    from memory.store import MemoryStore
+    from teachbot.memory.store import MemoryStore
 
     with MemoryStore.open(memory, read_only=True) as store:
         events = store.events()

@@ -32,7 +32,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from bench_memory import CAP, DIM, SPECTRUM_SLOPE, WITHIN_BETWEEN, make_views
 
-from memory.index import ApproximateIndex
+from teachbot.memory.index import ApproximateIndex
 
 QUERY_SEED = 12345  # not the benchmark's stream
 

@@ -24,10 +24,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from open_set import features
 
-from memory import make_learner
-from memory.distances import auto_distance
-from memory.evaluation.protocol import _checkpoints, _fold_stream
-from memory.learners.lda import IncrementalLDA
+from teachbot.memory import make_learner
+from teachbot.memory.distances import auto_distance
+from teachbot.memory.evaluation.protocol import _checkpoints, _fold_stream
+from teachbot.memory.learners.lda import IncrementalLDA
 
 TAUS = (0.1, 0.25, 0.5, 1.0)
 MEAN_WEIGHTS = (0.25, 0.5, 0.75)

@@ -32,11 +32,11 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from agent.paths import descriptor_cache_path
-from agent.views import ViewDescriber
-from memory import make_learner
-from memory.distances import auto_distance, pair_distances
-from memory.evaluation.dataset import load_manifest
+from teachbot.agent.paths import descriptor_cache_path
+from teachbot.agent.views import ViewDescriber
+from teachbot.memory import make_learner
+from teachbot.memory.distances import auto_distance, pair_distances
+from teachbot.memory.evaluation.dataset import load_manifest
 
 DATA = Path(__file__).resolve().parents[2] / "shared" / "data"
 

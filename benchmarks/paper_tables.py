@@ -21,11 +21,11 @@ from collections import defaultdict
 from pathlib import Path
 from typing import Any
 
-from agent.paths import descriptor_cache_path
-from agent.views import ViewDescriber
-from memory.evaluation.dataset import load_manifest
-from memory.evaluation.report import EvalSettings, evaluate
-from memory.learners import LEARNERS
+from teachbot.agent.paths import descriptor_cache_path
+from teachbot.agent.views import ViewDescriber
+from teachbot.memory.evaluation.dataset import load_manifest
+from teachbot.memory.evaluation.report import EvalSettings, evaluate
+from teachbot.memory.learners import LEARNERS
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT.parent / "shared" / "data"

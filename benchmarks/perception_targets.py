@@ -30,7 +30,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from perception.vision.candidates import Candidate, box_iou, find_candidates, refine_region  # noqa: E402
+from teachbot.perception.vision.candidates import Candidate, box_iou, find_candidates, refine_region  # noqa: E402
 
 DATA = ROOT.parent / "shared" / "data"
 

@@ -15,7 +15,7 @@ For every phrase of every recording in the dump (``speech_replay.py --dump``), o
 Then, for the teaches and corrections heard with a name, each doubt rule at each threshold:
 false teaches (wrong name, not doubted), wrong names asked back, right names asked back.
 ``utterance``: the lowest word of the utterance (the old rule); ``name``: the name's
-probability, its words' confidences multiplied (:func:`perception.speech.name_confidence`,
+probability, its words' confidences multiplied (:func:`teachbot.perception.speech.name_confidence`,
 the agent's rule).
 """
 
@@ -34,7 +34,7 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from speech_replay import how_sure  # noqa: E402
 
-from dialogue.understanding import UtteranceParser  # noqa: E402
+from teachbot.dialogue.understanding import UtteranceParser  # noqa: E402
 
 CAUSES = [
     "ok",

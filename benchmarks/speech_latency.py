@@ -35,10 +35,10 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 from speech_phrases import HELDOUT, synthesise  # noqa: E402
 from speech_replay import engine_model  # noqa: E402
 
-from agent.config import TeachbotConfig  # noqa: E402
-from agent.core import Agent  # noqa: E402
-from perception.events import Interaction, InteractionKind, ObjectView  # noqa: E402
-from perception.speech import SAMPLE_RATE, read_audio  # noqa: E402
+from teachbot.agent.config import TeachbotConfig  # noqa: E402
+from teachbot.agent.core import Agent  # noqa: E402
+from teachbot.perception.events import Interaction, InteractionKind, ObjectView  # noqa: E402
+from teachbot.perception.speech import SAMPLE_RATE, read_audio  # noqa: E402
 
 VIEW = ROOT / "scenarios" / "views" / "apple_1.png"
 

@@ -26,10 +26,10 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 from speech_heldout import HELDOUT_PHRASES  # noqa: E402
 from speech_replay import VOICES, engine_model, mix, synthesise  # noqa: E402
 
-from agent.config import SpeechConfig, TeachbotConfig  # noqa: E402
-from agent.core import Agent  # noqa: E402
-from dialogue.understanding import parse  # noqa: E402
-from perception.speech import SAMPLE_RATE  # noqa: E402
+from teachbot.agent.config import SpeechConfig, TeachbotConfig  # noqa: E402
+from teachbot.agent.core import Agent  # noqa: E402
+from teachbot.dialogue.understanding import parse  # noqa: E402
+from teachbot.perception.speech import SAMPLE_RATE  # noqa: E402
 
 
 def main() -> None:

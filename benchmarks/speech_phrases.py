@@ -31,8 +31,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from dialogue.understanding import parse  # noqa: E402
-from perception.speech import read_audio, transcribe, word_errors  # noqa: E402
+from teachbot.dialogue.understanding import parse  # noqa: E402
+from teachbot.perception.speech import read_audio, transcribe, word_errors  # noqa: E402
 
 PHRASES = [
     ("this is an apple", "teach", "apple"),
@@ -134,8 +134,8 @@ class _Labels:
 
 
 def _recogniser(second_pass: str, labels: list[str]) -> Any:
-    from agent.config import SpeechConfig, TeachbotConfig
-    from agent.core import Agent
+    from teachbot.agent.config import SpeechConfig, TeachbotConfig
+    from teachbot.agent.core import Agent
 
     config = TeachbotConfig(speech=SpeechConfig(second_pass=second_pass))
     agent = Agent(config, memory=_Labels(labels))

@@ -27,8 +27,8 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from speech_replay import engine_model  # noqa: E402
 
-from agent.paths import whisper_cache_dir  # noqa: E402
-from perception.speech import (  # noqa: E402
+from teachbot.agent.paths import whisper_cache_dir  # noqa: E402
+from teachbot.perception.speech import (  # noqa: E402
     PocketSphinxRecognizer,
     WhisperOptions,
     WhisperRecognizer,

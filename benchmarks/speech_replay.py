@@ -44,9 +44,9 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from speech_heldout import HELDOUT_2, HELDOUT_PHRASES  # noqa: E402
 
-from dialogue.config import DialogueConfig  # noqa: E402
-from perception.events import Word  # noqa: E402
-from perception.speech import SAMPLE_RATE, name_confidence, read_audio, write_wav  # noqa: E402
+from teachbot.dialogue.config import DialogueConfig  # noqa: E402
+from teachbot.perception.events import Word  # noqa: E402
+from teachbot.perception.speech import SAMPLE_RATE, name_confidence, read_audio, write_wav  # noqa: E402
 
 VOICES = ["flite:slt", "flite:rms", "flite:awb", "flite:kal", "espeak-ng:en-us"]
 LIBRIVOX = ROOT.parent.parent / "shared" / "data" / "speech" / "librivox"

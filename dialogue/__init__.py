@@ -3,10 +3,7 @@
 ``understanding`` (text -> intent and object name, from hassil templates in ``data/``),
 ``fusion`` (the intent together with the gestures around it), ``conversation`` (the state
 machine, run by ``transitions``), ``replies`` and ``speech_grammar`` (the same templates as a
-speech grammar). It uses ``perception.events`` and ``memory`` but no engine, so it imports light
+speech grammar). It uses ``teachbot.perception.events`` and ``memory`` but no engine, so it imports
+light
 and is tested without a camera, microphone or model (docs/dialogue.md).
 """
-
-import logging as _logging
-
-_logging.getLogger(__name__).addHandler(_logging.NullHandler())

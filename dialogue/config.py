@@ -1,5 +1,5 @@
 """The dialogue's settings: one frozen record, used by the conversation and, as its
-``dialogue`` section, by the teachbot configuration file (``agent.config``)."""
+``dialogue`` section, by the teachbot configuration file (``teachbot.agent.config``)."""
 
 from __future__ import annotations
 

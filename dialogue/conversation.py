@@ -16,13 +16,13 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from dialogue.config import DialogueConfig
-from dialogue.fusion import Fusion, Mode
-from dialogue.replies import Replies, Reply
-from dialogue.understanding import Intent, Parse, UtteranceParser
-from memory.base import Recognition
-from memory.persistence import MemoryUnavailableError
-from perception.events import ObjectView
+from teachbot.dialogue.config import DialogueConfig
+from teachbot.dialogue.fusion import Fusion, Mode
+from teachbot.dialogue.replies import Replies, Reply
+from teachbot.dialogue.understanding import Intent, Parse, UtteranceParser
+from teachbot.memory.base import Recognition
+from teachbot.memory.persistence import MemoryUnavailableError
+from teachbot.perception.events import ObjectView
 
 log = logging.getLogger(__name__)
 

@@ -28,7 +28,7 @@ def read_mapping(
         name = f"{kind}_{language}.yaml"
         source = f"dialogue/data/{name}"
         try:
-            text = resources.files("dialogue").joinpath("data", name).read_text("utf-8")
+            text = resources.files("teachbot.dialogue").joinpath("data", name).read_text("utf-8")
         except FileNotFoundError:
             raise error(f"no {kind} for language {language!r}") from None
     try:

@@ -11,8 +11,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from enum import StrEnum
 
-from dialogue.understanding import Intent
-from perception.events import Interaction, InteractionKind, ObjectView
+from teachbot.dialogue.understanding import Intent
+from teachbot.perception.events import Interaction, InteractionKind, ObjectView
 
 __all__ = ["Fusion", "GestureWindow", "Mode", "fuse", "gestures_in_window"]
 

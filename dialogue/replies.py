@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from memory.errors import TeachbotError
+from teachbot.common import TeachbotError
 
 __all__ = ["Replies", "Reply", "ReplyError"]
 
@@ -41,7 +41,7 @@ class Replies:
         self._rng = random.Random(seed)
 
     def setup(self) -> None:
-        from dialogue.datafiles import read_mapping
+        from teachbot.dialogue.datafiles import read_mapping
 
         source, data = read_mapping("replies", self.language, self.path, ReplyError)
         for key, variants in data.items():

@@ -18,10 +18,10 @@ from functools import lru_cache
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from memory.errors import TeachbotError
+from teachbot.common import TeachbotError
 
 if TYPE_CHECKING:
-    from dialogue.lexicon import NameKind, NameLexicon
+    from teachbot.dialogue.lexicon import NameKind, NameLexicon
 
 __all__ = [
     "MAX_UTTERANCE_CHARS",
@@ -128,7 +128,7 @@ class UtteranceParser:
         """Read and compile the grammar; raises GrammarError naming the file."""
         from hassil import Intents
 
-        from dialogue.lexicon import make_lexicon
+        from teachbot.dialogue.lexicon import make_lexicon
 
         self.lexicon = make_lexicon(self.lexicon_name, self.lexicon_path)
         if self.lexicon is not None:
@@ -234,7 +234,7 @@ class UtteranceParser:
         return self._data
 
     def _read(self) -> tuple[str, dict[str, Any]]:
-        from dialogue.datafiles import read_mapping
+        from teachbot.dialogue.datafiles import read_mapping
 
         return read_mapping("grammar", self.language, self.grammar_path, GrammarError)
 
@@ -301,7 +301,7 @@ class UtteranceParser:
 
         A name led by an evaluative word ("best part", "good start") must be a thing in its
         commonest sense; a bare noun only needs a thing among its usual senses."""
-        from dialogue.lexicon import NameKind
+        from teachbot.dialogue.lexicon import NameKind
 
         if self.lexicon is None:
             return NameKind.UNKNOWN
@@ -309,7 +309,7 @@ class UtteranceParser:
 
     @lru_cache(maxsize=4096)  # noqa: B019 - one cache per parser, kept for its life
     def _name_kind(self, name: str) -> NameKind:
-        from dialogue.lexicon import NameKind
+        from teachbot.dialogue.lexicon import NameKind
 
         assert self.lexicon is not None
         kind = self.lexicon.kind(name)
@@ -325,7 +325,7 @@ class UtteranceParser:
 
     def plausible_name(self, name: str | None) -> str | None:
         """The name, or None when the lexicon takes it for something else than an object."""
-        from dialogue.lexicon import NameKind
+        from teachbot.dialogue.lexicon import NameKind
 
         if name is None or self.name_kind(name) is NameKind.SURPRISING:
             return None

@@ -8,7 +8,8 @@ of teachbot's. Light to import: numpy only (scikit-learn is imported when the SV
 fits). See docs/memory.md.
 """
 
-from memory.base import (
+from teachbot.common import TeachbotError
+from teachbot.memory.base import (
     LabelError,
     LearnerStats,
     MemoryInputError,
@@ -16,9 +17,8 @@ from memory.base import (
     ObjectMemory,
     Recognition,
 )
-from memory.distances import DISTANCES, auto_distance
-from memory.errors import TeachbotError
-from memory.learners import (
+from teachbot.memory.distances import DISTANCES, auto_distance
+from teachbot.memory.learners import (
     CRITERIA,
     LEARNERS,
     IncrementalClusterMemory,
@@ -30,8 +30,8 @@ from memory.learners import (
     load_learner,
     make_learner,
 )
-from memory.persistence import MemoryUnavailableError
-from memory.store import MemoryEvent, MemoryStore, MemoryStoreError, default_memory_path
+from teachbot.memory.persistence import MemoryUnavailableError
+from teachbot.memory.store import MemoryEvent, MemoryStore, MemoryStoreError, default_memory_path
 
 __all__ = [
     "CRITERIA",
@@ -59,7 +59,3 @@ __all__ = [
     "load_learner",
     "make_learner",
 ]
-
-import logging as _logging
-
-_logging.getLogger(__name__).addHandler(_logging.NullHandler())

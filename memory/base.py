@@ -19,7 +19,7 @@ from typing import Any, ClassVar, Protocol, runtime_checkable
 
 import numpy as np
 
-from memory.errors import TeachbotError
+from teachbot.common import TeachbotError
 
 __all__ = [
     "ARRAY_STATE",

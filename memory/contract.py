@@ -1,7 +1,7 @@
 """The learner contract, shipped with the library (as river's ``check_estimator``): every
 object learner, ours or a user's, must pass ``check_learner``.
 
-    from memory.contract import check_learner
+    from teachbot.memory.contract import check_learner
     check_learner(lambda: make_learner("incremental", cap=5))
 
 Each check builds fresh learners from the factory and raises ``ContractError`` naming what
@@ -20,8 +20,8 @@ from typing import Any
 
 import numpy as np
 
-from memory.base import LabelError, MemoryInputError, ObjectLearner
-from memory.errors import TeachbotError
+from teachbot.common import TeachbotError
+from teachbot.memory.base import LabelError, MemoryInputError, ObjectLearner
 
 __all__ = ["CHECKS", "ContractError", "blob_stream", "check_learner"]
 
@@ -107,7 +107,7 @@ def check_inputs_not_mutated(factory: Factory) -> None:
 
 
 def check_save_load_round_trip(factory: Factory) -> None:
-    from memory.learners import load_learner
+    from teachbot.memory.learners import load_learner
 
     xs, ys = blob_stream()
     learner = _trained(factory, xs, ys, 200)

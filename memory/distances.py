@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from memory.index import ApproximateIndex, faiss_available
+from teachbot.memory.index import ApproximateIndex, faiss_available
 
 logger = logging.getLogger(__name__)
 

@@ -26,7 +26,8 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from memory.base import (
+from teachbot.common import TeachbotError
+from teachbot.memory.base import (
     LabelError,
     LearnerStats,
     MemoryInputError,
@@ -39,8 +40,7 @@ from memory.base import (
     read_portable,
     unpack_state,
 )
-from memory.errors import TeachbotError
-from memory.learners import make_learner
+from teachbot.memory.learners import make_learner
 
 __all__ = [
     "SCHEMA_VERSION",

@@ -5,7 +5,7 @@ file (in a schema ``teachbot``; states as raw arrays, see ``persistence.encode_s
 is the truth; each robot keeps the whole learner in RAM
 (its replica) and answers every recognition from it, without a round trip.
 
-Writes follow :mod:`memory.persistence`: one transaction holding an advisory lock (so the
+Writes follow :mod:`teachbot.memory.persistence`: one transaction holding an advisory lock (so the
 fleet's changes are applied one after another, in event order: two robots teaching "mug" at
 once end exactly as if one taught after the other, the paper's cap and merge rules applied
 once per view), in which the replica is first brought up to the newest event, then the
@@ -34,9 +34,9 @@ from urllib.parse import urlsplit, urlunsplit
 
 import numpy as np
 
-from memory.base import MemoryInputError, ObjectLearner
-from memory.learners import LEARNERS, make_learner
-from memory.persistence import (
+from teachbot.memory.base import MemoryInputError, ObjectLearner
+from teachbot.memory.learners import LEARNERS, make_learner
+from teachbot.memory.persistence import (
     SCHEMA_VERSION,
     MemoryEvent,
     MemoryStoreError,
@@ -47,7 +47,7 @@ from memory.persistence import (
     encode_state,
     new_meta,
 )
-from memory.replica import load_replica, save_replica
+from teachbot.memory.replica import load_replica, save_replica
 
 __all__ = ["CHANNEL", "PostgresMemory"]
 
@@ -279,7 +279,7 @@ class PostgresMemory(PersistentMemory):
         """Open (or create) the shared memory at ``url``; the arguments mean what they mean
         for ``MemoryStore.open``. The whole memory is loaded into the replica.
 
-        ``replica``: a local file that keeps a copy of the replica (:mod:`memory.replica`):
+        ``replica``: a local file that keeps a copy of the replica (:mod:`teachbot.memory.replica`):
         saved when the memory opens, when the server comes back and when it closes; when the
         server cannot be reached at start, the memory opens from it (recognition only until
         the server answers)."""

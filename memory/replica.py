@@ -1,6 +1,7 @@
 """A fleet replica kept on the robot's disk, so that a robot can start while the server is away.
 
-:class:`~memory.postgres.PostgresMemory` answers every recognition from a replica in RAM. This
+:class:`~teachbot.memory.postgres.PostgresMemory` answers every recognition from a replica in RAM.
+This
 module writes that replica to a local file (when the memory opens, when the server comes back,
 when it closes) and reads it back when the server cannot be reached at start: the robot then
 recognises what the fleet knew at the last save, refuses to learn ("cannot learn right now"),
@@ -19,9 +20,9 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-from memory.base import MemoryInputError, ObjectLearner
-from memory.learners import load_learner_and_meta
-from memory.persistence import MemoryStoreError
+from teachbot.memory.base import MemoryInputError, ObjectLearner
+from teachbot.memory.learners import load_learner_and_meta
+from teachbot.memory.persistence import MemoryStoreError
 
 __all__ = ["Replica", "load_replica", "save_replica"]
 

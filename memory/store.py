@@ -3,7 +3,7 @@
 The file is the truth. A learn, forget, relabel or import writes the labels it touched,
 the learner's global state and one event row in a single transaction (WAL journal,
 ``synchronous=FULL``), so a crash at any instant leaves either the state before or the
-state after. The write rules are :mod:`memory.persistence`'s, shared with PostgreSQL.
+state after. The write rules are :mod:`teachbot.memory.persistence`'s, shared with PostgreSQL.
 
 Creating a file is race-free: the schema is written inside ``BEGIN IMMEDIATE`` only when
 the file holds no table, so of two processes creating one memory at once exactly one writes
@@ -33,9 +33,9 @@ from pathlib import Path
 from typing import Any
 from urllib.parse import quote
 
-from memory.base import ObjectLearner, pack_state, unpack_state
-from memory.learners import LEARNERS, make_learner
-from memory.persistence import (
+from teachbot.memory.base import ObjectLearner, pack_state, unpack_state
+from teachbot.memory.learners import LEARNERS, make_learner
+from teachbot.memory.persistence import (
     SCHEMA_VERSION,
     Checkpoint,
     MemoryEvent,

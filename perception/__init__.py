@@ -6,7 +6,3 @@
 OpenCV, pocketsphinx, vosk, torch) are imported only when set up, so this package imports light.
 It uses ``memory`` only for the error base (docs/perception.md, docs/speech.md).
 """
-
-import logging as _logging
-
-_logging.getLogger(__name__).addHandler(_logging.NullHandler())

@@ -10,10 +10,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from agent.config import TeachbotConfig
-from agent.core import Agent, AgentError
-from agent.session_log import SessionLogError, read_events, read_log
-from perception.events import Interaction, InteractionKind, ObjectView, Utterance
+from teachbot.agent.config import TeachbotConfig
+from teachbot.agent.core import Agent, AgentError
+from teachbot.agent.session_log import SessionLogError, read_events, read_log
+from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance
 
 VIEWS = Path(__file__).resolve().parents[1] / "scenarios" / "views"
 SHOW = InteractionKind.SHOW
@@ -203,7 +203,7 @@ def test_fuzz_agent_never_crashes(tmp_path: Path, steps: list[tuple]) -> None:
 
 
 def _heard(text: str, start: float, end: float, conf: float) -> Utterance:
-    from perception.events import Word
+    from teachbot.perception.events import Word
 
     words = tuple(Word(w, start, end, conf) for w in text.split())
     return Utterance(text, start, end, words, "pocketsphinx")
@@ -297,7 +297,7 @@ def test_a_forget_heard_unsure_forgets_nothing(tmp_path: Path) -> None:
 
 
 def test_frame_candidates_are_described_only_when_a_turn_uses_them(tmp_path: Path) -> None:
-    from perception.vision.images import load_image
+    from teachbot.perception.vision.images import load_image
 
     image = load_image(str(VIEWS / "apple_1.png"))
     speak = InteractionKind.SPEAK

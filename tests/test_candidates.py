@@ -9,7 +9,7 @@ import cv2
 import numpy as np
 import pytest
 
-from perception.vision.candidates import Candidate, box_iou, find_candidates, refine_region
+from teachbot.perception.vision.candidates import Candidate, box_iou, find_candidates, refine_region
 from tests.conftest import shared_dataset
 
 Box = tuple[int, int, int, int]
@@ -238,10 +238,10 @@ def test_one_toy_on_the_icub_table_is_one_speak_only_candidate() -> None:
     # Issue 12: the toy and a box around it were two candidates, so "this is an orange"
     # without a gesture asked "which one?". Measured through the perceiver on 61 frames: 50
     # had one candidate before nested boxes were merged, 58 after.
-    from perception.events import InteractionKind
-    from perception.vision.body import BodyObservation
-    from perception.vision.images import load_image
-    from perception.vision.targets import speak_targets
+    from teachbot.perception.events import InteractionKind
+    from teachbot.perception.vision.body import BodyObservation
+    from teachbot.perception.vision.images import load_image
+    from teachbot.perception.vision.targets import speak_targets
 
     folder = shared_dataset("icub")
     rows = list(csv.DictReader((folder / "manifest.csv").open()))[::44]
@@ -261,7 +261,7 @@ def test_perceive_reports_and_draws_speak_only_candidates(
     import json
     from pathlib import Path
 
-    from agent.cli import main
+    from teachbot.agent.cli import main
 
     frame = shared_dataset("icub") / "orange" / "hook-draw-after-00.jpg"
     overlay = Path(str(tmp_path)) / "overlay.png"

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from agent.cli import main
+from teachbot.agent.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]
 VIEWS = ROOT / "scenarios" / "views"
@@ -67,7 +67,7 @@ def test_waiting_for_the_object_speaks_and_bad_lines_do_not_stop_it(
 
 def test_the_console_script_reads_stdin_to_the_end(tmp_path: Path) -> None:
     result = subprocess.run(
-        [sys.executable, "-m", "agent", "chat", "--memory", str(tmp_path / "m.sqlite")],
+        [sys.executable, "-m", "teachbot", "chat", "--memory", str(tmp_path / "m.sqlite")],
         input="hi\nwhat do you know\n",
         capture_output=True,
         text=True,

@@ -11,8 +11,8 @@ import cv2
 import numpy as np
 import pytest
 
-from agent.cli import main
-from memory import LEARNERS
+from teachbot.agent.cli import main
+from teachbot.memory import LEARNERS
 from tests.conftest import shared_dataset
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -157,7 +157,7 @@ def test_bad_input_exit_2_one_line(env: Path, capsys, argv: list[str], message: 
 
 def test_console_script_and_python_m(env: Path) -> None:
     result = subprocess.run(
-        [sys.executable, "-m", "agent", "memory", "--memory", str(env / "none.sqlite"), "list"],
+        [sys.executable, "-m", "teachbot", "memory", "--memory", str(env / "none.sqlite"), "list"],
         capture_output=True,
         text=True,
         cwd=ROOT,
@@ -165,7 +165,7 @@ def test_console_script_and_python_m(env: Path) -> None:
     )
     assert result.returncode == 0 and result.stdout == "" and not (env / "none.sqlite").exists()
     result = subprocess.run(
-        [sys.executable, "-m", "agent", "memory", "forget", "x", "--bogus"],
+        [sys.executable, "-m", "teachbot", "memory", "forget", "x", "--bogus"],
         capture_output=True,
         text=True,
         cwd=ROOT,

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from agent.cli import main
+from teachbot.agent.cli import main
 from tests.conftest import SHARED_DATA
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -27,9 +27,10 @@ BOMB = "\n".join(
 
 
 def teachbot(*argv: str, stdin: str | None = None) -> subprocess.CompletedProcess[str]:
-    """The console command as a person runs it (``python -m agent`` = the ``teachbot`` script)."""
+    """The console command as a person runs it (``python -m teachbot`` = the ``teachbot``
+    script)."""
     return subprocess.run(
-        [sys.executable, "-m", "agent", *argv],
+        [sys.executable, "-m", "teachbot", *argv],
         input=stdin,
         capture_output=True,
         text=True,
@@ -91,7 +92,7 @@ def test_empty_memory_path_is_refused(tmp_path: Path, capsys: pytest.CaptureFixt
 
 def test_a_bug_keeps_its_traceback(monkeypatch: pytest.MonkeyPatch) -> None:
     """Only input errors are exit 2; a programming error is not disguised as one."""
-    from agent.cli import dialogue
+    from teachbot.agent.cli import dialogue
 
     def broken(*args: object) -> int:
         raise ZeroDivisionError("a bug")
@@ -113,7 +114,7 @@ def test_closed_pipe_ends_quietly() -> None:
     lines = "this is a mug\n" * 20000
     reader = subprocess.Popen(["head", "-1"], stdin=subprocess.PIPE, stdout=subprocess.PIPE)
     writer = subprocess.run(
-        [sys.executable, "-m", "agent", "parse", "-"],
+        [sys.executable, "-m", "teachbot", "parse", "-"],
         input=lines.encode(),
         stdout=reader.stdin,
         stderr=subprocess.PIPE,
@@ -152,7 +153,7 @@ def test_every_argument_has_plain_help() -> None:
     """--help explains every argument, in plain text (no reStructuredText markup)."""
     import argparse
 
-    from agent.cli import build_parser
+    from teachbot.agent.cli import build_parser
 
     missing: list[str] = []
 

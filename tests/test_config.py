@@ -6,7 +6,7 @@ import dataclasses
 
 import pytest
 
-from agent.config import (
+from teachbot.agent.config import (
     DESCRIPTOR_CHOICES,
     ConfigError,
     MemoryConfig,
@@ -71,6 +71,6 @@ def test_empty_file_is_defaults(tmp_path) -> None:
 
 
 def test_descriptor_choices_match_the_engines() -> None:
-    from perception.descriptors import DESCRIPTOR_NAMES
+    from teachbot.perception.descriptors import DESCRIPTOR_NAMES
 
     assert tuple(DESCRIPTOR_CHOICES) == tuple(DESCRIPTOR_NAMES)

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from dialogue.conversation import (
+from teachbot.dialogue.conversation import (
     STATES,
     TRANSITIONS,
     Conversation,
@@ -15,12 +15,12 @@ from dialogue.conversation import (
     mermaid_diagram,
     with_article,
 )
-from dialogue.fusion import Fusion, Mode
-from dialogue.replies import Replies, ReplyError
-from dialogue.understanding import UtteranceParser, parse
-from memory.learners import make_learner
-from memory.store import MemoryStore, MemoryStoreError
-from perception.events import ObjectView
+from teachbot.dialogue.fusion import Fusion, Mode
+from teachbot.dialogue.replies import Replies, ReplyError
+from teachbot.dialogue.understanding import UtteranceParser, parse
+from teachbot.memory.learners import make_learner
+from teachbot.memory.store import MemoryStore, MemoryStoreError
+from teachbot.perception.events import ObjectView
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -395,7 +395,7 @@ def test_small_talk_gets_natural_replies() -> None:
 def test_a_memory_server_out_of_reach_is_said_plainly_and_changes_nothing() -> None:
     """A fleet memory whose server is unreachable refuses changes whole (memory.postgres);
     the robot says it cannot learn now, keeps answering, and learns nothing half-way."""
-    from memory.persistence import MemoryUnavailableError
+    from teachbot.memory.persistence import MemoryUnavailableError
 
     class Cut:
         def __init__(self) -> None:

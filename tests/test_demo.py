@@ -11,8 +11,8 @@ import cv2
 import numpy as np
 import pytest
 
-from agent.cli import main
-from agent.harness.demo import (
+from teachbot.agent.cli import main
+from teachbot.agent.harness.demo import (
     SPOKEN_NAMES,
     DemoError,
     Voice,
@@ -20,7 +20,7 @@ from agent.harness.demo import (
     bundled_photos,
     dataset_objects,
 )
-from perception.speech import read_audio
+from teachbot.perception.speech import read_audio
 
 
 @pytest.fixture

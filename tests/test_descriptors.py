@@ -13,12 +13,17 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from perception.descriptors import DESCRIPTOR_NAMES, Descriptor, make_descriptor, validate_vector
-from perception.descriptors.cache import DescriptorCache, DescriptorCacheError
-from perception.descriptors.cnn import CNNDescriptor
-from perception.descriptors.fused import FusedDescriptor
-from perception.descriptors.histograms import HCRGBDescriptor, HSVDescriptor
-from perception.vision.images import image_digest, load_image
+from teachbot.perception.descriptors import (
+    DESCRIPTOR_NAMES,
+    Descriptor,
+    make_descriptor,
+    validate_vector,
+)
+from teachbot.perception.descriptors.cache import DescriptorCache, DescriptorCacheError
+from teachbot.perception.descriptors.cnn import CNNDescriptor
+from teachbot.perception.descriptors.fused import FusedDescriptor
+from teachbot.perception.descriptors.histograms import HCRGBDescriptor, HSVDescriptor
+from teachbot.perception.vision.images import image_digest, load_image
 
 DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
 PROJECT = Path(__file__).resolve().parents[1]
@@ -471,7 +476,7 @@ def test_cache_uses_wal(tmp_path: Path) -> None:
 
 
 def test_default_cache_path(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
-    from agent.paths import descriptor_cache_path as default_cache_path
+    from teachbot.agent.paths import descriptor_cache_path as default_cache_path
 
     monkeypatch.setenv("TEACHBOT_CACHE_DIR", str(tmp_path / "tb"))
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))

@@ -13,8 +13,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from agent.cli import build_parser
-from agent.config import TeachbotConfig, load_config
+from teachbot.agent.cli import build_parser
+from teachbot.agent.config import TeachbotConfig, load_config
 
 ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"

@@ -7,9 +7,9 @@ import functools
 import numpy as np
 import pytest
 
-from memory import make_learner
-from memory.evaluation.dataset import DatasetError, load_manifest
-from memory.evaluation.protocol import run_protocol
+from teachbot.memory import make_learner
+from teachbot.memory.evaluation.dataset import DatasetError, load_manifest
+from teachbot.memory.evaluation.protocol import run_protocol
 from tests.conftest import shared_dataset
 
 
@@ -101,9 +101,9 @@ def test_manifest_errors(tmp_path) -> None:
 @pytest.mark.shared_data
 def test_coil100_hcrgb_shape_of_the_paper(tmp_path, monkeypatch) -> None:
     """Real data: COIL-100, leave-one-viewpoint-sector-out, colour histograms."""
-    from agent.cli.evaluation import evaluate_dataset
-    from agent.views import ViewDescriber
-    from memory.evaluation.report import EvalSettings
+    from teachbot.agent.cli.evaluation import evaluate_dataset
+    from teachbot.agent.views import ViewDescriber
+    from teachbot.memory.evaluation.report import EvalSettings
 
     dataset = load_manifest(shared_dataset("coil100"))
     settings = EvalSettings(
@@ -134,7 +134,12 @@ def test_methods_can_take_their_own_rows_of_the_same_views() -> None:
 
 
 def test_finetuned_is_refused_with_another_descriptor() -> None:
-    from memory.evaluation.report import EvalError, EvalSettings, method_factories, method_inputs
+    from teachbot.memory.evaluation.report import (
+        EvalError,
+        EvalSettings,
+        method_factories,
+        method_inputs,
+    )
 
     with pytest.raises(EvalError, match="descriptor cnn"):
         method_factories(EvalSettings(descriptor="hcrgb", methods=("offline-finetuned",)))
@@ -152,7 +157,7 @@ def test_finetuned_head_learns_feature_maps() -> None:
     pytest.importorskip("efficientnet_lite_pytorch", reason="needs the EfficientNet-Lite0 code")
     from pathlib import Path
 
-    from agent.views import ViewDescriber
+    from teachbot.agent.views import ViewDescriber
 
     folder = Path(__file__).resolve().parents[1] / "scenarios" / "views"
     names = sorted({p.stem.rsplit("_", 1)[0] for p in folder.glob("*_1.png")})

@@ -22,10 +22,10 @@ from pathlib import Path
 
 import pytest
 
-from memory import MemoryStore
+from teachbot.memory import MemoryStore
 
 ROOT = Path(__file__).resolve().parents[1]
-CLI = [sys.executable, "-m", "agent", "memory"]
+CLI = [sys.executable, "-m", "teachbot", "memory"]
 TRIALS = int(os.environ.get("TEACHBOT_FAULT_TRIALS", "20"))
 
 #: A child that opens (maybe creates) the memory when told to, then learns until killed,
@@ -34,7 +34,7 @@ LEARNER = textwrap.dedent(
     """
     import sys
     import numpy as np
-    from memory.store import MemoryStore
+    from teachbot.memory.store import MemoryStore
 
     path, seed, wait, count = sys.argv[1], int(sys.argv[2]), sys.argv[3] == "1", int(sys.argv[4])
     rng = np.random.default_rng(seed)
@@ -155,7 +155,7 @@ CREATE_RACE = textwrap.dedent(
     """
     import sys, time
     import numpy as np
-    from memory.store import MemoryStore
+    from teachbot.memory.store import MemoryStore
 
     path, seed, start_at, count = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), int(
         sys.argv[4]

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from dialogue.fusion import GestureWindow, Mode, fuse
-from dialogue.understanding import Intent
-from perception.events import Interaction, InteractionKind, ObjectView
+from teachbot.dialogue.fusion import GestureWindow, Mode, fuse
+from teachbot.dialogue.understanding import Intent
+from teachbot.perception.events import Interaction, InteractionKind, ObjectView
 
 P, S, SPEAK = InteractionKind.POINT, InteractionKind.SHOW, InteractionKind.SPEAK
 

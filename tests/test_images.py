@@ -11,7 +11,13 @@ import cv2
 import numpy as np
 import pytest
 
-from perception.vision.images import ImageError, crop_view, image_digest, load_image, load_mask
+from teachbot.perception.vision.images import (
+    ImageError,
+    crop_view,
+    image_digest,
+    load_image,
+    load_mask,
+)
 
 
 def _write(path: Path, pixels: np.ndarray) -> Path:

@@ -7,8 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from memory import IncrementalClusterMemory, OfflineKNN, load_learner, make_learner
-from memory.distances import open_set_prior
+from teachbot.memory import IncrementalClusterMemory, OfflineKNN, load_learner, make_learner
+from teachbot.memory.distances import open_set_prior
 
 
 def v(value: float) -> np.ndarray:
@@ -252,9 +252,9 @@ def test_the_robot_does_not_name_a_far_view_with_one_object_known(tmp_path) -> N
     taught from three views; a frog is "I don't know", another view of the fruit is named."""
     from dataclasses import replace
 
-    from agent.config import TeachbotConfig
-    from agent.core import Agent
-    from perception.events import Interaction, InteractionKind, ObjectView, Utterance
+    from teachbot.agent.config import TeachbotConfig
+    from teachbot.agent.core import Agent
+    from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance
     from tests.conftest import shared_dataset
 
     coil = shared_dataset("coil100")
@@ -284,7 +284,7 @@ def test_cli_recognises_the_single_view_object_on_its_own_image(tmp_path, capsys
     the duck's very image gives duck at distance 0 (main gave stapler, 0.67, 0.65)."""
     import json
 
-    from agent.cli import main
+    from teachbot.agent.cli import main
     from tests.conftest import shared_dataset
 
     coil = shared_dataset("coil100")
@@ -324,7 +324,7 @@ def test_lda_covariance_matches_the_per_view_update(name: str, tmp_path: Path) -
     """The batched rank-one updates give what the per-view update gave, across a save and
     load in the middle of a block and across more views than one block holds; for ours
     that is the textbook pooled within-class covariance."""
-    from memory.learners.lda import PooledCovariance
+    from teachbot.memory.learners.lda import PooledCovariance
 
     rng = np.random.default_rng(5)
     views = rng.normal(size=(600, 6))

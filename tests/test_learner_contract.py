@@ -6,9 +6,9 @@ import functools
 
 import pytest
 
-from memory import LEARNERS, make_learner
-from memory.contract import CHECKS, ContractError, check_learner
-from memory.learners import input_descriptor
+from teachbot.memory import LEARNERS, make_learner
+from teachbot.memory.contract import CHECKS, ContractError, check_learner
+from teachbot.memory.learners import input_descriptor
 
 CAPPED = {
     "incremental": 5,
@@ -35,7 +35,7 @@ def test_contract(name: str, check) -> None:
 
 
 def test_capped_learners_fill_their_cap() -> None:
-    from memory.contract import blob_stream
+    from teachbot.memory.contract import blob_stream
 
     xs, ys = blob_stream()
     for name, cap in CAPPED.items():

@@ -12,9 +12,9 @@ from urllib.parse import urlsplit
 import numpy as np
 import pytest
 
-from memory import MemoryStore, MemoryStoreError, make_learner
-from memory.persistence import MemoryUnavailableError
-from memory.postgres import PostgresMemory
+from teachbot.memory import MemoryStore, MemoryStoreError, make_learner
+from teachbot.memory.persistence import MemoryUnavailableError
+from teachbot.memory.postgres import PostgresMemory
 from tests import postgres_server
 from tests.postgres_server import PgServer, TcpProxy
 
@@ -183,7 +183,7 @@ def test_unreachable_at_start_is_one_clear_error(pg_server) -> None:
 
 
 def run_cli(capsys, *argv: str) -> tuple[int, list[dict], str]:
-    from agent.cli import main
+    from teachbot.agent.cli import main
 
     code = main(list(argv))
     out, err = capsys.readouterr()
@@ -249,9 +249,9 @@ def test_memory_copy_between_sqlite_and_postgresql(tmp_path, pg_url, blob_stream
 
 def test_agents_of_two_robots_share_what_they_learn(pg_url) -> None:
     """One robot's agent is taught in a conversation; another robot's agent answers."""
-    from agent.config import TeachbotConfig
-    from agent.core import Agent
-    from perception.events import Interaction, ObjectView, Utterance
+    from teachbot.agent.config import TeachbotConfig
+    from teachbot.agent.core import Agent
+    from teachbot.perception.events import Interaction, ObjectView, Utterance
 
     views = Path(__file__).resolve().parents[1] / "scenarios" / "views"
     one = Agent(TeachbotConfig(), memory_path=pg_url).setup()
@@ -330,7 +330,7 @@ def test_a_robot_starts_from_its_replica_file_while_the_server_is_away(
 def test_a_replica_file_of_another_memory_is_refused(
     tmp_path: Path, pg_server: PgServer, pg_url: str
 ) -> None:
-    from memory.replica import load_replica, save_replica
+    from teachbot.memory.replica import load_replica, save_replica
 
     replica = tmp_path / "replica.npz"
     with PostgresMemory.open(pg_url, replica=replica) as memory:

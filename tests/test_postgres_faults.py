@@ -19,7 +19,7 @@ from pathlib import Path
 
 import pytest
 
-from memory.postgres import PostgresMemory
+from teachbot.memory.postgres import PostgresMemory
 from tests import postgres_server
 from tests.postgres_server import PgServer
 from tests.test_faults import acknowledged, finish
@@ -37,8 +37,8 @@ ROBOT = textwrap.dedent(
     """
     import sys, time
     import numpy as np
-    from memory.persistence import MemoryUnavailableError
-    from memory.postgres import PostgresMemory
+    from teachbot.memory.persistence import MemoryUnavailableError
+    from teachbot.memory.postgres import PostgresMemory
 
     url, seed, start_at, count, retry = sys.argv[1:6]
     seed, count, retry = int(seed), int(count), retry == "1"

@@ -23,10 +23,10 @@ def test_py_typed_ships() -> None:
 
 
 def test_every_input_error_derives_from_the_base() -> None:
-    from agent.config import ConfigError
-    from memory.base import LabelError
-    from perception.speech import AudioError
-    from perception.vision.images import ImageError
+    from teachbot.agent.config import ConfigError
+    from teachbot.memory.base import LabelError
+    from teachbot.perception.speech import AudioError
+    from teachbot.perception.vision.images import ImageError
 
     for cls in (ConfigError, LabelError, AudioError, ImageError):
         assert issubclass(cls, teachbot.TeachbotError)

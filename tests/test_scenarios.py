@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from agent.harness.scenario import (
+from teachbot.agent.harness.scenario import (
     ScenarioError,
     check_memory_log,
     load_scenario,
@@ -103,7 +103,7 @@ def test_missing_requirement_skips(tmp_path: Path) -> None:
 
 
 def test_named_memory_is_copied_not_changed(tmp_path: Path) -> None:
-    from memory.store import MemoryStore
+    from teachbot.memory.store import MemoryStore
 
     views = Path(__file__).resolve().parents[1] / "scenarios" / "views"
     start = tmp_path / "start.sqlite"

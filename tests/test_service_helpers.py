@@ -43,8 +43,8 @@ class ServerThread:
     def __init__(self, memory: Path, token: str | None = None, config: Any = None) -> None:
         import uvicorn
 
-        from agent.service.http import create_app, open_socket
-        from agent.service.shared import SharedAgent
+        from teachbot.agent.service.http import create_app, open_socket
+        from teachbot.agent.service.shared import SharedAgent
 
         self.service = SharedAgent(config, memory)
         self.sock = open_socket("127.0.0.1", 0)
@@ -84,7 +84,7 @@ def serve_process(
     """``teachbot serve --port 0`` as a child process, and the URL it printed."""
     environ = {**os.environ, **(env or {})}
     proc = subprocess.Popen(
-        [sys.executable, "-m", "agent", "serve", "--port", "0", "--memory", str(memory), *extra],
+        [sys.executable, "-m", "teachbot", "serve", "--port", "0", "--memory", str(memory), *extra],
         stdout=subprocess.PIPE,
         stderr=subprocess.DEVNULL,
         text=True,

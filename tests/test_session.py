@@ -23,10 +23,10 @@ import cv2
 import numpy as np
 import pytest
 
-from agent.cli import main
-from agent.config import ConfigError, TeachbotConfig, load_config
-from agent.core import Agent, TurnResult
-from agent.session import (
+from teachbot.agent.cli import main
+from teachbot.agent.config import ConfigError, TeachbotConfig, load_config
+from teachbot.agent.core import Agent, TurnResult
+from teachbot.agent.session import (
     AUDIO_FILE,
     FRAMES_FILE,
     LOG_FILE,
@@ -36,11 +36,15 @@ from agent.session import (
     SessionRecorder,
     open_recording,
 )
-from agent.session_log import read_log
-from perception.events import Interaction, InteractionKind, ObjectView, Utterance
-from perception.speech import SAMPLE_RATE, SpeechEvent, read_audio
-from perception.speech.microphone import MicrophoneError, MicrophoneSource, check_microphone
-from perception.vision.camera import CameraError, CameraSource
+from teachbot.agent.session_log import read_log
+from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance
+from teachbot.perception.speech import SAMPLE_RATE, SpeechEvent, read_audio
+from teachbot.perception.speech.microphone import (
+    MicrophoneError,
+    MicrophoneSource,
+    check_microphone,
+)
+from teachbot.perception.vision.camera import CameraError, CameraSource
 
 CHUNK = 1600  # 0.1 s
 
@@ -337,7 +341,7 @@ def test_microphone_errors_name_the_setting(monkeypatch: pytest.MonkeyPatch) -> 
 
 
 def test_camera_errors_name_the_setting(tmp_path: Path) -> None:
-    from perception.vision.camera import camera_target, open_camera
+    from teachbot.perception.vision.camera import camera_target, open_camera
 
     assert camera_target("camera:2") == 2 and camera_target("3") == 3
     with pytest.raises(CameraError, match="camera:N"):

@@ -13,8 +13,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from dialogue.understanding import parse
-from perception.speech import (
+from teachbot.dialogue.understanding import parse
+from teachbot.perception.speech import (
     GRAMMAR_PASS_CONFIDENCE,
     SAMPLE_RATE,
     AudioError,
@@ -208,13 +208,13 @@ def test_vosk_korean_model_streams_words_and_grammar(tmp_path: Path) -> None:
 
 
 def _two_pass(known: list[str]) -> TwoPassRecognizer:
-    from agent.core import Agent
+    from teachbot.agent.core import Agent
 
     class Labels:
         def labels(self) -> list[str]:
             return known
 
-    from agent.config import SpeechConfig, TeachbotConfig
+    from teachbot.agent.config import SpeechConfig, TeachbotConfig
 
     config = TeachbotConfig(speech=SpeechConfig(asr="pocketsphinx"))
     agent = Agent(config, memory=Labels())
@@ -242,8 +242,8 @@ def test_a_command_heard_by_the_open_model_skips_the_grammar_pass(tmp_path: Path
 
 
 def test_second_pass_none_gives_the_plain_open_model() -> None:
-    from agent.config import SpeechConfig, TeachbotConfig
-    from agent.core import Agent
+    from teachbot.agent.config import SpeechConfig, TeachbotConfig
+    from teachbot.agent.core import Agent
 
     config = TeachbotConfig(speech=SpeechConfig(asr="pocketsphinx", second_pass="none"))
     agent = Agent(config, memory={})

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from perception.speech import AudioError, read_audio
+from teachbot.perception.speech import AudioError, read_audio
 
 
 def wav_bytes(
@@ -71,7 +71,7 @@ def test_the_cli_says_one_line_for_a_broken_header(tmp_path: Path) -> None:
     path = tmp_path / "huge.wav"
     path.write_bytes(wav_bytes(data_size=0xFFFFFFF0))
     out = subprocess.run(
-        [sys.executable, "-m", "agent", "transcribe", "--engine", "pocketsphinx", str(path)],
+        [sys.executable, "-m", "teachbot", "transcribe", "--engine", "pocketsphinx", str(path)],
         capture_output=True,
         text=True,
     )

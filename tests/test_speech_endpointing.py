@@ -12,8 +12,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from perception.events import Word
-from perception.speech import (
+from teachbot.perception.events import Word
+from teachbot.perception.speech import (
     SAMPLE_RATE,
     StreamingTranscriber,
     Transcript,

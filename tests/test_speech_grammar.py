@@ -7,8 +7,8 @@ from typing import Any
 
 import pytest
 
-from dialogue.speech_grammar import carrier_words, dialogue_jsgf, name_candidates
-from dialogue.understanding import UtteranceParser
+from teachbot.dialogue.speech_grammar import carrier_words, dialogue_jsgf, name_candidates
+from teachbot.dialogue.understanding import UtteranceParser
 
 
 @pytest.fixture(scope="module")

@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 import pytest
 
-from memory import LabelError, MemoryInputError, MemoryStore, MemoryStoreError
+from teachbot.memory import LabelError, MemoryInputError, MemoryStore, MemoryStoreError
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -176,7 +176,7 @@ CHILD = textwrap.dedent(
     """
     import sys
     import numpy as np
-    from memory import MemoryStore
+    from teachbot.memory import MemoryStore
 
     path, start = sys.argv[1], int(sys.argv[2])
     rng = np.random.default_rng(start)
@@ -305,7 +305,7 @@ RACE_CHILD = textwrap.dedent(
     """
     import sys, time
     import numpy as np
-    from memory import MemoryStore
+    from teachbot.memory import MemoryStore
 
     path, who, start_at, count = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4])
     rng = np.random.default_rng(who)
@@ -371,7 +371,7 @@ REOPEN_CHILD = textwrap.dedent(
     """
     import sys
     import numpy as np
-    from memory import MemoryStore
+    from teachbot.memory import MemoryStore
 
     path, who, count = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
     rng = np.random.default_rng(who)
@@ -441,7 +441,7 @@ def test_empty_or_half_created_file_becomes_a_new_memory(tmp_path, make: str) ->
 
 
 def test_cli_learns_into_a_touched_file(tmp_path) -> None:
-    from agent.cli import main
+    from teachbot.agent.cli import main
     from tests.test_cli import write_image
 
     path = tmp_path / "m.sqlite"
@@ -462,7 +462,7 @@ def _run_unprivileged(tmp_path: Path, *argv: str, env: dict[str, str] | None = N
         drop = "-dac_override,-dac_read_search"
         prefix = [setpriv, "--bounding-set", drop, "--inh-caps", drop]
     return subprocess.run(
-        [*prefix, sys.executable, "-m", "agent", *argv],
+        [*prefix, sys.executable, "-m", "teachbot", *argv],
         capture_output=True,
         text=True,
         env={**os.environ, "PYTHONPATH": str(ROOT), **(env or {})},
@@ -479,7 +479,7 @@ def test_memory_in_a_read_only_folder_lists_and_recognises(tmp_path, wal_left: b
     folder.mkdir()
     path = folder / "m.sqlite"
     image = write_image(tmp_path / "red.png", (220, 30, 30))
-    from agent.cli import main
+    from teachbot.agent.cli import main
 
     assert main(["memory", "--memory", str(path), "learn", str(image), "--label", "cup"]) == 0
     holder = None
@@ -516,13 +516,13 @@ def test_memory_in_a_read_only_folder_lists_and_recognises(tmp_path, wal_left: b
 
 
 def test_scenario_memory_copy_keeps_what_is_still_in_the_wal(tmp_path) -> None:
-    from agent.harness.scenario import load_scenario, run_scenario
+    from teachbot.agent.harness.scenario import load_scenario, run_scenario
 
     views = ROOT / "scenarios" / "views"
     path = tmp_path / "start.sqlite"
-    from agent.config import TeachbotConfig
-    from agent.core import open_memory
-    from agent.views import ViewDescriber
+    from teachbot.agent.config import TeachbotConfig
+    from teachbot.agent.core import open_memory
+    from teachbot.agent.views import ViewDescriber
 
     config = TeachbotConfig()
     holder = open_memory(path, config)  # stays open: its commits sit in the WAL
@@ -568,7 +568,7 @@ def _forged_export(tmp_path: Path, labels: list[str]) -> Path:
     ],
 )
 def test_import_validates_labels_like_learn(tmp_path, labels: list[str], why: str) -> None:
-    from agent.cli import main
+    from teachbot.agent.cli import main
 
     forged = _forged_export(tmp_path, labels)
     with MemoryStore.open(tmp_path / "m.sqlite") as store:
@@ -581,7 +581,7 @@ def test_import_validates_labels_like_learn(tmp_path, labels: list[str], why: st
 
 
 def test_failed_cli_import_creates_no_file(tmp_path) -> None:
-    from agent.cli import main
+    from teachbot.agent.cli import main
 
     with MemoryStore.open(tmp_path / "a.sqlite", descriptor="cnn") as a:
         a.learn_one(np.ones(4), "cup")
@@ -593,7 +593,7 @@ def test_failed_cli_import_creates_no_file(tmp_path) -> None:
 
 @pytest.mark.parametrize("value", [".nan", ".inf"])
 def test_non_finite_threshold_from_config_refused(tmp_path, value: str, capsys) -> None:
-    from agent.cli import main
+    from teachbot.agent.cli import main
     from tests.test_cli import write_image
 
     config = tmp_path / "c.yaml"

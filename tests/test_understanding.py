@@ -9,7 +9,7 @@ import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from dialogue.understanding import (
+from teachbot.dialogue.understanding import (
     MAX_UTTERANCE_CHARS,
     NAMED_INTENTS,
     GrammarError,
@@ -387,7 +387,7 @@ def test_the_lexicon_can_be_switched_off() -> None:
 
 @needs_wordnet
 def test_one_of_several_is_named_in_the_singular() -> None:
-    from dialogue.lexicon import WordNetLexicon
+    from teachbot.dialogue.lexicon import WordNetLexicon
 
     lexicon = WordNetLexicon()
     lexicon.setup()

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import memory.distances as distances
-from memory.distances import VectorTable
-from memory.index import ApproximateIndex
+import teachbot.memory.distances as distances
+from teachbot.memory.distances import VectorTable
+from teachbot.memory.index import ApproximateIndex
 
 
 @pytest.mark.parametrize("distance", ["euclidean", "cosine", "hellinger"])

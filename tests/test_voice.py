@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from agent.voice import EspeakSpeaker, SilentSpeaker, VoiceError, make_speaker
-from perception.speech import read_audio
+from teachbot.agent.voice import EspeakSpeaker, SilentSpeaker, VoiceError, make_speaker
+from teachbot.perception.speech import read_audio
 
 
 def test_silent_speaker_passes_audio_through() -> None:

@@ -40,7 +40,7 @@ def wyoming_server(tmp_path: Path, *extra: str) -> Iterator[tuple[str, int]]:
         "XDG_DATA_HOME": str(tmp_path / "data"),
     }
     proc = subprocess.Popen(
-        [sys.executable, "-m", "agent", *extra, "wyoming", "--uri", "tcp://127.0.0.1:0",
+        [sys.executable, "-m", "teachbot", *extra, "wyoming", "--uri", "tcp://127.0.0.1:0",
          "--memory", str(tmp_path / "memory.sqlite")],
         stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, cwd=ROOT, env=env,
     )  # fmt: skip
@@ -175,7 +175,7 @@ def test_a_text_only_config_offers_no_asr(tmp_path: Path) -> None:
 
 
 def test_cli_bad_uri_is_exit_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    from agent.cli import main
+    from teachbot.agent.cli import main
 
     for uri in ("http://127.0.0.1:10700", "tcp://127.0.0.1", "nonsense"):
         assert main(["wyoming", "--uri", uri, "--memory", str(tmp_path / "m.sqlite")]) == 2

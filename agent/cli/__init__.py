@@ -1,4 +1,4 @@
-"""The ``teachbot`` command line (also ``python -m agent``).
+"""The ``teachbot`` command line (also ``python -m teachbot``).
 
 Exit status: 0 on success, 2 on bad input with one line on stderr (never a traceback),
 130 when interrupted. Commands print JSON (one object per line) where docs/interfaces.md says so.
@@ -14,7 +14,7 @@ import sqlite3
 import sys
 from collections.abc import Sequence
 
-from agent.cli import (
+from teachbot.agent.cli import (
     chat,
     dialogue,
     evaluation,
@@ -24,9 +24,9 @@ from agent.cli import (
     sessions,
     speech,
 )
-from agent.cli.common import Parser
-from agent.config import load_config
-from memory.errors import TeachbotError
+from teachbot.agent.cli.common import Parser
+from teachbot.agent.config import load_config
+from teachbot.common import LOGGER_ROOT, TeachbotError, __version__
 
 __all__ = ["build_parser", "main", "run"]
 
@@ -40,7 +40,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--verbose", "-v", action="store_true", help="log what teachbot and its engines do"
     )
-    parser.add_argument("--version", action="version", version=f"teachbot {_version()}")
+    parser.add_argument("--version", action="version", version=f"teachbot {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
     for family in (evaluation, dialogue, chat, perception, speech, memory, sessions, service):
         family.register(sub)
@@ -78,28 +78,19 @@ def run() -> None:
     unless ``--verbose``."""
     argv = sys.argv[1:]
     if not {"-v", "--verbose"} & set(argv):
-        from agent.cli.quiet import filter_native_stderr
+        from teachbot.agent.cli.quiet import filter_native_stderr
 
         filter_native_stderr()
     sys.exit(main(argv))
 
 
-def _version() -> str:
-    from importlib.metadata import PackageNotFoundError, version
-
-    try:
-        return version("teachbot")
-    except PackageNotFoundError:
-        return "unknown"
-
-
 #: The loggers of teachbot's own rooms (``teachbot.native``: the engines' native lines).
-_OWN_LOGGERS = ("agent", "dialogue", "memory", "perception", "teachbot")
+_OWN_LOGGERS = (LOGGER_ROOT,)
 
 
 def _configure_logging(verbose: bool) -> None:
     """teachbot's warnings as ``teachbot: note: ...`` lines; with ``--verbose`` its debug log
-    too, and the engines' native lines that :mod:`agent.cli.quiet` otherwise keeps off."""
+    too, and the engines' native lines that :mod:`teachbot.agent.cli.quiet` otherwise keeps off."""
     handler = logging.StreamHandler(sys.stderr)
     handler.setFormatter(
         logging.Formatter("%(asctime)s %(name)s %(levelname)s: %(message)s")

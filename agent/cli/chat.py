@@ -19,8 +19,8 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any, TextIO
 
-from agent.cli.common import memory_path
-from agent.config import TeachbotConfig
+from teachbot.agent.cli.common import memory_path
+from teachbot.agent.config import TeachbotConfig
 
 __all__ = ["register", "run_chat"]
 
@@ -37,8 +37,8 @@ def _lines(stream: TextIO) -> Iterator[str]:
 
 def run_chat(agent: Any, stream: TextIO, out: TextIO, err: TextIO) -> int:
     """Feed typed lines to a set-up agent; returns the number of lines read."""
-    from perception.events import Interaction, InteractionKind, ObjectView, Utterance
-    from perception.vision.images import ImageError, load_image
+    from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance
+    from teachbot.perception.vision.images import ImageError, load_image
 
     def say(results: list[Any]) -> None:
         for result in results:
@@ -101,7 +101,7 @@ def run_chat(agent: Any, stream: TextIO, out: TextIO, err: TextIO) -> int:
 
 
 def _cmd_chat(args: argparse.Namespace, config: TeachbotConfig) -> int:
-    from agent.core import Agent
+    from teachbot.agent.core import Agent
 
     memory = memory_path(args, config)
     if isinstance(memory, Path):

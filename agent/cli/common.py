@@ -8,9 +8,9 @@ import sys
 from pathlib import Path
 from typing import Any, NoReturn
 
-from agent import paths
-from agent.config import TeachbotConfig
-from memory.errors import TeachbotError
+from teachbot.agent import paths
+from teachbot.agent.config import TeachbotConfig
+from teachbot.common import TeachbotError
 
 __all__ = ["Parser", "UsageError", "memory_path", "open_store", "print_json"]
 
@@ -37,6 +37,6 @@ def memory_path(args: argparse.Namespace, config: TeachbotConfig) -> Path | str:
 
 def open_store(path: Path | str, config: TeachbotConfig, write: bool) -> Any:
     """The memory at ``path``; a new file takes its learner and descriptor from the config."""
-    from agent.core import open_memory
+    from teachbot.agent.core import open_memory
 
     return open_memory(path, config, write, check_descriptor=False)

@@ -9,13 +9,13 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from agent.cli.common import UsageError, print_json
-from agent.config import TeachbotConfig
-from memory.errors import TeachbotError
+from teachbot.agent.cli.common import UsageError, print_json
+from teachbot.agent.config import TeachbotConfig
+from teachbot.common import TeachbotError
 
 
 def _cmd_parse(args: argparse.Namespace, config: TeachbotConfig) -> int:
-    from dialogue.understanding import UtteranceParser
+    from teachbot.dialogue.understanding import UtteranceParser
 
     d = config.dialogue
     parser = UtteranceParser(d.language, d.grammar, d.lexicon, d.lexicon_path)
@@ -27,7 +27,7 @@ def _cmd_parse(args: argparse.Namespace, config: TeachbotConfig) -> int:
 
 
 def _cmd_scenario(args: argparse.Namespace, config: TeachbotConfig) -> int:
-    from agent.harness.scenario import load_scenario, run_scenario, scenario_files
+    from teachbot.agent.harness.scenario import load_scenario, run_scenario, scenario_files
 
     files = scenario_files(args.files)
     if not files:
@@ -62,7 +62,7 @@ def _cmd_scenario(args: argparse.Namespace, config: TeachbotConfig) -> int:
 
 
 def _cmd_diagram(args: argparse.Namespace, config: TeachbotConfig) -> int:
-    from dialogue.conversation import mermaid_diagram
+    from teachbot.dialogue.conversation import mermaid_diagram
 
     text = mermaid_diagram()
     if args.out:

@@ -9,14 +9,14 @@ import time
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from agent.cli.common import UsageError, print_json
-from agent.config import TeachbotConfig
-from agent.paths import descriptor_cache_path
-from agent.views import PATCHES, ViewDescriber, progress_bar
+from teachbot.agent.cli.common import UsageError, print_json
+from teachbot.agent.config import TeachbotConfig
+from teachbot.agent.paths import descriptor_cache_path
+from teachbot.agent.views import PATCHES, ViewDescriber, progress_bar
 
 if TYPE_CHECKING:
-    from memory.evaluation.dataset import ManifestDataset
-    from memory.evaluation.report import EvalSettings
+    from teachbot.memory.evaluation.dataset import ManifestDataset
+    from teachbot.memory.evaluation.report import EvalSettings
 
 
 def _parse_cap(text: str) -> int | None:
@@ -44,7 +44,7 @@ def evaluate_dataset(
     progress: bool = False,
 ) -> dict[str, Any]:
     """Describe the dataset's views, then run the paper's protocol on them."""
-    from memory.evaluation.report import evaluate, method_factories, method_inputs
+    from teachbot.memory.evaluation.report import evaluate, method_factories, method_inputs
 
     method_factories(settings)  # bad settings fail before the descriptors are computed
     started = time.perf_counter()
@@ -71,10 +71,10 @@ def evaluate_dataset(
 
 
 def _cmd_eval(args: argparse.Namespace, config: TeachbotConfig) -> int:
-    from memory.evaluation.dataset import load_manifest
-    from memory.evaluation.protocol import DEFAULT_FRACTIONS, plot_report
-    from memory.evaluation.report import EvalSettings, format_table
-    from memory.learners import LEARNERS
+    from teachbot.memory.evaluation.dataset import load_manifest
+    from teachbot.memory.evaluation.protocol import DEFAULT_FRACTIONS, plot_report
+    from teachbot.memory.evaluation.report import EvalSettings, format_table
+    from teachbot.memory.learners import LEARNERS
 
     methods = (
         tuple(m.strip() for m in args.methods.split(",") if m.strip())
@@ -118,9 +118,9 @@ def _cmd_eval(args: argparse.Namespace, config: TeachbotConfig) -> int:
 
 def register(sub: Any) -> None:
     """Add this family's sub-commands."""
-    from memory.distances import DISTANCES
-    from memory.learners import LEARNERS
-    from perception.descriptors import DESCRIPTOR_NAMES
+    from teachbot.memory.distances import DISTANCES
+    from teachbot.memory.learners import LEARNERS
+    from teachbot.perception.descriptors import DESCRIPTOR_NAMES
 
     ev = sub.add_parser("eval", help="the paper's protocol on a manifest dataset")
     ev.add_argument("--dataset", required=True, help="folder with manifest.csv")

@@ -10,10 +10,10 @@ from typing import Any
 
 import numpy as np
 
-from agent.cli.common import Parser, UsageError, memory_path, open_store, print_json
-from agent.config import TeachbotConfig
-from agent.paths import descriptor_cache_path
-from agent.views import ViewDescriber
+from teachbot.agent.cli.common import Parser, UsageError, memory_path, open_store, print_json
+from teachbot.agent.config import TeachbotConfig
+from teachbot.agent.paths import descriptor_cache_path
+from teachbot.agent.views import ViewDescriber
 
 log = logging.getLogger(__name__)
 
@@ -43,7 +43,7 @@ def _summarise_state(state: dict[str, np.ndarray]) -> dict[str, Any]:
 def _cmd_memory(args: argparse.Namespace, config: TeachbotConfig) -> int:
     """Everything that can be checked is checked read-only first: a bad command never
     creates or changes the memory file."""
-    from memory.base import LabelError, check_label
+    from teachbot.memory.base import LabelError, check_label
 
     action = args.action
     if action == "copy":
@@ -112,7 +112,7 @@ def _describer(descriptor_name: str, config: TeachbotConfig) -> ViewDescriber:
 
 def _copy(args: argparse.Namespace, config: TeachbotConfig) -> int:
     """``memory copy SRC DST``: a file or server memory into a new (empty) one."""
-    from agent.paths import memory_path as resolve
+    from teachbot.agent.paths import memory_path as resolve
 
     source_path, target_path = resolve(args.source, config), resolve(args.target, config)
     if str(source_path) == str(target_path):
@@ -139,7 +139,7 @@ def _copy(args: argparse.Namespace, config: TeachbotConfig) -> int:
 
 
 def _memory_read(args: argparse.Namespace, store: Any, vectors: np.ndarray | None) -> None:
-    from memory.base import LabelError, check_label
+    from teachbot.memory.base import LabelError, check_label
 
     action = args.action
     if action == "list":

@@ -8,14 +8,14 @@ import time
 from pathlib import Path
 from typing import Any
 
-from agent.cli.common import UsageError, print_json
-from agent.config import TeachbotConfig
+from teachbot.agent.cli.common import UsageError, print_json
+from teachbot.agent.config import TeachbotConfig
 
 
 def _cmd_perceive(args: argparse.Namespace, config: TeachbotConfig) -> int:
-    from perception.events import InteractionKind
-    from perception.vision.frames import is_video, read_frames
-    from perception.vision.perceiver import Perceiver, draw_overlay
+    from teachbot.perception.events import InteractionKind
+    from teachbot.perception.vision.frames import is_video, read_frames
+    from teachbot.perception.vision.perceiver import Perceiver, draw_overlay
 
     pc = config.perception
     size = args.process_size or pc.process_size

@@ -7,14 +7,14 @@ import os
 import sys
 from typing import Any
 
-from agent.cli.common import UsageError, memory_path, print_json
-from agent.config import TeachbotConfig
-from agent.service.perceive import PERCEIVER_NICE
+from teachbot.agent.cli.common import UsageError, memory_path, print_json
+from teachbot.agent.config import TeachbotConfig
+from teachbot.agent.service.perceive import PERCEIVER_NICE
 
 
 def _cmd_serve(args: argparse.Namespace, config: TeachbotConfig) -> int:
-    from agent.service.http import is_loopback, open_socket, serve
-    from agent.service.shared import SharedAgent
+    from teachbot.agent.service.http import is_loopback, open_socket, serve
+    from teachbot.agent.service.shared import SharedAgent
 
     token = args.token if args.token is not None else os.environ.get("TEACHBOT_TOKEN") or None
     if token is not None and not token.strip():
@@ -56,7 +56,7 @@ def _cmd_wyoming(args: argparse.Namespace, config: TeachbotConfig) -> int:
     import asyncio
     from urllib.parse import urlparse
 
-    from agent.service.wyoming import run_wyoming
+    from teachbot.agent.service.wyoming import run_wyoming
 
     parsed = urlparse(args.uri)
     if parsed.scheme not in ("tcp", "unix", "stdio"):

@@ -7,9 +7,9 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from agent.cli.common import UsageError, memory_path, print_json
-from agent.config import TeachbotConfig
-from agent.voice import TTS_ENGINES
+from teachbot.agent.cli.common import UsageError, memory_path, print_json
+from teachbot.agent.config import TeachbotConfig
+from teachbot.agent.voice import TTS_ENGINES
 
 
 def _turn_printer(args: argparse.Namespace) -> Any:
@@ -52,9 +52,9 @@ def _run_session(
 ) -> Any:
     """One session through a fresh agent; the recorder (``--record``) and the speaker are
     closed whatever happens."""
-    from agent.core import Agent
-    from agent.session import Session, SessionRecorder
-    from agent.voice import make_speaker
+    from teachbot.agent.core import Agent
+    from teachbot.agent.session import Session, SessionRecorder
+    from teachbot.agent.voice import make_speaker
 
     recorder = SessionRecorder(args.record) if args.record else None
     if recorder is not None:
@@ -98,10 +98,10 @@ def _cmd_replay(args: argparse.Namespace, config: TeachbotConfig) -> int:
     import shutil
     import tempfile
 
-    from agent.session import ScriptedSource, open_recording
-    from perception.speech import read_audio
-    from perception.speech.microphone import wav_chunks
-    from perception.vision.camera import video_frames
+    from teachbot.agent.session import ScriptedSource, open_recording
+    from teachbot.perception.speech import read_audio
+    from teachbot.perception.speech.microphone import wav_chunks
+    from teachbot.perception.vision.camera import video_frames
 
     if args.fps is not None:
         _check_fps(args.fps)
@@ -132,7 +132,7 @@ def _cmd_replay(args: argparse.Namespace, config: TeachbotConfig) -> int:
                 read_audio(args.audio)  # a bad file fails before anything starts
                 audio = ScriptedSource(wav_chunks(args.audio), name=args.audio)
             if args.video:
-                from perception.vision.frames import read_frames
+                from teachbot.perception.vision.frames import read_frames
 
                 next(iter(read_frames(args.video, max_frames=1)))  # likewise
                 frames = ScriptedSource(video_frames(args.video), name=args.video)
@@ -147,9 +147,13 @@ def _cmd_live(args: argparse.Namespace, config: TeachbotConfig) -> int:
     one error line that names what to configure. Ctrl-C is the normal end (exit 0)."""
     import time
 
-    from agent.session import SessionError
-    from perception.speech.microphone import MicrophoneError, MicrophoneSource, check_microphone
-    from perception.vision.camera import CameraError, CameraSource, open_camera
+    from teachbot.agent.session import SessionError
+    from teachbot.perception.speech.microphone import (
+        MicrophoneError,
+        MicrophoneSource,
+        check_microphone,
+    )
+    from teachbot.perception.vision.camera import CameraError, CameraSource, open_camera
 
     args.fps = _check_fps(args.fps if args.fps is not None else 5.0)
     sc = config.session
@@ -189,7 +193,7 @@ def _cmd_live(args: argparse.Namespace, config: TeachbotConfig) -> int:
 
 
 def _cmd_demo(args: argparse.Namespace, config: TeachbotConfig) -> int:
-    from agent.harness.demo import DEFAULT_VOICE, dataset_objects, run_demo
+    from teachbot.agent.harness.demo import DEFAULT_VOICE, dataset_objects, run_demo
 
     objects = dataset_objects(args.dataset) if args.dataset else None
 

@@ -6,14 +6,14 @@ import argparse
 from pathlib import Path
 from typing import Any
 
-from agent.cli.common import UsageError, print_json
-from agent.config import TeachbotConfig
-from perception.speech.engines import ASR_ENGINES
+from teachbot.agent.cli.common import UsageError, print_json
+from teachbot.agent.config import TeachbotConfig
+from teachbot.perception.speech.engines import ASR_ENGINES
 
 
 def _cmd_transcribe(args: argparse.Namespace, config: TeachbotConfig) -> int:
-    from agent.paths import whisper_cache_dir
-    from perception.speech import make_recognizer, transcribe
+    from teachbot.agent.paths import whisper_cache_dir
+    from teachbot.perception.speech import make_recognizer, transcribe
 
     engine = args.engine or config.speech.asr
     model = args.model or config.speech.asr_model

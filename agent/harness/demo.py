@@ -2,7 +2,8 @@
 
 Nothing in it is a canned transcript. Every line the person says is synthesised by a real TTS
 engine (flite or espeak-ng), read back with ``read_audio`` and streamed in 0.1 s chunks through
-the agent's real recogniser (``agent.make_transcriber()``, via :class:`agent.session.Session`);
+the agent's real recogniser (``agent.make_transcriber()``, via
+:class:`teachbot.agent.session.Session`);
 what the recogniser heard is what the agent gets. The objects are real photos: by default four
 that ship inside installed dependencies (scikit-learn's flower and Chinese temple, matplotlib's
 Grace Hopper portrait and gift box). Each object is shown as a *crop of one photo*: it is taught
@@ -28,13 +29,13 @@ from typing import Any
 
 import numpy as np
 
-from agent.config import TeachbotConfig
-from agent.core import Agent
-from agent.session import Session, SessionTurn
-from memory.errors import TeachbotError
-from perception.events import Interaction, InteractionKind, ObjectView
-from perception.speech import SAMPLE_RATE, read_audio, word_errors
-from perception.speech.microphone import CHUNK_SECONDS
+from teachbot.agent.config import TeachbotConfig
+from teachbot.agent.core import Agent
+from teachbot.agent.session import Session, SessionTurn
+from teachbot.common import TeachbotError
+from teachbot.perception.events import Interaction, InteractionKind, ObjectView
+from teachbot.perception.speech import SAMPLE_RATE, read_audio, word_errors
+from teachbot.perception.speech.microphone import CHUNK_SECONDS
 
 __all__ = [
     "DEFAULT_VOICE",
@@ -190,7 +191,7 @@ def bundled_objects() -> list[DemoObject]:
     shifted by a tenth of the photo and shrunk to 70%; the hard view is the photo's lower left
     quarter (measured: the robot is right on it, but for the temple and the gift box not sure
     enough to answer outright, so it asks)."""
-    from perception.vision.images import ImageError, load_image
+    from teachbot.perception.vision.images import ImageError, load_image
 
     objects = []
     for name, path in bundled_photos():
@@ -226,8 +227,8 @@ def dataset_objects(folder: str | Path, count: int = 4) -> list[DemoObject]:
     """``count`` objects of a manifest dataset, spread over its labels: each taught on its
     first view and asked about on a view from another group (else the middle one); the hard
     view is one from a third group, when there is one."""
-    from memory.evaluation.dataset import load_manifest
-    from perception.vision.images import ImageError, crop_view, load_image, load_mask
+    from teachbot.memory.evaluation.dataset import load_manifest
+    from teachbot.perception.vision.images import ImageError, crop_view, load_image, load_mask
 
     dataset = load_manifest(folder)
     labels = dataset.labels
@@ -560,7 +561,7 @@ def run_demo(
 ) -> DemoReport:
     """Run the teaching session; errors on the way are reported in the result, not raised
     (only a missing TTS engine or bad arguments raise DemoError)."""
-    from agent.voice import EspeakSpeaker, make_speaker
+    from teachbot.agent.voice import EspeakSpeaker, make_speaker
 
     config = config or TeachbotConfig()
     if config.speech.asr == "text":

@@ -35,12 +35,12 @@ from typing import Any
 
 import numpy as np
 
-from agent.config import ConfigError, TeachbotConfig, load_config, read_yaml
-from agent.core import Agent, TurnResult
-from agent.harness.invariant import _meant, check_memory_log, view_identity
-from memory.errors import TeachbotError
-from memory.store import copy_memory_file
-from perception.events import Interaction, InteractionKind, ObjectView, Utterance
+from teachbot.agent.config import ConfigError, TeachbotConfig, load_config, read_yaml
+from teachbot.agent.core import Agent, TurnResult
+from teachbot.agent.harness.invariant import _meant, check_memory_log, view_identity
+from teachbot.common import TeachbotError
+from teachbot.memory.store import copy_memory_file
+from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance
 
 __all__ = [
     "Scenario",
@@ -255,9 +255,9 @@ def _expect(path: Path, data: Any) -> dict[str, Any]:
             if not isinstance(value, str):
                 raise ScenarioError(f"{where}: {key} must be text")
             out[key] = value
-    from dialogue.conversation import STATES
-    from dialogue.fusion import Mode
-    from dialogue.understanding import Intent
+    from teachbot.dialogue.conversation import STATES
+    from teachbot.dialogue.fusion import Mode
+    from teachbot.dialogue.understanding import Intent
 
     for key, allowed in (
         ("interaction", [str(k) for k in InteractionKind]),
@@ -472,7 +472,7 @@ def run_scenario(
                 listener.transcriber.close()
             agent.close()
         if log.is_file():
-            from agent.session_log import read_log
+            from teachbot.agent.session_log import read_log
 
             meant = _meant(scenario.objects) if scenario.objects is not None else None
             for problem in check_memory_log(read_log(log), meant):
@@ -491,7 +491,7 @@ class _Listener:
         self.fed = 0.0  # seconds of audio the transcriber has had (its clock)
 
     def hear(self, path: str, start: float) -> list[TurnResult]:
-        from perception.speech import SAMPLE_RATE, AudioError, read_audio
+        from teachbot.perception.speech import SAMPLE_RATE, AudioError, read_audio
 
         try:
             audio = read_audio(path)
@@ -519,7 +519,7 @@ class _Listener:
 
 
 def _see_frame(agent: Agent, path: str, now: float, speaking: bool = False) -> TurnResult:
-    from perception.vision.images import ImageError, load_image
+    from teachbot.perception.vision.images import ImageError, load_image
 
     try:
         frame = load_image(path)

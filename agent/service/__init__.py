@@ -1,12 +1,13 @@
 """teachbot as a service for a robot's software: HTTP + WebSocket with a live view
-(:mod:`agent.service.http`) and the Wyoming voice protocol (:mod:`agent.service.wyoming`).
+(:mod:`teachbot.agent.service.http`) and the Wyoming voice protocol
+(:mod:`teachbot.agent.service.wyoming`).
 
-Both drive one :class:`~agent.service.shared.SharedAgent`. Importing this package is light;
+Both drive one :class:`~teachbot.agent.service.shared.SharedAgent`. Importing this package is light;
 fastapi, uvicorn and wyoming load only in the modules that serve.
 """
 
 from __future__ import annotations
 
-from agent.service.shared import BadRequest, NotFound, ServiceError, SharedAgent, turn_json
+from teachbot.agent.service.shared import BadRequest, NotFound, ServiceError, SharedAgent, turn_json
 
 __all__ = ["BadRequest", "NotFound", "ServiceError", "SharedAgent", "turn_json"]

@@ -35,9 +35,9 @@ from starlette.datastructures import Headers
 from starlette.exceptions import HTTPException
 from starlette.types import ASGIApp, Receive, Scope, Send
 
-from agent.service.shared import BadRequest, ServiceError, SharedAgent, Timing
-from memory.errors import TeachbotError
-from perception.events import InteractionKind
+from teachbot.agent.service.shared import BadRequest, ServiceError, SharedAgent, Timing
+from teachbot.common import TeachbotError, __version__
+from teachbot.perception.events import InteractionKind
 
 __all__ = ["MAX_BODY", "MAX_JSON", "create_app", "is_loopback", "open_socket", "serve"]
 
@@ -134,7 +134,7 @@ def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
     app = FastAPI(
         title="teachbot",
         summary="Teach a robot new objects by pointing, showing and speaking.",
-        version=_version(),
+        version=__version__,
         docs_url=None,  # Swagger UI loads its scripts from the internet
         redoc_url=None,
         lifespan=lifespan,
@@ -251,7 +251,7 @@ def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
             "application/octet-stream",
             "",
         ):
-            from agent.service.shared import decode_wav
+            from teachbot.agent.service.shared import decode_wav
 
             data = await body(request, MAX_BODY)
             samples = await run_in_threadpool(decode_wav, data)
@@ -271,7 +271,7 @@ def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
     }
 
     async def image(request: Request) -> Any:
-        from agent.service.shared import decode_image
+        from teachbot.agent.service.shared import decode_image
 
         kind = request.headers.get("content-type", "").split(";")[0].strip().lower()
         if kind and kind not in (
@@ -453,15 +453,6 @@ async def _drain(ws: WebSocket) -> None:
             message = await ws.receive()
             if message.get("type") == "websocket.disconnect":
                 return
-
-
-def _version() -> str:
-    from importlib.metadata import PackageNotFoundError, version
-
-    try:
-        return version("teachbot")
-    except PackageNotFoundError:
-        return "0.0.0"
 
 
 def open_socket(host: str, port: int) -> socket.socket:

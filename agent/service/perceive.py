@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from agent.config import PerceptionConfig
+from teachbot.agent.config import PerceptionConfig
 
 __all__ = ["MAX_STREAMS", "PERCEIVER_NICE", "PerceiverPool"]
 
@@ -40,7 +40,7 @@ _streams: OrderedDict[str, Any] = OrderedDict()  # stream name -> its tracking P
 
 
 def _make(video: bool) -> Any:
-    from perception.vision.perceiver import Perceiver
+    from teachbot.perception.vision.perceiver import Perceiver
 
     if _config is None:
         raise RuntimeError("the perception worker has not started")

@@ -2,7 +2,8 @@
 
 A robot has one camera, one microphone and one person in front of it: a frame posted by the
 camera process and an utterance posted by the speech process must meet in the same gesture
-window, so every client talks to the same :class:`~agent.core.Agent` (the interfaces' API has no
+window, so every client talks to the same :class:`~teachbot.agent.core.Agent` (the interfaces' API
+has no
 session id). The agent, its dialogue state and its SQLite memory live on one worker thread (a
 serial executor: the lock, and SQLite's thread affinity kept); perception (MediaPipe, ~100 ms a
 frame, in worker processes) and speech recognition run beforehand, so a text turn never waits
@@ -30,13 +31,13 @@ from typing import Any, TypeVar, cast
 
 import numpy as np
 
-from agent.config import TeachbotConfig
-from agent.core import Agent, TurnResult
-from agent.paths import data_dir
-from agent.service.perceive import MAX_STREAMS, PERCEIVER_NICE, PerceiverPool
-from memory.base import ObjectMemory
-from memory.errors import TeachbotError
-from perception.events import Interaction, InteractionKind, ObjectView, Utterance
+from teachbot.agent.config import TeachbotConfig
+from teachbot.agent.core import Agent, TurnResult
+from teachbot.agent.paths import data_dir
+from teachbot.agent.service.perceive import MAX_STREAMS, PERCEIVER_NICE, PerceiverPool
+from teachbot.common import TeachbotError
+from teachbot.memory.base import ObjectMemory
+from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance
 
 __all__ = [
     "MAX_AUDIO_SECONDS",
@@ -126,7 +127,7 @@ def turn_json(result: TurnResult, state: str, heard: str | None = None) -> dict[
 
 def decode_image(data: bytes, max_pixels: int = MAX_FRAME_PIXELS) -> np.ndarray:
     """A PNG or JPEG body as RGB, through the one image loader (its size and format checks)."""
-    from perception.vision.images import ImageError, load_image
+    from teachbot.perception.vision.images import ImageError, load_image
 
     if data.startswith(b"\x89PNG\r\n\x1a\n"):
         suffix = ".png"
@@ -143,7 +144,7 @@ def decode_image(data: bytes, max_pixels: int = MAX_FRAME_PIXELS) -> np.ndarray:
 
 def decode_wav(data: bytes, max_seconds: float = MAX_AUDIO_SECONDS) -> np.ndarray:
     """A WAV body as 16 kHz mono int16, through the one audio reader."""
-    from perception.speech import AudioError, read_audio
+    from teachbot.perception.speech import AudioError, read_audio
 
     if not (data.startswith(b"RIFF") and data[8:12] == b"WAVE"):
         raise BadRequest("the body is not a WAV file (RIFF/WAVE)")
@@ -245,7 +246,7 @@ class SharedAgent:
         return self
 
     def _setup(self) -> None:
-        from agent.service.thumbnails import ThumbnailStore
+        from teachbot.agent.service.thumbnails import ThumbnailStore
 
         agent = Agent(self.config, memory_path=self.memory_path).setup()
         self._agent = agent
@@ -263,7 +264,7 @@ class SharedAgent:
             self._keeps_thumbs = True
 
     def _open_thumbs(self, path: Path, labels: list[str]) -> None:
-        from agent.service.thumbnails import ThumbnailStore
+        from teachbot.agent.service.thumbnails import ThumbnailStore
 
         self._thumbs = ThumbnailStore(path)
         self._thumbs.keep_only(labels)
@@ -702,7 +703,7 @@ class SharedAgent:
         caller's thread: the frame and its perception are never changed once posted)."""
         import cv2
 
-        from perception.vision.perceiver import draw_overlay
+        from teachbot.perception.vision.perceiver import draw_overlay
 
         latest = self._latest
         if latest is None:
@@ -720,7 +721,7 @@ class SharedAgent:
 
 def _checked(label: str) -> str:
     """The memory's own label check, as a 400."""
-    from memory.base import MemoryInputError, check_label
+    from teachbot.memory.base import MemoryInputError, check_label
 
     try:
         return check_label(label)

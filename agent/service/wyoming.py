@@ -6,7 +6,8 @@ Events (wyoming 1.10): ``describe`` -> ``info`` with a ``handle`` program (the d
 ``text``); ``transcript`` -> ``handled`` with the robot's reply (``not-handled`` when it has
 nothing to say); ``transcribe``/``audio-start``/``audio-chunk``/``audio-stop`` ->
 ``transcript`` (the pipeline then sends it back for handling, as Home Assistant does);
-``ping`` -> ``pong``. Every connection talks to one shared agent (:mod:`agent.service.shared`).
+``ping`` -> ``pong``. Every connection talks to one shared agent
+(:mod:`teachbot.agent.service.shared`).
 A client that goes away mid-stream loses only its own buffered audio.
 """
 
@@ -22,8 +23,9 @@ from typing import Any
 
 import numpy as np
 
-from agent.config import TeachbotConfig
-from agent.service.shared import MAX_AUDIO_SECONDS, ServiceError, SharedAgent
+from teachbot.agent.config import TeachbotConfig
+from teachbot.agent.service.shared import MAX_AUDIO_SECONDS, ServiceError, SharedAgent
+from teachbot.common import __version__
 
 __all__ = ["describe", "handler_factory", "run_wyoming"]
 
@@ -31,15 +33,6 @@ log = logging.getLogger(__name__)
 
 _RATE = 16000
 _MAX_AUDIO_BYTES = int(MAX_AUDIO_SECONDS * _RATE * 2)
-
-
-def _version() -> str:
-    from importlib.metadata import PackageNotFoundError, version
-
-    try:
-        return version("teachbot")
-    except PackageNotFoundError:
-        return "0.0.0"
 
 
 def describe(config: TeachbotConfig) -> Any:
@@ -55,7 +48,7 @@ def describe(config: TeachbotConfig) -> Any:
 
     language = config.dialogue.language
     ours = Attribution(name="teachbot", url="")
-    version = _version()
+    version = __version__
     handle = HandleProgram(
         name="teachbot",
         attribution=ours,

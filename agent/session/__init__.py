@@ -1,4 +1,5 @@
-"""Sessions: one :class:`~agent.core.Agent` driven by a microphone and a camera, live or replayed.
+"""Sessions: one :class:`~teachbot.agent.core.Agent` driven by a microphone and a camera, live or
+replayed.
 
 Two timestamped streams come in behind small Protocols (:class:`TimedSource`): audio chunks
 (16 kHz mono int16) and RGB frames. :class:`Session` merges them in timestamp order, streams
@@ -16,8 +17,8 @@ the recogniser was fed), ``frames.csv`` plus lossless PNG frames (the frames per
 it) and ``session.json`` (start time, sources, config).
 """
 
-from agent.session.loop import Session, SessionSummary, SessionTurn
-from agent.session.recording import (
+from teachbot.agent.session.loop import Session, SessionSummary, SessionTurn
+from teachbot.agent.session.recording import (
     AUDIO_FILE,
     FRAMES_FILE,
     LOG_FILE,
@@ -28,7 +29,7 @@ from agent.session.recording import (
     open_recording,
     recorded_frames,
 )
-from agent.session.sources import ScriptedSource, SessionError, TimedSource
+from teachbot.agent.session.sources import ScriptedSource, SessionError, TimedSource
 
 __all__ = [
     "AUDIO_FILE",

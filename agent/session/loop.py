@@ -1,6 +1,7 @@
 """The session loop: two timestamped streams merged in time order through one Agent.
 
-The package docstring (:mod:`agent.session`) tells the whole story: sources, speech, frames at
+The package docstring (:mod:`teachbot.agent.session`) tells the whole story: sources, speech,
+frames at
 most ``fps`` a second, ticks, spoken replies behind the hearing gate, and recordings.
 """
 
@@ -15,12 +16,12 @@ from typing import Any
 
 import numpy as np
 
-from agent.core import Agent, TurnResult
-from agent.session.recording import SessionRecorder
-from agent.session.sources import SessionError, TimedSource
-from perception.events import Interaction
-from perception.speech import SAMPLE_RATE
-from perception.speech.microphone import MicrophoneSource
+from teachbot.agent.core import Agent, TurnResult
+from teachbot.agent.session.recording import SessionRecorder
+from teachbot.agent.session.sources import SessionError, TimedSource
+from teachbot.perception.events import Interaction
+from teachbot.perception.speech import SAMPLE_RATE
+from teachbot.perception.speech.microphone import MicrophoneSource
 
 __all__ = ["Session", "SessionSummary", "SessionTurn"]
 
@@ -157,7 +158,7 @@ class Session:
     @property
     def transcriber(self) -> Any:
         if self._transcriber is None:
-            from perception.speech import TextRecognizer
+            from teachbot.perception.speech import TextRecognizer
 
             self._transcriber = self.agent.make_transcriber()
             if isinstance(self._transcriber.recognizer, TextRecognizer):

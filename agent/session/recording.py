@@ -21,13 +21,13 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from agent.config import TeachbotConfig, build_section
-from agent.session.sources import ScriptedSource, SessionError
-from perception.speech.microphone import wav_chunks
+from teachbot.agent.config import TeachbotConfig, build_section
+from teachbot.agent.session.sources import ScriptedSource, SessionError
+from teachbot.perception.speech.microphone import wav_chunks
 
 if TYPE_CHECKING:
-    from agent.session.loop import SessionSummary
-from perception.speech import SAMPLE_RATE
+    from teachbot.agent.session.loop import SessionSummary
+from teachbot.perception.speech import SAMPLE_RATE
 
 __all__ = [
     "AUDIO_FILE",
@@ -235,7 +235,7 @@ def open_recording(folder: str | Path) -> Recording:
 
 def recorded_frames(folder: str | Path) -> Iterator[tuple[float, np.ndarray]]:
     """The frames of a recorded session: ``frames.csv`` (time,file) and its PNGs."""
-    from perception.vision.images import ImageError, load_image
+    from teachbot.perception.vision.images import ImageError, load_image
 
     folder = Path(folder)
     index = folder / FRAMES_FILE

@@ -1,7 +1,7 @@
 """The session's input streams: the :class:`TimedSource` protocol and a scripted source.
 
-The live sources are in perception (``perception.speech.microphone``,
-``perception.vision.camera``); they keep this protocol without importing it.
+The live sources are in perception (``teachbot.perception.speech.microphone``,
+``teachbot.perception.vision.camera``); they keep this protocol without importing it.
 """
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator
 from typing import Generic, Protocol, TypeVar, runtime_checkable
 
-from memory.errors import TeachbotError
+from teachbot.common import TeachbotError
 
 __all__ = ["ScriptedSource", "SessionError", "TimedSource"]
 

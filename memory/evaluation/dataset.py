@@ -9,7 +9,7 @@ from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
-from memory.errors import TeachbotError
+from teachbot.common import TeachbotError
 
 __all__ = ["DatasetError", "ManifestDataset", "ManifestEntry", "load_manifest"]
 

@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from memory.base import ObjectLearner
+from teachbot.memory.base import ObjectLearner
 
 __all__ = ["DEFAULT_FRACTIONS", "FoldResult", "MethodResult", "plot_report", "run_protocol"]
 

@@ -1,6 +1,6 @@
 """The paper's evaluation as one report: settings, learners by name, the protocol, a table.
 
-The descriptors come in ready-made (``agent.views.ViewDescriber.describe_dataset`` computes
+The descriptors come in ready-made (``teachbot.agent.views.ViewDescriber.describe_dataset`` computes
 them), so memory stays independent of perception.
 """
 
@@ -15,12 +15,12 @@ from typing import Any
 
 import numpy as np
 
-from memory.base import ObjectLearner
-from memory.distances import auto_distance
-from memory.errors import TeachbotError
-from memory.evaluation.dataset import ManifestDataset
-from memory.evaluation.protocol import DEFAULT_FRACTIONS, run_protocol
-from memory.learners import (
+from teachbot.common import TeachbotError
+from teachbot.memory.base import ObjectLearner
+from teachbot.memory.distances import auto_distance
+from teachbot.memory.evaluation.dataset import ManifestDataset
+from teachbot.memory.evaluation.protocol import DEFAULT_FRACTIONS, run_protocol
+from teachbot.memory.learners import (
     LEARNERS,
     compatible_descriptors,
     input_descriptor,

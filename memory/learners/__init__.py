@@ -1,5 +1,5 @@
 """The object learners: the paper's incremental cluster memory and the baselines it is
-compared with, all behind the same river-shaped API (``memory.base.ObjectLearner``).
+compared with, all behind the same river-shaped API (``teachbot.memory.base.ObjectLearner``).
 
 Tie rules (so that runs are reproducible to the bit):
 
@@ -22,13 +22,13 @@ import os
 from dataclasses import dataclass
 from typing import Any
 
-from memory.base import MemoryInputError, ObjectLearner, read_portable
-from memory.learners.finetuned import OfflineFinetuned
-from memory.learners.incremental import CRITERIA, IncrementalClusterMemory
-from memory.learners.knn import OfflineKNN
-from memory.learners.lda import IncrementalLDA, StreamingLDA
-from memory.learners.ncm import NearestClassMean
-from memory.learners.svm import OfflineSVM
+from teachbot.memory.base import MemoryInputError, ObjectLearner, read_portable
+from teachbot.memory.learners.finetuned import OfflineFinetuned
+from teachbot.memory.learners.incremental import CRITERIA, IncrementalClusterMemory
+from teachbot.memory.learners.knn import OfflineKNN
+from teachbot.memory.learners.lda import IncrementalLDA, StreamingLDA
+from teachbot.memory.learners.ncm import NearestClassMean
+from teachbot.memory.learners.svm import OfflineSVM
 
 __all__ = [
     "CRITERIA",

@@ -3,7 +3,7 @@
 The paper fine-tuned Inception on MHRI (59.3 against 31.4 for the incremental learner).
 Here it is EfficientNet-Lite0 from the bundled ImageNet weights, on CPU, within a stated
 budget: the frozen part (stem and MBConv blocks) is computed once per view outside the
-learner (its views are the maps of ``perception.descriptors.finetune.CNNTrunkDescriptor``,
+learner (its views are the maps of ``teachbot.perception.descriptors.finetune.CNNTrunkDescriptor``,
 ``input_descriptor`` below, which ``teachbot eval`` computes for this method); the learner
 trains the rest: the 1x1 head convolution and its batch norm, from their ImageNet weights,
 and a new linear classifier, with Adam, for at most ``epochs`` passes over the views kept so
@@ -24,7 +24,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from memory.learners.scored import _StoredViews
+from teachbot.memory.learners.scored import _StoredViews
 
 #: Channels of the maps this learner takes (EfficientNet-Lite0's last MBConv block).
 TRUNK_CHANNELS = 320

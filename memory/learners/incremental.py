@@ -8,13 +8,13 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from memory.base import (
+from teachbot.memory.base import (
     LabelError,
     MemoryInputError,
     State,
 )
-from memory.distances import pair_distances
-from memory.learners.table import _TableLearner
+from teachbot.memory.distances import pair_distances
+from teachbot.memory.learners.table import _TableLearner
 
 CRITERIA = ("paper", "random", "mindist")
 """The reorganisation criteria of the paper's ablation."""

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any, ClassVar
 
-from memory.learners.incremental import IncrementalClusterMemory
+from teachbot.memory.learners.incremental import IncrementalClusterMemory
 
 
 class OfflineKNN(IncrementalClusterMemory):

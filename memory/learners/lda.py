@@ -8,14 +8,14 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from memory.base import (
+from teachbot.memory.base import (
     LabelError,
     Recognition,
     State,
 )
-from memory.distances import check_distance, convert_distance, embed
-from memory.learners.incremental import IncrementalClusterMemory
-from memory.learners.scored import _ScoredLearner
+from teachbot.memory.distances import check_distance, convert_distance, embed
+from teachbot.memory.learners.incremental import IncrementalClusterMemory
+from teachbot.memory.learners.scored import _ScoredLearner
 
 CLUSTER_WEIGHTS = ("views", "uniform")
 """How the clusters' part of an object's score weighs its clusters: by the views each

@@ -6,12 +6,12 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from memory.base import (
+from teachbot.memory.base import (
     LabelError,
     State,
 )
-from memory.learners.lda import _pool_means
-from memory.learners.table import _TableLearner
+from teachbot.memory.learners.lda import _pool_means
+from teachbot.memory.learners.table import _TableLearner
 
 
 class NearestClassMean(_TableLearner):

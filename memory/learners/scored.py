@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from memory.base import (
+from teachbot.memory.base import (
     LabelError,
     ObjectLearner,
     Recognition,

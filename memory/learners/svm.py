@@ -7,8 +7,8 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from memory.distances import check_distance, embed
-from memory.learners.scored import _StoredViews
+from teachbot.memory.distances import check_distance, embed
+from teachbot.memory.learners.scored import _StoredViews
 
 
 class OfflineSVM(_StoredViews):

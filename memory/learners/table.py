@@ -9,12 +9,12 @@ from typing import Any
 
 import numpy as np
 
-from memory.base import (
+from teachbot.memory.base import (
     ObjectLearner,
     Recognition,
     State,
 )
-from memory.distances import VectorTable, check_distance, convert_distance, open_set_prior
+from teachbot.memory.distances import VectorTable, check_distance, convert_distance, open_set_prior
 
 VOTES = ("majority", "weighted", "nearest")
 """How the k nearest stored vectors decide: the paper's majority; votes weighted by
@@ -67,7 +67,7 @@ class _OpenSetCalibration:
     of the last ``window`` such distances, times ``margin``.
 
     Before ``min_samples`` records exist the threshold is the ``prior``: a threshold on the
-    descriptor's distance scale measured once on other data (``memory.distances.
+    descriptor's distance scale measured once on other data (``teachbot.memory.distances.
     open_set_prior``), so the memory rejects far views from its first object on. After, the
     measured threshold and the prior are blended, the prior counting as ``prior_weight``
     records. Euclidean priors are relative to the stored vectors' mean norm (``scale``).
@@ -151,7 +151,7 @@ class _TableLearner(ObjectLearner):
 
     ``vote`` picks how the k nearest decide (``VOTES``). ``unknown_prior`` is the open-set
     threshold used before the memory has measured its own ("auto": the one measured for
-    ``distance`` on other data, ``memory.distances.open_set_prior``; None: no prior).
+    ``distance`` on other data, ``teachbot.memory.distances.open_set_prior``; None: no prior).
     """
 
     def __init__(

@@ -8,8 +8,8 @@ engines must work on a robot that has no torch.
 
 from __future__ import annotations
 
-from memory.errors import TeachbotError
-from perception.descriptors.base import DESCRIPTOR_NAMES, Descriptor, validate_vector
+from teachbot.common import TeachbotError
+from teachbot.perception.descriptors.base import DESCRIPTOR_NAMES, Descriptor, validate_vector
 
 __all__ = [
     "DESCRIPTOR_NAMES",
@@ -30,13 +30,13 @@ def make_descriptor(name: str) -> Descriptor:
     The engine modules (and OpenCV) are imported here, so that importing this package, as the
     config does for :data:`DESCRIPTOR_NAMES`, stays light."""
     if name in ("hcrgb", "hsv"):
-        from perception.descriptors.histograms import HCRGBDescriptor, HSVDescriptor
+        from teachbot.perception.descriptors.histograms import HCRGBDescriptor, HSVDescriptor
 
         return HCRGBDescriptor() if name == "hcrgb" else HSVDescriptor()
     if name in ("cnn", "fused"):
-        from perception.descriptors.cnn import CNNDescriptor
-        from perception.descriptors.fused import FusedDescriptor
-        from perception.descriptors.histograms import HCRGBDescriptor
+        from teachbot.perception.descriptors.cnn import CNNDescriptor
+        from teachbot.perception.descriptors.fused import FusedDescriptor
+        from teachbot.perception.descriptors.histograms import HCRGBDescriptor
 
         return (
             CNNDescriptor()
@@ -46,7 +46,7 @@ def make_descriptor(name: str) -> Descriptor:
     if name == "cnn-trunk":
         # the fine-tuned baseline's input (teachbot eval --methods offline-finetuned), not a
         # descriptor a memory keeps: not in DESCRIPTOR_NAMES
-        from perception.descriptors.finetune import CNNTrunkDescriptor
+        from teachbot.perception.descriptors.finetune import CNNTrunkDescriptor
 
         return CNNTrunkDescriptor()
     raise DescriptorError(

@@ -72,7 +72,7 @@ def validate_vector(x: Any, dim: int | None = None) -> np.ndarray:
 
 def _check_rgb(image: np.ndarray) -> np.ndarray:
     """The descriptors' one input format (see perception.vision.images.check_rgb)."""
-    from perception.vision.images import check_rgb
+    from teachbot.perception.vision.images import check_rgb
 
     return check_rgb(image)
 

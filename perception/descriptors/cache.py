@@ -12,10 +12,10 @@ from typing import Any
 
 import numpy as np
 
-from memory.errors import TeachbotError
-from perception.descriptors.base import Descriptor, _masks_for, validate_vector
-from perception.descriptors.fused import FusedDescriptor
-from perception.vision.images import image_digest
+from teachbot.common import TeachbotError
+from teachbot.perception.descriptors.base import Descriptor, _masks_for, validate_vector
+from teachbot.perception.descriptors.fused import FusedDescriptor
+from teachbot.perception.vision.images import image_digest
 
 _CACHE_FORMAT = "teachbot-descriptor-cache"
 _CACHE_VERSION = "1"

@@ -11,7 +11,7 @@ from typing import Any
 import cv2
 import numpy as np
 
-from perception.descriptors.base import (
+from teachbot.perception.descriptors.base import (
     _check_int,
     _check_mask,
     _check_rgb,

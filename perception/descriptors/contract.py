@@ -1,7 +1,8 @@
 """The descriptor contract, shipped with the library (like river's ``check_estimator``).
 
 :func:`check_descriptor` runs one engine through every promise the memory relies on; each
-engine in :data:`~perception.descriptors.DESCRIPTOR_NAMES` passes it (tests/test_contracts.py),
+engine in :data:`~teachbot.perception.descriptors.DESCRIPTOR_NAMES` passes it
+(tests/test_contracts.py),
 and a new engine of your own should too.
 """
 
@@ -9,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from perception.descriptors.base import Descriptor
+from teachbot.perception.descriptors.base import Descriptor
 
 __all__ = ["ContractError", "check_descriptor", "contract_patches"]
 

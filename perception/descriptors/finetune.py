@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from perception.descriptors.cnn import CNNDescriptor
+from teachbot.perception.descriptors.cnn import CNNDescriptor
 
 __all__ = ["TRUNK_CHANNELS", "CNNTrunkDescriptor"]
 

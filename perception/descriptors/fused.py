@@ -7,7 +7,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from perception.descriptors.base import (
+from teachbot.perception.descriptors.base import (
     Descriptor,
     _masks_for,
 )

@@ -7,7 +7,7 @@ from collections.abc import Sequence
 import cv2
 import numpy as np
 
-from perception.descriptors.base import (
+from teachbot.perception.descriptors.base import (
     _check_int,
     _check_mask,
     _check_rgb,

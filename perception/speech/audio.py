@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from memory.errors import TeachbotError
+from teachbot.common import TeachbotError
 
 __all__ = [
     "MAX_FILE_SECONDS",

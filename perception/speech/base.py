@@ -12,8 +12,8 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from perception.events import Utterance, Word
-from perception.speech.audio import SAMPLE_RATE, read_audio
+from teachbot.perception.events import Utterance, Word
+from teachbot.perception.speech.audio import SAMPLE_RATE, read_audio
 
 __all__ = ["SpeechRecognizer", "Transcript", "name_confidence", "transcribe", "word_errors"]
 

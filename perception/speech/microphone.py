@@ -15,8 +15,8 @@ from typing import Any
 
 import numpy as np
 
-from memory.errors import TeachbotError
-from perception.speech import SAMPLE_RATE
+from teachbot.common import TeachbotError
+from teachbot.perception.speech import SAMPLE_RATE
 
 __all__ = [
     "CHUNK_SECONDS",
@@ -163,7 +163,7 @@ class MicrophoneSource:
         if out:
             self._last_end = out[-1][0] + out[-1][1].size / self.rate
         if self.rate != SAMPLE_RATE:
-            from perception.speech import resample
+            from teachbot.perception.speech import resample
 
             out = [(stamp, resample(chunk, self.rate)) for stamp, chunk in out]
         return out
@@ -193,7 +193,7 @@ def wav_chunks(
     path: str | Path, start: float = 0.0, chunk_seconds: float = CHUNK_SECONDS
 ) -> Iterator[tuple[float, np.ndarray]]:
     """A WAV file (any rate or channel count, read by ``read_audio``) as timed 16 kHz chunks."""
-    from perception.speech import read_audio
+    from teachbot.perception.speech import read_audio
 
     audio = read_audio(path, max_seconds=RECORDING_MAX_SECONDS)
     step = max(1, round(chunk_seconds * SAMPLE_RATE))

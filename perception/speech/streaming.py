@@ -10,9 +10,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from perception.events import Utterance
-from perception.speech.audio import SAMPLE_RATE, to_int16
-from perception.speech.base import SpeechRecognizer, Transcript
+from teachbot.perception.events import Utterance
+from teachbot.perception.speech.audio import SAMPLE_RATE, to_int16
+from teachbot.perception.speech.base import SpeechRecognizer, Transcript
 
 __all__ = ["ENDPOINTERS", "SileroVad", "SpeechEvent", "StreamingTranscriber", "WebRtcVad"]
 

@@ -8,9 +8,9 @@ from typing import Any
 
 import numpy as np
 
-from perception.speech.audio import SAMPLE_RATE, AudioError, to_int16
-from perception.speech.base import Transcript
-from perception.speech.engines.pocketsphinx import (
+from teachbot.perception.speech.audio import SAMPLE_RATE, AudioError, to_int16
+from teachbot.perception.speech.base import Transcript
+from teachbot.perception.speech.engines.pocketsphinx import (
     PocketSphinxRecognizer,
     decoder_options,
     segment_words,

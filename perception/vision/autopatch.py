@@ -15,8 +15,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from perception.vision.images import image_digest
-from perception.vision.perceiver import Perceiver
+from teachbot.perception.vision.images import image_digest
+from teachbot.perception.vision.perceiver import Perceiver
 
 __all__ = ["AUTOPATCH_VERSION", "AutoPatcher"]
 

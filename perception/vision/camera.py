@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from memory.errors import TeachbotError
+from teachbot.common import TeachbotError
 
 __all__ = [
     "CAMERA_READ_LAG",
@@ -149,8 +149,9 @@ def open_camera(camera: int | str) -> tuple[Any, float]:
 
 
 def video_frames(path: str | Path, start: float = 0.0) -> Iterator[tuple[float, np.ndarray]]:
-    """A video file's RGB frames on its own clock (``perception.vision.frames.read_frames``)."""
-    from perception.vision.frames import read_frames
+    """A video file's RGB frames on its own clock
+    (``teachbot.perception.vision.frames.read_frames``)."""
+    from teachbot.perception.vision.frames import read_frames
 
     for frame in read_frames(path):
         yield start + frame.time, frame.image

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from perception.vision.images import check_rgb
+from teachbot.perception.vision.images import check_rgb
 
 __all__ = ["MAX_PIXELS", "Candidate", "box_iou", "find_candidates", "refine_region"]
 

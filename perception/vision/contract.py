@@ -10,7 +10,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from perception.vision.body import BodyObservation, BodyTracker
+from teachbot.perception.vision.body import BodyObservation, BodyTracker
 
 __all__ = ["ContractError", "check_body_tracker"]
 

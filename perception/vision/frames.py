@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from perception.vision.body import PerceptionError
+from teachbot.perception.vision.body import PerceptionError
 
 __all__ = ["IMAGE_SUFFIXES", "VIDEO_SUFFIXES", "Frame", "is_video", "read_frames"]
 
@@ -48,7 +48,7 @@ def read_frames(
         raise PerceptionError(f"every must be at least 1, got {every}")
     text = str(source)
     if not is_video(text):
-        from perception.vision.images import ImageError, load_image
+        from teachbot.perception.vision.images import ImageError, load_image
 
         try:
             image = load_image(text)

@@ -16,7 +16,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from memory.errors import TeachbotError
+from teachbot.common import TeachbotError
 
 __all__ = [
     "DEFAULT_MAX_PIXELS",

@@ -23,8 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from perception.events import InteractionKind
-from perception.vision.body import (
+from teachbot.perception.events import InteractionKind
+from teachbot.perception.vision.body import (
     FINGERS,
     INDEX_MCP,
     INDEX_TIP,

@@ -14,10 +14,20 @@ from typing import Any
 
 import numpy as np
 
-from perception.events import Interaction, InteractionKind, ObjectView
-from perception.vision.body import BodyObservation, BodyTracker, HandObservation, MediaPipeBody
-from perception.vision.interaction import FrameInteraction, InteractionSmoother, Ray, classify_frame
-from perception.vision.targets import Target, extract_target, speak_targets
+from teachbot.perception.events import Interaction, InteractionKind, ObjectView
+from teachbot.perception.vision.body import (
+    BodyObservation,
+    BodyTracker,
+    HandObservation,
+    MediaPipeBody,
+)
+from teachbot.perception.vision.interaction import (
+    FrameInteraction,
+    InteractionSmoother,
+    Ray,
+    classify_frame,
+)
+from teachbot.perception.vision.targets import Target, extract_target, speak_targets
 
 __all__ = ["Perceiver", "Perception", "draw_overlay"]
 

@@ -1,7 +1,8 @@
 """The target object patch for each interaction type.
 
 - point: the object region the pointing ray reaches first, among the candidate regions of the
-  frame (``perception.vision.candidates``), the person and hands masked out; when the region reached
+  frame (``teachbot.perception.vision.candidates``), the person and hands masked out; when the
+  region reached
   is much wider than a hand (touching objects merged into one region), it is narrowed to the
   colour-coherent part at the hit point;
 - show: the region held by the hand(s): GrabCut around the hands with the skin removed;
@@ -18,9 +19,9 @@ from typing import Any
 import cv2
 import numpy as np
 
-from perception.events import InteractionKind, ObjectView
-from perception.vision.body import BodyObservation, HandObservation
-from perception.vision.interaction import FrameInteraction, Ray
+from teachbot.perception.events import InteractionKind, ObjectView
+from teachbot.perception.vision.body import BodyObservation, HandObservation
+from teachbot.perception.vision.interaction import FrameInteraction, Ray
 
 __all__ = [
     "Target",
@@ -104,7 +105,7 @@ def person_mask(frame: np.ndarray, body: BodyObservation, torso: bool = True) ->
 
 
 def _candidates(frame: np.ndarray, exclude: np.ndarray, limit: int = 8) -> list[Any]:
-    from perception.vision.candidates import find_candidates
+    from teachbot.perception.vision.candidates import find_candidates
 
     return find_candidates(frame, exclude=exclude, max_candidates=limit)
 
@@ -235,7 +236,7 @@ def show_target(
     frame: np.ndarray, body: BodyObservation, hands: tuple[HandObservation, ...]
 ) -> Target | None:
     """The region the hands hold: GrabCut around them, skin and hands excluded."""
-    from perception.vision.candidates import refine_region
+    from teachbot.perception.vision.candidates import refine_region
 
     if not hands:
         return None
@@ -277,7 +278,7 @@ _WHOLE_OVER_PARTS = 1.1
 
 def _same_object(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> bool:
     """Nested or mostly overlapping boxes: one object found twice."""
-    from perception.vision.candidates import box_iou
+    from teachbot.perception.vision.candidates import box_iou
 
     return _inside(a, b) > 0.7 or _inside(b, a) > 0.7 or box_iou(a, b) > 0.5
 

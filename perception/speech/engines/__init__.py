@@ -10,12 +10,12 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from perception.speech.audio import AudioError
-from perception.speech.base import SpeechRecognizer
-from perception.speech.engines.pocketsphinx import PocketSphinxRecognizer
-from perception.speech.engines.text import TextRecognizer
-from perception.speech.engines.vosk import VoskRecognizer
-from perception.speech.engines.whisper import WhisperOptions, WhisperRecognizer
+from teachbot.perception.speech.audio import AudioError
+from teachbot.perception.speech.base import SpeechRecognizer
+from teachbot.perception.speech.engines.pocketsphinx import PocketSphinxRecognizer
+from teachbot.perception.speech.engines.text import TextRecognizer
+from teachbot.perception.speech.engines.vosk import VoskRecognizer
+from teachbot.perception.speech.engines.whisper import WhisperOptions, WhisperRecognizer
 
 __all__ = [
     "ASR_ENGINES",

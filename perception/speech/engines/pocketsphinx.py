@@ -8,9 +8,9 @@ from typing import Any
 
 import numpy as np
 
-from perception.events import Word
-from perception.speech.audio import SAMPLE_RATE, AudioError, to_int16
-from perception.speech.base import Transcript
+from teachbot.perception.events import Word
+from teachbot.perception.speech.audio import SAMPLE_RATE, AudioError, to_int16
+from teachbot.perception.speech.base import Transcript
 
 __all__ = ["FIRST_UTTERANCE_SECONDS", "PocketSphinxRecognizer", "decoder_options", "segment_words"]
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from perception.speech.audio import AudioError
-from perception.speech.base import Transcript
+from teachbot.perception.speech.audio import AudioError
+from teachbot.perception.speech.base import Transcript
 
 __all__ = ["TextRecognizer"]
 

@@ -31,9 +31,9 @@ from typing import Any
 
 import numpy as np
 
-from perception.events import Word
-from perception.speech.audio import SAMPLE_RATE, AudioError, to_int16
-from perception.speech.base import Transcript
+from teachbot.perception.events import Word
+from teachbot.perception.speech.audio import SAMPLE_RATE, AudioError, to_int16
+from teachbot.perception.speech.base import Transcript
 
 __all__ = [
     "BUNDLED",
@@ -193,7 +193,7 @@ def _assemble(model: BundledModel, root: Path) -> Path:
 
 def bundled_folder(name: str, root: Path | None = None) -> Path:
     """The folder of ``bundled:NAME``; a model split over wheels is assembled into ``root``
-    (the caller's cache folder: the agent gives its own, ``agent.paths.cache_dir()``)."""
+    (the caller's cache folder: the agent gives its own, ``teachbot.agent.paths.cache_dir()``)."""
     try:
         model = BUNDLED_MODELS[name]
     except KeyError:

@@ -1,5 +1,0 @@
-"""``python -m agent`` runs the teachbot CLI."""
-
-from agent.cli import run
-
-run()
