@@ -23,12 +23,12 @@ from teachbot.agent.session_log import SessionLog
 from teachbot.agent.views import ViewDescriber
 from teachbot.dialogue.conversation import Conversation, Decision, DialogueMemory, MemoryChange
 from teachbot.dialogue.fusion import Fusion, GestureWindow, Mode, fuse
+from teachbot.dialogue.hearing import heard_score
 from teachbot.dialogue.replies import Replies, Reply
 from teachbot.dialogue.understanding import Intent, Parse, UtteranceParser
 from teachbot.memory.distances import auto_distance
 from teachbot.memory.learners import learner_params
 from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance
-from teachbot.perception.speech.base import name_confidence
 
 if TYPE_CHECKING:
     from teachbot.memory.persistence import PersistentMemory
@@ -248,13 +248,7 @@ class Agent:
         selected = fuse(intent, self._interactions, utterance.start, utterance.end, self.window)
         fusion, late_errors = self._described(selected)
         errors += late_errors
-        # The doubt rule judges the words that would change memory: the name taught,
-        # corrected or forgotten (its probability; the dialogue holds a turn with a name to
-        # dialogue.confirm_name_below), not a doubtful "this"; without a name, or one not
-        # found among the words, the least sure word (docs/speech.md).
-        heard = name_confidence(utterance.words, (parse.label, parse.wrong_label))
-        if heard is None:
-            heard = min((w.conf for w in utterance.words), default=1.0)
+        heard = heard_score(utterance, parse)
         decision = conversation.handle(parse, fusion, now, heard)
         decisions.append(decision)
         if selected.views and decision.action not in ("wait_for_view", "ask_which", "chat"):

@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 from teachbot.common import TeachbotError
-from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance, Word
+from teachbot.perception.events import Interaction, Utterance
 
 if TYPE_CHECKING:
     from teachbot.agent.config import TeachbotConfig
@@ -59,9 +59,9 @@ class SessionLog:
     def write_turn(self, event: Utterance | Interaction | None, result: TurnResult) -> None:
         record: dict[str, Any] = {"type": result.event, "time": result.time}
         if isinstance(event, Utterance):
-            record["utterance"] = utterance_record(event)
+            record["utterance"] = event.to_dict()
         elif isinstance(event, Interaction):
-            record["interaction"] = interaction_record(event)
+            record["interaction"] = event.to_dict()
         if result.parse is not None:
             record["parse"] = {
                 **result.parse.as_dict(),
@@ -93,29 +93,6 @@ class SessionLog:
         if self._file is not None:
             self._file.close()
             self._file = None
-
-
-def utterance_record(utterance: Utterance) -> dict[str, Any]:
-    return {
-        "text": utterance.text,
-        "start": utterance.start,
-        "end": utterance.end,
-        "source": utterance.source,
-        "words": [asdict(w) for w in utterance.words],
-    }
-
-
-def interaction_record(interaction: Interaction) -> dict[str, Any]:
-    return {
-        "kind": str(interaction.kind),
-        "time": interaction.time,
-        "hand": interaction.hand,
-        "score": interaction.score,
-        "views": [
-            {"source": v.source, "box": list(v.box) if v.box is not None else None}
-            for v in interaction.views
-        ],
-    }
 
 
 def _jsonable(value: Any) -> Any:
@@ -150,24 +127,9 @@ def read_events(path: str | os.PathLike[str]) -> list[Utterance | Interaction | 
     for record in read_log(path):
         try:
             if record["type"] == "utterance":
-                u = record["utterance"]
-                words = tuple(Word(**w) for w in u.get("words", []))
-                events.append(Utterance(u["text"], u["start"], u["end"], words, u["source"]))
+                events.append(Utterance.from_dict(record["utterance"]))
             elif record["type"] == "interaction":
-                i = record["interaction"]
-                views = tuple(
-                    ObjectView(v["source"], box=tuple(v["box"]) if v.get("box") else None)
-                    for v in i["views"]
-                )
-                events.append(
-                    Interaction(
-                        InteractionKind(i["kind"]),
-                        i["time"],
-                        views,
-                        hand=i.get("hand"),
-                        score=i.get("score", 1.0),
-                    )
-                )
+                events.append(Interaction.from_dict(record["interaction"]))
             elif record["type"] == "tick":
                 events.append(float(record["time"]))
         except (KeyError, TypeError, ValueError) as exc:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 from enum import StrEnum
+from typing import Any
 
 import numpy as np
 
@@ -27,6 +28,20 @@ class Word:
     conf: float = 1.0
     """The recogniser's confidence in [0, 1] (1 for typed text)."""
 
+    def to_dict(self) -> dict[str, Any]:
+        """The wire form (session log, service, replay): ``{"word", "start", "end", "conf"}``."""
+        return {"word": self.word, "start": self.start, "end": self.end, "conf": self.conf}
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> Word:
+        """The inverse of :meth:`to_dict` (KeyError, TypeError or ValueError when malformed)."""
+        return cls(
+            str(data["word"]),
+            float(data["start"]),
+            float(data["end"]),
+            float(data.get("conf", 1.0)),
+        )
+
 
 @dataclass(frozen=True)
 class Utterance:
@@ -42,6 +57,34 @@ class Utterance:
     """Per-word times and confidences, when the recogniser gives them."""
     source: str = "text"
     """Which engine produced it (``text``, ``pocketsphinx``, ``vosk``)."""
+    alternatives: tuple[str, ...] = ()
+    """Other transcripts the recogniser considered (its beam), best first, when it gives them."""
+
+    def to_dict(self) -> dict[str, Any]:
+        """The wire form: ``{"text", "start", "end", "source", "words": [...]}`` (and
+        ``alternatives`` when there are any)."""
+        out: dict[str, Any] = {
+            "text": self.text,
+            "start": self.start,
+            "end": self.end,
+            "source": self.source,
+            "words": [w.to_dict() for w in self.words],
+        }
+        if self.alternatives:
+            out["alternatives"] = list(self.alternatives)
+        return out
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> Utterance:
+        """The inverse of :meth:`to_dict` (KeyError, TypeError or ValueError when malformed)."""
+        return cls(
+            str(data["text"]),
+            float(data["start"]),
+            float(data["end"]),
+            tuple(Word.from_dict(w) for w in data.get("words", [])),
+            str(data.get("source", "text")),
+            tuple(str(a) for a in data.get("alternatives", [])),
+        )
 
     def shifted(self, offset: float) -> Utterance:
         """The same utterance with every time moved by ``offset`` (recogniser time, which
@@ -77,6 +120,19 @@ class ObjectView:
     def with_vector(self, vector: np.ndarray) -> ObjectView:
         return ObjectView(self.source, None, None, vector, self.box)
 
+    def to_dict(self) -> dict[str, Any]:
+        """The wire form: where the view came from (``{"source", "box"}``), not its pixels."""
+        return {"source": self.source, "box": list(self.box) if self.box is not None else None}
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> ObjectView:
+        """A view to be read again from its source (KeyError, TypeError or ValueError)."""
+        box = data.get("box")
+        if box is not None:
+            x, y, w, h = (int(v) for v in box)
+            return cls(str(data["source"]), box=(x, y, w, h))
+        return cls(str(data["source"]))
+
 
 @dataclass(frozen=True, eq=False)
 class Interaction:
@@ -103,3 +159,25 @@ class Interaction:
     def is_gesture(self) -> bool:
         """True for the interactions that select an object by themselves."""
         return self.kind in (InteractionKind.POINT, InteractionKind.SHOW)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The wire form: ``{"kind", "time", "hand", "score", "views": [...]}``."""
+        return {
+            "kind": str(self.kind),
+            "time": self.time,
+            "hand": self.hand,
+            "score": self.score,
+            "views": [v.to_dict() for v in self.views],
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> Interaction:
+        """The inverse of :meth:`to_dict`, views by source (KeyError, TypeError, ValueError)."""
+        hand = data.get("hand")
+        return cls(
+            InteractionKind(data["kind"]),
+            float(data["time"]),
+            tuple(ObjectView.from_dict(v) for v in data.get("views", [])),
+            hand=str(hand) if hand is not None else None,
+            score=float(data.get("score", 1.0)),
+        )
