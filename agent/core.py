@@ -90,6 +90,31 @@ class TurnResult:
         """Everything the robot says, in order."""
         return " ".join(r.text for r in self.replies)
 
+    def to_dict(self, state: str | None = None) -> dict[str, Any]:
+        """The one wire form of a turn (the service's answers and events, the session log,
+        scenario reports, ``replay --json``, Wyoming's context): the interfaces' ``intent``,
+        ``label``, ``reply``, ``answer`` and ``state`` first, then the details. ``state`` is
+        the dialogue state to report when the turn made no decision."""
+        parse = self.parse
+        return {
+            "intent": str(parse.intent) if parse is not None else None,
+            "label": parse.label if parse is not None else None,
+            "reply": self.text,
+            "answer": self.answer,
+            "state": str(self.state or state) if (self.state or state) else None,
+            "event": self.event,
+            "time": round(self.time, 3),
+            "mode": str(self.mode) if self.mode is not None else None,
+            "interaction": str(self.interaction) if self.interaction is not None else None,
+            "parse": None
+            if parse is None
+            else {**parse.as_dict(), "kind": parse.kind, "wrong_label": parse.wrong_label},
+            "decisions": [d.to_dict() for d in self.decisions],
+            "changes": [c.to_dict() for c in self.changes],
+            "errors": list(self.errors),
+            "ms": {k: round(v, 3) for k, v in self.timings_ms.items()},
+        }
+
 
 def open_memory(
     path: Path | str, config: TeachbotConfig, write: bool = True, check_descriptor: bool = True

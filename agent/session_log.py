@@ -57,36 +57,12 @@ class SessionLog:
         )
 
     def write_turn(self, event: Utterance | Interaction | None, result: TurnResult) -> None:
-        record: dict[str, Any] = {"type": result.event, "time": result.time}
+        record: dict[str, Any] = {"type": result.event, **result.to_dict()}
+        record["time"] = result.time
         if isinstance(event, Utterance):
             record["utterance"] = event.to_dict()
         elif isinstance(event, Interaction):
             record["interaction"] = event.to_dict()
-        if result.parse is not None:
-            record["parse"] = {
-                **result.parse.as_dict(),
-                "kind": result.parse.kind,
-                "wrong_label": result.parse.wrong_label,
-            }
-        if result.mode is not None:
-            record["mode"] = str(result.mode)
-        record["decisions"] = [
-            {
-                "trigger": d.trigger,
-                "from": d.state_before,
-                "to": d.state,
-                "action": d.action,
-                "answer": d.answer,
-                "confidence": d.confidence,
-                "unknown": d.unknown,
-                "replies": [{"key": r.key, "text": r.text} for r in d.replies],
-                "changes": [asdict(c) for c in d.changes],
-            }
-            for d in result.decisions
-        ]
-        if result.errors:
-            record["errors"] = list(result.errors)
-        record["ms"] = {k: round(v, 3) for k, v in result.timings_ms.items()}
         self._put(record)
 
     def close(self) -> None:

@@ -167,6 +167,15 @@ class MemoryChange:
     old_label: str | None = None
     """For relabel and rollback: the label before."""
 
+    def to_dict(self) -> dict[str, Any]:
+        """The wire form: ``{"op", "label", "old_label", "views": [sources]}``."""
+        return {
+            "op": self.op,
+            "label": self.label,
+            "old_label": self.old_label,
+            "views": list(self.views),
+        }
+
 
 @dataclass(frozen=True)
 class Decision:
@@ -190,6 +199,21 @@ class Decision:
     """The recognition's vote share, when there was a recognition."""
     unknown: bool | None = None
     """Whether the view was judged an unknown object."""
+
+    def to_dict(self) -> dict[str, Any]:
+        """The wire form (session log, service, scenario reports): the fields by name, the
+        replies and changes in theirs."""
+        return {
+            "trigger": self.trigger,
+            "from": str(self.state_before),
+            "to": str(self.state),
+            "action": self.action,
+            "answer": self.answer,
+            "confidence": self.confidence,
+            "unknown": self.unknown,
+            "replies": [r.to_dict() for r in self.replies],
+            "changes": [c.to_dict() for c in self.changes],
+        }
 
 
 #: Extra views taken after "could you turn it a little?" before the robot stops collecting.

@@ -29,6 +29,10 @@ class Reply:
     text: str
     """The sentence, filled in."""
 
+    def to_dict(self) -> dict[str, str]:
+        """The wire form: ``{"key", "text"}``."""
+        return {"key": self.key, "text": self.text}
+
 
 class Replies:
     """Chooses and fills reply templates; the same seed gives the same choices."""

@@ -30,6 +30,8 @@ def _cmd_serve(args: argparse.Namespace, config: TeachbotConfig) -> int:
         raise UsageError(f"--perceivers must be at least 1, got {args.perceivers}")
     if not 0 <= args.perceiver_nice <= 19:
         raise UsageError(f"--perceiver-nice must be 0..19, got {args.perceiver_nice}")
+    if args.wyoming is not None:
+        _check_wyoming_uri(args.wyoming, stdio=False)
     path = memory_path(args, config)
     sock = open_socket(args.host, args.port)
     host, port = sock.getsockname()[:2]
@@ -44,25 +46,37 @@ def _cmd_serve(args: argparse.Namespace, config: TeachbotConfig) -> int:
         service.close()
         raise
 
-    def ready() -> None:
-        print_json({"url": f"http://{shown}:{port}", "memory": str(path)})
+    def ready(wyoming: str | None) -> None:
+        started = {"url": f"http://{shown}:{port}", "memory": str(path)}
+        if wyoming is not None:
+            started["wyoming"] = wyoming
+        print_json(started)
         sys.stdout.flush()
 
-    serve(service, sock, token, on_ready=ready)
+    serve(service, sock, token, on_ready=ready, wyoming=args.wyoming)
     return 0
+
+
+def _check_wyoming_uri(uri: str, stdio: bool) -> Any:
+    """The parsed Wyoming URI, or a usage error naming the forms allowed."""
+    from urllib.parse import urlparse
+
+    parsed = urlparse(uri)
+    schemes = ("tcp", "unix", "stdio") if stdio else ("tcp", "unix")
+    if parsed.scheme not in schemes:
+        forms = "tcp://HOST:PORT, unix://PATH" + (" or stdio://" if stdio else "")
+        raise UsageError(f"Wyoming URI must be {forms}, got {uri}")
+    if parsed.scheme == "tcp" and (parsed.hostname is None or parsed.port is None):
+        raise UsageError(f"Wyoming URI {uri}: give tcp://HOST:PORT")
+    return parsed
 
 
 def _cmd_wyoming(args: argparse.Namespace, config: TeachbotConfig) -> int:
     import asyncio
-    from urllib.parse import urlparse
 
     from teachbot.agent.service.wyoming import run_wyoming
 
-    parsed = urlparse(args.uri)
-    if parsed.scheme not in ("tcp", "unix", "stdio"):
-        raise UsageError(f"--uri must be tcp://HOST:PORT, unix://PATH or stdio://, got {args.uri}")
-    if parsed.scheme == "tcp" and (parsed.hostname is None or parsed.port is None):
-        raise UsageError(f"--uri {args.uri}: give tcp://HOST:PORT")
+    parsed = _check_wyoming_uri(args.uri, stdio=True)
 
     def ready(uri: str) -> None:
         if parsed.scheme != "stdio":
@@ -85,6 +99,12 @@ def register(sub: Any) -> None:
         "--token", help="bearer token clients must send (required off loopback; or TEACHBOT_TOKEN)"
     )
     se.add_argument("--memory", help="the memory file (default from the config)")
+    se.add_argument(
+        "--wyoming",
+        metavar="URI",
+        help="also serve the Wyoming protocol on URI (tcp://HOST:PORT) on the same agent: a "
+        "voice pipeline speaks there while the robot's camera posts frames to HTTP",
+    )
     se.add_argument(
         "--perceivers", type=int, default=1, help="frames perceived at once (default 1)"
     )

@@ -8,6 +8,7 @@ fastapi, uvicorn and wyoming load only in the modules that serve.
 
 from __future__ import annotations
 
-from teachbot.agent.service.shared import BadRequest, NotFound, ServiceError, SharedAgent, turn_json
+from teachbot.agent.service.inputs import BadRequest, NotFound, ServiceError
+from teachbot.agent.service.shared import SharedAgent
 
-__all__ = ["BadRequest", "NotFound", "ServiceError", "SharedAgent", "turn_json"]
+__all__ = ["BadRequest", "NotFound", "ServiceError", "SharedAgent"]

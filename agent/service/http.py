@@ -35,7 +35,8 @@ from starlette.datastructures import Headers
 from starlette.exceptions import HTTPException
 from starlette.types import ASGIApp, Receive, Scope, Send
 
-from teachbot.agent.service.shared import BadRequest, ServiceError, SharedAgent, Timing
+from teachbot.agent.service.inputs import BadRequest, ServiceError, Timing
+from teachbot.agent.service.shared import SharedAgent
 from teachbot.common import TeachbotError, __version__
 from teachbot.perception.events import InteractionKind
 
@@ -105,8 +106,13 @@ async def _answer(start: Callable[[Timing], Future[Any]]) -> JSONResponse:
     return JSONResponse(out, headers={"Server-Timing": timing.header()})
 
 
-def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
-    """The FastAPI app for ``service`` (set up and closed by the app's lifespan)."""
+def create_app(
+    service: SharedAgent, token: str | None = None, wyoming: str | None = None
+) -> FastAPI:
+    """The FastAPI app for ``service`` (set up and closed by the app's lifespan). With
+    ``wyoming`` (a ``tcp://`` or ``unix://`` URI) a Wyoming server runs beside it on the same
+    agent, so a voice pipeline's spoken teach meets the frames the camera posts here; the URI
+    it listens on is ``app.state.wyoming`` once started."""
     expected = _digest(token) if token else None
     subscribers: set[asyncio.Queue[dict[str, Any]]] = set()
 
@@ -125,9 +131,16 @@ def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
 
         await run_in_threadpool(service.setup)
         service.listeners.append(hand_over)
+        voice = None
         try:
+            if wyoming is not None:
+                from teachbot.agent.service.wyoming import start_wyoming
+
+                voice, app.state.wyoming = await start_wyoming(wyoming, service)
             yield
         finally:
+            if voice is not None:
+                await voice.stop()
             service.listeners.remove(hand_over)
             await run_in_threadpool(service.close)
 
@@ -251,7 +264,7 @@ def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
             "application/octet-stream",
             "",
         ):
-            from teachbot.agent.service.shared import decode_wav
+            from teachbot.agent.service.inputs import decode_wav
 
             data = await body(request, MAX_BODY)
             samples = await run_in_threadpool(decode_wav, data)
@@ -271,7 +284,7 @@ def create_app(service: SharedAgent, token: str | None = None) -> FastAPI:
     }
 
     async def image(request: Request) -> Any:
-        from teachbot.agent.service.shared import decode_image
+        from teachbot.agent.service.inputs import decode_image
 
         kind = request.headers.get("content-type", "").split(";")[0].strip().lower()
         if kind and kind not in (
@@ -478,12 +491,14 @@ def serve(
     service: SharedAgent,
     sock: socket.socket,
     token: str | None = None,
-    on_ready: Callable[[], None] | None = None,
+    on_ready: Callable[[str | None], None] | None = None,
+    wyoming: str | None = None,
 ) -> None:
-    """Run uvicorn on ``sock`` until SIGINT/SIGTERM (the agent closes on the way out)."""
+    """Run uvicorn on ``sock`` until SIGINT/SIGTERM (the agent closes on the way out);
+    ``on_ready`` gets the Wyoming URI (None without ``wyoming``)."""
     import uvicorn
 
-    app = create_app(service, token)
+    app = create_app(service, token, wyoming)
     config = uvicorn.Config(app, log_level="warning", lifespan="on", ws="auto", access_log=False)
     server = uvicorn.Server(config)
     if on_ready is not None:
@@ -492,7 +507,7 @@ def serve(
         async def startup(sockets: Any = None) -> None:
             await original(sockets=sockets)
             if server.started:
-                on_ready()
+                on_ready(getattr(app.state, "wyoming", None))
 
         server.startup = startup  # type: ignore[method-assign]
     server.run(sockets=[sock])

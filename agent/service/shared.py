@@ -17,15 +17,12 @@ from __future__ import annotations
 
 import contextlib
 import logging
-import os
 import re
-import tempfile
 import threading
 import time
 from collections import OrderedDict
 from collections.abc import Callable
 from concurrent.futures import Future, ThreadPoolExecutor
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypeVar, cast
 
@@ -34,8 +31,15 @@ import numpy as np
 from teachbot.agent.config import TeachbotConfig
 from teachbot.agent.core import Agent, TurnResult
 from teachbot.agent.paths import data_dir
+from teachbot.agent.service.inputs import (
+    MAX_AUDIO_SECONDS,
+    MAX_FRAME_PIXELS,
+    BadRequest,
+    NotFound,
+    ServiceError,
+    Timing,
+)
 from teachbot.agent.service.perceive import MAX_STREAMS, PERCEIVER_NICE, PerceiverPool
-from teachbot.common import TeachbotError
 from teachbot.memory.base import ObjectMemory
 from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance
 
@@ -47,124 +51,17 @@ __all__ = [
     "ServiceError",
     "SharedAgent",
     "Timing",
-    "turn_json",
 ]
 
 log = logging.getLogger(__name__)
 
 T = TypeVar("T")
 
-#: Camera frames and object views larger than this are refused before decoding.
-MAX_FRAME_PIXELS = 20_000_000
-#: One utterance's audio (HTTP WAV body, Wyoming audio stream) may be this long.
-MAX_AUDIO_SECONDS = 120.0
 #: Patches kept so that a later teach can show what it learned (a gallery thumbnail).
 _RECENT_PATCHES = 256
 _THUMB_SIZE = 160
 #: A camera stream's name (``POST /frames?stream=NAME``).
 _STREAM_NAME = re.compile(r"[A-Za-z0-9_.:-]{1,64}")
-
-
-class ServiceError(TeachbotError, ValueError):
-    """A request the service refuses; nothing was changed. ``status`` is the HTTP status."""
-
-    status = 400
-
-
-class BadRequest(ServiceError):
-    """The body or parameters cannot be used."""
-
-
-class NotFound(ServiceError):
-    """No such object in the memory (or nothing to show yet)."""
-
-    status = 404
-
-
-@dataclass
-class Timing:
-    """Where a call's time went on the agent's thread: queued behind other turns, and its own
-    turn (the HTTP answer's ``Server-Timing``, so a slow answer says which it was)."""
-
-    wait_ms: float = 0.0
-    run_ms: float = 0.0
-    perceive_ms: float = 0.0
-    """A frame's perception in its worker process (before its turn)."""
-    decode_ms: float | None = None
-    """A frame's body read and decoded (None: not a frame)."""
-
-    def header(self) -> str:
-        """The ``Server-Timing`` value: ``queue;dur=MS, agent;dur=MS``, after a frame's
-        ``decode;dur=MS, perceive;dur=MS``."""
-        parts = [("queue", self.wait_ms), ("agent", self.run_ms)]
-        if self.decode_ms is not None:
-            parts[:0] = [("decode", self.decode_ms), ("perceive", self.perceive_ms)]
-        return ", ".join(f"{name};dur={ms:.2f}" for name, ms in parts)
-
-
-def turn_json(result: TurnResult, state: str, heard: str | None = None) -> dict[str, Any]:
-    """A turn's result as the service answers it: the interfaces' ``{"intent", "label", "reply",
-    "answer", "state"}`` plus what a robot or the live view also wants."""
-    parse = result.parse
-    return {
-        "intent": str(parse.intent) if parse is not None else None,
-        "label": parse.label if parse is not None else None,
-        "reply": result.text,
-        "answer": result.answer,
-        "state": result.state or state,
-        "event": result.event,
-        "time": round(result.time, 3),
-        "heard": heard,
-        "mode": str(result.mode) if result.mode is not None else None,
-        "interaction": str(result.interaction) if result.interaction is not None else None,
-        "changes": [
-            {"op": c.op, "label": c.label, "old_label": c.old_label, "views": len(c.views)}
-            for c in result.changes
-        ],
-        "errors": list(result.errors),
-    }
-
-
-def decode_image(data: bytes, max_pixels: int = MAX_FRAME_PIXELS) -> np.ndarray:
-    """A PNG or JPEG body as RGB, through the one image loader (its size and format checks)."""
-    from teachbot.perception.vision.images import ImageError, load_image
-
-    if data.startswith(b"\x89PNG\r\n\x1a\n"):
-        suffix = ".png"
-    elif data.startswith(b"\xff\xd8"):
-        suffix = ".jpg"
-    else:
-        raise BadRequest("the body is not a PNG or JPEG image")
-    with _body_file(data, suffix) as path:
-        try:
-            return load_image(path, max_pixels=max_pixels)
-        except ImageError as exc:
-            raise BadRequest(str(exc).replace(str(path), "image body")) from None
-
-
-def decode_wav(data: bytes, max_seconds: float = MAX_AUDIO_SECONDS) -> np.ndarray:
-    """A WAV body as 16 kHz mono int16, through the one audio reader."""
-    from teachbot.perception.speech import AudioError, read_audio
-
-    if not (data.startswith(b"RIFF") and data[8:12] == b"WAVE"):
-        raise BadRequest("the body is not a WAV file (RIFF/WAVE)")
-    with _body_file(data, ".wav") as path:
-        try:
-            return read_audio(path, max_seconds=max_seconds)
-        except AudioError as exc:
-            raise BadRequest(str(exc).replace(str(path), "WAV body")) from None
-
-
-@contextlib.contextmanager
-def _body_file(data: bytes, suffix: str) -> Any:
-    handle, name = tempfile.mkstemp(prefix="teachbot-body-", suffix=suffix)
-    try:
-        with os.fdopen(handle, "wb") as out:
-            out.write(data)
-        yield Path(name)
-    finally:
-        with contextlib.suppress(OSError):
-            os.unlink(name)
 
 
 def _thumbnail(patch: np.ndarray) -> bytes:
@@ -361,8 +258,9 @@ class SharedAgent:
     def _finish(self, result: TurnResult, heard: str | None = None) -> dict[str, Any]:
         """On the agent's thread: thumbnails for what was learned, then publish."""
         self._record_changes(result)
-        out = turn_json(result, self.agent.state, heard)
-        if result.decisions or result.event == "utterance":
+        out = {**result.to_dict(self.agent.state), "heard": heard}
+        gesture = result.interaction in (InteractionKind.POINT, InteractionKind.SHOW)
+        if result.decisions or result.event == "utterance" or gesture:
             self._publish({"type": "turn", **out})
         return out
 
@@ -502,7 +400,7 @@ class SharedAgent:
         return None if self._busy[worker] else worker
 
     def _dropped(self, source: str) -> dict[str, Any]:
-        out = turn_json(TurnResult("interaction", self.now()), self._state)
+        out = TurnResult("interaction", self.now()).to_dict(self._state)
         out.update(
             dropped=True,
             errors=[f"{source} dropped: perception was busy with an earlier frame"],

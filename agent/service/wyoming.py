@@ -24,10 +24,11 @@ from typing import Any
 import numpy as np
 
 from teachbot.agent.config import TeachbotConfig
-from teachbot.agent.service.shared import MAX_AUDIO_SECONDS, ServiceError, SharedAgent
+from teachbot.agent.service.inputs import MAX_AUDIO_SECONDS, ServiceError
+from teachbot.agent.service.shared import SharedAgent
 from teachbot.common import __version__
 
-__all__ = ["describe", "handler_factory", "run_wyoming"]
+__all__ = ["describe", "handler_factory", "run_wyoming", "start_wyoming"]
 
 log = logging.getLogger(__name__)
 
@@ -183,6 +184,22 @@ def handler_factory(service: SharedAgent, info: Any) -> Callable[[Any, Any], Any
     return Handler
 
 
+async def start_wyoming(uri: str, service: SharedAgent) -> tuple[Any, str]:
+    """Start a Wyoming TCP or Unix server for ``uri`` on the running loop, talking to the
+    set-up ``service`` (``teachbot wyoming`` alone, or beside HTTP in ``teachbot serve
+    --wyoming``, where the robot's camera posts frames to the same agent). Returns the server
+    (``await server.stop()`` ends it) and the URI it listens on (``tcp://HOST:0`` -> the port)."""
+    from wyoming.server import AsyncServer, AsyncTcpServer
+
+    server = AsyncServer.from_uri(uri)
+    await server.start(handler_factory(service, describe(service.config)))
+    listening = getattr(server, "_server", None) if isinstance(server, AsyncTcpServer) else None
+    if listening is not None and listening.sockets:
+        host, port = listening.sockets[0].getsockname()[:2]
+        uri = f"tcp://{host}:{port}"
+    return server, uri
+
+
 async def run_wyoming(
     uri: str,
     config: TeachbotConfig,
@@ -191,23 +208,17 @@ async def run_wyoming(
     stop: asyncio.Event | None = None,
 ) -> None:
     """Serve ``uri`` until SIGINT/SIGTERM (or ``stop`` is set); the agent closes on the way out."""
-    from wyoming.server import AsyncServer, AsyncTcpServer
+    from wyoming.server import AsyncServer
 
     loop = asyncio.get_running_loop()
     service = SharedAgent(config, memory_path)
     await loop.run_in_executor(None, service.setup)
     stop = stop or asyncio.Event()
     try:
-        server = AsyncServer.from_uri(uri)
-        factory = handler_factory(service, describe(config))
         if uri.startswith("stdio:"):
-            await server.run(factory)
+            await AsyncServer.from_uri(uri).run(handler_factory(service, describe(config)))
             return
-        await server.start(factory)
-        listening = getattr(server, "_server", None) if isinstance(server, AsyncTcpServer) else None
-        if listening is not None and listening.sockets:  # tcp://HOST:0 -> the port it got
-            host, port = listening.sockets[0].getsockname()[:2]
-            uri = f"tcp://{host}:{port}"
+        server, uri = await start_wyoming(uri, service)
         for sig in (signal.SIGINT, signal.SIGTERM):
             with contextlib.suppress(NotImplementedError, RuntimeError, ValueError):
                 loop.add_signal_handler(sig, stop.set)
