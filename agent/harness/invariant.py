@@ -11,7 +11,7 @@ from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-__all__ = ["check_memory_log", "view_identity"]
+__all__ = ["check_memory_log", "fold_changes", "memory_content", "view_identity"]
 
 _OBJ_DIR = re.compile(r"obj\d+$")
 _NUMBERED = re.compile(r"^(.*?)[_-]?\d+$")
@@ -39,10 +39,9 @@ def check_memory_log(
     """Problems with the memory changes of a session log: a view learned under a name the
     person did not mean for it (``meant(view)`` gives the names they meant; an empty set:
     none), or, without ``meant``, one label holding views of two different objects."""
-    held: dict[str, list[list[str]]] = {}  # label -> learn groups, as the memory holds them
     problems: list[str] = []
 
-    def check(label: str, where: str) -> None:
+    def check(held: Mapping[str, list[list[str]]], label: str, where: str) -> None:
         views = [v for group in held.get(label, []) for v in group]
         if meant is not None:
             for view in views:
@@ -54,6 +53,19 @@ def check_memory_log(
         if len(kinds) > 1:
             problems.append(f"{where}: {label!r} holds views of {sorted(kinds)}")
 
+    fold_changes(records, check)
+    # a problem found once per change is enough
+    return list(dict.fromkeys(problems))
+
+
+def fold_changes(
+    records: Sequence[Mapping[str, Any]],
+    changed: Callable[[Mapping[str, list[list[str]]], str, str], None] | None = None,
+) -> dict[str, list[list[str]]]:
+    """The memory a session log leaves: label -> its learn groups (the views of each learn),
+    folded from every decision's changes in order. ``changed(held, label, where)`` is called
+    after each change that adds views to a label."""
+    held: dict[str, list[list[str]]] = {}
     for number, record in enumerate(records, 1):
         for decision in record.get("decisions", []):
             for change in decision.get("changes", []):
@@ -61,20 +73,31 @@ def check_memory_log(
                 where = f"log record {number} ({decision.get('action')})"
                 if op == "learn":
                     held.setdefault(label, []).append(list(change.get("views", [])))
-                    check(label, where)
                 elif op == "forget":
                     held.pop(label, None)
+                    continue
                 elif op == "rollback":
                     if held.get(label):
                         held[label].pop()
                     if not held.get(label):
                         held.pop(label, None)
+                    continue
                 elif op == "relabel":
                     old = change.get("old_label")
                     held.setdefault(label, []).extend(held.pop(old, []))
-                    check(label, where)
-    # a problem found once per change is enough
-    return list(dict.fromkeys(problems))
+                else:
+                    continue
+                if changed is not None:
+                    changed(held, label, where)
+    return held
+
+
+def memory_content(records: Sequence[Mapping[str, Any]]) -> dict[str, list[str]]:
+    """label -> the file names of the views a session log left it with, sorted."""
+    return {
+        label: sorted(Path(v.split("@", 1)[0]).name for group in groups for v in group)
+        for label, groups in fold_changes(records).items()
+    }
 
 
 def _meant(objects: tuple[tuple[str, str], ...]) -> Callable[[str], frozenset[str] | None]:
