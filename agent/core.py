@@ -21,10 +21,12 @@ from teachbot.agent.paths import memory_path as resolve_memory_path
 from teachbot.agent.paths import whisper_cache_dir
 from teachbot.agent.session_log import SessionLog
 from teachbot.agent.views import ViewDescriber
-from teachbot.dialogue.conversation import Conversation, Decision, DialogueMemory, MemoryChange
-from teachbot.dialogue.fusion import Fusion, GestureWindow, Mode, fuse
-from teachbot.dialogue.hearing import heard_score
+from teachbot.dialogue.conversation import Conversation
+from teachbot.dialogue.fusion import GestureWindow, Mode
+from teachbot.dialogue.machine import State
+from teachbot.dialogue.records import Decision, DialogueMemory, MemoryChange
 from teachbot.dialogue.replies import Replies, Reply
+from teachbot.dialogue.turns import TurnOutcome, TurnTaker
 from teachbot.dialogue.understanding import Intent, Parse, UtteranceParser
 from teachbot.memory.distances import auto_distance
 from teachbot.memory.learners import learner_params
@@ -35,9 +37,6 @@ if TYPE_CHECKING:
     from teachbot.perception.vision.perceiver import Perceiver
 
 __all__ = ["Agent", "AgentError", "TurnResult", "open_memory"]
-
-#: Interactions older than this (seconds, beyond the gesture window) are dropped.
-_KEEP_INTERACTIONS = 30.0
 
 
 class AgentError(RuntimeError):
@@ -184,11 +183,10 @@ class Agent:
         self._owns_memory = memory is None
         self.describer = ViewDescriber.from_config(self.config)
         self._conversation: Conversation | None = None
-        self._interactions: list[Interaction] = []
+        self._turns: TurnTaker | None = None
         self._log: SessionLog | None = None
         self._now = 0.0
         self._perceiver: Perceiver | None = None
-        self._held: Interaction | None = None
         self._known: tuple[str, ...] = ()
 
     @property
@@ -209,6 +207,7 @@ class Agent:
         self.describer.setup()
         self._refresh_known()
         self._conversation = Conversation(self.memory, self.replies, self.parser, self.settings)
+        self._turns = TurnTaker(self._conversation, self.window, self._describe_all)
         if self.log_path is not None:
             self._log = SessionLog(self.log_path)
             self._log.write_header(self.config, self.memory_path)  # type: ignore[arg-type]
@@ -229,6 +228,7 @@ class Agent:
                 close()
             self._memory = None
         self._conversation = None
+        self._turns = None
 
     def __enter__(self) -> Agent:
         return self.setup()
@@ -243,66 +243,36 @@ class Agent:
         return self._conversation
 
     @property
-    def state(self) -> str:
+    def turns(self) -> TurnTaker:
+        """The turn-taker: pairs words with gestures (dialogue/turns.py)."""
+        if self._turns is None:
+            raise AgentError("Agent.setup() has not been called (or the agent is closed)")
+        return self._turns
+
+    @property
+    def state(self) -> State:
         return self.conversation.state
 
     # -- events ---------------------------------------------------------------------------
 
     def hear(self, utterance: Utterance) -> TurnResult:
-        """One utterance: understand it, fuse it with the gestures around it, act."""
-        conversation = self.conversation
-        decisions: list[Decision] = []
-        now = max(utterance.end, utterance.start)
-        timeout = conversation.tick(utterance.start)
-        if timeout is not None:
-            decisions.append(timeout)
-        self._now = max(self._now, now)
+        """One utterance: understand it; the turn-taker pairs it with the gestures around it
+        and the conversation acts."""
+        turns = self.turns
         t0 = time.perf_counter()
         parse = self.parser.parse(utterance.text)
         t1 = time.perf_counter()
-        errors: tuple[str, ...] = ()
-        if not utterance.text.strip():
-            errors = ("empty utterance",)
-        # Talk shaped like a teach ("this is my favourite", "this is a ...") looks for the
-        # object a teach would, so the robot can ask back about it or ask for its name.
-        intent = (
-            Intent.TEACH
-            if parse.surprising is not None or parse.kind == "unfinished"
-            else parse.intent
-        )
-        selected = fuse(intent, self._interactions, utterance.start, utterance.end, self.window)
-        fusion, late_errors = self._described(selected)
-        errors += late_errors
-        heard = heard_score(utterance, parse)
-        decision = conversation.handle(parse, fusion, now, heard)
-        decisions.append(decision)
-        if selected.views and decision.action not in ("wait_for_view", "ask_which", "chat"):
-            self._consume(selected)
-        held, self._held = self._held, None
-        if held is not None and conversation.state in ("awaiting_view", "idle"):
-            # A gesture made while speaking, which the words did not claim: it is the object
-            # the robot was waiting for (or another side of the one just taught).
-            views, late = self._describe_all(_selected_views(held))
-            errors += late
-            if views and any(i is held for i in self._interactions):
-                later = (
-                    conversation.resume_with_views(views, now)
-                    if conversation.state == "awaiting_view"
-                    else conversation.more_views(views, now)
-                    if held.is_gesture
-                    else None
-                )
-                if later is not None:
-                    decisions.append(later)
-                    self._interactions.remove(held)
+        self._now = max(self._now, utterance.end, utterance.start)
+        outcome = turns.hear(utterance, parse)
         t2 = time.perf_counter()
+        errors = ("empty utterance",) if not utterance.text.strip() else ()
         result = TurnResult(
             "utterance",
-            now,
+            max(utterance.end, utterance.start),
             parse,
-            fusion.mode,
-            tuple(decisions),
-            errors,
+            outcome.fusion.mode if outcome.fusion is not None else None,
+            outcome.decisions,
+            errors + outcome.errors,
             {"parse": (t1 - t0) * 1e3, "decide": (t2 - t1) * 1e3},
         )
         self._write(utterance, result)
@@ -311,58 +281,24 @@ class Agent:
     def see(
         self, interaction: Interaction, describe: bool = True, speaking: bool = False
     ) -> TurnResult:
-        """One detector report: describe its views; finish a teach or query that waited.
+        """One detector report: describe its views, then the turn-taker decides what it is for.
 
         ``describe=False`` leaves the views to be described when a turn uses them (a live
         camera offers speak-only candidates in every frame; most are never talked about).
         ``speaking``: the person is talking (voice activity): the words that follow get the
-        first claim on this gesture ("this is a green pepper" while a pending "strawberry"
-        waits); what they leave unclaimed is used when they have been heard."""
-        conversation = self.conversation
-        decisions: list[Decision] = []
-        held = self._held
-        if held is not None and interaction.time >= held.time + _CLAIM_HORIZON:
-            self.settle(interaction.time)  # no words came for the earlier gesture (logged)
-        timeout = conversation.tick(interaction.time)
-        if timeout is not None:
-            decisions.append(timeout)
+        first claim on this gesture (docs/dialogue.md)."""
+        turns = self.turns
         self._now = max(self._now, interaction.time)
         t0 = time.perf_counter()
         described, errors = self._describe(interaction) if describe else (interaction, ())
         t1 = time.perf_counter()
-        self._interactions = [
-            i
-            for i in self._interactions
-            if i.time >= interaction.time - self.window.before - _KEEP_INTERACTIONS
-        ]
-        self._interactions.append(described)
-        if speaking:
-            self._held = described
-        elif (
-            conversation.state == "idle"
-            and described.is_gesture
-            and described.views
-            and conversation.wants_more_views(interaction.time)
-        ):
-            # Maybe another side of the object just taught, maybe a new object whose name
-            # is still being said: decided when the words come, or when none came in time.
-            self._held = described
-        elif conversation.state == "awaiting_view":
-            views = tuple(_selected_views(described))
-            if views and not describe:
-                views, late = self._describe_all(views)
-                errors += late
-            if views:
-                resumed = conversation.resume_with_views(views, interaction.time)
-                if resumed is not None:
-                    decisions.append(resumed)
-                    self._interactions.remove(described)
+        outcome = turns.see(described, speaking=speaking)
         t2 = time.perf_counter()
         result = TurnResult(
             "interaction",
             interaction.time,
-            decisions=tuple(decisions),
-            errors=errors,
+            decisions=outcome.decisions,
+            errors=errors + outcome.errors,
             timings_ms={"describe": (t1 - t0) * 1e3, "decide": (t2 - t1) * 1e3},
             interaction=interaction.kind,
         )
@@ -394,40 +330,19 @@ class Agent:
 
     @property
     def holding_gesture(self) -> bool:
-        """A gesture waits for words that may claim it (see :meth:`see`)."""
-        return self._held is not None
-
-    def settle(self, now: float) -> TurnResult | None:
-        """No words go with the gesture held for them (see :meth:`see`): use it now, as the
-        object the robot waited for or another side of the one just taught. Harnesses that
-        know a turn had no words call this; a live loop leaves it to the next utterance, or
-        to the next gesture once no utterance can claim the held one any more."""
-        held, self._held = self._held, None
-        if held is None or not any(i is held for i in self._interactions):
-            return None
-        conversation = self.conversation
-        views, errors = self._describe_all(_selected_views(held))
-        decision = None
-        if views and conversation.state == "awaiting_view":
-            decision = conversation.resume_with_views(views, now)
-        elif views and held.is_gesture and conversation.state == "idle":
-            decision = conversation.more_views(views, now)
-        if decision is not None:
-            self._interactions.remove(held)
-        elif not errors:
-            return None
-        decisions = (decision,) if decision is not None else ()
-        result = TurnResult("tick", now, decisions=decisions, errors=errors)
-        self._write(None, result)
-        return result
+        """A gesture waits for words that may claim it (docs/dialogue.md)."""
+        return self.turns.holding
 
     def tick(self, now: float) -> TurnResult | None:
-        """Let time pass: fires the timeouts that are due (call it from the robot's loop)."""
+        """Let time pass: fires the timeouts that are due and settles the gestures no words
+        can claim any more (call it from the robot's loop)."""
         self._now = max(self._now, now)
-        decision = self.conversation.tick(now)
-        if decision is None:
+        return self._ticked("tick", now, self.turns.tick(now))
+
+    def _ticked(self, event: str, now: float, outcome: TurnOutcome) -> TurnResult | None:
+        if not outcome.decisions and not outcome.errors:
             return None
-        result = TurnResult("tick", now, decisions=(decision,))
+        result = TurnResult(event, now, decisions=outcome.decisions, errors=outcome.errors)
         self._write(None, result)
         return result
 
@@ -520,17 +435,9 @@ class Agent:
     def reset_conversation(self) -> None:
         """Forget the dialogue context (not the memory): a new person, a new session."""
         self.conversation.reset()
-        self._interactions.clear()
-        self._held = None
+        self.turns.reset()
 
     # -- helpers --------------------------------------------------------------------------
-
-    def _consume(self, fusion: Fusion) -> None:
-        """A gesture selects its object for one utterance only."""
-        used = fusion.views
-        self._interactions = [
-            i for i in self._interactions if not any(v is u for v in i.views for u in used)
-        ]
 
     def _describe(self, interaction: Interaction) -> tuple[Interaction, tuple[str, ...]]:
         views, errors = self._describe_all(interaction.views)
@@ -548,13 +455,6 @@ class Agent:
                 errors.append(f"{view.source}: {exc}")
         return tuple(described), tuple(errors)
 
-    def _described(self, fusion: Fusion) -> tuple[Fusion, tuple[str, ...]]:
-        """The fusion with its views described (those a frame left undescribed)."""
-        if all(v.vector is not None for v in fusion.views):
-            return fusion, ()
-        views, errors = self._describe_all(fusion.views)
-        return replace(fusion, views=views), errors
-
     def describe_view(self, view: ObjectView) -> ObjectView:
         """The view with its descriptor (loading the image from ``view.source`` if needed)."""
         return self.describer.describe_view(view)
@@ -563,14 +463,3 @@ class Agent:
         self._refresh_known()  # every turn: a fleet replica may have learned names too
         if self._log is not None:
             self._log.write_turn(event, result)
-
-
-#: Seconds after a held gesture from which no utterance can claim it any more (the gesture
-#: window before an utterance's start plus a long utterance).
-_CLAIM_HORIZON = 10.0
-
-
-def _selected_views(interaction: Interaction) -> Sequence[ObjectView]:
-    if interaction.is_gesture:
-        return interaction.views
-    return interaction.views if len(interaction.views) == 1 else ()

@@ -1,9 +1,9 @@
-"""The dialogue state machine: one table of states and transitions (the `transitions` library).
+"""The dialogue state machine's model: guards and actions behind the one table.
 
-The :class:`Conversation` is the machine's model. The agent sets the turn (what was
-understood, what fusion decided) and fires one trigger per turn; guards are named methods,
-actions are named methods that talk to the object memory and choose replies. The whole
-behaviour is the table :data:`TRANSITIONS`; :func:`mermaid_diagram` draws it.
+The table, the states and the choice of trigger are data in :mod:`teachbot.dialogue.machine`;
+the turn-taker (:mod:`teachbot.dialogue.turns`) pairs words with gestures and fires one trigger
+per turn here. Guards are named methods; actions are named methods that talk to the object
+memory and choose replies; what waits for the person is one :class:`Pending` record.
 """
 
 from __future__ import annotations
@@ -12,13 +12,29 @@ import logging
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from functools import partial
-from typing import Any, Protocol, runtime_checkable
-
-import numpy as np
+from typing import Any
 
 from teachbot.dialogue.config import DialogueConfig
 from teachbot.dialogue.fusion import Fusion, Mode
-from teachbot.dialogue.replies import Replies, Reply
+from teachbot.dialogue.machine import (
+    _WAITING,
+    IDLE,
+    STATES,
+    TRANSITIONS,
+    State,
+    choose_trigger,
+    mermaid_diagram,
+)
+from teachbot.dialogue.records import (
+    Decision,
+    DialogueMemory,
+    MemoryChange,
+    Pending,
+    RevertibleMemory,
+    margin,
+    runner_up,
+)
+from teachbot.dialogue.replies import Replies, Reply, with_article
 from teachbot.dialogue.understanding import Intent, Parse, UtteranceParser
 from teachbot.memory.base import Recognition
 from teachbot.memory.persistence import MemoryUnavailableError
@@ -35,185 +51,14 @@ __all__ = [
     "DialogueMemory",
     "DialogueSettings",
     "MemoryChange",
+    "State",
     "mermaid_diagram",
+    "with_article",
 ]
-
-STATES = ["idle", "awaiting_view", "awaiting_confirmation", "awaiting_label"]
-
-#: Kinds of `other` (the grammar's metadata) that are triggers of the table under their own
-#: name: "this is a ..." (unfinished), "never mind" (dismiss), "sorry?" (pardon).
-_OWN_TRIGGER_KINDS = ("unfinished", "dismiss", "pardon")
-
-# One row per transition: trigger, source(s), destination (None: stay), guards, action.
-# For one trigger and source the first row whose guards pass is taken. Guards prefixed
-# with "!" must be false ("unless" in transitions' terms).
-_ANY = STATES
-_WAITING = ["awaiting_confirmation", "awaiting_label"]
-TRANSITIONS: list[tuple[str, list[str], str | None, list[str], str]] = [
-    # "this is X"
-    ("teach", _ANY, "awaiting_confirmation", ["misheard_maybe", "has_views"], "ask_heard_right"),
-    ("teach", _WAITING, "idle", ["has_views"], "learn_views"),
-    ("teach", _WAITING, None, ["misheard_maybe", "!names_the_guess"], "ask_heard_pending"),
-    ("teach", _WAITING, "idle", ["has_pending_view"], "learn_pending_as_label"),
-    ("teach", _ANY, "idle", ["has_views"], "learn_views"),
-    ("teach", _ANY, "awaiting_view", ["several_candidates"], "ask_which"),
-    ("teach", _ANY, "awaiting_view", [], "wait_for_view"),
-    # "no, it's X"
-    ("correct", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
-    ("correct", _WAITING, "idle", ["has_pending_view"], "learn_pending_as_label"),
-    ("correct", ["awaiting_view"], None, [], "wait_for_view"),
-    ("correct", _ANY, "idle", ["has_last_learned"], "relabel_last_learned"),
-    ("correct", _ANY, "idle", ["has_last_answer"], "learn_answered_as_label"),
-    ("correct", _ANY, "idle", ["has_views"], "learn_views"),
-    ("correct", _ANY, "idle", [], "say_nothing_to_correct"),
-    # "call the jar a vase": a known object renamed by its name, nothing in view needed
-    ("rename", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
-    ("rename", _ANY, "idle", [], "rename_named"),
-    # "what is this?" / "is this X?"
-    ("query", _ANY, "idle", ["has_views", "recognised_sure"], "give_answer"),
-    ("query", _ANY, "awaiting_confirmation", ["has_views", "recognised_unsure"], "ask_confirm"),
-    ("query", _ANY, "awaiting_label", ["has_views"], "ask_label_unknown"),
-    ("query", _ANY, "awaiting_view", ["several_candidates"], "ask_which"),
-    ("query", _ANY, "awaiting_view", [], "wait_for_view"),
-    ("verify", _ANY, "idle", ["has_views", "recognised_sure"], "give_verdict"),
-    ("verify", _ANY, "awaiting_confirmation", ["has_views", "recognised_unsure"], "ask_confirm"),
-    ("verify", _ANY, "awaiting_label", ["has_views"], "ask_label_unknown"),
-    ("verify", _ANY, "awaiting_view", ["several_candidates"], "ask_which"),
-    ("verify", _ANY, "awaiting_view", [], "wait_for_view"),
-    # "yes" / "no"
-    ("confirm", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
-    ("deny", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
-    ("deny", ["awaiting_confirmation"], "idle", ["asked_name_back"], "drop_name_asked_back"),
-    ("confirm", ["awaiting_confirmation"], "idle", [], "learn_guess"),
-    ("confirm", ["awaiting_label"], None, [], "ask_label_again"),
-    ("confirm", ["idle", "awaiting_view"], None, [], "acknowledge"),
-    ("deny", ["awaiting_confirmation"], "awaiting_label", [], "ask_label"),
-    ("deny", ["idle"], "awaiting_label", ["has_last_learned"], "undo_and_ask_label"),
-    ("deny", ["idle"], "awaiting_label", ["has_last_answer"], "ask_label_for_answer"),
-    ("deny", ["idle", "awaiting_view", "awaiting_label"], "idle", [], "drop_pending"),
-    # "this is my favourite" with an object in view: the name is asked back, not learned
-    ("surprising", _ANY, "awaiting_confirmation", ["has_views"], "ask_name_back"),
-    ("surprising", _ANY, None, [], "chat"),
-    # "undo that"
-    ("undo", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
-    ("undo", _ANY, "idle", ["has_last_learned"], "undo_last"),
-    ("undo", _ANY, "idle", [], "say_nothing_to_undo"),
-    # more views of the object just taught, shown without words after "another side?"
-    ("extra_view", ["idle"], None, ["wants_more_views", "extra_view_fits"], "learn_more_views"),
-    ("extra_view", ["idle"], None, ["wants_more_views"], "stop_more_views"),
-    # "this is a ..." broken off before the name, with the object in view: ask for it
-    ("unfinished", _ANY, "awaiting_label", ["has_views"], "ask_label_unfinished"),
-    ("unfinished", _ANY, None, [], "chat"),
-    # "never mind", "i don't know": the robot stops waiting for a name or a view
-    ("dismiss", ["awaiting_label", "awaiting_view"], "idle", [], "stop_waiting"),
-    ("dismiss", _ANY, None, [], "chat"),
-    # "sorry?", "what?" while the robot waits for an answer: it asks again
-    ("pardon", _WAITING, None, [], "say_again"),
-    ("pardon", _ANY, None, [], "chat"),
-    # a bare name answering "what is it?"
-    ("named", _WAITING, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
-    ("named", _WAITING, "idle", ["has_pending_view"], "learn_pending_as_label"),
-    # the person stayed silent
-    ("timeout", ["awaiting_view"], None, ["!asked_for_view"], "ask_for_view"),
-    ("timeout", ["awaiting_view"], "idle", [], "give_up_view"),
-    ("timeout", _WAITING, "idle", [], "forget_pending"),
-    # memory housekeeping and chatter
-    ("forget", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat_forget"),
-    ("forget", _ANY, "idle", [], "forget_label"),
-    ("list", _ANY, None, [], "list_labels"),
-    ("other", _ANY, None, [], "chat"),
-]
-
-
-@runtime_checkable
-class DialogueMemory(Protocol):
-    """What the conversation needs from the object memory."""
-
-    def learn_one(self, x: np.ndarray, label: str) -> Any: ...
-
-    def recognize(self, x: np.ndarray) -> Recognition: ...
-
-    def forget(self, label: str) -> Any: ...
-
-    def relabel(self, old: str, new: str) -> Any: ...
-
-    def labels(self) -> list[str]: ...
-
-
-@runtime_checkable
-class RevertibleMemory(Protocol):
-    """A memory that can take back its latest change (the SQLite store can)."""
-
-    def checkpoint(self, label: str) -> Any: ...
-
-    def rollback(self, checkpoint: Any) -> Any: ...
-
 
 #: The conversation's thresholds and timeouts are the dialogue config record's fields (one
 #: record for the conversation and the config file's ``dialogue`` section).
 DialogueSettings = DialogueConfig
-
-
-@dataclass(frozen=True)
-class MemoryChange:
-    """One change the turn made to the object memory."""
-
-    op: str
-    """learn | forget | relabel | rollback."""
-    label: str
-    """The label learned, forgotten, or renamed to."""
-    views: tuple[str, ...] = ()
-    """The views learned (their sources)."""
-    old_label: str | None = None
-    """For relabel and rollback: the label before."""
-
-    def to_dict(self) -> dict[str, Any]:
-        """The wire form: ``{"op", "label", "old_label", "views": [sources]}``."""
-        return {
-            "op": self.op,
-            "label": self.label,
-            "old_label": self.old_label,
-            "views": list(self.views),
-        }
-
-
-@dataclass(frozen=True)
-class Decision:
-    """Everything one turn decided, for the caller, the scenario runner and the log."""
-
-    trigger: str
-    """The machine's trigger (``teach``, ``query``, ..., ``timeout``)."""
-    state_before: str
-    """State before the turn."""
-    state: str
-    """State after the turn."""
-    action: str
-    """The action that ran (the table's last column)."""
-    replies: tuple[Reply, ...] = ()
-    """What the robot says."""
-    changes: tuple[MemoryChange, ...] = ()
-    """What the memory learned or lost."""
-    answer: str | None = None
-    """The label the robot gave as its recognition result, if it gave one."""
-    confidence: float | None = None
-    """The recognition's vote share, when there was a recognition."""
-    unknown: bool | None = None
-    """Whether the view was judged an unknown object."""
-
-    def to_dict(self) -> dict[str, Any]:
-        """The wire form (session log, service, scenario reports): the fields by name, the
-        replies and changes in theirs."""
-        return {
-            "trigger": self.trigger,
-            "from": str(self.state_before),
-            "to": str(self.state),
-            "action": self.action,
-            "answer": self.answer,
-            "confidence": self.confidence,
-            "unknown": self.unknown,
-            "replies": [r.to_dict() for r in self.replies],
-            "changes": [c.to_dict() for c in self.changes],
-        }
 
 
 #: Extra views taken after "could you turn it a little?" before the robot stops collecting.
@@ -247,34 +92,10 @@ class _Output:
     action: str = ""
 
 
-def margin(rec: Recognition) -> float:
-    """Distance to the nearest other object over distance to the answer's nearest view."""
-    own = min((d for label, d in rec.neighbours if label == rec.label), default=float("inf"))
-    other = min((d for label, d in rec.neighbours if label != rec.label), default=float("inf"))
-    if own == 0.0:
-        return float("inf")
-    return other / own
-
-
-def _runner_up(rec: Recognition) -> str | None:
-    """The nearest other known object, when it got votes too (unsure between two)."""
-    for label, _ in sorted(rec.neighbours, key=lambda n: n[1]):
-        if label != rec.label:
-            return label
-    return None
-
-
-def with_article(label: str) -> str:
-    """ "an apple", "a pear", "glasses" (a plural takes none)."""
-    if label.endswith("s") and not label.endswith("ss"):
-        return label
-    return ("an " if label[:1] in "aeiou" else "a ") + label
-
-
 class Conversation:
     """The machine's model: dialogue context, guards and actions."""
 
-    state: str  # set by transitions
+    state: State  # set by transitions
 
     def __init__(
         self,
@@ -290,26 +111,21 @@ class Conversation:
         self.replies = replies
         self.settings = settings or DialogueSettings()
         self._turn = _Turn()
+        self._pending = Pending()
         self._out = _Output()
         self._entered_at = 0.0
-        self._asked_for_view = False
-        self._pending_parse: Parse | None = None
-        self._pending_views: tuple[ObjectView, ...] = ()
-        self._guess: str | None = None
         self._last_learned: _LastLearned | None = None
         self._last_answer: tuple[str, tuple[ObjectView, ...]] | None = None
         self._recognition: Recognition | None = None
         self._guessing = False
-        self._pending_heard = 1.0
         self._doubt: tuple[str, str | None] | None = None
         self._last_replies: tuple[Reply, ...] = ()  # what "pardon?" hears again
-        self._asked_back = False
-        self._state_before = "idle"
+        self._state_before: State = IDLE
         self._more_for: tuple[str, float, int] | None = None  # label, until, views left
         self.machine = Machine(
             model=self,
-            states=STATES,
-            initial="idle",
+            states=State,
+            initial=IDLE,
             auto_transitions=False,
             ignore_invalid_triggers=True,
             after_state_change="_entered_state",
@@ -330,33 +146,7 @@ class Conversation:
         """One understood utterance with its fusion decision -> what the robot does.
 
         ``heard``: the speech recogniser's confidence in the words (1 for typed text)."""
-        trigger = str(parse.intent)
-        name = parse.label
-        if fusion.mode is Mode.TEACH and parse.intent is Intent.CORRECT:
-            trigger = "correct"
-        if parse.intent is Intent.DENY and parse.kind == "undo":
-            trigger = "undo"
-        if parse.intent is Intent.CORRECT and parse.kind == "rename":
-            trigger = "rename"
-        if (
-            parse.intent is Intent.QUERY
-            and self.state in _WAITING
-            and self.parser.normalize(parse.text) == "what"
-        ):
-            trigger = "pardon"  # "what?" to the robot's own question: say it again
-        if parse.intent is Intent.TEACH and parse.kind == "bare" and self.state in _WAITING:
-            trigger = "named"  # "a quince" after "what is it?": the answer, not a new teach
-        if parse.intent is Intent.OTHER:
-            if parse.kind == "praise" and self.state == "awaiting_confirmation":
-                trigger = "confirm"  # "well done!" after "am I right?"
-            elif parse.surprising is not None:
-                trigger, name = "surprising", parse.surprising
-            elif parse.kind in _OWN_TRIGGER_KINDS:
-                trigger = parse.kind
-            elif self.state in _WAITING:
-                name = self.parser.parse_name(parse.text)
-                if name is not None:
-                    trigger = "named"
+        trigger, name = choose_trigger(parse, fusion, self.state, self.parser)
         if trigger not in ("other", "surprising"):
             self._more_for = None  # the person moved on from the object just taught
         return self._fire(trigger, _Turn(parse, fusion, name, now, heard))
@@ -369,9 +159,9 @@ class Conversation:
 
     def resume_with_views(self, views: Sequence[ObjectView], now: float) -> Decision | None:
         """A gesture arrived while waiting for one: finish the pending teach or query."""
-        if self.state != "awaiting_view" or self._pending_parse is None or not views:
+        if self.state != "awaiting_view" or self._pending.parse is None or not views:
             return None
-        parse = self._pending_parse
+        parse = self._pending.parse
         mode = {
             Intent.TEACH: Mode.TEACH,
             Intent.CORRECT: Mode.TEACH,
@@ -380,7 +170,7 @@ class Conversation:
         }[parse.intent]
         fusion = Fusion(mode, tuple(views), reason="gesture after the words")
         trigger = "teach" if mode is Mode.TEACH else str(parse.intent)
-        return self._fire(trigger, _Turn(parse, fusion, parse.label, now, self._pending_heard))
+        return self._fire(trigger, _Turn(parse, fusion, parse.label, now, self._pending.heard))
 
     def tick(self, now: float) -> Decision | None:
         """Fire ``timeout`` when the current state has waited too long; never blocks."""
@@ -397,7 +187,7 @@ class Conversation:
 
     def reset(self) -> None:
         """Back to idle with no context (a new session, same memory)."""
-        self.machine.set_state("idle")
+        self.machine.set_state(IDLE)
         self._clear_pending()
         self._last_learned = None
         self._last_answer = None
@@ -454,7 +244,7 @@ class Conversation:
         return self._turn.heard < below
 
     def names_the_guess(self) -> bool:
-        return self._guess is not None and self._turn.name == self._guess
+        return self._pending.guess is not None and self._turn.name == self._pending.guess
 
     def repeats_doubt(self) -> bool:
         """The same doubtful words again, right after the robot asked to say them again."""
@@ -473,11 +263,22 @@ class Conversation:
         return bool(self._views)
 
     def has_pending_view(self) -> bool:
-        return bool(self._pending_views) and self._turn.name is not None
+        return bool(self._pending.views) and self._turn.name is not None
 
     def several_candidates(self) -> bool:
         fusion = self._turn.fusion
         return fusion is not None and fusion.reason == "several candidates"
+
+    def side_or_new(self) -> bool:
+        """The turn names a new object, but its only views may be another side of the one
+        just taught (the turn-taker cannot tell): ask before learning either."""
+        fusion = self._turn.fusion
+        return (
+            fusion is not None and fusion.side_of is not None and fusion.side_of != self._turn.name
+        )
+
+    def asked_side_or_new(self) -> bool:
+        return self._pending.side_of is not None and self._pending.parse is not None
 
     def has_last_learned(self) -> bool:
         return self._last_learned is not None
@@ -486,10 +287,18 @@ class Conversation:
         return self._last_answer is not None
 
     def asked_for_view(self) -> bool:
-        return self._asked_for_view
+        return self._pending.asked_for_view
 
     def asked_name_back(self) -> bool:
-        return self._asked_back
+        return self._pending.asked_back
+
+    def wants_views_of(self, now: float) -> str | None:
+        """The object just taught from one view whose other sides the robot asked for, while
+        it still takes them silently (the turn-taker holds such gestures as its sides)."""
+        more = self._more_for
+        if self.state == IDLE and more is not None and now <= more[1] and more[2] > 0:
+            return more[0]
+        return None
 
     def wants_more_views(self, now: float | None = None) -> bool:
         more = self._more_for
@@ -568,12 +377,12 @@ class Conversation:
     def _dropped_pending(self, label: str) -> str | None:
         """What the person moved on from: a name still waiting for its object, or an object
         still waiting for its name ("the other one")."""
-        pending = self._pending_parse
+        pending = self._pending.parse
         before = self._state_before
         if before == "awaiting_view" and pending is not None and pending.label != label:
             return pending.label or "other one"
-        if before in _WAITING and self._pending_views:
-            guess = self._guess
+        if before in _WAITING and self._pending.views:
+            guess = self._pending.guess
             return guess if guess is not None and guess != label else "other one"
         return None
 
@@ -584,6 +393,52 @@ class Conversation:
             self._more_for = (label, self._turn.now + self.settings.answer_timeout, MORE_VIEWS)
         else:
             self._more_for = None
+
+    def ask_side_or_new(self) -> None:
+        """ "Is this still the apple?": yes, another side of it; no, the new object named."""
+        fusion = self._turn.fusion
+        side = fusion.side_of if fusion is not None else None
+        self._pending = Pending(
+            parse=self._turn.parse, heard=self._turn.heard, views=self._views, side_of=side
+        )
+        self._more_for = None
+        self._say("side_or_new", label=side, new=self._turn.name)
+        self._last_learned = None
+
+    def learn_side_then_wait(self) -> None:
+        """Yes, another side of the object before: learn it so, and wait for the new one."""
+        pending = self._pending
+        side = pending.side_of
+        if side is None or pending.parse is None:  # guarded by asked_side_or_new
+            raise RuntimeError("learn_side_then_wait without a side-or-new question")
+        self._learn(pending.views, side)
+        self._pending = Pending(parse=pending.parse, heard=pending.heard)
+        self._say("side_then_wait", label=side, new=pending.parse.label)
+
+    def learn_pending_as_named(self) -> None:
+        """No, not the object before: the views are the new object the words named."""
+        pending = self._pending
+        name = pending.parse.label if pending.parse is not None else None
+        if name is None:  # guarded by asked_side_or_new: the pending teach has a name
+            raise RuntimeError("learn_pending_as_named without a name")
+        was_new, _ = self._learn(pending.views, name)
+        self._say("learned_new" if was_new else "learned_more", label=name)
+        self._clear_pending()
+        self._ask_for_side(name, len(pending.views))
+
+    def resembles(self, views: Sequence[ObjectView], label: str | None) -> bool:
+        """The views look like the object ``label``: each is recognised as it, not as an
+        unknown object (stricter than :meth:`extra_view_fits`, which a memory of one object
+        always passes)."""
+        if label is None or not views:
+            return False
+        for view in views:
+            if view.vector is None:
+                return False
+            rec = self.memory.recognize(view.vector)
+            if rec.unknown or rec.label != label:
+                return False
+        return True
 
     def extra_view_fits(self) -> bool:
         """A silent extra view is taken only if its nearest stored view is of the object just
@@ -607,22 +462,22 @@ class Conversation:
     def learn_pending_as_label(self) -> None:
         label = self._turn.name
         assert label is not None  # guarded by has_pending_view
-        views = self._pending_views + tuple(
-            v for v in self._views if not any(v is p for p in self._pending_views)
+        views = self._pending.views + tuple(
+            v for v in self._views if not any(v is p for p in self._pending.views)
         )
         self._learn(views, label)
-        key = "confirmed_learned" if self._guess == label else "corrected_learned"
+        key = "confirmed_learned" if self._pending.guess == label else "corrected_learned"
         self._say(key, label=label)
         self._clear_pending()
         self._ask_for_side(label, len(views))
 
     def learn_guess(self) -> None:
-        label = self._guess
-        if label is None or not self._pending_views:
+        label = self._pending.guess
+        if label is None or not self._pending.views:
             self._say("acknowledged")
             self._clear_pending()
             return
-        views = self._pending_views
+        views = self._pending.views
         self._learn(views, label)
         self._say("confirmed_learned", label=label)
         self._clear_pending()
@@ -688,9 +543,8 @@ class Conversation:
     def wait_for_view(self) -> None:
         """Remember what was said and say what is missing; the object may still be shown."""
         if self._turn.parse is not None:
-            self._pending_parse = self._turn.parse
-            self._pending_heard = self._turn.heard
-        self._asked_for_view = False
+            self._pending = replace(self._pending, parse=self._turn.parse, heard=self._turn.heard)
+        self._pending = replace(self._pending, asked_for_view=False)
         parse = self._turn.parse
         named = self._turn.name is not None and parse is not None
         if named and parse is not None and parse.intent in (Intent.TEACH, Intent.CORRECT):
@@ -700,14 +554,13 @@ class Conversation:
 
     def ask_which(self) -> None:
         if self._turn.parse is not None:
-            self._pending_parse = self._turn.parse
-            self._pending_heard = self._turn.heard
-        self._asked_for_view = True
+            self._pending = replace(self._pending, parse=self._turn.parse, heard=self._turn.heard)
+        self._pending = replace(self._pending, asked_for_view=True)
         self._say("ask_which")
 
     def ask_for_view(self) -> None:
-        self._asked_for_view = True
-        pending = self._pending_parse
+        self._pending = replace(self._pending, asked_for_view=True)
+        pending = self._pending.parse
         if pending is not None and pending.label is not None:
             self._say("ask_for_named_view", label=pending.label)
         else:
@@ -752,10 +605,8 @@ class Conversation:
         assert rec.label is not None
         self._record_recognition(rec.label)
         verifying = self._turn.parse is not None and self._turn.parse.intent is Intent.VERIFY
-        self._clear_pending()
-        self._guess = rec.label
-        self._pending_views = self._views[-1:]
-        other = _runner_up(rec)
+        self._pending = Pending(guess=rec.label, views=self._views[-1:])
+        other = runner_up(rec)
         if verifying:
             self._say("verify_unsure", guess=rec.label)
         elif other is not None:
@@ -767,18 +618,13 @@ class Conversation:
     def ask_heard_right(self) -> None:
         """A teach the recogniser was unsure of: the name becomes a guess to confirm."""
         label = self._turn.name
-        self._clear_pending()
-        self._guess = label
-        self._pending_views = self._views
+        self._pending = Pending(guess=label, views=self._views)
         self._say("heard_unsure", label=label or "that")
         self._last_learned = None
 
     def ask_name_back(self) -> None:
         """ "this is my favourite": learn nothing yet, ask whether that is its name."""
-        self._clear_pending()
-        self._guess = self._turn.name
-        self._pending_views = self._views
-        self._asked_back = True
+        self._pending = Pending(guess=self._turn.name, views=self._views, asked_back=True)
         self._say("ask_name_back", label=self._turn.name or "that")
         self._last_learned = None
 
@@ -805,7 +651,7 @@ class Conversation:
 
     def ask_heard_pending(self) -> None:
         """Doubtful words naming the waiting object something else: ask that back too."""
-        self._guess = self._turn.name
+        self._pending = replace(self._pending, guess=self._turn.name)
         self._say("heard_unsure", label=self._turn.name or "that")
 
     def ask_repeat_forget(self) -> None:
@@ -820,20 +666,17 @@ class Conversation:
     def ask_label_unknown(self) -> None:
         rec = self._recognise()
         self._record_recognition(None)
-        self._clear_pending()
-        self._pending_views = self._views[-1:]
+        self._pending = Pending(views=self._views[-1:])
         self._say("empty_memory" if rec.label is None else "unknown")
         self._last_learned = None
 
     def ask_label(self) -> None:
-        self._guess = None
+        self._pending = replace(self._pending, guess=None)
         self._say("ask_label")
 
     def ask_label_unfinished(self) -> None:
         """The views wait for the name the person did not finish saying."""
-        self._clear_pending()
-        self._guess = None
-        self._pending_views = self._views
+        self._pending = Pending(guess=None, views=self._views)
         self._last_learned = None
         self._say("ask_label_unfinished")
 
@@ -846,16 +689,14 @@ class Conversation:
         if self._revert(last):
             self._out.changes.append(MemoryChange("rollback", last.label, old_label=last.label))
         self._last_learned = None
-        self._clear_pending()
-        self._pending_views = last.views
+        self._pending = Pending(views=last.views)
         self._say("ask_label")
 
     def ask_label_for_answer(self) -> None:
         assert self._last_answer is not None
         _, views = self._last_answer
         self._last_answer = None
-        self._clear_pending()
-        self._pending_views = views
+        self._pending = Pending(views=views)
         self._say("ask_label")
 
     def acknowledge(self) -> None:
@@ -917,37 +758,4 @@ class Conversation:
             self._say("other")
 
     def _clear_pending(self) -> None:
-        self._asked_back = False
-        self._pending_parse = None
-        self._pending_heard = 1.0
-        self._pending_views = ()
-        self._guess = None
-        self._asked_for_view = False
-
-
-def mermaid_diagram(title: str = "teachbot dialogue") -> str:
-    """The state diagram drawn by transitions' Mermaid backend from :data:`TRANSITIONS`."""
-    from transitions.extensions import GraphMachine
-
-    class _Model:
-        pass
-
-    model = _Model()
-    machine = GraphMachine(
-        model=model,
-        states=STATES,
-        initial="idle",
-        auto_transitions=False,
-        graph_engine="mermaid",
-        show_conditions=True,
-        title=title,
-    )
-    for trigger, sources, dest, guards, _ in TRANSITIONS:
-        machine.add_transition(
-            trigger,
-            list[Any](sources),
-            dest,
-            conditions=[g for g in guards if not g.startswith("!")],
-            unless=[g[1:] for g in guards if g.startswith("!")],
-        )
-    return str(model.get_graph().draw(None))  # type: ignore[attr-defined]
+        self._pending = Pending()

@@ -58,6 +58,9 @@ class Fusion:
     """Which interaction supplied the views."""
     reason: str = ""
     """Why: ``gesture``, ``single candidate``, ``no object``, ``several candidates``, ..."""
+    side_of: str | None = None
+    """The object just taught that these views may be another side of: the turn-taker could
+    not tell whether they are that or the object the words name (the robot asks)."""
 
 
 _OBJECT_MODES = {

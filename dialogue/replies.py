@@ -10,10 +10,10 @@ from typing import Any
 
 from teachbot.common import TeachbotError
 
-__all__ = ["Replies", "Reply", "ReplyError"]
+__all__ = ["Replies", "Reply", "ReplyError", "with_article"]
 
 
-_PLACEHOLDERS = {"label", "a_label", "old", "guess", "a_guess", "labels", "count", "problem"}
+_PLACEHOLDERS = {"label", "a_label", "old", "new", "guess", "a_guess", "labels", "count", "problem"}
 
 
 class ReplyError(TeachbotError, ValueError):
@@ -83,3 +83,10 @@ class Replies:
 class _Blank(dict[str, Any]):
     def __missing__(self, key: str) -> str:
         return ""
+
+
+def with_article(label: str) -> str:
+    """ "an apple", "a pear", "glasses" (a plural takes none)."""
+    if label.endswith("s") and not label.endswith("ss"):
+        return label
+    return ("an " if label[:1] in "aeiou" else "a ") + label

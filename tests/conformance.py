@@ -91,22 +91,21 @@ def run_scenario_front(timeline: Timeline, work: Path) -> list[dict[str, Any]]:
     from teachbot.perception.events import InteractionKind
 
     turns = []
-    now = 0.0
     restart = False
     for number, event in enumerate(timeline.events, 1):
         if event.restart:
             restart = True
             continue
-        gap = event.at - now
-        now = event.at
+        # the runner starts a turn's words 0.1 s after the turn's time
+        at = event.at - 0.1 if event.say is not None else event.at
         turns.append(
             Turn(
                 line=number,
                 say=event.say,
                 interaction=InteractionKind(event.kind) if event.kind else None,
                 views=(str(VIEWS / event.view),) if event.view else (),
-                wait=gap if gap > 0 else None,
                 restart=restart,
+                at=max(0.0, at),
             )
         )
         restart = False

@@ -38,9 +38,10 @@ import numpy as np
 from teachbot.agent.config import ConfigError, TeachbotConfig, load_config, read_yaml
 from teachbot.agent.core import Agent, TurnResult
 from teachbot.agent.harness.invariant import _meant, check_memory_log, view_identity
+from teachbot.agent.session.driver import TurnDriver
 from teachbot.common import TeachbotError
 from teachbot.memory.store import copy_memory_file
-from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance
+from teachbot.perception.events import InteractionKind, ObjectView
 
 __all__ = [
     "Scenario",
@@ -74,6 +75,7 @@ _TURN_KEYS = {
     "candidates",
     "frame",
     "wait",
+    "at",
     "restart",
     "expect",
     "note",
@@ -121,6 +123,10 @@ class Turn:
     """A whole camera frame: perception finds the interaction and the target."""
     audio: str | None = None
     """A WAV file of the words: it goes through the speech recogniser instead of ``say``."""
+    at: float | None = None
+    """The turn's session time (seconds; never before the previous turn's). Turns with a time
+    follow the clock alone: a silent turn is no pause (without ``at``, a turn comes
+    ``turn_gap`` after the last, and one without words lets the claim horizon pass)."""
 
 
 @dataclass(frozen=True)
@@ -313,18 +319,21 @@ def _turn(path: Path, data: Any, number: int) -> Turn:
             f"{_where(path, data, 'candidates')}: candidates go with interaction speak"
         )
     wait = _number(path, data, "wait") if "wait" in data else None
+    at = _number(path, data, "at") if "at" in data else None
+    if at is not None and wait is not None:
+        raise ScenarioError(f"{_where(path, data, 'at')}: give at or wait, not both")
     restart = bool(data.get("restart", False))
     if "restart" in data and not isinstance(data["restart"], bool):
         raise ScenarioError(f"{_where(path, data, 'restart')}: restart must be true or false")
     nothing = say is None and audio is None and kind is None and frame is None
-    if nothing and wait is None and not restart:
+    if nothing and wait is None and at is None and not restart:
         raise ScenarioError(
             f"{path}:{line}: turn {number} does nothing (give say, audio, view, wait or restart)"
         )
     expect = _expect(path, data["expect"]) if "expect" in data else {}
     if frame is not None:
         views = ()
-    return Turn(line, say, kind, views, wait, restart, expect, frame, audio)
+    return Turn(line, say, kind, views, wait, restart, expect, frame, audio, at)
 
 
 def load_scenario(path: str | Path) -> Scenario:
@@ -428,7 +437,7 @@ def run_scenario(
             if not scenario.memory.is_file():
                 raise ScenarioError(f"{scenario.path}: memory file {scenario.memory} not found")
             copy_memory_file(scenario.memory, memory)  # the backup API: WAL content too
-        agent = _make_agent(config, memory, log)
+        driver = TurnDriver(_make_agent(config, memory, log))
         listener: Any = None
         try:
             now = 0.0
@@ -436,41 +445,42 @@ def run_scenario(
                 if turn.restart:
                     if listener is not None and listener.transcriber is not None:
                         listener.transcriber.close()
-                    agent.close()
-                    agent = _make_agent(config, memory, log)
+                    driver.agent.close()
+                    driver = TurnDriver(_make_agent(config, memory, log))
+                    driver.advance(now)
                     listener = None
                 results: list[TurnResult] = []
-                if turn.wait is not None:
-                    now += turn.wait
-                    ticked = agent.tick(now)
+                if turn.wait is not None or turn.at is not None:
+                    now = max(now, turn.at) if turn.at is not None else now + (turn.wait or 0.0)
+                    ticked = driver.tick(now)
                     if ticked is not None:
                         results.append(ticked)
                 # With words in the same turn the person is speaking while they gesture.
                 speaking = turn.say is not None or turn.audio is not None
                 if turn.frame is not None:
-                    results.append(_see_frame(agent, turn.frame, now, speaking))
+                    results.append(_see_frame(driver, turn.frame, now, speaking))
                 elif turn.interaction is not None:
                     views = tuple(ObjectView(v) for v in turn.views)
-                    event = Interaction(turn.interaction, now, views)
-                    results.append(agent.see(event, speaking=speaking))
+                    results.append(driver.show(turn.interaction, views, now, speaking))
                 if turn.say is not None:
-                    duration = 0.3 * max(1, len(turn.say.split()))
-                    results.append(agent.hear(Utterance(turn.say, now + 0.1, now + 0.1 + duration)))
+                    results.append(driver.hear(driver.utterance(turn.say, start=now + 0.1)))
                 if turn.audio is not None:
                     if listener is None:
-                        listener = _Listener(agent)
+                        listener = _Listener(driver)
                     results.extend(listener.hear(turn.audio, now + 0.1))
-                if agent.holding_gesture and not speaking:
-                    # a gesture without words in this turn: no words will claim it
-                    settled = agent.settle(now)
-                    if settled is not None:
-                        results.append(settled)
-                _check_turn(scenario, number, turn, results, agent, result)
+                if not speaking and turn.at is None:
+                    # a turn without words: the person stays silent until no words can claim
+                    # the gestures it holds (the dialogue's claim horizon)
+                    paused = driver.pause()
+                    if paused is not None:
+                        results.append(paused)
+                    now = max(now, driver.now())
+                _check_turn(scenario, number, turn, results, driver.agent, result)
                 now += scenario.turn_gap
         finally:
             if listener is not None and listener.transcriber is not None:
                 listener.transcriber.close()
-            agent.close()
+            driver.agent.close()
         if log.is_file():
             from teachbot.agent.session_log import read_log
 
@@ -485,8 +495,9 @@ def run_scenario(
 class _Listener:
     """``audio:`` turns: the agent's own recogniser, kept across turns as in a session."""
 
-    def __init__(self, agent: Agent) -> None:
-        self.agent = agent
+    def __init__(self, driver: TurnDriver) -> None:
+        self.driver = driver
+        self.agent = driver.agent
         self.transcriber: Any = None
         self.fed = 0.0  # seconds of audio the transcriber has had (its clock)
 
@@ -512,20 +523,20 @@ class _Listener:
         results = []
         for event in events:
             if event.final:
-                results.append(self.agent.hear(event.utterance.shifted(shift)))
+                results.append(self.driver.hear(event.utterance.shifted(shift)))
         if not results:
             results.append(TurnResult("utterance", start, errors=(f"{path}: no speech heard",)))
         return results
 
 
-def _see_frame(agent: Agent, path: str, now: float, speaking: bool = False) -> TurnResult:
+def _see_frame(driver: TurnDriver, path: str, now: float, speaking: bool = False) -> TurnResult:
     from teachbot.perception.vision.images import ImageError, load_image
 
     try:
         frame = load_image(path)
     except ImageError as exc:
         return TurnResult("interaction", now, errors=(str(exc),))
-    return agent.see_frame(frame, now, path, speaking=speaking)
+    return driver.frame(frame, now, path, speaking=speaking)
 
 
 def _with_seed(config: TeachbotConfig, seed: int) -> TeachbotConfig:

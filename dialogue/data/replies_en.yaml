@@ -145,3 +145,10 @@ bad_input:
   - "Sorry, I couldn't use that: {problem}"
 memory_unavailable:
   - "I can't learn that right now: my shared memory is out of reach. I can still tell you what I know."
+# a view shown silently after "another side?", then words naming a new object: which is it?
+side_or_new:
+  - "Wait: is this still the {label}?"
+  - "Just to be sure: is this the {label} again?"
+side_then_wait:
+  - "OK, another side of the {label}. Now show me the {new}."
+  - "Got it, more of the {label}. Where is the {new}?"

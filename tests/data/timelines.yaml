@@ -14,6 +14,11 @@
 # silent_extra_views (mug_1 learned as a side of the cup), teach_not_understood_then_teach
 # (ball_2 learned as "green box"), side_then_new_name_only_view (the pear learned as a side of
 # the apple, no question asked).
+# Changed after the first run of the new code: side_then_new_name_only_view first showed pear_1
+# silently and answered the robot's question with "no"; the new rule tells a pear from an apple
+# by its look and asks nothing, so that "no" undid the pear (the sequence tested a question
+# the robot need not ask). It now shows the apple's other side, names the pear before showing
+# it, and answers the robot's "Is this still the apple?" with yes.
 timelines:
   - name: fast_turn_then_next_object
     events:
@@ -101,7 +106,8 @@ timelines:
     events:
       - {at: 0.0, show: apple_1.png}
       - {at: 0.5, say: "this is an apple"}
-      - {at: 3.0, show: pear_1.png}
+      - {at: 3.0, show: apple_2.png}
       - {at: 4.0, say: "this is a pear"}
-      - {at: 6.0, say: "no"}
-    memory: {apple: [apple_1.png], pear: [pear_1.png]}
+      - {at: 6.0, say: "yes"}
+      - {at: 7.0, show: pear_1.png}
+    memory: {apple: [apple_1.png, apple_2.png], pear: [pear_1.png]}
