@@ -10,10 +10,11 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 from functools import partial
 from typing import Any
 
+from teachbot.dialogue.answering import Answering
 from teachbot.dialogue.config import DialogueConfig
 from teachbot.dialogue.fusion import Fusion, Mode
 from teachbot.dialogue.machine import (
@@ -28,11 +29,12 @@ from teachbot.dialogue.machine import (
 from teachbot.dialogue.records import (
     Decision,
     DialogueMemory,
+    LastLearned,
     MemoryChange,
+    Output,
     Pending,
     RevertibleMemory,
-    margin,
-    runner_up,
+    TurnContext,
 )
 from teachbot.dialogue.replies import Replies, Reply, with_article
 from teachbot.dialogue.understanding import Intent, Parse, UtteranceParser
@@ -65,34 +67,7 @@ DialogueSettings = DialogueConfig
 MORE_VIEWS = 3
 
 
-@dataclass
-class _Turn:
-    parse: Parse | None = None
-    fusion: Fusion | None = None
-    name: str | None = None
-    now: float = 0.0
-    heard: float = 1.0
-
-
-@dataclass
-class _LastLearned:
-    label: str
-    views: tuple[ObjectView, ...]
-    checkpoint: Any
-    was_new: bool
-
-
-@dataclass
-class _Output:
-    replies: list[Reply] = field(default_factory=list)
-    changes: list[MemoryChange] = field(default_factory=list)
-    answer: str | None = None
-    confidence: float | None = None
-    unknown: bool | None = None
-    action: str = ""
-
-
-class Conversation:
+class Conversation(Answering):
     """The machine's model: dialogue context, guards and actions."""
 
     state: State  # set by transitions
@@ -110,11 +85,11 @@ class Conversation:
         self.parser = parser
         self.replies = replies
         self.settings = settings or DialogueSettings()
-        self._turn = _Turn()
+        self._turn = TurnContext()
         self._pending = Pending()
-        self._out = _Output()
+        self._out = Output()
         self._entered_at = 0.0
-        self._last_learned: _LastLearned | None = None
+        self._last_learned: LastLearned | None = None
         self._last_answer: tuple[str, tuple[ObjectView, ...]] | None = None
         self._recognition: Recognition | None = None
         self._guessing = False
@@ -149,13 +124,15 @@ class Conversation:
         trigger, name = choose_trigger(parse, fusion, self.state, self.parser)
         if trigger not in ("other", "surprising"):
             self._more_for = None  # the person moved on from the object just taught
-        return self._fire(trigger, _Turn(parse, fusion, name, now, heard))
+        return self._fire(trigger, TurnContext(parse, fusion, name, now, heard))
 
     def more_views(self, views: Sequence[ObjectView], now: float) -> Decision | None:
         """A gesture without words right after a single-view teach: another side of it."""
         if self.state != "idle" or not views or not self.wants_more_views(now):
             return None
-        return self._fire("extra_view", _Turn(None, Fusion(Mode.TEACH, tuple(views)), None, now))
+        return self._fire(
+            "extra_view", TurnContext(None, Fusion(Mode.TEACH, tuple(views)), None, now)
+        )
 
     def resume_with_views(self, views: Sequence[ObjectView], now: float) -> Decision | None:
         """A gesture arrived while waiting for one: finish the pending teach or query."""
@@ -170,7 +147,9 @@ class Conversation:
         }[parse.intent]
         fusion = Fusion(mode, tuple(views), reason="gesture after the words")
         trigger = "teach" if mode is Mode.TEACH else str(parse.intent)
-        return self._fire(trigger, _Turn(parse, fusion, parse.label, now, self._pending.heard))
+        return self._fire(
+            trigger, TurnContext(parse, fusion, parse.label, now, self._pending.heard)
+        )
 
     def tick(self, now: float) -> Decision | None:
         """Fire ``timeout`` when the current state has waited too long; never blocks."""
@@ -183,7 +162,7 @@ class Conversation:
         )
         if now - self._entered_at < limit:
             return None
-        return self._fire("timeout", _Turn(now=now))
+        return self._fire("timeout", TurnContext(now=now))
 
     def reset(self) -> None:
         """Back to idle with no context (a new session, same memory)."""
@@ -192,9 +171,9 @@ class Conversation:
         self._last_learned = None
         self._last_answer = None
 
-    def _fire(self, trigger: str, turn: _Turn) -> Decision:
+    def _fire(self, trigger: str, turn: TurnContext) -> Decision:
         self._turn = turn
-        self._out = _Output()
+        self._out = Output()
         self._recognition = None
         self._guessing = False
         before = self._state_before = self.state
@@ -205,7 +184,7 @@ class Conversation:
             # say so plainly and start again from idle (recognition still works).
             log.warning("cannot change the memory: %s", exc)
             self.reset()
-            self._out = _Output()
+            self._out = Output()
             self._out.action = "memory_unavailable"
             self._say("memory_unavailable")
         out = self._out
@@ -305,36 +284,6 @@ class Conversation:
         now = self._turn.now if now is None else now
         return more is not None and now <= more[1] and more[2] > 0
 
-    def _recognise(self) -> Recognition:
-        if self._recognition is None:
-            vector = self._views[-1].vector
-            if vector is None:
-                raise ValueError(f"view {self._views[-1].source} has no descriptor")
-            rec = self.memory.recognize(vector)
-            self._guessing = (
-                rec.unknown
-                and rec.label is not None
-                and rec.threshold is not None
-                and rec.distance <= self.settings.guess_within * rec.threshold
-            )
-            if self._guessing:  # near enough to ask about, never to say outright
-                rec = replace(rec, unknown=False)
-            self._recognition = rec
-        return self._recognition
-
-    def recognised_sure(self) -> bool:
-        rec = self._recognise()
-        return (
-            not rec.unknown
-            and not self._guessing
-            and (
-                rec.confidence >= self.settings.sure_at or margin(rec) >= self.settings.sure_margin
-            )
-        )
-
-    def recognised_unsure(self) -> bool:
-        return not self._recognise().unknown and not self.recognised_sure()
-
     # -- actions: teaching ----------------------------------------------------------------
 
     def _learn(self, views: Sequence[ObjectView], label: str) -> tuple[bool, Any]:
@@ -350,7 +299,7 @@ class Conversation:
             self.memory.learn_one(view.vector, label)
             learned.append(view.source)
         self._out.changes.append(MemoryChange("learn", label, tuple(learned)))
-        self._last_learned = _LastLearned(label, tuple(views), checkpoint, was_new)
+        self._last_learned = LastLearned(label, tuple(views), checkpoint, was_new)
         self._last_answer = None
         return was_new, checkpoint
 
@@ -425,29 +374,6 @@ class Conversation:
         self._say("learned_new" if was_new else "learned_more", label=name)
         self._clear_pending()
         self._ask_for_side(name, len(pending.views))
-
-    def resembles(self, views: Sequence[ObjectView], label: str | None) -> bool:
-        """The views look like the object ``label``: each is recognised as it, not as an
-        unknown object (stricter than :meth:`extra_view_fits`, which a memory of one object
-        always passes)."""
-        if label is None or not views:
-            return False
-        for view in views:
-            if view.vector is None:
-                return False
-            rec = self.memory.recognize(view.vector)
-            if rec.unknown or rec.label != label:
-                return False
-        return True
-
-    def extra_view_fits(self) -> bool:
-        """A silent extra view is taken only if its nearest stored view is of the object just
-        taught (a new object shown without words is not "another side"; the k-NN vote is not
-        asked, as the object just taught has one view against the others' many)."""
-        more = self._more_for
-        rec = self._recognise()
-        nearest = min(rec.neighbours, key=lambda n: n[1], default=(rec.label, 0.0))[0]
-        return more is not None and nearest == more[0]
 
     def stop_more_views(self) -> None:
         self._more_for = None
@@ -528,7 +454,7 @@ class Conversation:
     def say_nothing_to_correct(self) -> None:
         self._say("nothing_to_correct")
 
-    def _revert(self, last: _LastLearned) -> bool:
+    def _revert(self, last: LastLearned) -> bool:
         if last.checkpoint is None or not isinstance(self.memory, RevertibleMemory):
             return False
         try:
@@ -571,49 +497,6 @@ class Conversation:
         self._clear_pending()
 
     # -- actions: answering ---------------------------------------------------------------
-
-    def _record_recognition(self, answer: str | None) -> None:
-        rec = self._recognise()
-        self._out.answer = answer
-        self._out.confidence = rec.confidence
-        self._out.unknown = rec.unknown
-
-    def give_answer(self) -> None:
-        rec = self._recognise()
-        assert rec.label is not None
-        self._record_recognition(rec.label)
-        self._say("answer", label=rec.label)
-        self._last_answer = (rec.label, self._views[-1:])
-        self._last_learned = None
-        self._clear_pending()
-
-    def give_verdict(self) -> None:
-        rec = self._recognise()
-        asked = self._turn.name
-        assert rec.label is not None
-        self._record_recognition(rec.label)
-        if rec.label == asked:
-            self._say("verify_yes", label=rec.label)
-        else:
-            self._say("verify_no", label=asked, guess=rec.label)
-        self._last_answer = (rec.label, self._views[-1:])
-        self._last_learned = None
-        self._clear_pending()
-
-    def ask_confirm(self) -> None:
-        rec = self._recognise()
-        assert rec.label is not None
-        self._record_recognition(rec.label)
-        verifying = self._turn.parse is not None and self._turn.parse.intent is Intent.VERIFY
-        self._pending = Pending(guess=rec.label, views=self._views[-1:])
-        other = runner_up(rec)
-        if verifying:
-            self._say("verify_unsure", guess=rec.label)
-        elif other is not None:
-            self._say("answer_unsure_two", label=rec.label, guess=other)
-        else:
-            self._say("answer_unsure", label=rec.label)
-        self._last_learned = None
 
     def ask_heard_right(self) -> None:
         """A teach the recogniser was unsure of: the name becomes a guess to confirm."""
@@ -662,13 +545,6 @@ class Conversation:
         """Doubtful words that would change the memory: say them again to go ahead."""
         self._doubt = self._doubt_key()
         self._say("heard_unsure_again")
-
-    def ask_label_unknown(self) -> None:
-        rec = self._recognise()
-        self._record_recognition(None)
-        self._pending = Pending(views=self._views[-1:])
-        self._say("empty_memory" if rec.label is None else "unknown")
-        self._last_learned = None
 
     def ask_label(self) -> None:
         self._pending = replace(self._pending, guess=None)

@@ -4,11 +4,12 @@ changes (each owning its wire form), and what it keeps while it waits for the pe
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
+from teachbot.dialogue.fusion import Fusion
 from teachbot.dialogue.machine import State
 from teachbot.dialogue.replies import Reply
 from teachbot.dialogue.understanding import Parse
@@ -18,9 +19,12 @@ from teachbot.perception.events import ObjectView
 __all__ = [
     "Decision",
     "DialogueMemory",
+    "LastLearned",
     "MemoryChange",
+    "Output",
     "Pending",
     "RevertibleMemory",
+    "TurnContext",
     "margin",
     "runner_up",
 ]
@@ -149,3 +153,30 @@ def runner_up(rec: Recognition) -> str | None:
         if label != rec.label:
             return label
     return None
+
+
+@dataclass
+class TurnContext:
+    parse: Parse | None = None
+    fusion: Fusion | None = None
+    name: str | None = None
+    now: float = 0.0
+    heard: float = 1.0
+
+
+@dataclass
+class LastLearned:
+    label: str
+    views: tuple[ObjectView, ...]
+    checkpoint: Any
+    was_new: bool
+
+
+@dataclass
+class Output:
+    replies: list[Reply] = field(default_factory=list)
+    changes: list[MemoryChange] = field(default_factory=list)
+    answer: str | None = None
+    confidence: float | None = None
+    unknown: bool | None = None
+    action: str = ""
