@@ -52,6 +52,7 @@ class _Line:
         self.driver = driver
         self.err = err
         self.scripted = scripted
+        self._gap = False  # the next line of a script comes LINE_GAP later (unless timed)
 
     def __call__(self, line: str) -> list[TurnResult | None]:
         from teachbot.perception.events import InteractionKind, ObjectView
@@ -60,6 +61,9 @@ class _Line:
         driver = self.driver
         text = line.strip()
         command, _, arg = text.partition(" ")
+        if self._gap and command not in _TIMES:
+            driver.advance(LINE_GAP)
+        self._gap = False
         if command in _GESTURES or command in _TIMES:
             arg = arg.strip()
             if not arg:
@@ -113,8 +117,7 @@ class _Line:
         return driver.tick(target)
 
     def _next(self) -> None:
-        if self.scripted:
-            self.driver.advance(LINE_GAP)
+        self._gap = self.scripted
 
 
 def _printer(out: TextIO, err: TextIO) -> Callable[[list[TurnResult | None]], None]:

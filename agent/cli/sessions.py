@@ -10,6 +10,7 @@ from typing import Any
 from teachbot.agent.cli.common import UsageError, memory_path, print_json
 from teachbot.agent.config import TeachbotConfig
 from teachbot.agent.voice import TTS_ENGINES
+from teachbot.perception.events import Interaction, Utterance
 
 
 def _turn_printer(args: argparse.Namespace) -> Any:
@@ -103,6 +104,10 @@ def _cmd_replay(args: argparse.Namespace, config: TeachbotConfig) -> int:
     from teachbot.perception.speech.microphone import wav_chunks
     from teachbot.perception.vision.camera import video_frames
 
+    if args.log is not None:
+        if args.folder or args.audio or args.video:
+            raise UsageError("replay takes a session log, a recorded folder or --audio/--video")
+        return _replay_log(args, config)
     if args.fps is not None:
         _check_fps(args.fps)
     if args.folder and (args.audio or args.video):
@@ -140,6 +145,54 @@ def _cmd_replay(args: argparse.Namespace, config: TeachbotConfig) -> int:
         args.fps = _check_fps(args.fps if args.fps is not None else 5.0)
         summary = _run_session(args, config, audio, frames, memory, sources, live=False)
     return 130 if summary.interrupted else 0
+
+
+def _replay_log(args: argparse.Namespace, config: TeachbotConfig) -> int:
+    """A session log's words and views, at their times, through a fresh agent (the views are
+    read again from the files the log names): how a new version of the robot would have
+    answered the same session."""
+    import tempfile
+    import time
+    from dataclasses import replace
+
+    from teachbot.agent.core import Agent
+    from teachbot.agent.session.driver import TurnDriver
+    from teachbot.agent.session_log import read_events
+
+    events = read_events(args.log)  # a bad log is one line and exit 2, before anything runs
+    config = replace(config, session=replace(config.session, log=None))
+    with tempfile.TemporaryDirectory(prefix="teachbot-replay-") as tmp:
+        memory = Path(args.memory).expanduser() if args.memory else Path(tmp) / "memory.sqlite"
+        with Agent(config, memory_path=memory, log_path=args.record) as agent:
+            driver = TurnDriver(agent)
+            for event in events:
+                t0 = time.perf_counter()
+                if isinstance(event, float):
+                    result = driver.tick(event)
+                elif isinstance(event, Interaction):
+                    result = driver.see(event)
+                else:
+                    result = driver.hear(event)
+                if result is None or not (result.decisions or result.event == "utterance"):
+                    continue
+                heard = event.text if isinstance(event, Utterance) else None
+                out = result.to_dict(agent.state)
+                if args.json:
+                    keys = ("intent", "label", "reply", "answer", "state")
+                    print_json(
+                        {
+                            "time": out["time"],
+                            "event": out["event"],
+                            "heard": heard,
+                            **{k: out[k] for k in keys},
+                            "latency_ms": round((time.perf_counter() - t0) * 1e3, 1),
+                        }
+                    )
+                else:
+                    said = f"{heard!r} -> " if heard is not None else ""
+                    print(f"{out['time']:8.2f}  {said}{out['reply'] or '(nothing said)'}")
+                sys.stdout.flush()
+    return 0
 
 
 def _cmd_live(args: argparse.Namespace, config: TeachbotConfig) -> int:
@@ -239,6 +292,11 @@ def register(sub: Any) -> None:
             p.add_argument("folder", nargs="?", help="a folder written by --record")
             p.add_argument("--audio", help="a WAV file (any rate and channels)")
             p.add_argument("--video", help="a video file")
+            p.add_argument(
+                "--log",
+                help="a session log (chat, scenario, serve --log): its words and views at "
+                "their times through a fresh agent (--record FILE writes the new log)",
+            )
         else:
             p.add_argument("--no-camera", action="store_true", help="speech only")
             p.add_argument("--camera", help="camera index, camera:N or path (session.camera)")

@@ -106,6 +106,11 @@ async def _answer(start: Callable[[Timing], Future[Any]]) -> JSONResponse:
     return JSONResponse(out, headers={"Server-Timing": timing.header()})
 
 
+#: ``?time=SECONDS``: when the event happened on the service's session clock (``GET /state``
+#: gives ``now``), as a robot stamps a frame with its capture time; default: when it arrived.
+_TIME = Query(None, alias="time", description="event time, session seconds (GET /state: now)")
+
+
 def create_app(
     service: SharedAgent, token: str | None = None, wyoming: str | None = None
 ) -> FastAPI:
@@ -252,10 +257,14 @@ def create_app(
                 payload = json.loads(data)
             except (UnicodeDecodeError, json.JSONDecodeError) as exc:
                 raise BadRequest(f"the body is not JSON ({exc})") from None
-            if not isinstance(payload, dict) or set(payload) - {"text"} or "text" not in payload:
-                raise BadRequest('the JSON body must be {"text": "..."}')
-            text = payload["text"]
-            return await _answer(lambda timing: service.submit_say(text, timing))
+            if (
+                not isinstance(payload, dict)
+                or set(payload) - {"text", "time"}
+                or "text" not in payload
+            ):
+                raise BadRequest('the JSON body must be {"text": "..."} (and "time", optional)')
+            text, at = payload["text"], payload.get("time")
+            return await _answer(lambda timing: service.submit_say(text, timing, at))
         if kind in (
             "audio/wav",
             "audio/x-wav",
@@ -311,11 +320,12 @@ def create_app(
             description="the camera stream this frame is the next frame of: tracked and "
             "smoothed with that stream's earlier frames; without it, a still",
         ),
+        at: float | None = _TIME,
     ) -> Any:
         t0 = time.perf_counter()
         frame = await image(request)
         timing = Timing(decode_ms=(time.perf_counter() - t0) * 1e3)
-        out = await run_in_threadpool(service.see_frame, frame, stream, timing)
+        out = await run_in_threadpool(service.see_frame, frame, stream, timing, at)
         return JSONResponse(out, headers={"Server-Timing": timing.header()})
 
     @app.post(
@@ -326,11 +336,13 @@ def create_app(
         openapi_extra=image_body,
     )
     async def views(
-        request: Request, interaction: str = Query("show", pattern="^(show|point)$")
+        request: Request,
+        interaction: str = Query("show", pattern="^(show|point)$"),
+        at: float | None = _TIME,
     ) -> Any:
         view = await image(request)
         kind = InteractionKind(interaction)
-        return await _answer(lambda timing: service.submit_view(view, kind, timing))
+        return await _answer(lambda timing: service.submit_view(view, kind, timing, at))
 
     @app.get("/objects", summary="the memory: [{label, views}]", dependencies=guarded)
     async def objects() -> Any:

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import contextlib
 import logging
+import math
 import re
 import threading
 import time
@@ -40,6 +41,7 @@ from teachbot.agent.service.inputs import (
     Timing,
 )
 from teachbot.agent.service.perceive import MAX_STREAMS, PERCEIVER_NICE, PerceiverPool
+from teachbot.agent.session.driver import TurnDriver
 from teachbot.memory.base import ObjectMemory
 from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance
 
@@ -100,6 +102,7 @@ class SharedAgent:
         self.tick_interval = tick_interval
         self.listeners: list[Callable[[dict[str, Any]], None]] = []
         self._agent: Agent | None = None
+        self._driver: TurnDriver | None = None  # the one way in, on the agent's thread
         self._worker = ThreadPoolExecutor(1, thread_name_prefix="teachbot-agent")
         # the ThumbnailStore lives on this thread (its SQLite connection, the JPEG encoding)
         self._thumbnailer = ThreadPoolExecutor(1, thread_name_prefix="teachbot-thumbs")
@@ -147,6 +150,7 @@ class SharedAgent:
 
         agent = Agent(self.config, memory_path=self.memory_path).setup()
         self._agent = agent
+        self._driver = TurnDriver(agent, self.now)
         self._state = agent.state
         listing = self._objects()
         if agent.memory_path is not None:
@@ -190,6 +194,7 @@ class SharedAgent:
         if self._agent is not None:
             self._agent.close()
             self._agent = None
+            self._driver = None
 
     def _close_thumbs(self) -> None:
         if self._thumbs is not None:
@@ -272,31 +277,38 @@ class SharedAgent:
                 return
 
     def _tick(self) -> None:
-        if self._agent is None:
+        if self._driver is None:
             return
-        result = self._agent.tick(self.now())
+        result = self._driver.tick()
         if result is not None:
             self._finish(result)
 
     # -- turns ----------------------------------------------------------------------------
 
-    def say(self, text: str) -> dict[str, Any]:
-        """A typed (or externally recognised) utterance."""
-        return self.submit_say(text).result()
+    def say(self, text: str, at: float | None = None) -> dict[str, Any]:
+        """A typed (or externally recognised) utterance that ended at ``at`` (session
+        seconds, :meth:`now`'s clock; default: now)."""
+        return self.submit_say(text, at=at).result()
 
-    def submit_say(self, text: str, timing: Timing | None = None) -> Future[dict[str, Any]]:
+    def submit_say(
+        self, text: str, timing: Timing | None = None, at: float | None = None
+    ) -> Future[dict[str, Any]]:
         """:meth:`say`, answered by a future (an event loop awaits it without a thread)."""
         if not isinstance(text, str) or not text.strip():
             raise BadRequest('"text" must be a non-empty string')
         if len(text) > 2000:
             raise BadRequest(f'"text" is {len(text)} characters; at most 2000')
-        return self.submit(self._say, text, timing=timing)
+        at = _event_time(at)
+        return self.submit(self._say, text, at, timing=timing)
 
-    def _say(self, text: str) -> dict[str, Any]:
-        now = self.now()
-        duration = 0.3 * max(1, len(text.split()))
-        result = self.agent.hear(Utterance(text, max(0.0, now - duration), now))
-        return self._finish(result, text)
+    def _say(self, text: str, at: float | None) -> dict[str, Any]:
+        return self._finish(self._drive().say(text, at), text)
+
+    def _drive(self) -> TurnDriver:
+        self._require()
+        if self._driver is None:  # pragma: no cover - set with the agent
+            raise ServiceError("the service's agent is not set up (or is closed)")
+        return self._driver
 
     def transcribe(self, samples: np.ndarray) -> list[Utterance]:
         """16 kHz mono audio of one utterance -> the utterances the configured ASR heard in it
@@ -339,7 +351,7 @@ class SharedAgent:
         if not utterances:
             result = TurnResult("utterance", end, errors=("no speech heard",))
             return self._finish(result, "")
-        outs = [self._finish(self.agent.hear(u), u.text) for u in utterances]
+        outs = [self._finish(self._drive().hear(u), u.text) for u in utterances]
         last = dict(outs[-1])
         last["heard"] = " ".join(o["heard"] for o in outs if o["heard"])
         last["reply"] = " ".join(o["reply"] for o in outs if o["reply"])
@@ -347,7 +359,11 @@ class SharedAgent:
         return last
 
     def see_frame(
-        self, frame: np.ndarray, stream: str | None = None, timing: Timing | None = None
+        self,
+        frame: np.ndarray,
+        stream: str | None = None,
+        timing: Timing | None = None,
+        at: float | None = None,
     ) -> dict[str, Any]:
         """A camera frame: perception in a worker process, then the agent's turn.
 
@@ -367,8 +383,11 @@ class SharedAgent:
                 "stream: 1-64 letters, digits, '.', '_', ':' or '-' (a camera's name), "
                 f"not {stream[:80]!r}"
             )
+        at = _event_time(at)
         self._pool()  # the first frame waits for the models, and is stamped after them
-        now = self.now()  # the frame's time: when it arrived, not when perception got to it
+        # the frame's time: its capture time when the camera gives one, else when it arrived
+        # (not when perception got to it)
+        now = self.now() if at is None else at
         source = self._next("frame")
         with self._slots:
             worker = self._free_worker(stream)
@@ -448,28 +467,37 @@ class SharedAgent:
         self._report = report
         self._publish(report)
         self._remember(event.views)
-        result = self.agent.see(event, describe=event.kind is not InteractionKind.SPEAK)
+        result = self._drive().see(event, describe=event.kind is not InteractionKind.SPEAK)
         out = self._finish(result)
         out["perception"] = {k: v for k, v in report.items() if k != "type"}
         return out
 
-    def see_view(self, image: np.ndarray, kind: InteractionKind) -> dict[str, Any]:
-        """An object view the gesture ``kind`` (show or point) selects."""
-        return self.submit_view(image, kind).result()
+    def see_view(
+        self, image: np.ndarray, kind: InteractionKind, at: float | None = None
+    ) -> dict[str, Any]:
+        """An object view the gesture ``kind`` (show or point) selects, seen at ``at``
+        (session seconds; default: now)."""
+        return self.submit_view(image, kind, at=at).result()
 
     def submit_view(
-        self, image: np.ndarray, kind: InteractionKind, timing: Timing | None = None
+        self,
+        image: np.ndarray,
+        kind: InteractionKind,
+        timing: Timing | None = None,
+        at: float | None = None,
     ) -> Future[dict[str, Any]]:
         """:meth:`see_view`, answered by a future."""
         if kind not in (InteractionKind.SHOW, InteractionKind.POINT):
             raise BadRequest(f"interaction must be show or point, got {kind}")
+        at = _event_time(at)
         view = ObjectView(self._next("view"), image=image)
-        return self.submit(self._see_view, view, kind, timing=timing)
+        return self.submit(self._see_view, view, kind, at, timing=timing)
 
-    def _see_view(self, view: ObjectView, kind: InteractionKind) -> dict[str, Any]:
+    def _see_view(
+        self, view: ObjectView, kind: InteractionKind, at: float | None
+    ) -> dict[str, Any]:
         self._remember((view,))
-        result = self.agent.see(Interaction(kind, self.now(), (view,)))
-        return self._finish(result)
+        return self._finish(self._drive().show(kind, (view,), at))
 
     # -- the memory -----------------------------------------------------------------------
 
@@ -594,6 +622,7 @@ class SharedAgent:
             "perception": self._report,
             "objects": self.objects(),
             "asr": self.config.speech.asr,
+            "now": round(self.now(), 3),  # the session clock event times are given on
         }
 
     def overlay(self) -> bytes:
@@ -625,3 +654,15 @@ def _checked(label: str) -> str:
         return check_label(label)
     except MemoryInputError as exc:
         raise BadRequest(str(exc)) from None
+
+
+def _event_time(at: Any) -> float | None:
+    """A request's event time (session seconds) checked, or None; a bad one is a 400."""
+    if at is None:
+        return None
+    if isinstance(at, bool) or not isinstance(at, (int, float)):
+        raise BadRequest(f'"time" must be a number of session seconds, got {at!r}')
+    value = float(at)
+    if not math.isfinite(value) or not 0 <= value <= 1e9:
+        raise BadRequest(f'"time" must be finite session seconds (GET /state: now), got {at!r}')
+    return value

@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from teachbot.agent.core import Agent, TurnResult
+from teachbot.agent.session.driver import TurnDriver
 from teachbot.agent.session.recording import SessionRecorder
 from teachbot.agent.session.sources import SessionError, TimedSource
 from teachbot.perception.events import Interaction
@@ -132,6 +133,7 @@ class Session:
         if tick_interval <= 0:
             raise ValueError(f"tick_interval must be positive, got {tick_interval}")
         self.agent = agent
+        self.driver = TurnDriver(agent)  # the one way in; the sources' stamps are its clock
         self.audio = audio
         self.frames = frames
         self.speaker = speaker
@@ -204,7 +206,7 @@ class Session:
                 continue
             utterance = event.utterance.shifted(self._audio_origin or 0.0)
             t0 = time.perf_counter()
-            result = self.agent.hear(utterance)
+            result = self.driver.hear(utterance)
             latency = event.latency_ms + (time.perf_counter() - t0) * 1e3
             self.summary.utterances += 1
             self._emit(result, utterance.text, latency)
@@ -235,14 +237,14 @@ class Session:
         # dialogue's pending rules): the transcriber is fed in timestamp order, so its voice
         # activity is the person's at this frame's time.
         speaking = bool(getattr(self._transcriber, "in_speech", False))
-        result = self.agent.see_frame(frame, stamp, speaking=speaking)
+        result = self.driver.frame(frame, stamp, speaking=speaking)
         self._emit(result)
         return result
 
     def see(self, interaction: Interaction) -> TurnResult:
         """A detector's report (the demo's "show"), as if perception had found it."""
         self._advance(interaction.time)
-        result = self.agent.see(interaction)
+        result = self.driver.see(interaction)
         self._emit(result)
         return result
 
@@ -268,7 +270,7 @@ class Session:
         self.summary.duration = self._last - self._first
         results = []
         while self._next_tick is not None and self._next_tick <= now:
-            result = self.agent.tick(self._next_tick)
+            result = self.driver.tick(self._next_tick)
             self._next_tick += self.tick_interval
             if result is not None:
                 self._emit(result)

@@ -18,7 +18,10 @@
 # silently and answered the robot's question with "no"; the new rule tells a pear from an apple
 # by its look and asks nothing, so that "no" undid the pear (the sequence tested a question
 # the robot need not ask). It now shows the apple's other side, names the pear before showing
-# it, and answers the robot's "Is this still the apple?" with yes.
+# it, and answers the robot's "Is this still the apple?" with yes. And
+# teach_not_understood_then_teach showed the box at 2.5 s, while "hmm let me think about this
+# one" (1.0-3.1 s) was still being said: a front end that hears words when they end (Wyoming)
+# rightly gave the box to those words; it is now shown after them (3.5 s).
 timelines:
   - name: fast_turn_then_next_object
     events:
@@ -63,8 +66,8 @@ timelines:
       - {at: 0.0, show: ball_1.png}
       - {at: 0.5, show: ball_2.png}
       - {at: 1.0, say: "hmm let me think about this one"}
-      - {at: 2.5, show: box_1.png}
-      - {at: 3.0, say: "this is the green box"}
+      - {at: 3.5, show: box_1.png}
+      - {at: 4.0, say: "this is the green box"}
     memory: {green box: [box_1.png]}
 
   - name: pause_past_the_window
