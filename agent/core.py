@@ -462,4 +462,4 @@ class Agent:
     def _write(self, event: Utterance | Interaction | None, result: TurnResult) -> None:
         self._refresh_known()  # every turn: a fleet replica may have learned names too
         if self._log is not None:
-            self._log.write_turn(event, result)
+            self._log.write_turn(event, result.to_dict())

@@ -20,7 +20,6 @@ from teachbot.perception.events import Interaction, Utterance
 
 if TYPE_CHECKING:
     from teachbot.agent.config import TeachbotConfig
-    from teachbot.agent.core import TurnResult
 
 __all__ = ["LOG_VERSION", "SessionLog", "SessionLogError", "read_events", "read_log"]
 
@@ -56,9 +55,10 @@ class SessionLog:
             }
         )
 
-    def write_turn(self, event: Utterance | Interaction | None, result: TurnResult) -> None:
-        record: dict[str, Any] = {"type": result.event, **result.to_dict()}
-        record["time"] = result.time
+    def write_turn(self, event: Utterance | Interaction | None, turn: dict[str, Any]) -> None:
+        """One event and what it did: ``turn`` is the turn's wire form
+        (:meth:`~teachbot.agent.core.TurnResult.to_dict`)."""
+        record: dict[str, Any] = {"type": turn["event"], **turn}
         if isinstance(event, Utterance):
             record["utterance"] = event.to_dict()
         elif isinstance(event, Interaction):

@@ -575,6 +575,7 @@ def _check_turn(
         "learned": learned,
         "errors": errors,
         "interaction": str(seen) if seen is not None else None,
+        "results": [r.to_dict(agent.state) for r in results],  # each event's own wire form
     }
     out.turns.append(record)
 

@@ -377,7 +377,7 @@ class Session:
             if isinstance(self.audio, MicrophoneSource):
                 self.summary.audio_dropped = self.audio.dropped
             if self.recorder is not None:
-                self.recorder.close(self.summary)
+                self.recorder.close(self.summary.as_dict(turns=False))
             if self._owns_transcriber and self._transcriber is not None:
                 self._transcriber.close()
                 self._transcriber = None

@@ -17,17 +17,14 @@ import wave
 from collections.abc import Iterator
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from teachbot.agent.config import TeachbotConfig, build_section
 from teachbot.agent.session.sources import ScriptedSource, SessionError
-from teachbot.perception.speech.microphone import wav_chunks
-
-if TYPE_CHECKING:
-    from teachbot.agent.session.loop import SessionSummary
 from teachbot.perception.speech import SAMPLE_RATE
+from teachbot.perception.speech.microphone import wav_chunks
 
 __all__ = [
     "AUDIO_FILE",
@@ -136,7 +133,7 @@ class SessionRecorder:
         self._frames_csv.writerow([repr(float(stamp)), name])
         self._frames.flush()
 
-    def close(self, summary: SessionSummary | None = None) -> None:
+    def close(self, summary: dict[str, Any] | None = None) -> None:
         if self._wav is not None:
             self._wav.close()
             self._wav = None
@@ -144,7 +141,7 @@ class SessionRecorder:
             self._frames.close()
             self._frames = None
         if summary is not None:
-            self.meta["summary"] = summary.as_dict(turns=False)
+            self.meta["summary"] = summary  # SessionSummary.as_dict(turns=False)
         self.meta["ended"] = time.strftime("%Y-%m-%dT%H:%M:%S%z")
         self._write_meta()
 
