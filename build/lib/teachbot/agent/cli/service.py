@@ -1,0 +1,125 @@
+"""``teachbot serve`` and ``teachbot wyoming``: the agent as a local service."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from typing import Any
+
+from teachbot.agent.cli.common import UsageError, memory_path, print_json
+from teachbot.agent.config import TeachbotConfig
+from teachbot.agent.service.perceive import PERCEIVER_NICE
+
+
+def _cmd_serve(args: argparse.Namespace, config: TeachbotConfig) -> int:
+    from teachbot.agent.service.http import is_loopback, open_socket, serve
+    from teachbot.agent.service.shared import SharedAgent
+
+    token = args.token if args.token is not None else os.environ.get("TEACHBOT_TOKEN") or None
+    if token is not None and not token.strip():
+        raise UsageError("--token must not be empty")
+    if not is_loopback(args.host) and token is None:
+        raise UsageError(
+            f"--host {args.host} is not loopback: anyone on that network could teach the robot;"
+            " give --token TOKEN (clients send Authorization: Bearer TOKEN)"
+        )
+    if not 0 <= args.port <= 65535:
+        raise UsageError(f"--port must be 0..65535, got {args.port}")
+    if args.perceivers < 1:
+        raise UsageError(f"--perceivers must be at least 1, got {args.perceivers}")
+    if not 0 <= args.perceiver_nice <= 19:
+        raise UsageError(f"--perceiver-nice must be 0..19, got {args.perceiver_nice}")
+    if args.wyoming is not None:
+        _check_wyoming_uri(args.wyoming, stdio=False)
+    path = memory_path(args, config)
+    sock = open_socket(args.host, args.port)
+    host, port = sock.getsockname()[:2]
+    shown = f"[{host}]" if ":" in host else host
+    service = SharedAgent(
+        config, path, perceivers=args.perceivers, perceiver_nice=args.perceiver_nice
+    )
+    try:
+        service.setup()  # a memory that cannot be opened fails here: exit 2, nothing served
+    except BaseException:
+        sock.close()
+        service.close()
+        raise
+
+    def ready(wyoming: str | None) -> None:
+        started = {"url": f"http://{shown}:{port}", "memory": str(path)}
+        if wyoming is not None:
+            started["wyoming"] = wyoming
+        print_json(started)
+        sys.stdout.flush()
+
+    serve(service, sock, token, on_ready=ready, wyoming=args.wyoming)
+    return 0
+
+
+def _check_wyoming_uri(uri: str, stdio: bool) -> Any:
+    """The parsed Wyoming URI, or a usage error naming the forms allowed."""
+    from urllib.parse import urlparse
+
+    parsed = urlparse(uri)
+    schemes = ("tcp", "unix", "stdio") if stdio else ("tcp", "unix")
+    if parsed.scheme not in schemes:
+        forms = "tcp://HOST:PORT, unix://PATH" + (" or stdio://" if stdio else "")
+        raise UsageError(f"Wyoming URI must be {forms}, got {uri}")
+    if parsed.scheme == "tcp" and (parsed.hostname is None or parsed.port is None):
+        raise UsageError(f"Wyoming URI {uri}: give tcp://HOST:PORT")
+    return parsed
+
+
+def _cmd_wyoming(args: argparse.Namespace, config: TeachbotConfig) -> int:
+    import asyncio
+
+    from teachbot.agent.service.wyoming import run_wyoming
+
+    parsed = _check_wyoming_uri(args.uri, stdio=True)
+
+    def ready(uri: str) -> None:
+        if parsed.scheme != "stdio":
+            print_json({"uri": uri, "memory": str(path)})
+            sys.stdout.flush()
+
+    path = memory_path(args, config)
+    asyncio.run(run_wyoming(args.uri, config, path, on_ready=ready))
+    return 0
+
+
+def register(sub: Any) -> None:
+    """Add this family's sub-commands."""
+    se = sub.add_parser(
+        "serve", help="the agent as a local HTTP + WebSocket service, live view at /"
+    )
+    se.add_argument("--host", default="127.0.0.1", help="address to listen on (default loopback)")
+    se.add_argument("--port", type=int, default=8765, help="TCP port (default 8765; 0: any free)")
+    se.add_argument(
+        "--token", help="bearer token clients must send (required off loopback; or TEACHBOT_TOKEN)"
+    )
+    se.add_argument("--memory", help="the memory file (default from the config)")
+    se.add_argument(
+        "--wyoming",
+        metavar="URI",
+        help="also serve the Wyoming protocol on URI (tcp://HOST:PORT) on the same agent: a "
+        "voice pipeline speaks there while the robot's camera posts frames to HTTP",
+    )
+    se.add_argument(
+        "--perceivers", type=int, default=1, help="frames perceived at once (default 1)"
+    )
+    se.add_argument(
+        "--perceiver-nice",
+        type=int,
+        default=PERCEIVER_NICE,
+        help=f"CPU niceness added to the perception processes (default {PERCEIVER_NICE}: "
+        "turns and answers go first when the cores are short; 0: frames compete equally)",
+    )
+    se.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")
+    se.set_defaults(handler=_cmd_serve)
+
+    wy = sub.add_parser("wyoming", help="the agent as a Wyoming protocol service (voice pipelines)")
+    wy.add_argument("--uri", default="tcp://127.0.0.1:10700", help="tcp://HOST:PORT (default)")
+    wy.add_argument("--memory", help="the memory file (default from the config)")
+    wy.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")
+    wy.set_defaults(handler=_cmd_wyoming)

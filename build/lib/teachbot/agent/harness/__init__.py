@@ -1,0 +1,1 @@
+"""Harnesses that drive a real Agent from a script: scenario files and the spoken demo."""

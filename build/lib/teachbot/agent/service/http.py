@@ -1,0 +1,525 @@
+"""``teachbot serve``: the shared agent as a local HTTP + WebSocket service with a live view.
+
+Routes (docs/interfaces.md):
+``POST /utterances`` (JSON ``{"text"}`` or a WAV body), ``POST /frames``
+(PNG/JPEG, through perception), ``POST /views?interaction=show|point``, ``GET /objects``,
+``GET /objects/{label}/thumbnail``, ``PATCH /objects/{label}`` (rename), ``DELETE
+/objects/{label}``, ``GET /health``, ``GET /state``, ``GET /frames/latest`` (the overlay),
+WebSocket ``/events``, the live view at ``/`` and the OpenAPI schema at ``/openapi.json``.
+Bad requests get 4xx with ``{"error"}`` and change nothing; a page from another origin may
+not post, patch or delete, nor open the WebSocket (403). With a token every route but
+``/``, ``/static``, ``/health`` and ``/openapi.json`` needs ``Authorization: Bearer TOKEN``
+(the WebSocket also takes ``?token=``, since browsers cannot set its headers).
+"""
+
+import asyncio
+import contextlib
+import hashlib
+import hmac
+import ipaddress
+import json
+import logging
+import socket
+import time
+from collections.abc import AsyncIterator, Callable
+from concurrent.futures import Future
+from pathlib import Path
+from typing import Any
+
+from fastapi import Depends, FastAPI, Query, Request, WebSocket, WebSocketDisconnect
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import FileResponse, JSONResponse, Response
+from fastapi.staticfiles import StaticFiles
+from starlette.concurrency import run_in_threadpool
+from starlette.datastructures import Headers
+from starlette.exceptions import HTTPException
+from starlette.types import ASGIApp, Receive, Scope, Send
+
+from teachbot.agent.service.inputs import BadRequest, ServiceError, Timing
+from teachbot.agent.service.shared import SharedAgent
+from teachbot.common import TeachbotError, __version__
+from teachbot.perception.events import InteractionKind
+
+__all__ = ["MAX_BODY", "MAX_JSON", "create_app", "is_loopback", "open_socket", "serve"]
+
+log = logging.getLogger(__name__)
+
+#: Largest image or WAV body (a 2-minute 16-bit mono 48 kHz WAV is 11.5 MB).
+MAX_BODY = 16 * 1024 * 1024
+#: Largest JSON body.
+MAX_JSON = 64 * 1024
+_STATIC = Path(__file__).parent / "static"
+_EVENT_QUEUE = 256
+
+_TURN_EXAMPLE = {
+    "intent": "teach",
+    "label": "red block",
+    "reply": "OK, this is a red block.",
+    "answer": None,
+    "state": "idle",
+    "event": "utterance",
+    "time": 12.4,
+    "heard": "this is the red block",
+    "mode": "teach",
+    "interaction": None,
+    "changes": [{"op": "learn", "label": "red block", "old_label": None, "views": 1}],
+    "errors": [],
+}
+_TURN: dict[int | str, dict[str, Any]] = {
+    200: {
+        "description": "the turn's result",
+        "content": {"application/json": {"example": _TURN_EXAMPLE}},
+    }
+}
+_ERRORS: dict[int | str, dict[str, Any]] = {
+    c: {"description": d, "content": {"application/json": {"example": {"error": d}}}}
+    for c, d in (
+        (400, "bad request"),
+        (401, "missing or wrong bearer token"),
+        (404, "unknown object"),
+        (413, "body too large"),
+        (415, "unsupported body type"),
+    )
+}
+
+
+def is_loopback(host: str) -> bool:
+    """True for ``localhost`` and loopback addresses (127.0.0.0/8, ::1)."""
+    if host.strip().lower() == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host.strip("[]")).is_loopback
+    except ValueError:
+        return False
+
+
+def _digest(text: str) -> bytes:
+    return hashlib.sha256(text.encode("utf-8")).digest()
+
+
+async def _answer(start: Callable[[Timing], Future[Any]]) -> JSONResponse:
+    """Await an agent call's future on the event loop (no thread waits for it) and answer it
+    with ``Server-Timing: queue;dur=MS, agent;dur=MS``: the wait behind other turns and the
+    turn itself, apart from the time the HTTP layer and the network take."""
+    timing = Timing()
+    out = await asyncio.wrap_future(start(timing))
+    return JSONResponse(out, headers={"Server-Timing": timing.header()})
+
+
+#: ``?time=SECONDS``: when the event happened on the service's session clock (``GET /state``
+#: gives ``now``), as a robot stamps a frame with its capture time; default: when it arrived.
+_TIME = Query(None, alias="time", description="event time, session seconds (GET /state: now)")
+
+
+def create_app(
+    service: SharedAgent, token: str | None = None, wyoming: str | None = None
+) -> FastAPI:
+    """The FastAPI app for ``service`` (set up and closed by the app's lifespan). With
+    ``wyoming`` (a ``tcp://`` or ``unix://`` URI) a Wyoming server runs beside it on the same
+    agent, so a voice pipeline's spoken teach meets the frames the camera posts here; the URI
+    it listens on is ``app.state.wyoming`` once started."""
+    expected = _digest(token) if token else None
+    subscribers: set[asyncio.Queue[dict[str, Any]]] = set()
+
+    @contextlib.asynccontextmanager
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        loop = asyncio.get_running_loop()
+
+        def hand_over(message: dict[str, Any]) -> None:
+            loop.call_soon_threadsafe(_broadcast, message)
+
+        def _broadcast(message: dict[str, Any]) -> None:
+            for q in list(subscribers):
+                if q.full():  # a slow viewer loses its oldest event, never the agent's time
+                    q.get_nowait()
+                q.put_nowait(message)
+
+        await run_in_threadpool(service.setup)
+        service.listeners.append(hand_over)
+        voice = None
+        try:
+            if wyoming is not None:
+                from teachbot.agent.service.wyoming import start_wyoming
+
+                voice, app.state.wyoming = await start_wyoming(wyoming, service)
+            yield
+        finally:
+            if voice is not None:
+                await voice.stop()
+            service.listeners.remove(hand_over)
+            await run_in_threadpool(service.close)
+
+    app = FastAPI(
+        title="teachbot",
+        summary="Teach a robot new objects by pointing, showing and speaking.",
+        version=__version__,
+        docs_url=None,  # Swagger UI loads its scripts from the internet
+        redoc_url=None,
+        lifespan=lifespan,
+    )
+
+    def error(status: int, message: str) -> JSONResponse:
+        return JSONResponse({"error": message}, status_code=status)
+
+    @app.exception_handler(ServiceError)
+    async def _service_error(request: Request, exc: ServiceError) -> JSONResponse:
+        return error(exc.status, str(exc))
+
+    @app.exception_handler(TeachbotError)
+    async def _teachbot_error(request: Request, exc: TeachbotError) -> JSONResponse:
+        return error(400, str(exc))
+
+    @app.exception_handler(HTTPException)
+    async def _http_error(request: Request, exc: HTTPException) -> JSONResponse:
+        return JSONResponse(
+            {"error": str(exc.detail)}, status_code=exc.status_code, headers=exc.headers
+        )
+
+    @app.exception_handler(RequestValidationError)
+    async def _invalid(request: Request, exc: RequestValidationError) -> JSONResponse:
+        parts = [
+            f"{'.'.join(str(p) for p in e.get('loc', ()))}: {e.get('msg', 'invalid')}"
+            for e in exc.errors()
+        ]
+        return error(422, "; ".join(parts) or "invalid request")
+
+    def authorised(header: str | None) -> bool:
+        if expected is None:
+            return True
+        scheme, _, given = (header or "").partition(" ")
+        return scheme.lower() == "bearer" and hmac.compare_digest(_digest(given.strip()), expected)
+
+    async def auth(request: Request) -> None:  # async: FastAPI runs a sync one on a thread
+        if not authorised(request.headers.get("authorization")):
+            raise HTTPException(
+                401, "missing or wrong bearer token", {"WWW-Authenticate": "Bearer"}
+            )
+
+    app.add_middleware(_SameOrigin)
+    guarded = [Depends(auth)]
+
+    async def body(request: Request, limit: int) -> bytes:
+        declared = request.headers.get("content-length")
+        if declared is not None and declared.isdigit() and int(declared) > limit:
+            raise HTTPException(413, f"body of {declared} bytes; at most {limit}")
+        chunks: list[bytes] = []
+        size = 0
+        async for chunk in request.stream():
+            size += len(chunk)
+            if size > limit:
+                raise HTTPException(413, f"body over {limit} bytes")
+            chunks.append(chunk)
+        data = b"".join(chunks)
+        if not data:
+            raise BadRequest("empty body")
+        return data
+
+    @app.get("/", include_in_schema=False)
+    async def index() -> FileResponse:
+        return FileResponse(_STATIC / "index.html", media_type="text/html")
+
+    app.mount("/static", StaticFiles(directory=_STATIC), name="static")
+
+    @app.get(
+        "/health",
+        summary="liveness",
+        responses={200: {"content": {"application/json": {"example": {"ok": True}}}}},
+    )
+    async def health() -> dict[str, bool]:
+        return {"ok": True}
+
+    @app.post(
+        "/utterances",
+        summary='what the person said: JSON {"text"} or a WAV body through the configured ASR',
+        dependencies=guarded,
+        responses={**_TURN, **_ERRORS},
+        openapi_extra={
+            "requestBody": {
+                "required": True,
+                "content": {
+                    "application/json": {
+                        "schema": {
+                            "type": "object",
+                            "required": ["text"],
+                            "properties": {"text": {"type": "string", "maxLength": 2000}},
+                        }
+                    },
+                    "audio/wav": {"schema": {"type": "string", "format": "binary"}},
+                },
+            }
+        },
+    )
+    async def utterances(request: Request) -> Any:
+        kind = request.headers.get("content-type", "").split(";")[0].strip().lower()
+        if kind == "application/json" or kind.endswith("+json"):
+            data = await body(request, MAX_JSON)
+            try:
+                payload = json.loads(data)
+            except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+                raise BadRequest(f"the body is not JSON ({exc})") from None
+            if (
+                not isinstance(payload, dict)
+                or set(payload) - {"text", "time"}
+                or "text" not in payload
+            ):
+                raise BadRequest('the JSON body must be {"text": "..."} (and "time", optional)')
+            text, at = payload["text"], payload.get("time")
+            return await _answer(lambda timing: service.submit_say(text, timing, at))
+        if kind in (
+            "audio/wav",
+            "audio/x-wav",
+            "audio/wave",
+            "audio/vnd.wave",
+            "application/octet-stream",
+            "",
+        ):
+            from teachbot.agent.service.inputs import decode_wav
+
+            data = await body(request, MAX_BODY)
+            samples = await run_in_threadpool(decode_wav, data)
+            return await run_in_threadpool(service.hear_audio, samples)
+        raise HTTPException(
+            415, f"POST /utterances takes application/json or audio/wav, not {kind}"
+        )
+
+    image_body = {
+        "requestBody": {
+            "required": True,
+            "content": {
+                t: {"schema": {"type": "string", "format": "binary"}}
+                for t in ("image/png", "image/jpeg")
+            },
+        }
+    }
+
+    async def image(request: Request) -> Any:
+        from teachbot.agent.service.inputs import decode_image
+
+        kind = request.headers.get("content-type", "").split(";")[0].strip().lower()
+        if kind and kind not in (
+            "image/png",
+            "image/jpeg",
+            "image/jpg",
+            "application/octet-stream",
+        ):
+            raise HTTPException(415, f"the body must be a PNG or JPEG image, not {kind}")
+        data = await body(request, MAX_BODY)
+        return await run_in_threadpool(decode_image, data)
+
+    @app.post(
+        "/frames",
+        summary="a whole camera frame: perception finds the interaction and the target",
+        dependencies=guarded,
+        responses={**_TURN, **_ERRORS},
+        openapi_extra=image_body,
+    )
+    async def frames(
+        request: Request,
+        stream: str | None = Query(
+            None,
+            description="the camera stream this frame is the next frame of: tracked and "
+            "smoothed with that stream's earlier frames; without it, a still",
+        ),
+        at: float | None = _TIME,
+    ) -> Any:
+        t0 = time.perf_counter()
+        frame = await image(request)
+        timing = Timing(decode_ms=(time.perf_counter() - t0) * 1e3)
+        out = await run_in_threadpool(service.see_frame, frame, stream, timing, at)
+        return JSONResponse(out, headers={"Server-Timing": timing.header()})
+
+    @app.post(
+        "/views",
+        summary="an object view that a gesture (show or point) selects",
+        dependencies=guarded,
+        responses={**_TURN, **_ERRORS},
+        openapi_extra=image_body,
+    )
+    async def views(
+        request: Request,
+        interaction: str = Query("show", pattern="^(show|point)$"),
+        at: float | None = _TIME,
+    ) -> Any:
+        view = await image(request)
+        kind = InteractionKind(interaction)
+        return await _answer(lambda timing: service.submit_view(view, kind, timing, at))
+
+    @app.get("/objects", summary="the memory: [{label, views}]", dependencies=guarded)
+    async def objects() -> Any:
+        return JSONResponse(service.objects())  # a snapshot: no thread, no queue
+
+    @app.get(
+        "/objects/{label}/thumbnail",
+        summary="the last learned view of an object (JPEG)",
+        dependencies=guarded,
+        response_class=Response,
+        responses={200: {"content": {"image/jpeg": {}}}, 404: _ERRORS[404]},
+    )
+    async def thumbnail(label: str) -> Response:
+        jpeg = await run_in_threadpool(service.thumbnail, label)
+        return Response(jpeg, media_type="image/jpeg", headers={"Cache-Control": "no-store"})
+
+    @app.delete(
+        "/objects/{label}", summary="forget an object", dependencies=guarded, responses=_ERRORS
+    )
+    async def forget(label: str) -> Any:
+        return await _answer(lambda timing: service.submit_forget(label, timing))
+
+    @app.patch(
+        "/objects/{label}",
+        summary='rename an object: JSON {"label": NEW} (joins NEW if it is known)',
+        dependencies=guarded,
+        responses=_ERRORS,
+        openapi_extra={
+            "requestBody": {
+                "required": True,
+                "content": {
+                    "application/json": {
+                        "schema": {
+                            "type": "object",
+                            "required": ["label"],
+                            "properties": {"label": {"type": "string"}},
+                        }
+                    }
+                },
+            }
+        },
+    )
+    async def rename(label: str, request: Request) -> Any:
+        data = await body(request, MAX_JSON)
+        try:
+            payload = json.loads(data)
+        except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+            raise BadRequest(f"the body is not JSON ({exc})") from None
+        if not isinstance(payload, dict) or not isinstance(payload.get("label"), str):
+            raise BadRequest('the JSON body must be {"label": "new name"}')
+        new = payload["label"]
+        return await _answer(lambda timing: service.submit_rename(label, new, timing))
+
+    @app.get("/state", summary="dialogue state, latest frame, the memory", dependencies=guarded)
+    async def state() -> Any:
+        return JSONResponse(service.status())  # snapshots
+
+    @app.get(
+        "/frames/latest",
+        summary="the latest frame with skeleton, hands, pointing ray and target drawn (JPEG)",
+        dependencies=guarded,
+        response_class=Response,
+        responses={200: {"content": {"image/jpeg": {}}}, 404: _ERRORS[404]},
+    )
+    async def latest() -> Response:
+        jpeg = await run_in_threadpool(service.overlay)
+        return Response(jpeg, media_type="image/jpeg", headers={"Cache-Control": "no-store"})
+
+    @app.websocket("/events")
+    async def events(ws: WebSocket, token: str | None = None) -> None:
+        header = ws.headers.get("authorization") or (f"Bearer {token}" if token else None)
+        if not authorised(header) or not _same_origin(ws.headers):
+            await ws.close(code=1008, reason="missing or wrong bearer token")
+            return
+        await ws.accept()
+        q: asyncio.Queue[dict[str, Any]] = asyncio.Queue(_EVENT_QUEUE)
+        subscribers.add(q)
+        receiver = asyncio.create_task(_drain(ws))
+        try:
+            while not receiver.done():
+                getter = asyncio.create_task(q.get())
+                done, _ = await asyncio.wait(
+                    {getter, receiver}, return_when=asyncio.FIRST_COMPLETED
+                )
+                if getter not in done:
+                    getter.cancel()
+                    break
+                await ws.send_json(getter.result())
+        except (WebSocketDisconnect, RuntimeError):
+            pass
+        finally:
+            subscribers.discard(q)
+            receiver.cancel()
+
+    return app
+
+
+def _same_origin(headers: Headers) -> bool:
+    """A browser names the page that sends a request in ``Origin``: another site's page must
+    not teach the robot or read its events (programs send no Origin and pass)."""
+    origin = headers.get("origin")
+    if origin is None:
+        return True
+    from urllib.parse import urlparse
+
+    return urlparse(origin).netloc == headers.get("host", "")
+
+
+class _SameOrigin:
+    """A page from another origin may not post, patch or delete (403). Plain ASGI: Starlette's
+    ``@app.middleware("http")`` runs every request through task groups and memory streams, a
+    cost measured on every answer under load (docs/embedding.md)."""
+
+    def __init__(self, app: ASGIApp) -> None:
+        self.app = app
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if (
+            scope["type"] == "http"
+            and scope["method"] not in ("GET", "HEAD", "OPTIONS")
+            and not _same_origin(Headers(scope=scope))
+        ):
+            refused = {"error": "cross-origin request refused (the live view is same-origin)"}
+            await JSONResponse(refused, status_code=403)(scope, receive, send)
+            return
+        await self.app(scope, receive, send)
+
+
+async def _drain(ws: WebSocket) -> None:
+    """Read (and ignore) what the client sends, until it goes away."""
+    with contextlib.suppress(WebSocketDisconnect, RuntimeError):
+        while True:
+            message = await ws.receive()
+            if message.get("type") == "websocket.disconnect":
+                return
+
+
+def open_socket(host: str, port: int) -> socket.socket:
+    """A listening TCP socket (port 0: a free one), so the caller knows the port at once.
+
+    Made with ``IPPROTO_TCP`` explicitly: asyncio sets TCP_NODELAY on accepted connections only
+    then, and without it a keep-alive response (headers, then body) waits ~40 ms for the
+    client's delayed ACK."""
+    family = socket.AF_INET6 if ":" in host.strip("[]") else socket.AF_INET
+    sock = socket.socket(family, socket.SOCK_STREAM, socket.IPPROTO_TCP)
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    try:
+        sock.bind((host.strip("[]"), port))
+    except OSError:
+        sock.close()
+        raise
+    sock.listen(128)
+    sock.set_inheritable(True)
+    return sock
+
+
+def serve(
+    service: SharedAgent,
+    sock: socket.socket,
+    token: str | None = None,
+    on_ready: Callable[[str | None], None] | None = None,
+    wyoming: str | None = None,
+) -> None:
+    """Run uvicorn on ``sock`` until SIGINT/SIGTERM (the agent closes on the way out);
+    ``on_ready`` gets the Wyoming URI (None without ``wyoming``)."""
+    import uvicorn
+
+    app = create_app(service, token, wyoming)
+    config = uvicorn.Config(app, log_level="warning", lifespan="on", ws="auto", access_log=False)
+    server = uvicorn.Server(config)
+    if on_ready is not None:
+        original = server.startup
+
+        async def startup(sockets: Any = None) -> None:
+            await original(sockets=sockets)
+            if server.started:
+                on_ready(getattr(app.state, "wyoming", None))
+
+        server.startup = startup  # type: ignore[method-assign]
+    server.run(sockets=[sock])

@@ -1,0 +1,134 @@
+"""Perception in worker processes, so the body and hand models never hold the server's GIL.
+
+A frame takes ~70-200 ms of MediaPipe and numpy; in the server's own process that time is
+contended by the event loop and the agent's thread, and every text turn waits behind it. Each
+worker process owns its perceivers (``spawn``ed: the models are never forked from a threaded
+server) and runs at a lower CPU priority (:data:`PERCEIVER_NICE`): when the cores are short,
+answers and turns go first and a frame takes longer (measured in docs/embedding.md).
+
+A worker has one perceiver for still frames (each detected afresh) and one per named camera
+stream (``POST /frames?stream=NAME``): the models' tracking mode and the interaction
+smoothing, as ``teachbot live`` and ``teachbot perceive VIDEO`` use them. A stream's frames
+must reach the same worker in order, so each worker is its own one-process pool and the
+caller says which one (:meth:`PerceiverPool.perceive`).
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import threading
+import time
+from collections import OrderedDict
+from concurrent.futures import ProcessPoolExecutor
+from typing import Any
+
+import numpy as np
+
+from teachbot.agent.config import PerceptionConfig
+
+__all__ = ["MAX_STREAMS", "PERCEIVER_NICE", "PerceiverPool"]
+
+#: Added to a perception worker's niceness (``os.nice``) when it starts.
+PERCEIVER_NICE = 10
+#: Camera streams one worker keeps tracking; the least recently seen beyond this starts afresh.
+MAX_STREAMS = 2
+
+_config: PerceptionConfig | None = None
+_perceiver: Any = None  # still frames
+_streams: OrderedDict[str, Any] = OrderedDict()  # stream name -> its tracking Perceiver
+
+
+def _make(video: bool) -> Any:
+    from teachbot.perception.vision.perceiver import Perceiver
+
+    if _config is None:
+        raise RuntimeError("the perception worker has not started")
+    return Perceiver(
+        video=video,
+        process_size=_config.process_size,
+        smooth_window=_config.smooth_window,
+        max_reach=_config.max_reach,
+    ).setup()
+
+
+def _start(config: PerceptionConfig, parent: int, nice: int) -> None:
+    global _config, _perceiver
+    threading.Thread(target=_orphan_watch, args=(parent,), daemon=True).start()
+    if nice:
+        os.nice(nice)
+    _config = config
+    _perceiver = _make(video=False)
+
+
+def _orphan_watch(parent: int) -> None:
+    """A server killed with SIGKILL cannot stop its workers: they stop when it is gone."""
+    while os.getppid() == parent:
+        time.sleep(0.5)
+    os._exit(0)
+
+
+def _warm() -> bool:
+    return _perceiver is not None
+
+
+def _stream(name: str) -> Any:
+    perceiver = _streams.pop(name, None)
+    if perceiver is None:
+        perceiver = _make(video=True)
+        while len(_streams) >= MAX_STREAMS:
+            _streams.popitem(last=False)[1].close()
+    _streams[name] = perceiver  # the most recently seen last
+    return perceiver
+
+
+def _perceive(
+    frame: np.ndarray, now: float, source: str, stream: str | None
+) -> tuple[Any, Any, float]:
+    t0 = time.perf_counter()
+    perceiver = _perceiver if stream is None else _stream(stream)
+    perception = perceiver.process(frame, now)
+    event = perceiver.interaction_event(perception, frame, source)
+    return perception, event, (time.perf_counter() - t0) * 1e3
+
+
+class PerceiverPool:
+    """``workers`` perception processes; :meth:`perceive` blocks until its worker has the frame."""
+
+    def __init__(
+        self, config: PerceptionConfig, workers: int = 1, nice: int = PERCEIVER_NICE
+    ) -> None:
+        self.config = config
+        self.workers = workers
+        self.nice = nice
+        self._pools: list[ProcessPoolExecutor] = []
+
+    def setup(self) -> PerceiverPool:
+        """Start the processes and wait until each has loaded the models."""
+        context = multiprocessing.get_context("spawn")
+        self._pools = [
+            ProcessPoolExecutor(
+                1,
+                mp_context=context,
+                initializer=_start,
+                initargs=(self.config, os.getpid(), self.nice),
+            )
+            for _ in range(self.workers)
+        ]
+        for ready in [pool.submit(_warm) for pool in self._pools]:
+            ready.result()
+        return self
+
+    def perceive(
+        self, frame: np.ndarray, now: float, source: str, worker: int = 0, stream: str | None = None
+    ) -> tuple[Any, Any, float]:
+        """(Perception, the agent's Interaction event, ms of perception) from worker
+        ``worker``; ``stream`` names the camera stream the frame is the next frame of."""
+        if not self._pools:
+            raise RuntimeError("PerceiverPool.setup() has not been called")
+        return self._pools[worker].submit(_perceive, frame, now, source, stream).result()
+
+    def close(self) -> None:
+        for pool in self._pools:
+            pool.shutdown(wait=True, cancel_futures=True)
+        self._pools = []

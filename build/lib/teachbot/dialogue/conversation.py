@@ -1,0 +1,637 @@
+"""The dialogue state machine's model: guards and actions behind the one table.
+
+The table, the states and the choice of trigger are data in :mod:`teachbot.dialogue.machine`;
+the turn-taker (:mod:`teachbot.dialogue.turns`) pairs words with gestures and fires one trigger
+per turn here. Guards are named methods; actions are named methods that talk to the object
+memory and choose replies; what waits for the person is one :class:`Pending` record.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Sequence
+from dataclasses import replace
+from functools import partial
+from typing import Any
+
+from teachbot.dialogue.answering import Answering
+from teachbot.dialogue.config import DialogueConfig
+from teachbot.dialogue.fusion import Fusion, Mode
+from teachbot.dialogue.machine import (
+    _WAITING,
+    IDLE,
+    STATES,
+    TRANSITIONS,
+    State,
+    choose_trigger,
+    mermaid_diagram,
+)
+from teachbot.dialogue.records import (
+    Decision,
+    DialogueMemory,
+    LastLearned,
+    MemoryChange,
+    Output,
+    Pending,
+    RevertibleMemory,
+    TurnContext,
+)
+from teachbot.dialogue.replies import Replies, Reply, with_article
+from teachbot.dialogue.understanding import Intent, Parse, UtteranceParser
+from teachbot.memory.base import Recognition
+from teachbot.memory.persistence import MemoryUnavailableError
+from teachbot.perception.events import ObjectView
+
+log = logging.getLogger(__name__)
+
+__all__ = [
+    "STATES",
+    "TRANSITIONS",
+    "Conversation",
+    "Decision",
+    "DialogueConfig",
+    "DialogueMemory",
+    "DialogueSettings",
+    "MemoryChange",
+    "State",
+    "mermaid_diagram",
+    "with_article",
+]
+
+#: The conversation's thresholds and timeouts are the dialogue config record's fields (one
+#: record for the conversation and the config file's ``dialogue`` section).
+DialogueSettings = DialogueConfig
+
+
+#: Extra views taken after "could you turn it a little?" before the robot stops collecting.
+MORE_VIEWS = 3
+
+
+class Conversation(Answering):
+    """The machine's model: dialogue context, guards and actions."""
+
+    state: State  # set by transitions
+
+    def __init__(
+        self,
+        memory: DialogueMemory,
+        replies: Replies,
+        parser: UtteranceParser,
+        settings: DialogueSettings | None = None,
+    ) -> None:
+        from transitions import Machine
+
+        self.memory = memory
+        self.parser = parser
+        self.replies = replies
+        self.settings = settings or DialogueSettings()
+        self._turn = TurnContext()
+        self._pending = Pending()
+        self._out = Output()
+        self._entered_at = 0.0
+        self._last_learned: LastLearned | None = None
+        self._last_answer: tuple[str, tuple[ObjectView, ...]] | None = None
+        self._recognition: Recognition | None = None
+        self._guessing = False
+        self._doubt: tuple[str, str | None] | None = None
+        self._last_replies: tuple[Reply, ...] = ()  # what "pardon?" hears again
+        self._state_before: State = IDLE
+        self._more_for: tuple[str, float, int] | None = None  # label, until, views left
+        self.machine = Machine(
+            model=self,
+            states=State,
+            initial=IDLE,
+            auto_transitions=False,
+            ignore_invalid_triggers=True,
+            after_state_change="_entered_state",
+        )
+        for trigger, sources, dest, guards, action in TRANSITIONS:
+            self.machine.add_transition(
+                trigger,
+                list[Any](sources),
+                dest,
+                conditions=[g for g in guards if not g.startswith("!")],
+                unless=[g[1:] for g in guards if g.startswith("!")],
+                after=[action, partial(self._mark_action, action)],
+            )
+
+    # -- driving --------------------------------------------------------------------------
+
+    def handle(self, parse: Parse, fusion: Fusion, now: float, heard: float = 1.0) -> Decision:
+        """One understood utterance with its fusion decision -> what the robot does.
+
+        ``heard``: the speech recogniser's confidence in the words (1 for typed text)."""
+        trigger, name = choose_trigger(parse, fusion, self.state, self.parser)
+        if trigger not in ("other", "surprising"):
+            self._more_for = None  # the person moved on from the object just taught
+        return self._fire(trigger, TurnContext(parse, fusion, name, now, heard))
+
+    def more_views(self, views: Sequence[ObjectView], now: float) -> Decision | None:
+        """A gesture without words right after a single-view teach: another side of it."""
+        if self.state != "idle" or not views or not self.wants_more_views(now):
+            return None
+        return self._fire(
+            "extra_view", TurnContext(None, Fusion(Mode.TEACH, tuple(views)), None, now)
+        )
+
+    def resume_with_views(self, views: Sequence[ObjectView], now: float) -> Decision | None:
+        """A gesture arrived while waiting for one: finish the pending teach or query."""
+        if self.state != "awaiting_view" or self._pending.parse is None or not views:
+            return None
+        parse = self._pending.parse
+        mode = {
+            Intent.TEACH: Mode.TEACH,
+            Intent.CORRECT: Mode.TEACH,
+            Intent.QUERY: Mode.QUERY,
+            Intent.VERIFY: Mode.VERIFY,
+        }[parse.intent]
+        fusion = Fusion(mode, tuple(views), reason="gesture after the words")
+        trigger = "teach" if mode is Mode.TEACH else str(parse.intent)
+        return self._fire(
+            trigger, TurnContext(parse, fusion, parse.label, now, self._pending.heard)
+        )
+
+    def tick(self, now: float) -> Decision | None:
+        """Fire ``timeout`` when the current state has waited too long; never blocks."""
+        if self.state == "idle":
+            return None
+        limit = (
+            self.settings.view_timeout
+            if self.state == "awaiting_view"
+            else self.settings.answer_timeout
+        )
+        if now - self._entered_at < limit:
+            return None
+        return self._fire("timeout", TurnContext(now=now))
+
+    def reset(self) -> None:
+        """Back to idle with no context (a new session, same memory)."""
+        self.machine.set_state(IDLE)
+        self._clear_pending()
+        self._last_learned = None
+        self._last_answer = None
+
+    def _fire(self, trigger: str, turn: TurnContext) -> Decision:
+        self._turn = turn
+        self._out = Output()
+        self._recognition = None
+        self._guessing = False
+        before = self._state_before = self.state
+        try:
+            getattr(self, trigger)()
+        except MemoryUnavailableError as exc:
+            # The fleet's server is out of reach: the memory refused the change whole, so
+            # say so plainly and start again from idle (recognition still works).
+            log.warning("cannot change the memory: %s", exc)
+            self.reset()
+            self._out = Output()
+            self._out.action = "memory_unavailable"
+            self._say("memory_unavailable")
+        out = self._out
+        if out.action not in ("ask_repeat", "ask_repeat_forget"):
+            self._doubt = None
+        if out.action != "say_again":
+            self._last_replies = tuple(out.replies)
+        return Decision(
+            trigger=trigger,
+            state_before=before,
+            state=self.state,
+            action=out.action,
+            replies=tuple(out.replies),
+            changes=tuple(out.changes),
+            answer=out.answer,
+            confidence=out.confidence,
+            unknown=out.unknown,
+        )
+
+    def _mark_action(self, action: str) -> None:
+        self._out.action = action
+
+    def _entered_state(self) -> None:
+        self._entered_at = self._turn.now
+
+    # -- guards ---------------------------------------------------------------------------
+
+    @property
+    def asked_to_repeat(self) -> bool:
+        """The last turn asked the person to say their doubtful words again."""
+        return self._doubt is not None
+
+    def misheard_maybe(self) -> bool:
+        s = self.settings
+        below = s.confirm_name_below if self._turn.name else s.confirm_heard_below
+        return self._turn.heard < below
+
+    def names_the_guess(self) -> bool:
+        return self._pending.guess is not None and self._turn.name == self._pending.guess
+
+    def repeats_doubt(self) -> bool:
+        """The same doubtful words again, right after the robot asked to say them again."""
+        return self._doubt is not None and self._doubt == self._doubt_key()
+
+    def _doubt_key(self) -> tuple[str, str | None]:
+        parse = self._turn.parse
+        return (str(parse.intent) if parse is not None else "", self._turn.name)
+
+    @property
+    def _views(self) -> tuple[ObjectView, ...]:
+        fusion = self._turn.fusion
+        return fusion.views if fusion is not None else ()
+
+    def has_views(self) -> bool:
+        return bool(self._views)
+
+    def has_pending_view(self) -> bool:
+        return bool(self._pending.views) and self._turn.name is not None
+
+    def several_candidates(self) -> bool:
+        fusion = self._turn.fusion
+        return fusion is not None and fusion.reason == "several candidates"
+
+    def side_or_new(self) -> bool:
+        """The turn names a new object, but its only views may be another side of the one
+        just taught (the turn-taker cannot tell): ask before learning either."""
+        fusion = self._turn.fusion
+        return (
+            fusion is not None and fusion.side_of is not None and fusion.side_of != self._turn.name
+        )
+
+    def asked_side_or_new(self) -> bool:
+        return self._pending.side_of is not None and self._pending.parse is not None
+
+    def has_last_learned(self) -> bool:
+        return self._last_learned is not None
+
+    def has_last_answer(self) -> bool:
+        return self._last_answer is not None
+
+    def asked_for_view(self) -> bool:
+        return self._pending.asked_for_view
+
+    def asked_name_back(self) -> bool:
+        return self._pending.asked_back
+
+    def wants_views_of(self, now: float) -> str | None:
+        """The object just taught from one view whose other sides the robot asked for, while
+        it still takes them silently (the turn-taker holds such gestures as its sides)."""
+        more = self._more_for
+        if self.state == IDLE and more is not None and now <= more[1] and more[2] > 0:
+            return more[0]
+        return None
+
+    def wants_more_views(self, now: float | None = None) -> bool:
+        more = self._more_for
+        now = self._turn.now if now is None else now
+        return more is not None and now <= more[1] and more[2] > 0
+
+    # -- actions: teaching ----------------------------------------------------------------
+
+    def _learn(self, views: Sequence[ObjectView], label: str) -> tuple[bool, Any]:
+        """Learn every view under ``label``; returns (label was new, checkpoint)."""
+        was_new = label not in self.memory.labels()
+        checkpoint = (
+            self.memory.checkpoint(label) if isinstance(self.memory, RevertibleMemory) else None
+        )
+        learned = []
+        for view in views:
+            if view.vector is None:
+                raise ValueError(f"view {view.source} has no descriptor")
+            self.memory.learn_one(view.vector, label)
+            learned.append(view.source)
+        self._out.changes.append(MemoryChange("learn", label, tuple(learned)))
+        self._last_learned = LastLearned(label, tuple(views), checkpoint, was_new)
+        self._last_answer = None
+        return was_new, checkpoint
+
+    def _say(self, key: str, **values: Any) -> None:
+        if "label" in values and values["label"] is not None:
+            values["a_label"] = with_article(values["label"])
+        if "guess" in values and values["guess"] is not None:
+            values["a_guess"] = with_article(values["guess"])
+        self._out.replies.append(self.replies.say(key, **values))
+
+    def learn_views(self) -> None:
+        label = self._turn.name
+        if label is None:  # a correction without a name cannot reach here; be safe
+            self._say("other")
+            return
+        dropped = self._dropped_pending(label)
+        was_new, _ = self._learn(self._views, label)
+        self._say("learned_new" if was_new else "learned_more", label=label)
+        if dropped is not None:
+            self._say("dropped_pending", label=dropped)
+        self._clear_pending()
+        self._ask_for_side(label, len(self._views))
+
+    def _dropped_pending(self, label: str) -> str | None:
+        """What the person moved on from: a name still waiting for its object, or an object
+        still waiting for its name ("the other one")."""
+        pending = self._pending.parse
+        before = self._state_before
+        if before == "awaiting_view" and pending is not None and pending.label != label:
+            return pending.label or "other one"
+        if before in _WAITING and self._pending.views:
+            guess = self._pending.guess
+            return guess if guess is not None and guess != label else "other one"
+        return None
+
+    def _ask_for_side(self, label: str, views: int) -> None:
+        """After a single view, ask to see it from another side and take what follows."""
+        if views == 1:
+            self._say("ask_turn", label=label)
+            self._more_for = (label, self._turn.now + self.settings.answer_timeout, MORE_VIEWS)
+        else:
+            self._more_for = None
+
+    def ask_side_or_new(self) -> None:
+        """ "Is this still the apple?": yes, another side of it; no, the new object named."""
+        fusion = self._turn.fusion
+        side = fusion.side_of if fusion is not None else None
+        self._pending = Pending(
+            parse=self._turn.parse, heard=self._turn.heard, views=self._views, side_of=side
+        )
+        self._more_for = None
+        self._say("side_or_new", label=side, new=self._turn.name)
+        self._last_learned = None
+
+    def learn_side_then_wait(self) -> None:
+        """Yes, another side of the object before: learn it so, and wait for the new one."""
+        pending = self._pending
+        side = pending.side_of
+        if side is None or pending.parse is None:  # guarded by asked_side_or_new
+            raise RuntimeError("learn_side_then_wait without a side-or-new question")
+        self._learn(pending.views, side)
+        self._pending = Pending(parse=pending.parse, heard=pending.heard)
+        self._say("side_then_wait", label=side, new=pending.parse.label)
+
+    def learn_pending_as_named(self) -> None:
+        """No, not the object before: the views are the new object the words named."""
+        pending = self._pending
+        name = pending.parse.label if pending.parse is not None else None
+        if name is None:  # guarded by asked_side_or_new: the pending teach has a name
+            raise RuntimeError("learn_pending_as_named without a name")
+        was_new, _ = self._learn(pending.views, name)
+        self._say("learned_new" if was_new else "learned_more", label=name)
+        self._clear_pending()
+        self._ask_for_side(name, len(pending.views))
+
+    def stop_more_views(self) -> None:
+        self._more_for = None
+
+    def learn_more_views(self) -> None:
+        assert self._more_for is not None
+        label, until, left = self._more_for
+        self._learn(self._views, label)
+        self._more_for = (label, until, left - 1)
+        self._say("learned_side", label=label)
+
+    def learn_pending_as_label(self) -> None:
+        label = self._turn.name
+        assert label is not None  # guarded by has_pending_view
+        views = self._pending.views + tuple(
+            v for v in self._views if not any(v is p for p in self._pending.views)
+        )
+        self._learn(views, label)
+        key = "confirmed_learned" if self._pending.guess == label else "corrected_learned"
+        self._say(key, label=label)
+        self._clear_pending()
+        self._ask_for_side(label, len(views))
+
+    def learn_guess(self) -> None:
+        label = self._pending.guess
+        if label is None or not self._pending.views:
+            self._say("acknowledged")
+            self._clear_pending()
+            return
+        views = self._pending.views
+        self._learn(views, label)
+        self._say("confirmed_learned", label=label)
+        self._clear_pending()
+        self._ask_for_side(label, len(views))
+
+    def relabel_last_learned(self) -> None:
+        last = self._last_learned
+        new = self._turn.name
+        assert last is not None and new is not None
+        if new == last.label:
+            self._say("acknowledged")
+            return
+        if self._revert(last):
+            self._out.changes.append(MemoryChange("rollback", last.label, old_label=last.label))
+            self._learn(last.views, new)
+        elif last.was_new:
+            self.memory.relabel(last.label, new)
+            self._out.changes.append(MemoryChange("relabel", new, old_label=last.label))
+            self._last_learned = replace(last, label=new, checkpoint=None)
+        else:
+            self._learn(last.views, new)
+        self._say("corrected_relabel", label=new)
+
+    def rename_named(self) -> None:
+        """A rename by name ("call the jar a vase"): both names said, so no view is needed."""
+        parse = self._turn.parse
+        old, new = (parse.wrong_label, self._turn.name) if parse is not None else (None, None)
+        if old is None or new is None or old not in self.memory.labels():
+            self._say("rename_unknown", label=old or "that")
+            return
+        self._clear_pending()
+        if new == old:
+            self._say("acknowledged")
+            return
+        self.memory.relabel(old, new)
+        self._out.changes.append(MemoryChange("relabel", new, old_label=old))
+        if self._last_learned is not None and self._last_learned.label == old:
+            self._last_learned = replace(self._last_learned, label=new, checkpoint=None)
+        self._last_answer = None
+        self._say("renamed", old=old, label=new)
+
+    def learn_answered_as_label(self) -> None:
+        assert self._last_answer is not None and self._turn.name is not None
+        _, views = self._last_answer
+        self._learn(views, self._turn.name)
+        self._say("corrected_learned", label=self._turn.name)
+
+    def say_nothing_to_correct(self) -> None:
+        self._say("nothing_to_correct")
+
+    def _revert(self, last: LastLearned) -> bool:
+        if last.checkpoint is None or not isinstance(self.memory, RevertibleMemory):
+            return False
+        try:
+            self.memory.rollback(last.checkpoint)
+        except ValueError:  # another change came in between: keep it, learn on top
+            return False
+        self._last_learned = None
+        return True
+
+    # -- actions: waiting for the object --------------------------------------------------
+
+    def wait_for_view(self) -> None:
+        """Remember what was said and say what is missing; the object may still be shown."""
+        if self._turn.parse is not None:
+            self._pending = replace(self._pending, parse=self._turn.parse, heard=self._turn.heard)
+        self._pending = replace(self._pending, asked_for_view=False)
+        parse = self._turn.parse
+        named = self._turn.name is not None and parse is not None
+        if named and parse is not None and parse.intent in (Intent.TEACH, Intent.CORRECT):
+            self._say("wait_view", label=self._turn.name)
+            return
+        self._say("wait_view_query")
+
+    def ask_which(self) -> None:
+        if self._turn.parse is not None:
+            self._pending = replace(self._pending, parse=self._turn.parse, heard=self._turn.heard)
+        self._pending = replace(self._pending, asked_for_view=True)
+        self._say("ask_which")
+
+    def ask_for_view(self) -> None:
+        self._pending = replace(self._pending, asked_for_view=True)
+        pending = self._pending.parse
+        if pending is not None and pending.label is not None:
+            self._say("ask_for_named_view", label=pending.label)
+        else:
+            self._say("ask_for_view")
+
+    def give_up_view(self) -> None:
+        self._say("gave_up_view")
+        self._clear_pending()
+
+    # -- actions: answering ---------------------------------------------------------------
+
+    def ask_heard_right(self) -> None:
+        """A teach the recogniser was unsure of: the name becomes a guess to confirm."""
+        label = self._turn.name
+        self._pending = Pending(guess=label, views=self._views)
+        self._say("heard_unsure", label=label or "that")
+        self._last_learned = None
+
+    def ask_name_back(self) -> None:
+        """ "this is my favourite": learn nothing yet, ask whether that is its name."""
+        self._pending = Pending(guess=self._turn.name, views=self._views, asked_back=True)
+        self._say("ask_name_back", label=self._turn.name or "that")
+        self._last_learned = None
+
+    def undo_last(self) -> None:
+        """ "undo that": take the last teach back without asking for a new name."""
+        last = self._last_learned
+        assert last is not None
+        self._clear_pending()
+        if self._revert(last):
+            self._out.changes.append(MemoryChange("rollback", last.label, old_label=last.label))
+        elif last.was_new:
+            self.memory.forget(last.label)
+            self._out.changes.append(MemoryChange("forget", last.label))
+        else:
+            self._say("cannot_undo", label=last.label)
+            return
+        self._last_learned = None
+        self._more_for = None
+        self._say("undone", label=last.label)
+
+    def say_nothing_to_undo(self) -> None:
+        self._clear_pending()
+        self._say("nothing_to_undo")
+
+    def ask_heard_pending(self) -> None:
+        """Doubtful words naming the waiting object something else: ask that back too."""
+        self._pending = replace(self._pending, guess=self._turn.name)
+        self._say("heard_unsure", label=self._turn.name or "that")
+
+    def ask_repeat_forget(self) -> None:
+        self._doubt = self._doubt_key()
+        self._say("forget_unsure", label=self._turn.name or "that")
+
+    def ask_repeat(self) -> None:
+        """Doubtful words that would change the memory: say them again to go ahead."""
+        self._doubt = self._doubt_key()
+        self._say("heard_unsure_again")
+
+    def ask_label(self) -> None:
+        self._pending = replace(self._pending, guess=None)
+        self._say("ask_label")
+
+    def ask_label_unfinished(self) -> None:
+        """The views wait for the name the person did not finish saying."""
+        self._pending = Pending(guess=None, views=self._views)
+        self._last_learned = None
+        self._say("ask_label_unfinished")
+
+    def ask_label_again(self) -> None:
+        self._say("ask_label")
+
+    def undo_and_ask_label(self) -> None:
+        last = self._last_learned
+        assert last is not None
+        if self._revert(last):
+            self._out.changes.append(MemoryChange("rollback", last.label, old_label=last.label))
+        self._last_learned = None
+        self._pending = Pending(views=last.views)
+        self._say("ask_label")
+
+    def ask_label_for_answer(self) -> None:
+        assert self._last_answer is not None
+        _, views = self._last_answer
+        self._last_answer = None
+        self._pending = Pending(views=views)
+        self._say("ask_label")
+
+    def acknowledge(self) -> None:
+        self._say("acknowledged")
+
+    def drop_name_asked_back(self) -> None:
+        self._say("name_not_taken")
+        self._clear_pending()
+
+    def drop_pending(self) -> None:
+        self._say("denied_nothing")
+        self._clear_pending()
+
+    def say_again(self) -> None:
+        if self._last_replies:
+            self._out.replies.extend(self._last_replies)
+        else:
+            self._say("ask_label")
+
+    def stop_waiting(self) -> None:
+        self._say("stopped_waiting")
+        self._clear_pending()
+
+    def forget_pending(self) -> None:
+        self._clear_pending()
+
+    # -- actions: memory housekeeping and chatter -----------------------------------------
+
+    def forget_label(self) -> None:
+        label = self._turn.name
+        self._clear_pending()
+        if label is None or label not in self.memory.labels():
+            self._say("forget_unknown", label=label or "that")
+            return
+        self.memory.forget(label)
+        self._out.changes.append(MemoryChange("forget", label))
+        self._last_learned = None
+        self._last_answer = None
+        self._say("forgot", label=label)
+
+    def list_labels(self) -> None:
+        labels = sorted(self.memory.labels())
+        if not labels:
+            self._say("list_empty")
+        elif len(labels) == 1:
+            self._say("list_one", labels=labels[0], count=1)
+        else:
+            text = ", ".join(labels[:-1]) + " and " + labels[-1]
+            self._say("list_some", labels=text, count=len(labels))
+
+    def chat(self) -> None:
+        parse = self._turn.parse
+        kind = parse.kind if parse is not None else None
+        if kind in ("greeting", "thanks", "goodbye", "praise", "how_are_you", "help"):
+            self._say(kind)
+        elif self.state == "awaiting_view" or parse is None or parse.surprising is not None:
+            self._say("chatter")  # small talk while waiting, or talk shaped like a teach
+        else:
+            self._say("other")
+
+    def _clear_pending(self) -> None:
+        self._pending = Pending()

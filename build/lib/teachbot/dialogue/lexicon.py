@@ -1,0 +1,283 @@
+"""Is a captured name a plausible object name? WordNet 3.0's noun senses decide.
+
+"this is my favourite", "it's a beautiful day", "that's a good question" have the shape of a
+teach; their heads (favourite, day, question) are not things one holds up. WordNet files each
+noun sense under a lexicographer file (``man 5 lexnames``): 06 noun.artifact, 13 noun.food,
+17 noun.object, 20 noun.plant, 05 noun.animal, 27 noun.substance are objects; 28 noun.time,
+10 noun.communication, 26 noun.state, 04 noun.act ... are not. The senses are listed most
+frequent first, so the first sense weighs most.
+
+The data is Debian's ``wordnet-base`` (``/usr/share/wordnet``), read in place: the sorted
+``index.*`` files are binary-searched through ``mmap`` and ``data.noun`` is read at the offsets
+the index gives, so :meth:`WordNetLexicon.setup` costs milliseconds and a lookup microseconds
+(cached). Words WordNet does not know (brand names, toy names, other languages) pass: the
+lexicon only ever stops a name it recognises as something else.
+"""
+
+from __future__ import annotations
+
+import logging
+import mmap
+from enum import StrEnum
+from functools import lru_cache
+from pathlib import Path
+from typing import Protocol
+
+from teachbot.common import TeachbotError
+
+__all__ = [
+    "DEFAULT_WORDNET",
+    "LEXICONS",
+    "LexiconError",
+    "NameKind",
+    "NameLexicon",
+    "WordNetLexicon",
+    "make_lexicon",
+]
+
+log = logging.getLogger(__name__)
+
+#: Where Debian's ``wordnet-base`` puts WordNet 3.0.
+DEFAULT_WORDNET = Path("/usr/share/wordnet")
+
+#: Lexicographer files of things a person can hold up or point at. Not 21 noun.possession
+#: (coin, gift, but also share, bargain, loss) nor 10 noun.communication (letter, ticket, but
+#: also question, joke): such names are asked back, never learned unasked.
+OBJECT_FILES = frozenset({5, 6, 13, 17, 20, 27})
+#: Files whose first sense marks a word as talk, not a thing (act, attribute, cognition,
+#: communication, event, feeling, location, motive, phenomenon, process, relation, state, time).
+ABSTRACT_FILES = frozenset({4, 7, 9, 10, 11, 12, 15, 16, 19, 22, 24, 26, 28})
+
+#: Synsets of places, not things (WordNet 3.0 offsets): room.n.01 (kitchen, bedroom,
+#: bathroom). A name whose commonest sense is a kind of room ("this is my kitchen") tells the
+#: robot where it is, not what it sees: asked back. Not building.n.01: a temple, a house or a
+#: castle is shown as a photo, a model or a toy often enough (the demo teaches a temple).
+PLACE_SYNSETS = frozenset({4105893})
+#: plaything.n.01: a place that is also a toy in one of its senses (dollhouse) is a thing.
+TOY_SYNSETS = frozenset({3964744})
+#: How far up the hypernym chain a place is looked for (kitchen -> room -> area -> ...).
+_PLACE_DEPTH = 6
+
+#: WordNet's own detachment rules for noun plurals (morphy).
+_NOUN_SUFFIXES = (("ses", "s"), ("xes", "x"), ("zes", "z"), ("ches", "ch"), ("shes", "sh"),
+                  ("men", "man"), ("ies", "y"), ("s", ""))  # fmt: skip
+
+
+class LexiconError(TeachbotError, ValueError):
+    """A lexicon that cannot be used (its files are missing)."""
+
+
+class NameKind(StrEnum):
+    """What a lexicon makes of a name's head word."""
+
+    OBJECT = "object"
+    """A thing: learn it."""
+    SURPRISING = "surprising"
+    """Known as something else (a time, a feeling, a quality): ask before learning."""
+    UNKNOWN = "unknown"
+    """Not in the lexicon: a proper name, a brand; learn it."""
+
+
+class NameLexicon(Protocol):
+    """What the parser needs from a lexicon."""
+
+    def setup(self) -> None: ...
+
+    def kind(self, name: str, strict: bool = False) -> NameKind: ...
+
+    def singular(self, word: str) -> str: ...
+
+
+class WordNetLexicon:
+    """WordNet 3.0 noun senses from the ``dict`` folder of a WordNet installation."""
+
+    def __init__(self, folder: str | Path = DEFAULT_WORDNET) -> None:
+        self.folder = Path(folder)
+        self._maps: dict[str, mmap.mmap] = {}
+        self._exceptions: dict[str, str] = {}
+
+    def setup(self) -> None:
+        """Map the index and data files; raises LexiconError naming a missing file."""
+        for name in ("index.noun", "index.adj", "data.noun"):
+            path = self.folder / name
+            try:
+                with path.open("rb") as f:
+                    self._maps[name] = mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ)
+            except OSError as exc:
+                raise LexiconError(
+                    f"WordNet file {path} cannot be read ({exc}); install Debian's "
+                    "wordnet-base or set dialogue.lexicon: none"
+                ) from None
+        exc_path = self.folder / "noun.exc"
+        if exc_path.is_file():
+            for line in exc_path.read_text(encoding="utf-8", errors="replace").splitlines():
+                parts = line.split()
+                if len(parts) >= 2:
+                    self._exceptions[parts[0]] = parts[1]
+        self._senses.cache_clear()
+
+    def close(self) -> None:
+        for m in self._maps.values():
+            m.close()
+        self._maps.clear()
+
+    # -- lookups ------------------------------------------------------------------------
+
+    def _index_line(self, file: str, lemma: str) -> bytes | None:
+        """The index line of ``lemma`` (binary search over the sorted file)."""
+        data = self._maps[file]
+        key = lemma.encode("utf-8") + b" "
+        low, high = 0, len(data)
+        while low < high:
+            mid = (low + high) // 2
+            start = data.rfind(b"\n", 0, mid) + 1
+            end = data.find(b"\n", start)
+            end = len(data) if end < 0 else end
+            line = data[start:end]
+            if line.startswith(b"  "):  # the licence header sorts first
+                low = end + 1
+                continue
+            if line.startswith(key):
+                return line
+            if line < key:
+                low = end + 1
+            else:
+                high = start
+        return None
+
+    @lru_cache(maxsize=4096)  # noqa: B019 - one lexicon per parser, kept for its life
+    def _senses(self, lemma: str) -> tuple[tuple[int, int], ...]:
+        """(lexicographer file, synset offset) of each noun sense of ``lemma``, most frequent
+        first."""
+        line = self._index_line("index.noun", lemma)
+        if line is None:
+            return ()
+        fields = line.split()
+        count = int(fields[2])
+        data = self._maps["data.noun"]
+        senses = []
+        for offset in fields[-count:]:
+            pos = int(offset)
+            file = int(data[pos : data.find(b" ", data.find(b" ", pos) + 1)].split()[1])
+            senses.append((file, pos))
+        return tuple(senses)
+
+    def _hypernyms(self, offset: int) -> list[int]:
+        """The synset offsets a noun synset is a kind (or an instance) of."""
+        data = self._maps["data.noun"]
+        line = data[offset : data.find(b"\n", offset)].split(b" | ")[0].split()
+        words = int(line[3], 16)
+        pointers = line[4 + 2 * words + 1 :]
+        return [
+            int(pointers[i + 1])
+            for i in range(0, len(pointers) - 3, 4)
+            if pointers[i] in (b"@", b"@i") and pointers[i + 2] == b"n"
+        ]
+
+    def _reaches(self, offset: int, targets: frozenset[int]) -> bool:
+        """Whether the synset is (a kind of a kind of ...) one of ``targets``."""
+        frontier: set[int] = {offset}
+        seen: set[int] = set()
+        for _ in range(_PLACE_DEPTH):
+            if frontier & targets:
+                return True
+            seen |= frontier
+            frontier = {h for o in frontier for h in self._hypernyms(o)} - seen
+            if not frontier:
+                return False
+        return bool(frontier & targets)
+
+    def _is_place(self, senses: tuple[tuple[int, int], ...]) -> bool:
+        """The commonest sense is a room, and no sense is a toy."""
+        return self._reaches(senses[0][1], PLACE_SYNSETS) and not any(
+            self._reaches(offset, TOY_SYNSETS) for _, offset in senses
+        )
+
+    def _noun_senses(self, word: str) -> tuple[tuple[int, int], ...]:
+        senses = self._senses(word)
+        if senses:
+            return senses
+        base = self._exceptions.get(word)
+        if base is not None:
+            return self._senses(base)
+        for suffix, repl in _NOUN_SUFFIXES:
+            if word.endswith(suffix) and len(word) > len(suffix) + 1:
+                senses = self._senses(word[: -len(suffix)] + repl)
+                if senses:
+                    return senses
+        return ()
+
+    def singular(self, word: str) -> str:
+        """The singular of a plural noun ("socks" -> "sock", "knives" -> "knife"); the word
+        itself when it is no plural, or when WordNet has the plural as a noun of its own
+        ("glasses", "scissors", "pants": the singular could mean something else)."""
+        if not self._maps:
+            raise RuntimeError("WordNetLexicon.setup() has not been called")
+        if self._senses(word):
+            return word
+        base = self._exceptions.get(word)
+        if base is not None:
+            return base if self._senses(base) else word
+        for suffix, repl in _NOUN_SUFFIXES:
+            if word.endswith(suffix) and len(word) > len(suffix) + 1:
+                base = word[: -len(suffix)] + repl
+                if self._senses(base):
+                    return base
+        return word
+
+    def kind(self, name: str, strict: bool = False) -> NameKind:
+        """OBJECT, SURPRISING or UNKNOWN for a cleaned name ("red mug", "beautiful day").
+
+        ``strict``: OBJECT only when the commonest sense is a thing."""
+        if not self._maps:
+            raise RuntimeError("WordNetLexicon.setup() has not been called")
+        words = name.lower().replace("'", "").split()
+        if not words:
+            return NameKind.SURPRISING
+        if any(w.isdigit() for w in words):
+            return NameKind.UNKNOWN  # "block 3", "object number 2": a name someone made up
+        # The longest WordNet entry at the end of the name: "teddy bear", then "bear".
+        for start in range(max(0, len(words) - 3), len(words)):
+            senses = self._noun_senses("_".join(words[start:]))
+            if senses:
+                files = tuple(file for file, _ in senses)
+                if start == 0 and self._is_place(senses):
+                    return NameKind.SURPRISING  # "my kitchen": a place, not a thing
+                if strict:
+                    return NameKind.OBJECT if files[0] in OBJECT_FILES else NameKind.SURPRISING
+                return _judge(files)
+        head = words[-1]
+        if self._index_line("index.adj", head) is not None:
+            return NameKind.SURPRISING  # "this is so tricky": an adjective, not a thing
+        return NameKind.UNKNOWN
+
+
+def _judge(senses: tuple[int, ...]) -> NameKind:
+    """A noun whose senses include a thing, unless its commonest sense is clearly talk."""
+    first = senses[0]
+    if first in OBJECT_FILES:
+        return NameKind.OBJECT
+    if not any(s in OBJECT_FILES for s in senses):
+        return NameKind.SURPRISING
+    if first in ABSTRACT_FILES and not any(s in OBJECT_FILES for s in senses[:2]):
+        return NameKind.SURPRISING
+    return NameKind.OBJECT
+
+
+#: Lexicon engines by name (``dialogue.lexicon`` in the config).
+LEXICONS = ("auto", "wordnet", "none")
+
+
+def make_lexicon(name: str, path: str | Path | None = None) -> NameLexicon | None:
+    """The lexicon the config names; ``auto`` is WordNet where it is installed, else none."""
+    folder = Path(path) if path is not None else DEFAULT_WORDNET
+    if name == "none":
+        return None
+    if name == "wordnet":
+        return WordNetLexicon(folder)
+    if name == "auto":
+        if (folder / "index.noun").is_file():
+            return WordNetLexicon(folder)
+        log.warning("no WordNet at %s: object names are not checked against a lexicon", folder)
+        return None
+    raise LexiconError(f"unknown lexicon {name!r} (one of {', '.join(LEXICONS)})")

@@ -1,0 +1,181 @@
+"""The dialogue's machine as data: its states, the one table of transitions (the `transitions`
+library runs it on :class:`~teachbot.dialogue.conversation.Conversation`), the choice of the
+trigger a parse fires, and the diagram drawn from the table (docs/dialogue.md)."""
+
+from __future__ import annotations
+
+from enum import StrEnum
+from typing import TYPE_CHECKING
+
+from teachbot.dialogue.fusion import Fusion, Mode
+from teachbot.dialogue.understanding import Intent, Parse
+
+if TYPE_CHECKING:
+    from teachbot.dialogue.understanding import UtteranceParser
+
+__all__ = ["STATES", "TRANSITIONS", "State", "choose_trigger", "mermaid_diagram"]
+
+
+class State(StrEnum):
+    """Where the conversation is (a str, so ``state == "idle"`` reads as before)."""
+
+    IDLE = "idle"
+    AWAITING_VIEW = "awaiting_view"
+    """A teach or question waits for the object to be shown."""
+    AWAITING_CONFIRMATION = "awaiting_confirmation"
+    """The robot asked a yes/no question (its guess, a name it may have misheard, ...)."""
+    AWAITING_LABEL = "awaiting_label"
+    """The robot asked for the name of what it was shown."""
+
+
+IDLE, VIEW, CONFIRMATION, LABEL = State
+#: The states in their table order (tests and the diagram iterate them).
+STATES: list[State] = list(State)
+
+#: Kinds of `other` (the grammar's metadata) that are triggers of the table under their own
+#: name: "this is a ..." (unfinished), "never mind" (dismiss), "sorry?" (pardon).
+_OWN_TRIGGER_KINDS = ("unfinished", "dismiss", "pardon")
+
+# One row per transition: trigger, source(s), destination (None: stay), guards, action.
+# For one trigger and source the first row whose guards pass is taken. Guards prefixed
+# with "!" must be false ("unless" in transitions' terms).
+_ANY = list(State)
+_WAITING = [CONFIRMATION, LABEL]
+TRANSITIONS: list[tuple[str, list[State], State | None, list[str], str]] = [
+    # "this is X"
+    ("teach", _ANY, CONFIRMATION, ["misheard_maybe", "has_views"], "ask_heard_right"),
+    ("teach", _WAITING, IDLE, ["has_views"], "learn_views"),
+    ("teach", _WAITING, None, ["misheard_maybe", "!names_the_guess"], "ask_heard_pending"),
+    ("teach", _WAITING, IDLE, ["has_pending_view"], "learn_pending_as_label"),
+    ("teach", [IDLE], CONFIRMATION, ["has_views", "side_or_new"], "ask_side_or_new"),
+    ("teach", _ANY, IDLE, ["has_views"], "learn_views"),
+    ("teach", _ANY, VIEW, ["several_candidates"], "ask_which"),
+    ("teach", _ANY, VIEW, [], "wait_for_view"),
+    # "no, it's X"
+    ("correct", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
+    ("correct", _WAITING, IDLE, ["has_pending_view"], "learn_pending_as_label"),
+    ("correct", [VIEW], None, [], "wait_for_view"),
+    ("correct", _ANY, IDLE, ["has_last_learned"], "relabel_last_learned"),
+    ("correct", _ANY, IDLE, ["has_last_answer"], "learn_answered_as_label"),
+    ("correct", _ANY, IDLE, ["has_views"], "learn_views"),
+    ("correct", _ANY, IDLE, [], "say_nothing_to_correct"),
+    # "call the jar a vase": a known object renamed by its name, nothing in view needed
+    ("rename", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
+    ("rename", _ANY, IDLE, [], "rename_named"),
+    # "what is this?" / "is this X?"
+    ("query", _ANY, IDLE, ["has_views", "recognised_sure"], "give_answer"),
+    ("query", _ANY, CONFIRMATION, ["has_views", "recognised_unsure"], "ask_confirm"),
+    ("query", _ANY, LABEL, ["has_views"], "ask_label_unknown"),
+    ("query", _ANY, VIEW, ["several_candidates"], "ask_which"),
+    ("query", _ANY, VIEW, [], "wait_for_view"),
+    ("verify", _ANY, IDLE, ["has_views", "recognised_sure"], "give_verdict"),
+    ("verify", _ANY, CONFIRMATION, ["has_views", "recognised_unsure"], "ask_confirm"),
+    ("verify", _ANY, LABEL, ["has_views"], "ask_label_unknown"),
+    ("verify", _ANY, VIEW, ["several_candidates"], "ask_which"),
+    ("verify", _ANY, VIEW, [], "wait_for_view"),
+    # "yes" / "no"
+    ("confirm", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
+    ("deny", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
+    ("deny", [CONFIRMATION], IDLE, ["asked_name_back"], "drop_name_asked_back"),
+    ("confirm", [CONFIRMATION], VIEW, ["asked_side_or_new"], "learn_side_then_wait"),
+    ("deny", [CONFIRMATION], IDLE, ["asked_side_or_new"], "learn_pending_as_named"),
+    ("confirm", [CONFIRMATION], IDLE, [], "learn_guess"),
+    ("confirm", [LABEL], None, [], "ask_label_again"),
+    ("confirm", [IDLE, VIEW], None, [], "acknowledge"),
+    ("deny", [CONFIRMATION], LABEL, [], "ask_label"),
+    ("deny", [IDLE], LABEL, ["has_last_learned"], "undo_and_ask_label"),
+    ("deny", [IDLE], LABEL, ["has_last_answer"], "ask_label_for_answer"),
+    ("deny", [IDLE, VIEW, LABEL], IDLE, [], "drop_pending"),
+    # "this is my favourite" with an object in view: the name is asked back, not learned
+    ("surprising", _ANY, CONFIRMATION, ["has_views"], "ask_name_back"),
+    ("surprising", _ANY, None, [], "chat"),
+    # "undo that"
+    ("undo", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
+    ("undo", _ANY, IDLE, ["has_last_learned"], "undo_last"),
+    ("undo", _ANY, IDLE, [], "say_nothing_to_undo"),
+    # more views of the object just taught, shown without words after "another side?"
+    ("extra_view", [IDLE], None, ["wants_more_views", "extra_view_fits"], "learn_more_views"),
+    ("extra_view", [IDLE], None, ["wants_more_views"], "stop_more_views"),
+    # "this is a ..." broken off before the name, with the object in view: ask for it
+    ("unfinished", _ANY, LABEL, ["has_views"], "ask_label_unfinished"),
+    ("unfinished", _ANY, None, [], "chat"),
+    # "never mind", "i don't know": the robot stops waiting for a name or a view
+    ("dismiss", [LABEL, VIEW], IDLE, [], "stop_waiting"),
+    ("dismiss", _ANY, None, [], "chat"),
+    # "sorry?", "what?" while the robot waits for an answer: it asks again
+    ("pardon", _WAITING, None, [], "say_again"),
+    ("pardon", _ANY, None, [], "chat"),
+    # a bare name answering "what is it?"
+    ("named", _WAITING, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
+    ("named", _WAITING, IDLE, ["has_pending_view"], "learn_pending_as_label"),
+    # the person stayed silent
+    ("timeout", [VIEW], None, ["!asked_for_view"], "ask_for_view"),
+    ("timeout", [VIEW], IDLE, [], "give_up_view"),
+    ("timeout", _WAITING, IDLE, [], "forget_pending"),
+    # memory housekeeping and chatter
+    ("forget", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat_forget"),
+    ("forget", _ANY, IDLE, [], "forget_label"),
+    ("list", _ANY, None, [], "list_labels"),
+    ("other", _ANY, None, [], "chat"),
+]
+
+
+def choose_trigger(
+    parse: Parse, fusion: Fusion, state: State, parser: UtteranceParser
+) -> tuple[str, str | None]:
+    """(trigger, name) for one understood utterance in ``state``: the intent, read in the
+    context of what the robot is waiting for ("what?" to its own question is a pardon, a bare
+    name answers "what is it?", praise answers "am I right?")."""
+    trigger = str(parse.intent)
+    name = parse.label
+    waiting = state in _WAITING
+    if fusion.mode is Mode.TEACH and parse.intent is Intent.CORRECT:
+        trigger = "correct"
+    if parse.intent is Intent.DENY and parse.kind == "undo":
+        trigger = "undo"
+    if parse.intent is Intent.CORRECT and parse.kind == "rename":
+        trigger = "rename"
+    if parse.intent is Intent.QUERY and waiting and parser.normalize(parse.text) == "what":
+        trigger = "pardon"  # "what?" to the robot's own question: say it again
+    if parse.intent is Intent.TEACH and parse.kind == "bare" and waiting:
+        trigger = "named"  # "a quince" after "what is it?": the answer, not a new teach
+    if parse.intent is Intent.OTHER:
+        if parse.kind == "praise" and state == CONFIRMATION:
+            trigger = "confirm"  # "well done!" after "am I right?"
+        elif parse.surprising is not None:
+            trigger, name = "surprising", parse.surprising
+        elif parse.kind in _OWN_TRIGGER_KINDS:
+            trigger = parse.kind
+        elif waiting:
+            named = parser.parse_name(parse.text)
+            if named is not None:
+                trigger, name = "named", named
+    return trigger, name
+
+
+def mermaid_diagram(title: str = "teachbot dialogue") -> str:
+    """The state diagram drawn by transitions' Mermaid backend from :data:`TRANSITIONS`."""
+    from transitions.extensions import GraphMachine
+
+    class _Model:
+        pass
+
+    model = _Model()
+    machine = GraphMachine(
+        model=model,
+        states=[str(state) for state in State],  # the diagram names states by their value
+        initial=str(IDLE),
+        auto_transitions=False,
+        graph_engine="mermaid",
+        show_conditions=True,
+        title=title,
+    )
+    for trigger, sources, dest, guards, _ in TRANSITIONS:
+        machine.add_transition(
+            trigger,
+            [str(source) for source in sources],
+            str(dest) if dest is not None else None,
+            conditions=[g for g in guards if not g.startswith("!")],
+            unless=[g[1:] for g in guards if g.startswith("!")],
+        )
+    return str(model.get_graph().draw(None))  # type: ignore[attr-defined]

@@ -1,0 +1,282 @@
+"""Taking turns: which words claim which gesture, written once for every front end.
+
+The agent hands every utterance (with its parse and how sure the recogniser was) and every
+detector report here, with their session times; :class:`TurnTaker` pairs them and fires the
+conversation. The rule (docs/dialogue.md draws it on a timeline):
+
+1. An utterance claims the gestures inside its window ``[start - before, end + after]`` that
+   no earlier utterance claimed. Every utterance closes the floor: the gestures in its window
+   are spent by it, used or not, so a teach the robot did not understand never hands its
+   views to the next teach.
+2. A gesture while the robot waits to be shown something finishes that teach or question at
+   once, unless the person is speaking: then their words have the first claim.
+3. A gesture made silently right after a one-view teach of X (the robot asked for another
+   side) is held as a candidate side of X. Words naming X or asking about it claim it; words
+   that need no object, or the claim horizon passing with no words, make it X's side (if it
+   looks like X). Words naming a new object Y take
+   only Y's own later gestures, and when it is Y's only view the robot asks ("Is this still
+   the X?") instead of guessing.
+4. A gesture no utterance claimed expires when it leaves every later utterance's window; it is
+   never attached to a later teach it was not shown with.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
+
+from teachbot.dialogue.conversation import Conversation
+from teachbot.dialogue.fusion import Fusion, GestureWindow, fuse
+from teachbot.dialogue.hearing import heard_score
+from teachbot.dialogue.machine import IDLE, VIEW
+from teachbot.dialogue.records import Decision
+from teachbot.dialogue.understanding import Intent, Parse
+from teachbot.perception.events import Interaction, ObjectView, Utterance
+
+log = logging.getLogger(__name__)
+
+__all__ = ["CLAIM_HORIZON_SPEAKING", "Describe", "TurnOutcome", "TurnTaker"]
+
+#: Views -> (the views with descriptors, one message per view that could not be described).
+Describe = Callable[[Sequence[ObjectView]], tuple[tuple[ObjectView, ...], tuple[str, ...]]]
+
+#: Seconds a gesture made while the person was speaking waits for their words (the window
+#: before an utterance's start plus a long utterance).
+CLAIM_HORIZON_SPEAKING = 10.0
+#: Reports older than this (seconds, beyond the window) are dropped.
+_KEEP = 30.0
+_OBJECT_INTENTS = (Intent.TEACH, Intent.CORRECT, Intent.QUERY, Intent.VERIFY)
+
+
+@dataclass(frozen=True)
+class TurnOutcome:
+    """What one event did in the dialogue."""
+
+    decisions: tuple[Decision, ...] = ()
+    """The machine's steps, in order (a timeout, a settled gesture, then the turn itself)."""
+    fusion: Fusion | None = None
+    """What the utterance's words and gestures were taken to mean (utterances only)."""
+    errors: tuple[str, ...] = ()
+    """Views that could not be described (a missing file); the dialogue goes on."""
+
+
+@dataclass
+class _Held:
+    """A gesture waiting for words that may claim it."""
+
+    gesture: Interaction
+    side_of: str | None
+    """The object just taught that it may be another side of."""
+    speaking: bool
+    """Made while the person spoke: their words get the first claim."""
+
+
+@dataclass
+class _Steps:
+    decisions: list[Decision] = field(default_factory=list)
+    errors: list[str] = field(default_factory=list)
+
+    def add(self, decision: Decision | None) -> None:
+        if decision is not None:
+            self.decisions.append(decision)
+
+
+class TurnTaker:
+    """Pairs words with gestures over time and hands each turn to the conversation."""
+
+    def __init__(
+        self, conversation: Conversation, window: GestureWindow, describe: Describe
+    ) -> None:
+        self.conversation = conversation
+        self.window = window
+        self._describe = describe
+        self._interactions: list[Interaction] = []
+        self._held: list[_Held] = []
+
+    @property
+    def holding(self) -> bool:
+        """A gesture waits for words that may claim it."""
+        return bool(self._held)
+
+    @property
+    def horizon(self) -> float:
+        """Seconds a silent gesture waits for words: after it, no utterance can claim it."""
+        return self.window.before + self.window.after
+
+    # -- events ---------------------------------------------------------------------------
+
+    def hear(self, utterance: Utterance, parse: Parse) -> TurnOutcome:
+        """One utterance: pair it with the gestures around it, and take the turn."""
+        c = self.conversation
+        steps = _Steps()
+        self._expire(utterance.start, steps)
+        steps.add(c.tick(utterance.start))
+        for held in [h for h in self._held if not self._claims(utterance, h.gesture)]:
+            self._settle(held, utterance.start, steps)
+        # Talk shaped like a teach ("this is my favourite", "this is a ...") looks for the
+        # object a teach would, so the robot can ask back about it or ask for its name.
+        shaped = parse.surprising is not None or parse.kind == "unfinished"
+        intent = Intent.TEACH if shaped else parse.intent
+        name = parse.label if intent is Intent.TEACH and not shaped else None
+        sides = [
+            h for h in self._held if h.side_of is not None and self._claims(utterance, h.gesture)
+        ]
+        side_of = None
+        if sides and intent not in _OBJECT_INTENTS:
+            for held in sides:  # "there you go" while turning it: the side asked for
+                self._settle(held, utterance.start, steps)
+        elif sides and name is not None and any(h.side_of != name for h in sides):
+            side_of = self._sort_sides(utterance, sides, steps)
+        now = max(utterance.end, utterance.start)
+        fusion = fuse(intent, self._interactions, utterance.start, utterance.end, self.window)
+        if side_of is not None:
+            fusion = replace(fusion, side_of=side_of)
+        fusion = self._described(fusion, steps)
+        decision = c.handle(parse, fusion, now, heard_score(utterance, parse))
+        steps.add(decision)
+        self._close_floor(utterance, fusion, now, steps)
+        return TurnOutcome(tuple(steps.decisions), fusion, tuple(steps.errors))
+
+    def see(self, interaction: Interaction, speaking: bool = False) -> TurnOutcome:
+        """One detector report (its views described or left to be described when used).
+
+        ``speaking``: the person is talking (voice activity): the words that follow get the
+        first claim on this gesture; what they leave is used when they have been heard."""
+        c = self.conversation
+        steps = _Steps()
+        self._expire(interaction.time, steps)
+        steps.add(c.tick(interaction.time))
+        keep = interaction.time - self.window.before - _KEEP
+        self._interactions = [i for i in self._interactions if i.time >= keep]
+        self._interactions.append(interaction)
+        gesture = interaction.is_gesture and bool(interaction.views)
+        side = c.wants_views_of(interaction.time) if gesture else None
+        if gesture and (speaking or side is not None):
+            self._held.append(_Held(interaction, side, speaking))
+        elif c.state == VIEW:
+            views = self._views(_selected_views(interaction), steps)
+            if views:
+                resumed = c.resume_with_views(views, interaction.time)
+                if resumed is not None:
+                    steps.add(resumed)
+                    self._drop(interaction)
+        return TurnOutcome(tuple(steps.decisions), errors=tuple(steps.errors))
+
+    def tick(self, now: float) -> TurnOutcome:
+        """Let time pass: timeouts that are due, and gestures no words can claim any more."""
+        steps = _Steps()
+        steps.add(self.conversation.tick(now))
+        self._expire(now, steps)
+        return TurnOutcome(tuple(steps.decisions), errors=tuple(steps.errors))
+
+    def quiet_at(self) -> float:
+        """When no words can claim any of the gestures held now (they are settled then)."""
+        return max((self._until(h) for h in self._held), default=0.0)
+
+    def reset(self) -> None:
+        """Forget the gestures (a new person, a new session)."""
+        self._interactions.clear()
+        self._held.clear()
+
+    # -- the rule's pieces ----------------------------------------------------------------
+
+    def _claims(self, utterance: Utterance, gesture: Interaction) -> bool:
+        return self.window.contains(gesture.time, utterance.start, utterance.end)
+
+    def _inside(self, utterance: Utterance) -> list[Interaction]:
+        return [i for i in self._interactions if self._claims(utterance, i)]
+
+    def _close_floor(self, utterance: Utterance, fusion: Fusion, now: float, steps: _Steps) -> None:
+        """Rule 1: the gestures in the utterance's window are spent; while the robot now waits
+        to be shown something, those the words did not use are what it waits for."""
+        used = fusion.views
+        unused: list[Interaction] = []
+        for i in self._inside(utterance):
+            if any(v is u for v in i.views for u in used):
+                self._drop(i)
+            elif i.is_gesture and i.views:
+                unused.append(i)
+        # scene reports the turn used (a single candidate) are spent too
+        self._interactions = [
+            i for i in self._interactions if not any(v is u for v in i.views for u in used)
+        ]
+        if unused and self.conversation.state == VIEW:
+            views = self._views([v for i in unused for v in i.views], steps)
+            resumed = self.conversation.resume_with_views(views, now) if views else None
+            steps.add(resumed)
+        for i in unused:
+            self._drop(i)
+
+    def _sort_sides(self, utterance: Utterance, sides: list[_Held], steps: _Steps) -> str | None:
+        """Words name a new object while gestures wait as sides of the one before (rule 3):
+        a view that looks like the old object is its side, the others are the new one's; when
+        every view in the window looks like the old object, the robot cannot tell: the name
+        of the old object is returned, and the robot asks."""
+        c = self.conversation
+        old = [h for h in sides if c.resembles(self._views(h.gesture.views, steps), h.side_of)]
+        for held in sides:
+            if held not in old:
+                self._held = [h for h in self._held if h is not held]  # the new object's
+        others = [
+            i
+            for i in self._inside(utterance)
+            if i.is_gesture and i.views and not any(h.gesture is i for h in old)
+        ]
+        if old and not others:
+            return old[-1].side_of
+        for held in old:
+            self._settle(held, utterance.start, steps)
+        return None
+
+    def _expire(self, now: float, steps: _Steps) -> None:
+        for held in sorted(self._held, key=self._until):
+            if now >= self._until(held):
+                self._settle(held, self._until(held), steps)
+
+    def _until(self, held: _Held) -> float:
+        horizon = CLAIM_HORIZON_SPEAKING if held.speaking else self.horizon
+        return held.gesture.time + horizon
+
+    def _settle(self, held: _Held, now: float, steps: _Steps) -> None:
+        """A held gesture no words claimed: what the robot waited for, or the side asked for."""
+        self._held = [h for h in self._held if h is not held]
+        gesture = held.gesture
+        if not any(i is gesture for i in self._interactions):
+            return
+        c = self.conversation
+        views = self._views(_selected_views(gesture), steps)
+        if not views:
+            return
+        decision = None
+        if c.state == VIEW:
+            decision = c.resume_with_views(views, now)
+        elif c.state == IDLE and held.side_of is not None:
+            decision = c.more_views(views, now)
+        steps.add(decision)
+        # a view that does not look like the object before stays for words that name it
+        if decision is not None and (decision.changes or decision.action != "stop_more_views"):
+            self._drop(gesture)
+
+    def _drop(self, interaction: Interaction) -> None:
+        self._interactions = [i for i in self._interactions if i is not interaction]
+        self._held = [h for h in self._held if h.gesture is not interaction]
+
+    def _views(self, views: Sequence[ObjectView], steps: _Steps) -> tuple[ObjectView, ...]:
+        if all(v.vector is not None for v in views):
+            return tuple(views)
+        described, errors = self._describe(views)
+        steps.errors.extend(errors)
+        return described
+
+    def _described(self, fusion: Fusion, steps: _Steps) -> Fusion:
+        """The fusion with its views described (those a frame left undescribed)."""
+        if all(v.vector is not None for v in fusion.views):
+            return fusion
+        return replace(fusion, views=self._views(fusion.views, steps))
+
+
+def _selected_views(interaction: Interaction) -> Sequence[ObjectView]:
+    if interaction.is_gesture:
+        return interaction.views
+    return interaction.views if len(interaction.views) == 1 else ()

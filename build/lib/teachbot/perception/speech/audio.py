@@ -1,0 +1,139 @@
+"""Audio files and sample formats: everything inside is 16 kHz mono int16.
+
+WAV headers are checked before anything is allocated: an absurd rate, a data chunk longer than
+the file, or an odd data length is a one-line :class:`AudioError` naming the file.
+"""
+
+from __future__ import annotations
+
+import struct
+import wave
+from pathlib import Path
+
+import numpy as np
+
+from teachbot.common import TeachbotError
+
+__all__ = [
+    "MAX_FILE_SECONDS",
+    "MAX_SAMPLE_RATE",
+    "MIN_SAMPLE_RATE",
+    "SAMPLE_RATE",
+    "AudioError",
+    "read_audio",
+    "resample",
+    "to_int16",
+    "write_wav",
+]
+
+SAMPLE_RATE = 16_000
+#: Longest audio file accepted in one piece (a longer one is an error, not an hour of work).
+MAX_FILE_SECONDS = 600.0
+#: Sample rates outside this range are a broken header, not audio (telephone 8 kHz .. 384 kHz).
+MIN_SAMPLE_RATE = 1_000
+MAX_SAMPLE_RATE = 384_000
+
+
+class AudioError(TeachbotError, ValueError):
+    """Audio that cannot be used, or an engine that cannot start; the message says why."""
+
+
+def to_int16(samples: np.ndarray) -> np.ndarray:
+    """int16 as is; float in [-1, 1] scaled; anything else refused."""
+    if samples.dtype == np.int16:
+        return samples
+    if np.issubdtype(samples.dtype, np.floating):
+        return (np.clip(samples, -1.0, 1.0) * 32767).astype(np.int16)
+    raise AudioError(f"audio samples must be int16 or float, got {samples.dtype}")
+
+
+def resample(samples: np.ndarray, rate: int, target: int = SAMPLE_RATE) -> np.ndarray:
+    """Mono int16 at ``rate`` -> mono int16 at ``target`` (scipy's polyphase filter)."""
+    if rate == target:
+        return samples
+    from math import gcd
+
+    from scipy.signal import resample_poly
+
+    g = gcd(rate, target)
+    out = resample_poly(samples.astype(np.float32), target // g, rate // g)
+    return np.clip(out, -32768, 32767).astype(np.int16)
+
+
+def _data_chunk_size(path: Path) -> int | None:
+    """The byte length the ``data`` chunk's header claims (None when not found)."""
+    with path.open("rb") as handle:
+        head = handle.read(12)
+        if len(head) < 12 or head[:4] != b"RIFF" or head[8:12] != b"WAVE":
+            return None
+        while True:
+            chunk = handle.read(8)
+            if len(chunk) < 8:
+                return None
+            size = int.from_bytes(chunk[4:], "little")
+            if chunk[:4] == b"data":
+                return size
+            handle.seek(size + (size & 1), 1)
+
+
+def read_audio(path: str | Path, max_seconds: float = MAX_FILE_SECONDS) -> np.ndarray:
+    """A WAV file as 16 kHz mono int16 (any rate, channel count, 8/16/24/32-bit PCM)."""
+    path = Path(path)
+    if not path.is_file():
+        raise AudioError(f"{path}: no such audio file")
+    size = path.stat().st_size
+    if size == 0:
+        raise AudioError(f"{path}: empty file")
+    try:
+        with wave.open(str(path), "rb") as handle:
+            channels, width, rate = (
+                handle.getnchannels(),
+                handle.getsampwidth(),
+                handle.getframerate(),
+            )
+            if not MIN_SAMPLE_RATE <= rate <= MAX_SAMPLE_RATE or channels <= 0:
+                raise AudioError(f"{path}: bad WAV header ({rate} Hz, {channels} channels)")
+            if width not in (1, 2, 3, 4):
+                raise AudioError(f"{path}: {8 * width}-bit samples are not supported")
+            claimed = _data_chunk_size(path) or 0
+            if claimed > size:
+                raise AudioError(
+                    f"{path}: bad WAV header (data chunk of {claimed} bytes in a {size}-byte file)"
+                )
+            frames = handle.getnframes()
+            if frames / rate > max_seconds:
+                raise AudioError(
+                    f"{path}: {frames / rate:.0f} s of audio; longer than {max_seconds:.0f} s "
+                    "(stream it instead)"
+                )
+            raw = handle.readframes(frames)
+    except (wave.Error, EOFError, struct.error) as exc:
+        raise AudioError(f"{path}: not a PCM WAV file ({exc})") from None
+    except OSError as exc:
+        raise AudioError(f"{path}: cannot read ({exc})") from None
+    raw = raw[: len(raw) - len(raw) % (width * channels)]  # a torn last frame
+    if width == 1:
+        data = (np.frombuffer(raw, np.uint8).astype(np.int16) - 128) << 8
+    elif width == 2:
+        data = np.frombuffer(raw, "<i2")
+    elif width == 3:
+        bytes3 = np.frombuffer(raw, np.uint8).reshape(-1, 3)
+        data = (bytes3[:, 2].astype(np.int8).astype(np.int32) << 8 | bytes3[:, 1]).astype(np.int16)
+    else:
+        data = (np.frombuffer(raw, "<i4") >> 16).astype(np.int16)
+    if data.size == 0:
+        raise AudioError(f"{path}: no audio samples")
+    data = data.reshape(-1, channels)
+    mono = data.mean(axis=1).astype(np.int16) if channels > 1 else data[:, 0]
+    return resample(mono, rate)
+
+
+def write_wav(path: str | Path, samples: np.ndarray, rate: int = SAMPLE_RATE) -> Path:
+    """Mono int16 samples as a 16-bit PCM WAV file."""
+    path = Path(path)
+    with wave.open(str(path), "wb") as handle:
+        handle.setnchannels(1)
+        handle.setsampwidth(2)
+        handle.setframerate(rate)
+        handle.writeframes(to_int16(np.asarray(samples)).astype("<i2").tobytes())
+    return path
