@@ -166,8 +166,8 @@ class TurnTaker:
     def tick(self, now: float) -> TurnOutcome:
         """Let time pass: timeouts that are due, and gestures no words can claim any more."""
         steps = _Steps()
-        steps.add(self.conversation.tick(now))
         self._expire(now, steps)
+        steps.add(self.conversation.tick(now))
         return TurnOutcome(tuple(steps.decisions), errors=tuple(steps.errors))
 
     def quiet_at(self) -> float:
