@@ -188,6 +188,7 @@ class PostgresMemory(PersistentMemory):
         self._replica: Path | None = None
         self._created = ""  # the server memory's creation stamp (another memory: reload all)
         self._saved_cursor = -1
+        self._followed: list[MemoryEvent] = []  # others' changes caught up, for follow()
         if conn is None:
             self._next_attempt = time.monotonic() + _RETRY_SECONDS  # started from the file
         elif not read_only:
@@ -421,12 +422,13 @@ class PostgresMemory(PersistentMemory):
         """Apply every change committed after ``cursor``: the rows written since, the rows
         deleted since, the global state. An import (or ``full``) reloads everything."""
         events = conn.execute(
-            "SELECT seq, op, label, detail FROM teachbot.events WHERE seq > %s ORDER BY seq",
+            "SELECT seq, op, label, detail, time FROM teachbot.events WHERE seq > %s ORDER BY seq",
             (self.cursor,),
         ).fetchall()
         if not events and not full:
             return
-        if full or any(op == "import" for _, op, _, _ in events):
+        self._note(events)
+        if full or any(e[1] == "import" for e in events):
             loaded = self._read_rows(conn, self.url)
             if loaded is not None:
                 self.learner, self.learner_name, self.descriptor, self.cursor = loaded
@@ -437,8 +439,8 @@ class PostgresMemory(PersistentMemory):
         for label, state in changed:
             self.learner.set_label_state(label, decode_state(bytes(state)))
         written = {label for label, _ in changed}
-        touched = {label for _, _, label, _ in events if label is not None}
-        touched |= {detail["old"] for _, _, _, detail in events if "old" in detail}
+        touched = {e[2] for e in events if e[2] is not None}
+        touched |= {e[3]["old"] for e in events if "old" in e[3]}
         maybe_gone = sorted((touched - written) & set(self.learner.labels()))
         if maybe_gone:
             present = {
@@ -455,6 +457,25 @@ class PostgresMemory(PersistentMemory):
         ).fetchone()
         self.learner.set_global_state(decode_state(bytes(blob)))
         self.cursor = int(events[-1][0])
+
+    def _note(self, events: list[Any]) -> None:
+        """Keep the caught-up events for :meth:`follow` (the newest 1,000: a robot that
+        follows reads them within a second)."""
+        if any(e[1] == "import" for e in events):  # a copy's history comes with it: one event
+            events = [e for e in events if e[1] == "import"]
+        for seq, op, label, detail, when in events:
+            if int(seq) not in self._mine:
+                info = detail if isinstance(detail, dict) else json.loads(detail)
+                self._followed.append(MemoryEvent(int(seq), float(when), str(op), label, info))
+        del self._followed[:-1000]
+
+    def follow(self) -> list[MemoryEvent]:
+        """The changes other robots (or processes) committed that this replica took in since
+        the last call, oldest first; first drains the notifications (a local socket poll, no
+        round trip unless something changed). Nothing while the server is away."""
+        self._refresh()
+        found, self._followed = self._followed, []
+        return found
 
     def _refresh(self) -> None:
         """Drain this robot's notifications and fetch what the others changed; with the
@@ -596,7 +617,9 @@ class PostgresMemory(PersistentMemory):
         return "ok" if not found else "; ".join(found[:5])
 
     def close(self) -> None:
-        if not self._closed and self.online:
+        # Offline too: the replica in RAM never holds a change the server refused, and it
+        # may hold changes taken in since the last save (a robot stopped in an outage).
+        if not self._closed:
             self.save_replica()
         self._closed = True
         for conn in (self._conn, self._listen):

@@ -11,6 +11,9 @@ from teachbot.agent.cli.common import UsageError, memory_path, print_json
 from teachbot.agent.config import TeachbotConfig
 from teachbot.agent.service.perceive import PERCEIVER_NICE
 
+#: The shortest bearer token ``serve`` takes.
+MIN_TOKEN = 16
+
 
 def _cmd_serve(args: argparse.Namespace, config: TeachbotConfig) -> int:
     from teachbot.agent.service.http import is_loopback, open_socket, serve
@@ -19,6 +22,12 @@ def _cmd_serve(args: argparse.Namespace, config: TeachbotConfig) -> int:
     token = args.token if args.token is not None else os.environ.get("TEACHBOT_TOKEN") or None
     if token is not None and not token.strip():
         raise UsageError("--token must not be empty")
+    if token is not None and len(token.strip()) < MIN_TOKEN:
+        raise UsageError(
+            f"--token is {len(token.strip())} characters: give at least {MIN_TOKEN} (anyone on "
+            "the network may guess a short one), e.g. python -c 'import secrets; "
+            "print(secrets.token_urlsafe())'"
+        )
     if not is_loopback(args.host) and token is None:
         raise UsageError(
             f"--host {args.host} is not loopback: anyone on that network could teach the robot;"
@@ -35,12 +44,15 @@ def _cmd_serve(args: argparse.Namespace, config: TeachbotConfig) -> int:
     path = memory_path(args, config)
     sock = open_socket(args.host, args.port)
     host, port = sock.getsockname()[:2]
+    host = _reachable(host)
     shown = f"[{host}]" if ":" in host else host
     service = SharedAgent(
         config, path, perceivers=args.perceivers, perceiver_nice=args.perceiver_nice
     )
     try:
         service.setup()  # a memory that cannot be opened fails here: exit 2, nothing served
+        if args.preload:
+            service.preload()  # the models load before "ready": the first request is not slow
     except BaseException:
         sock.close()
         service.close()
@@ -55,6 +67,23 @@ def _cmd_serve(args: argparse.Namespace, config: TeachbotConfig) -> int:
 
     serve(service, sock, token, on_ready=ready, wyoming=args.wyoming)
     return 0
+
+
+def _reachable(host: str) -> str:
+    """An address clients can use: a wildcard bind (0.0.0.0, ::) is shown as this machine's
+    address on its default route (the one another robot reaches it on), else its name."""
+    import socket
+
+    if host not in ("0.0.0.0", "::"):
+        return host
+    family = socket.AF_INET6 if host == "::" else socket.AF_INET
+    probe = "2001:db8::1" if host == "::" else "192.0.2.1"  # documentation addresses: no packet
+    try:
+        with socket.socket(family, socket.SOCK_DGRAM) as s:
+            s.connect((probe, 9))
+            return str(s.getsockname()[0])
+    except OSError:
+        return socket.gethostname()
 
 
 def _check_wyoming_uri(uri: str, stdio: bool) -> Any:
@@ -114,6 +143,13 @@ def register(sub: Any) -> None:
         default=PERCEIVER_NICE,
         help=f"CPU niceness added to the perception processes (default {PERCEIVER_NICE}: "
         "turns and answers go first when the cores are short; 0: frames compete equally)",
+    )
+    se.add_argument(
+        "--preload",
+        action=argparse.BooleanOptionalAction,
+        default=True,
+        help="load the perception models and the recogniser before printing the start line, "
+        "so the first frame and WAV are as fast as the rest (default; --no-preload: on first use)",
     )
     se.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")
     se.set_defaults(handler=_cmd_serve)

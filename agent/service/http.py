@@ -38,6 +38,7 @@ from starlette.types import ASGIApp, Receive, Scope, Send
 from teachbot.agent.service.inputs import BadRequest, ServiceError, Timing
 from teachbot.agent.service.shared import SharedAgent
 from teachbot.common import TeachbotError, __version__
+from teachbot.memory.persistence import MemoryUnavailableError
 from teachbot.perception.events import InteractionKind
 
 __all__ = ["MAX_BODY", "MAX_JSON", "create_app", "is_loopback", "open_socket", "serve"]
@@ -103,7 +104,25 @@ async def _answer(start: Callable[[Timing], Future[Any]]) -> JSONResponse:
     turn itself, apart from the time the HTTP layer and the network take."""
     timing = Timing()
     out = await asyncio.wrap_future(start(timing))
-    return JSONResponse(out, headers={"Server-Timing": timing.header()})
+    return _turn_response(out, timing.header())
+
+
+#: What a turn refused by an unreachable fleet memory answers, with HTTP 503.
+UNAVAILABLE = (
+    "the shared memory's server is out of reach: nothing was learned or changed "
+    "(recognition goes on from this robot's replica; try again when GET /ready is 200)"
+)
+
+
+def _turn_response(out: dict[str, Any], timing: str) -> JSONResponse:
+    """A turn's answer: 200, or 503 with ``{"error", ...the turn}`` when the dialogue had to
+    refuse a memory change because the fleet's server is out of reach (the robot said so)."""
+    refused = any(d.get("action") == "memory_unavailable" for d in out.get("decisions") or ())
+    if refused:
+        out = {"error": UNAVAILABLE, **out, "errors": [*out.get("errors", []), UNAVAILABLE]}
+        headers = {"Server-Timing": timing, "Retry-After": "5"}
+        return JSONResponse(out, status_code=503, headers=headers)
+    return JSONResponse(out, headers={"Server-Timing": timing})
 
 
 def create_app(
@@ -159,6 +178,12 @@ def create_app(
     @app.exception_handler(ServiceError)
     async def _service_error(request: Request, exc: ServiceError) -> JSONResponse:
         return error(exc.status, str(exc))
+
+    @app.exception_handler(MemoryUnavailableError)
+    async def _unavailable(request: Request, exc: MemoryUnavailableError) -> JSONResponse:
+        response = error(503, str(exc))
+        response.headers["Retry-After"] = "5"
+        return response
 
     @app.exception_handler(TeachbotError)
     async def _teachbot_error(request: Request, exc: TeachbotError) -> JSONResponse:
@@ -223,6 +248,23 @@ def create_app(
     async def health() -> dict[str, bool]:
         return {"ok": True}
 
+    @app.get(
+        "/ready",
+        summary="readiness: models loaded, memory writable, perception processes alive",
+        responses={503: {"description": "not ready; each check says why"}},
+    )
+    async def ready() -> JSONResponse:
+        ok, checks = service.ready()  # from what is known: no queue behind turns
+        return JSONResponse({"ready": ok, "checks": checks}, status_code=200 if ok else 503)
+
+    @app.get(
+        "/history",
+        summary="the recent turns and memory changes, oldest first (the live view's transcript)",
+        dependencies=guarded,
+    )
+    async def history() -> JSONResponse:
+        return JSONResponse(service.history())
+
     @app.post(
         "/utterances",
         summary='what the person said: JSON {"text"} or a WAV body through the configured ASR',
@@ -266,9 +308,14 @@ def create_app(
         ):
             from teachbot.agent.service.inputs import decode_wav
 
+            t0 = time.perf_counter()
             data = await body(request, MAX_BODY)
             samples = await run_in_threadpool(decode_wav, data)
-            return await run_in_threadpool(service.hear_audio, samples)
+            t1 = time.perf_counter()
+            out = await run_in_threadpool(service.hear_audio, samples)
+            t2 = time.perf_counter()
+            timing = f"decode;dur={(t1 - t0) * 1e3:.2f}, hear;dur={(t2 - t1) * 1e3:.2f}"
+            return _turn_response(out, timing)
         raise HTTPException(
             415, f"POST /utterances takes application/json or audio/wav, not {kind}"
         )
@@ -337,7 +384,7 @@ def create_app(
         return JSONResponse(service.objects())  # a snapshot: no thread, no queue
 
     @app.get(
-        "/objects/{label}/thumbnail",
+        "/objects/{label:path}/thumbnail",
         summary="the last learned view of an object (JPEG)",
         dependencies=guarded,
         response_class=Response,
@@ -348,13 +395,13 @@ def create_app(
         return Response(jpeg, media_type="image/jpeg", headers={"Cache-Control": "no-store"})
 
     @app.delete(
-        "/objects/{label}", summary="forget an object", dependencies=guarded, responses=_ERRORS
+        "/objects/{label:path}", summary="forget an object", dependencies=guarded, responses=_ERRORS
     )
     async def forget(label: str) -> Any:
         return await _answer(lambda timing: service.submit_forget(label, timing))
 
     @app.patch(
-        "/objects/{label}",
+        "/objects/{label:path}",
         summary='rename an object: JSON {"label": NEW} (joins NEW if it is known)',
         dependencies=guarded,
         responses=_ERRORS,
@@ -402,8 +449,17 @@ def create_app(
     @app.websocket("/events")
     async def events(ws: WebSocket, token: str | None = None) -> None:
         header = ws.headers.get("authorization") or (f"Bearer {token}" if token else None)
-        if not authorised(header) or not _same_origin(ws.headers):
-            await ws.close(code=1008, reason="missing or wrong bearer token")
+        if not _same_origin(ws.headers):
+            refused = {"error": "cross-origin request refused (the live view is same-origin)"}
+            await ws.send_denial_response(JSONResponse(refused, status_code=403))
+            return
+        if not authorised(header):
+            denied = JSONResponse(
+                {"error": "missing or wrong bearer token"},
+                status_code=401,
+                headers={"WWW-Authenticate": "Bearer"},
+            )
+            await ws.send_denial_response(denied)
             return
         await ws.accept()
         q: asyncio.Queue[dict[str, Any]] = asyncio.Queue(_EVENT_QUEUE)

@@ -128,6 +128,18 @@ class PerceiverPool:
             raise RuntimeError("PerceiverPool.setup() has not been called")
         return self._pools[worker].submit(_perceive, frame, now, source, stream).result()
 
+    def alive(self) -> bool:
+        """Whether every perception process is running (``GET /ready``)."""
+        if not self._pools:
+            return False
+        for pool in self._pools:
+            processes = getattr(pool, "_processes", None) or {}
+            if getattr(pool, "_broken", False) or not processes:
+                return False
+            if not all(p.is_alive() for p in processes.values()):
+                return False
+        return True
+
     def close(self) -> None:
         for pool in self._pools:
             pool.shutdown(wait=True, cancel_futures=True)

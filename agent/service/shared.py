@@ -30,7 +30,6 @@ import numpy as np
 
 from teachbot.agent.config import TeachbotConfig
 from teachbot.agent.core import Agent, TurnResult
-from teachbot.agent.paths import data_dir
 from teachbot.agent.service.inputs import (
     MAX_AUDIO_SECONDS,
     MAX_FRAME_PIXELS,
@@ -40,6 +39,8 @@ from teachbot.agent.service.inputs import (
     Timing,
 )
 from teachbot.agent.service.perceive import MAX_STREAMS, PERCEIVER_NICE, PerceiverPool
+from teachbot.agent.service.status import History, readiness
+from teachbot.agent.service.thumbnails import encode_thumbnail
 from teachbot.memory.base import ObjectMemory
 from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance
 
@@ -59,21 +60,10 @@ T = TypeVar("T")
 
 #: Patches kept so that a later teach can show what it learned (a gallery thumbnail).
 _RECENT_PATCHES = 256
-_THUMB_SIZE = 160
+#: The memory's op names as the service's memory events say them.
+_OPS = {"learn": "learn", "forget": "forget", "relabel": "rename", "rollback": "rollback"}
 #: A camera stream's name (``POST /frames?stream=NAME``).
 _STREAM_NAME = re.compile(r"[A-Za-z0-9_.:-]{1,64}")
-
-
-def _thumbnail(patch: np.ndarray) -> bytes:
-    import cv2
-
-    h, w = patch.shape[:2]
-    scale = min(1.0, _THUMB_SIZE / max(h, w))
-    small = cv2.resize(patch, (max(1, round(w * scale)), max(1, round(h * scale))))
-    ok, jpeg = cv2.imencode(".jpg", cv2.cvtColor(small, cv2.COLOR_RGB2BGR))
-    if not ok:  # pragma: no cover - OpenCV always encodes a uint8 RGB patch
-        raise RuntimeError("cannot encode a thumbnail")
-    return jpeg.tobytes()
 
 
 class SharedAgent:
@@ -90,6 +80,7 @@ class SharedAgent:
         perceivers: int = 1,
         perceiver_nice: int = PERCEIVER_NICE,
         tick_interval: float = 0.25,
+        follow_interval: float = 0.1,
     ) -> None:
         if perceivers < 1:
             raise ValueError(f"perceivers must be at least 1, got {perceivers}")
@@ -129,6 +120,10 @@ class SharedAgent:
         self._overlay_lock = threading.Lock()
         self._stop = threading.Event()
         self._ticker: threading.Thread | None = None
+        self.follow_interval = follow_interval
+        self._following = False  # a fleet memory: other robots' changes are followed
+        self._follower: threading.Thread | None = None
+        self._history = History(self.now)
 
     # -- life cycle -----------------------------------------------------------------------
 
@@ -140,31 +135,44 @@ class SharedAgent:
         self._call(self._setup)
         self._ticker = threading.Thread(target=self._tick_loop, name="teachbot-tick", daemon=True)
         self._ticker.start()
+        if self._following:
+            self._follower = threading.Thread(
+                target=self._follow_loop, name="teachbot-follow", daemon=True
+            )
+            self._follower.start()
         return self
 
     def _setup(self) -> None:
-        from teachbot.agent.service.thumbnails import ThumbnailStore
-
         agent = Agent(self.config, memory_path=self.memory_path).setup()
         self._agent = agent
         self._state = agent.state
         listing = self._objects()
+        self._following = callable(getattr(agent.memory, "follow", None))
         if agent.memory_path is not None:
-            where = agent.memory_path
-            path = (
-                ThumbnailStore.path_for(where)
-                if isinstance(where, Path)
-                else data_dir() / "server-memory.thumbnails"  # a fleet memory: kept per robot
-            )
             labels = [o["label"] for o in listing]
-            self._thumbnailer.submit(self._open_thumbs, path, labels).result()
+            self._thumbnailer.submit(self._open_thumbs, agent.memory_path, labels).result()
             self._keeps_thumbs = True
 
-    def _open_thumbs(self, path: Path, labels: list[str]) -> None:
-        from teachbot.agent.service.thumbnails import ThumbnailStore
+    def _open_thumbs(self, memory: Path | str, labels: list[str]) -> None:
+        from teachbot.agent.service.thumbnails import open_thumbnails
 
-        self._thumbs = ThumbnailStore(path)
+        self._thumbs = open_thumbnails(memory)  # beside the file, or in the fleet's database
         self._thumbs.keep_only(labels)
+
+    def preload(self) -> None:
+        """Load the perception models and the recogniser now, each run once on a blank
+        input, so the first frame and the first WAV cost what the tenth does (``serve``
+        does this before it prints that it is ready)."""
+        pool = self._pool()
+        blank = np.zeros((480, 640, 3), np.uint8)
+        for worker in range(self.perceivers):
+            pool.perceive(blank, 0.0, "preload", worker)
+        if self.offers_asr:
+            self._asr.submit(self._warm_asr).result()
+
+    def _warm_asr(self) -> None:
+        # a second of faint noise through the whole path (its clock only moves on)
+        self._transcribe(np.random.default_rng(0).normal(0, 300, 16000).astype(np.int16))
 
     def close(self) -> None:
         """Stop the ticker, close the agent (its memory is already on disk) and the engines."""
@@ -172,6 +180,9 @@ class SharedAgent:
         if self._ticker is not None:
             self._ticker.join(2.0)
             self._ticker = None
+        if self._follower is not None:
+            self._follower.join(2.0)
+            self._follower = None
         with contextlib.suppress(RuntimeError):
             self._call(self._close)
         self._worker.shutdown(wait=True)
@@ -249,6 +260,7 @@ class SharedAgent:
             return f"{kind}-{self._count}"
 
     def _publish(self, message: dict[str, Any]) -> None:
+        self._history.keep(message)
         for listener in list(self.listeners):
             try:
                 listener(message)
@@ -270,6 +282,38 @@ class SharedAgent:
                 self._call(self._tick)
             except RuntimeError:  # the worker is shutting down
                 return
+
+    def _follow_loop(self) -> None:
+        while not self._stop.wait(self.follow_interval):
+            try:
+                self._call(self._follow)
+            except RuntimeError:  # the worker is shutting down
+                return
+            except Exception:  # a bug here must not stop following
+                log.exception("following the fleet memory failed")
+
+    def _follow(self) -> None:
+        """On the agent's thread: take in what other robots changed in the fleet memory (a
+        socket poll when nothing did), then refresh the listing and tell ``/events``."""
+        if self._agent is None:
+            return
+        followed = self._agent.memory.follow()  # type: ignore[attr-defined]
+        if not followed:
+            return
+        listing = self._objects()
+        for event in followed:
+            old = event.detail.get("old") if event.op == "relabel" else None
+            self._publish(
+                {
+                    "type": "memory",
+                    "op": _OPS.get(event.op, event.op),
+                    "label": event.label,
+                    "old_label": old,
+                    "origin": "fleet",
+                    "seq": event.seq,
+                    "objects": listing,
+                }
+            )
 
     def _tick(self) -> None:
         if self._agent is None:
@@ -506,7 +550,7 @@ class SharedAgent:
 
     def _thumb_put(self, label: str, patch: np.ndarray) -> None:
         if self._thumbs is not None:
-            self._thumbs.put(label, _thumbnail(patch))
+            self._thumbs.put(label, encode_thumbnail(patch))
 
     def _thumb(self, op: str, *args: Any) -> None:
         """On the agent's thread: a ThumbnailStore write, queued for the thumbnailer."""
@@ -543,7 +587,8 @@ class SharedAgent:
 
     def _rename(self, old: str, new: str) -> dict[str, Any]:
         old = self._known(old)
-        new = _checked(new)
+        # the name as the dialogue takes it from speech ("the red cube" -> "red cube")
+        new = _checked(self.agent.parser.clean_name(_checked(new)) or new)
         if new == old:
             raise BadRequest(f"{old!r} is already called that")
         self.agent.memory.relabel(old, new)
@@ -555,6 +600,7 @@ class SharedAgent:
     def _known(self, label: str) -> str:
         label = _checked(label)
         if label not in self.agent.memory.labels():
+            self._objects()  # another robot may have just forgotten it: the listing says so
             raise NotFound(f"unknown object {label!r}")
         return label
 
@@ -580,7 +626,29 @@ class SharedAgent:
                 self._thumb("rename", change.old_label, change.label)
         listing = self._objects()
         self._thumb("keep_only", [o["label"] for o in listing])
-        self._publish({"type": "memory", "op": "turn", "objects": listing})
+        for change in result.changes:
+            self._publish(
+                {
+                    "type": "memory",
+                    "op": _OPS.get(change.op, change.op),
+                    "label": change.label,
+                    "old_label": change.old_label,
+                    "origin": "here",
+                    "objects": listing,
+                }
+            )
+
+    def history(self) -> list[dict[str, Any]]:
+        """The recent turns and memory changes, oldest first (``GET /history``)."""
+        return self._history.entries()
+
+    def ready(self) -> tuple[bool, dict[str, Any]]:
+        """Readiness (``GET /ready``), from what is already known (never queued)."""
+        agent = self._require()
+        with self._perceivers_lock:
+            pool = self._perceivers
+        asr = None if not self.offers_asr else self._transcriber is not None
+        return readiness(agent.memory, agent.memory_path, pool, asr, self.config.speech.asr)
 
     # -- the live view --------------------------------------------------------------------
 

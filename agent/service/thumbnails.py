@@ -1,21 +1,81 @@
-"""Gallery thumbnails beside the memory file.
+"""Gallery thumbnails: beside a memory file, or in the fleet's database.
 
 The memory keeps descriptors, not pictures; the service keeps one small JPEG per object (the
-last view it learned) in a sidecar SQLite file next to it, so the live view can show what the
-robot knows. The memory stays the truth: thumbnails of labels it no longer has are dropped. A
-picture is not worth an fsync per teach (~4-8 ms on the agent's critical path, measured in
-docs/embedding.md): the file is ``synchronous=NORMAL``, kept across a kill of the server, not
-necessarily across a power loss.
+last view it learned), so the live view can show what the robot knows. The memory stays the
+truth: thumbnails of labels it no longer has are dropped.
+
+- A memory file gets a sidecar SQLite file next to it (its folder made if missing). A picture
+  is not worth an fsync per teach (~4-8 ms on the agent's critical path, measured in
+  docs/embedding.md): the file is ``synchronous=NORMAL``, kept across a kill of the server,
+  not necessarily across a power loss.
+- A fleet memory (``postgresql://``) keeps them in its own database, table
+  ``teachbot.thumbnails``, so every robot shows every object whichever robot learned it.
+  Pictures are written after the change they illustrate commits (never in its transaction: a
+  teach does not wait on a JPEG); with the server out of reach a picture is simply not kept
+  (the object is, once the server answers, learned without one) and reads answer "none".
 """
 
 from __future__ import annotations
 
+import logging
 import sqlite3
 import time
 from collections.abc import Iterable
 from pathlib import Path
+from typing import Any, Protocol
 
-__all__ = ["ThumbnailStore"]
+__all__ = [
+    "ServerThumbnails",
+    "ThumbnailStore",
+    "Thumbnails",
+    "encode_thumbnail",
+    "open_thumbnails",
+]
+
+log = logging.getLogger(__name__)
+
+#: A picture whose object the fleet no longer knows is dropped after this long (not at once:
+#: another robot's rename moves its picture a moment after the rename commits).
+ORPHAN_SECONDS = 30.0
+_RETRY_SECONDS = 2.0
+#: The longer side of a gallery picture, pixels.
+THUMB_SIZE = 160
+
+
+def encode_thumbnail(patch: Any) -> bytes:
+    """An RGB patch as a small JPEG (cv2 imported here: the service's light modules stay so)."""
+    import cv2
+
+    h, w = patch.shape[:2]
+    scale = min(1.0, THUMB_SIZE / max(h, w))
+    small = cv2.resize(patch, (max(1, round(w * scale)), max(1, round(h * scale))))
+    ok, jpeg = cv2.imencode(".jpg", cv2.cvtColor(small, cv2.COLOR_RGB2BGR))
+    if not ok:  # pragma: no cover - OpenCV always encodes a uint8 RGB patch
+        raise RuntimeError("cannot encode a thumbnail")
+    return bytes(jpeg.tobytes())
+
+
+class Thumbnails(Protocol):
+    """``label -> JPEG``, used from one thread."""
+
+    def put(self, label: str, jpeg: bytes) -> None: ...
+
+    def get(self, label: str) -> bytes | None: ...
+
+    def delete(self, label: str) -> None: ...
+
+    def rename(self, old: str, new: str) -> None: ...
+
+    def keep_only(self, labels: Iterable[str]) -> None: ...
+
+    def close(self) -> None: ...
+
+
+def open_thumbnails(memory: Path | str) -> Thumbnails:
+    """The thumbnails of the memory at ``memory`` (a file, or a fleet memory's URL)."""
+    if isinstance(memory, Path):
+        return ThumbnailStore(ThumbnailStore.path_for(memory))
+    return ServerThumbnails(memory)
 
 
 class ThumbnailStore:
@@ -23,6 +83,7 @@ class ThumbnailStore:
 
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)  # a fresh robot has no data folder
         self._db = sqlite3.connect(self.path, isolation_level=None, timeout=10.0)
         self._db.execute("PRAGMA journal_mode=WAL")
         self._db.execute("PRAGMA synchronous=NORMAL")
@@ -64,3 +125,94 @@ class ThumbnailStore:
 
     def close(self) -> None:
         self._db.close()
+
+
+class ServerThumbnails:
+    """``label -> JPEG`` in the fleet memory's database (its own connection, one thread)."""
+
+    _TABLE = (
+        "CREATE TABLE IF NOT EXISTS teachbot.thumbnails (label text PRIMARY KEY, "
+        "jpeg bytea NOT NULL, updated double precision NOT NULL)"
+    )
+
+    def __init__(self, url: str) -> None:
+        self.url = url
+        self._conn: Any = None
+        self._next_attempt = 0.0
+
+    def _db(self) -> Any:
+        """The connection, (re)opened at most every few seconds while the server is away."""
+        from teachbot.memory.persistence import MemoryStoreError, MemoryUnavailableError
+        from teachbot.memory.postgres import PostgresMemory
+
+        if self._conn is not None and not self._conn.closed:
+            return self._conn
+        now = time.monotonic()
+        if now < self._next_attempt:
+            return None
+        self._next_attempt = now + _RETRY_SECONDS
+        try:
+            conn = PostgresMemory._connect(self.url, 5.0)
+        except (MemoryUnavailableError, MemoryStoreError) as exc:
+            log.warning("thumbnails: %s", exc)
+            return None
+        try:
+            conn.execute(self._TABLE)
+        except Exception as exc:
+            log.warning("thumbnails: cannot use teachbot.thumbnails (%s)", exc)
+            conn.close()
+            return None
+        self._conn = conn
+        return conn
+
+    def _run(self, query: str, args: tuple[Any, ...] = ()) -> Any:
+        conn = self._db()
+        if conn is None:
+            return None
+        try:
+            return conn.execute(query, args)
+        except Exception as exc:
+            log.warning("thumbnails: %s", str(exc).strip().splitlines()[0] if str(exc) else exc)
+            try:
+                conn.close()
+            finally:
+                self._conn = None
+            return None
+
+    def put(self, label: str, jpeg: bytes) -> None:
+        self._run(
+            "INSERT INTO teachbot.thumbnails VALUES (%s, %b, %s) ON CONFLICT (label) DO UPDATE "
+            "SET jpeg = EXCLUDED.jpeg, updated = EXCLUDED.updated",
+            (label, jpeg, time.time()),
+        )
+
+    def get(self, label: str) -> bytes | None:
+        cursor = self._run("SELECT jpeg FROM teachbot.thumbnails WHERE label = %s", (label,))
+        row = None if cursor is None else cursor.fetchone()
+        return None if row is None else bytes(row[0])
+
+    def delete(self, label: str) -> None:
+        self._run("DELETE FROM teachbot.thumbnails WHERE label = %s", (label,))
+
+    def rename(self, old: str, new: str) -> None:
+        """A renamed object keeps its picture (joining a known one: the newer picture)."""
+        self._run(
+            "WITH moved AS (DELETE FROM teachbot.thumbnails WHERE label = %s RETURNING jpeg) "
+            "INSERT INTO teachbot.thumbnails SELECT %s, jpeg, %s FROM moved "
+            "ON CONFLICT (label) DO UPDATE SET jpeg = EXCLUDED.jpeg, updated = EXCLUDED.updated",
+            (old, new, time.time()),
+        )
+
+    def keep_only(self, labels: Iterable[str]) -> None:
+        """Drop the pictures of objects the fleet no longer knows (the server's labels are
+        the truth, not this robot's listing: another robot may have just learned one)."""
+        self._run(
+            "DELETE FROM teachbot.thumbnails t WHERE t.updated < %s AND NOT EXISTS "
+            "(SELECT 1 FROM teachbot.labels l WHERE l.label = t.label)",
+            (time.time() - ORPHAN_SECONDS,),
+        )
+
+    def close(self) -> None:
+        if self._conn is not None:
+            self._conn.close()
+            self._conn = None
