@@ -74,7 +74,7 @@ def teach(client: httpx.Client, name: str, seed: int) -> int:
 
 def pct(values: list[float], q: float) -> float:
     ordered = sorted(values)
-    return ordered[min(len(ordered) - 1, int(round(q * (len(ordered) - 1))))]
+    return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
 
 
 def follow(code: Path, url: str, env: dict[str, str], changes: int) -> None:
