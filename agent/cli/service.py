@@ -51,8 +51,8 @@ def _cmd_serve(args: argparse.Namespace, config: TeachbotConfig) -> int:
     )
     try:
         service.setup()  # a memory that cannot be opened fails here: exit 2, nothing served
-        if args.preload:
-            service.preload()  # the models load before "ready": the first request is not slow
+        if args.preload:  # the models load before "ready": the first request is not slow
+            service.preload(_warm_frame(args.warm_frame))
     except BaseException:
         sock.close()
         service.close()
@@ -67,6 +67,18 @@ def _cmd_serve(args: argparse.Namespace, config: TeachbotConfig) -> int:
 
     serve(service, sock, token, on_ready=ready, wyoming=args.wyoming)
     return 0
+
+
+def _warm_frame(path: str | None) -> Any:
+    """``--warm-frame``: the image, or a usage error naming what is wrong with it."""
+    if path is None:
+        return None
+    from teachbot.perception.vision.images import ImageError, load_image
+
+    try:
+        return load_image(path)
+    except (ImageError, OSError) as exc:
+        raise UsageError(f"--warm-frame {path}: {exc}") from None
 
 
 def _reachable(host: str) -> str:
@@ -150,6 +162,12 @@ def register(sub: Any) -> None:
         default=True,
         help="load the perception models and the recogniser before printing the start line, "
         "so the first frame and WAV are as fast as the rest (default; --no-preload: on first use)",
+    )
+    se.add_argument(
+        "--warm-frame",
+        metavar="IMAGE",
+        help="a camera frame with a person in it, perceived once at start (--preload): the "
+        "landmark models' first run is then not on the first real frame",
     )
     se.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")
     se.set_defaults(handler=_cmd_serve)

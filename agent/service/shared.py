@@ -159,20 +159,26 @@ class SharedAgent:
         self._thumbs = open_thumbnails(memory)  # beside the file, or in the fleet's database
         self._thumbs.keep_only(labels)
 
-    def preload(self) -> None:
-        """Load the perception models and the recogniser now, each run once on a blank
-        input, so the first frame and the first WAV cost what the tenth does (``serve``
-        does this before it prints that it is ready)."""
+    def preload(self, frame: np.ndarray | None = None) -> None:
+        """Load the perception models and the recogniser now, each run once (on ``frame``, a
+        camera frame with a person in it, else a blank one: the hand and body landmark models
+        first run on the first person seen), so the first frame and the first WAV cost about
+        what the tenth does (``serve`` does this before it prints that it is ready)."""
         pool = self._pool()
-        blank = np.zeros((480, 640, 3), np.uint8)
+        warm = frame if frame is not None else np.zeros((480, 640, 3), np.uint8)
         for worker in range(self.perceivers):
-            pool.perceive(blank, 0.0, "preload", worker)
+            pool.perceive(warm, 0.0, "preload", worker)
         if self.offers_asr:
             self._asr.submit(self._warm_asr).result()
 
     def _warm_asr(self) -> None:
-        # a second of faint noise through the whole path (its clock only moves on)
-        self._transcribe(np.random.default_rng(0).normal(0, 300, 16000).astype(np.int16))
+        # a second of noise straight through the recogniser (the VAD would keep it from it)
+        if self._transcriber is None:
+            self._transcriber = self.agent.make_transcriber()
+        recognizer = self._transcriber.recognizer
+        recognizer.start()
+        recognizer.accept(np.random.default_rng(0).normal(0, 300, 16000).astype(np.int16))
+        recognizer.finish()
 
     def close(self) -> None:
         """Stop the ticker, close the agent (its memory is already on disk) and the engines."""
