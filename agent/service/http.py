@@ -309,10 +309,11 @@ def create_app(
             from teachbot.agent.service.inputs import decode_wav
 
             t0 = time.perf_counter()
+            received = service.now()  # the speech ended before its upload began
             data = await body(request, MAX_BODY)
             samples = await run_in_threadpool(decode_wav, data)
             t1 = time.perf_counter()
-            out = await run_in_threadpool(service.hear_audio, samples)
+            out = await run_in_threadpool(service.hear_audio, samples, received)
             t2 = time.perf_counter()
             timing = f"decode;dur={(t1 - t0) * 1e3:.2f}, hear;dur={(t2 - t1) * 1e3:.2f}"
             return _turn_response(out, timing)

@@ -40,7 +40,7 @@ from teachbot.agent.service.inputs import (
 )
 from teachbot.agent.service.perceive import MAX_STREAMS, PERCEIVER_NICE, PerceiverPool
 from teachbot.agent.service.status import History, readiness
-from teachbot.agent.service.thumbnails import encode_thumbnail
+from teachbot.agent.service.thumbnails import Gallery
 from teachbot.memory.base import ObjectMemory
 from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance
 
@@ -93,7 +93,7 @@ class SharedAgent:
         self._agent: Agent | None = None
         self._worker = ThreadPoolExecutor(1, thread_name_prefix="teachbot-agent")
         # the ThumbnailStore lives on this thread (its SQLite connection, the JPEG encoding)
-        self._thumbnailer = ThreadPoolExecutor(1, thread_name_prefix="teachbot-thumbs")
+        self._gallery = Gallery()
         self._asr = ThreadPoolExecutor(1, thread_name_prefix="teachbot-asr")
         self._perceivers: Any = None  # the PerceiverPool, started on the first frame
         self._perceivers_lock = threading.Lock()
@@ -109,10 +109,9 @@ class SharedAgent:
         self._count = 0
         self._count_lock = threading.Lock()
         self._patches: OrderedDict[str, np.ndarray] = OrderedDict()
-        self._thumbs: Any = None  # touched on the thumbnailer's thread only
-        self._keeps_thumbs = False
         self._state = "idle"  # the dialogue state after the latest agent call (a snapshot)
         self._latest: tuple[int, np.ndarray, Any] | None = None
+        self._latest_view: tuple[int, np.ndarray] | None = None  # from POST /views
         self._report: dict[str, Any] | None = None
         self._listing: list[dict[str, Any]] = []  # GET /objects, refreshed on every change
         self._listing_lock = threading.Lock()
@@ -150,14 +149,7 @@ class SharedAgent:
         self._following = callable(getattr(agent.memory, "follow", None))
         if agent.memory_path is not None:
             labels = [o["label"] for o in listing]
-            self._thumbnailer.submit(self._open_thumbs, agent.memory_path, labels).result()
-            self._keeps_thumbs = True
-
-    def _open_thumbs(self, memory: Path | str, labels: list[str]) -> None:
-        from teachbot.agent.service.thumbnails import open_thumbnails
-
-        self._thumbs = open_thumbnails(memory)  # beside the file, or in the fleet's database
-        self._thumbs.keep_only(labels)
+            self._gallery.open(agent.memory_path, labels)
 
     def preload(self, frame: np.ndarray | None = None) -> None:
         """Load the perception models and the recogniser now, each run once (on ``frame``, a
@@ -192,9 +184,7 @@ class SharedAgent:
         with contextlib.suppress(RuntimeError):
             self._call(self._close)
         self._worker.shutdown(wait=True)
-        with contextlib.suppress(RuntimeError):  # after the agent's last thumbnail writes
-            self._thumbnailer.submit(self._close_thumbs).result()
-        self._thumbnailer.shutdown(wait=True)
+        self._gallery.close()  # after the agent's last thumbnail writes
         with contextlib.suppress(RuntimeError):
             self._asr.submit(self._close_asr).result()
         self._asr.shutdown(wait=True)
@@ -207,11 +197,6 @@ class SharedAgent:
         if self._agent is not None:
             self._agent.close()
             self._agent = None
-
-    def _close_thumbs(self) -> None:
-        if self._thumbs is not None:
-            self._thumbs.close()
-            self._thumbs = None
 
     def _close_asr(self) -> None:
         if self._transcriber is not None:
@@ -316,6 +301,7 @@ class SharedAgent:
                     "label": event.label,
                     "old_label": old,
                     "origin": "fleet",
+                    "via": "fleet",
                     "seq": event.seq,
                     "objects": listing,
                 }
@@ -377,10 +363,11 @@ class SharedAgent:
         self._asr_fed += stream.size / 16000
         return [e.utterance.shifted(-offset) for e in events if e.final]
 
-    def hear_audio(self, samples: np.ndarray) -> dict[str, Any]:
+    def hear_audio(self, samples: np.ndarray, received: float | None = None) -> dict[str, Any]:
         """A WAV utterance through the configured ASR, then as :meth:`say` (each utterance
-        the ASR found is one turn; the answer is the last turn with every reply)."""
-        end = self.now()
+        the ASR found is one turn; the answer is the last turn with every reply). ``received``:
+        the session time its request came in (the audio ended then, not after decoding)."""
+        end = self.now() if received is None else received
         start = end - samples.size / 16000
         utterances = [u.shifted(start) for u in self.transcribe(samples)]
         return self._call(self._hear_all, utterances, end)
@@ -546,26 +533,10 @@ class SharedAgent:
         label = _checked(label)
         if label not in {o["label"] for o in self.objects()}:
             raise NotFound(f"unknown object {label!r}")
-        jpeg = self._thumbnailer.submit(self._thumb_get, label).result()
+        jpeg = self._gallery.get(label)
         if jpeg is None:
             raise NotFound(f"no thumbnail for {label!r} (learned before the service kept them)")
         return jpeg
-
-    def _thumb_get(self, label: str) -> bytes | None:
-        return self._thumbs.get(label) if self._thumbs is not None else None
-
-    def _thumb_put(self, label: str, patch: np.ndarray) -> None:
-        if self._thumbs is not None:
-            self._thumbs.put(label, encode_thumbnail(patch))
-
-    def _thumb(self, op: str, *args: Any) -> None:
-        """On the agent's thread: a ThumbnailStore write, queued for the thumbnailer."""
-        if self._keeps_thumbs:
-            self._thumbnailer.submit(self._thumb_op, op, *args)
-
-    def _thumb_op(self, op: str, *args: Any) -> None:
-        if self._thumbs is not None:
-            getattr(self._thumbs, op)(*args)
 
     def forget(self, label: str) -> dict[str, Any]:
         return self.submit_forget(label).result()
@@ -577,9 +548,9 @@ class SharedAgent:
     def _forget(self, label: str) -> dict[str, Any]:
         label = self._known(label)
         self.agent.memory.forget(label)
-        self._thumb("delete", label)
+        self._gallery.op("delete", label)
         out = {"forgot": label, "objects": self._objects()}
-        self._publish({"type": "memory", "op": "forget", "label": label, **out})
+        self._publish({"type": "memory", "op": "forget", "label": label, "via": "api", **out})
         return out
 
     def rename(self, old: str, new: str) -> dict[str, Any]:
@@ -598,9 +569,10 @@ class SharedAgent:
         if new == old:
             raise BadRequest(f"{old!r} is already called that")
         self.agent.memory.relabel(old, new)
-        self._thumb("rename", old, new)
+        self._gallery.op("rename", old, new)
         out = {"renamed": old, "as": new, "objects": self._objects()}
-        self._publish({"type": "memory", "op": "rename", "label": new, "old_label": old, **out})
+        event = {"type": "memory", "op": "rename", "label": new, "old_label": old, "via": "api"}
+        self._publish({**event, **out})
         return out
 
     def _known(self, label: str) -> str:
@@ -612,6 +584,8 @@ class SharedAgent:
 
     def _remember(self, views: tuple[ObjectView, ...]) -> None:
         for view in views:
+            if view.image is not None and view.source.startswith("view-"):
+                self._latest_view = (int(view.source.split("-")[1]), view.image)  # live view
             if view.image is not None:
                 self._patches[view.source] = view.image
                 self._patches.move_to_end(view.source)
@@ -626,12 +600,12 @@ class SharedAgent:
                 patch = next(
                     (self._patches[s] for s in reversed(change.views) if s in self._patches), None
                 )
-                if patch is not None and self._keeps_thumbs:
-                    self._thumbnailer.submit(self._thumb_put, change.label, patch)
+                if patch is not None:
+                    self._gallery.put(change.label, patch)
             elif change.op == "relabel" and change.old_label is not None:
-                self._thumb("rename", change.old_label, change.label)
+                self._gallery.op("rename", change.old_label, change.label)
         listing = self._objects()
-        self._thumb("keep_only", [o["label"] for o in listing])
+        self._gallery.op("keep_only", [o["label"] for o in listing])
         for change in result.changes:
             self._publish(
                 {
@@ -640,6 +614,7 @@ class SharedAgent:
                     "label": change.label,
                     "old_label": change.old_label,
                     "origin": "here",
+                    "via": "turn",
                     "objects": listing,
                 }
             )
@@ -677,13 +652,15 @@ class SharedAgent:
 
         from teachbot.perception.vision.perceiver import draw_overlay
 
-        latest = self._latest
-        if latest is None:
-            raise NotFound("no frame has been posted yet")
-        number, frame, perception = latest
+        latest, view = self._latest, self._latest_view
+        if latest is None and view is None:
+            raise NotFound("no frame or view has been posted yet")
+        if view is not None and (latest is None or view[0] > latest[0]):
+            latest = (view[0], view[1], None)  # a view posted to /views: shown as it came
+        number, frame, perception = cast(tuple[int, np.ndarray, Any], latest)
         with self._overlay_lock:
             if self._overlay is None or self._overlay[0] != number:
-                drawn = draw_overlay(frame, perception)
+                drawn = frame if perception is None else draw_overlay(frame, perception)
                 ok, jpeg = cv2.imencode(".jpg", cv2.cvtColor(drawn, cv2.COLOR_RGB2BGR))
                 if not ok:  # pragma: no cover
                     raise RuntimeError("cannot encode the overlay")

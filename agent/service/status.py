@@ -30,7 +30,7 @@ class History:
             entry = {k: message.get(k) for k in keys}
             entry["changes"] = message.get("changes", [])
         elif kind == "memory":
-            entry = {k: message.get(k) for k in ("op", "label", "old_label", "origin")}
+            entry = {k: message.get(k) for k in ("op", "label", "old_label", "origin", "via")}
             entry["time"] = round(self._now(), 3)
         else:
             return

@@ -21,10 +21,12 @@ import logging
 import sqlite3
 import time
 from collections.abc import Iterable
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any, Protocol
 
 __all__ = [
+    "Gallery",
     "ServerThumbnails",
     "ThumbnailStore",
     "Thumbnails",
@@ -76,6 +78,53 @@ def open_thumbnails(memory: Path | str) -> Thumbnails:
     if isinstance(memory, Path):
         return ThumbnailStore(ThumbnailStore.path_for(memory))
     return ServerThumbnails(memory)
+
+
+class Gallery:
+    """The service's thumbnails on a thread of their own (the store's connection lives there,
+    and JPEG encoding and writes stay off the agent's thread). Until :meth:`open` (a memory
+    in RAM only) it keeps nothing."""
+
+    def __init__(self) -> None:
+        self._pool = ThreadPoolExecutor(1, thread_name_prefix="teachbot-thumbs")
+        self._store: Thumbnails | None = None
+
+    def open(self, memory: Path | str, labels: list[str]) -> None:
+        self._pool.submit(self._open, memory, labels).result()
+
+    def _open(self, memory: Path | str, labels: list[str]) -> None:
+        self._store = open_thumbnails(memory)  # beside the file, or in the fleet's database
+        self._store.keep_only(labels)
+
+    def put(self, label: str, patch: Any) -> None:
+        """Queue the picture of what ``label`` was just learned from."""
+        if self._store is not None:
+            self._pool.submit(self._put, label, patch)
+
+    def _put(self, label: str, patch: Any) -> None:
+        if self._store is not None:
+            self._store.put(label, encode_thumbnail(patch))
+
+    def op(self, name: str, *args: Any) -> None:
+        """Queue a store call (``delete``, ``rename``, ``keep_only``) after those before."""
+        if self._store is not None:
+            self._pool.submit(lambda: getattr(self._store, name)(*args))
+
+    def get(self, label: str) -> bytes | None:
+        """The picture, after every write queued before (None: none kept)."""
+        return self._pool.submit(lambda: self._store.get(label) if self._store else None).result()
+
+    def close(self) -> None:
+        try:
+            self._pool.submit(self._close).result()
+        except RuntimeError:  # closed already
+            return
+        self._pool.shutdown(wait=True)
+
+    def _close(self) -> None:
+        if self._store is not None:
+            self._store.close()
+            self._store = None
 
 
 class ThumbnailStore:
