@@ -26,7 +26,8 @@ class History:
         """Keep a published turn or memory change (perception reports are not conversation)."""
         kind = message.get("type")
         if kind == "turn":
-            keys: tuple[str, ...] = ("time", "heard", "reply", "intent", "label", "state")
+            keys: tuple[str, ...] = ("time", "event", "heard", "reply", "intent", "label", "answer")
+            keys += ("state", "interaction")
             entry = {k: message.get(k) for k in keys}
             entry["changes"] = message.get("changes", [])
         elif kind == "memory":

@@ -1,13 +1,14 @@
 """``teachbot wyoming``: the agent as a Wyoming service (Home Assistant's and rhasspy3's voice
 pipelines).
 
-Events (wyoming 1.10): ``describe`` -> ``info`` with a ``handle`` program (the dialogue) and an
-``asr`` program when the configured engine recognises speech (pocketsphinx, vosk; not
-``text``); ``transcript`` -> ``handled`` with the robot's reply (``not-handled`` when it has
-nothing to say); ``transcribe``/``audio-start``/``audio-chunk``/``audio-stop`` ->
-``transcript`` (the pipeline then sends it back for handling, as Home Assistant does);
-``ping`` -> ``pong``. Every connection talks to one shared agent
-(:mod:`teachbot.agent.service.shared`).
+Events (wyoming 1.10): ``describe`` -> ``info`` with a ``handle`` program (the dialogue) and
+an ``asr`` program when the configured engine recognises speech (whisper, the default, or
+pocketsphinx, vosk; not ``text``); ``transcript`` -> ``handled`` with the robot's reply
+(``not-handled`` when it has nothing to say); ``transcribe``/``audio-start``/``audio-chunk``/
+``audio-stop`` -> ``transcript`` (the pipeline then sends it back for handling, as Home
+Assistant does); ``ping`` -> ``pong``; anything else, or a chunk without ``audio-start``, ->
+``error`` (a stream refused so, or cut at 120 s, then ends without a transcript). Every
+connection talks to one shared agent (:mod:`teachbot.agent.service.shared`).
 A client that goes away mid-stream loses only its own buffered audio.
 """
 
@@ -73,6 +74,9 @@ def describe(config: TeachbotConfig) -> Any:
         who = {
             "pocketsphinx": Attribution("CMU Sphinx", "https://github.com/cmusphinx/pocketsphinx"),
             "vosk": Attribution("Alpha Cephei", "https://alphacephei.com/vosk"),
+            "whisper": Attribution(
+                "OpenAI Whisper via faster-whisper", "https://github.com/SYSTRAN/faster-whisper"
+            ),
         }.get(engine, ours)
         asr.append(
             AsrProgram(
@@ -115,6 +119,9 @@ def handler_factory(service: SharedAgent, info: Any) -> Callable[[Any, Any], Any
             self.converter = AudioChunkConverter(rate=_RATE, width=2, channels=1)
             self.audio: list[bytes] | None = None
             self.size = 0
+            # a stream already refused (too long, or begun without audio-start): its other
+            # chunks and its audio-stop are dropped, so no stray transcript follows the error
+            self.refused = False
             self.language: str | None = None
 
         async def handle_event(self, event: Event) -> bool:
@@ -142,30 +149,40 @@ def handler_factory(service: SharedAgent, info: Any) -> Callable[[Any, Any], Any
                     self.language = Transcribe.from_event(event).language
                     self.audio, self.size = None, 0
                 elif AudioStart.is_type(event.type):
-                    self.audio, self.size = [], 0
+                    self.audio, self.size, self.refused = [], 0, False
                 elif AudioChunk.is_type(event.type):
                     await self._chunk(AudioChunk.from_event(event))
                 elif AudioStop.is_type(event.type):
                     await self._stop(loop)
                 else:
-                    log.debug("ignoring wyoming event %s", event.type)
+                    raise ServiceError(
+                        f"unknown event {event.type!r}: this service takes describe, ping, "
+                        "transcript, transcribe and audio-start/chunk/stop"
+                    )
             except ServiceError as exc:
                 await self.write_event(Error(text=str(exc), code=type(exc).__name__).event())
             return True
 
         async def _chunk(self, chunk: Any) -> None:
-            if self.audio is None:  # a chunk without audio-start begins a stream
-                self.audio, self.size = [], 0
+            if self.refused:
+                return
+            if self.audio is None:
+                self.refused = True
+                raise ServiceError("audio-chunk without audio-start: send audio-start first")
             if not service.offers_asr:
+                self.audio, self.size, self.refused = None, 0, True
                 raise ServiceError("speech.asr is 'text': this service takes transcripts only")
             data = self.converter.convert(chunk).audio
             self.size += len(data)
             if self.size > _MAX_AUDIO_BYTES:
-                self.audio, self.size = None, 0
+                self.audio, self.size, self.refused = None, 0, True
                 raise ServiceError(f"more than {MAX_AUDIO_SECONDS:.0f} s of audio in one stream")
             self.audio.append(data)
 
         async def _stop(self, loop: asyncio.AbstractEventLoop) -> None:
+            if self.refused:  # its error went out already: the stream ends here, silently
+                self.refused = False
+                return
             if self.audio is None:
                 raise ServiceError("audio-stop without audio")
             samples = np.frombuffer(b"".join(self.audio), "<i2")

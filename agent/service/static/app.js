@@ -232,7 +232,11 @@ function refresh() {
   }).then((s) => {
     setState(s.state);
     showObjects(s.objects);
-    if (s.perception) showPerception(s.perception); else loadFrame();
+    if (s.perception) showPerception(s.perception);
+    else {
+      $("interaction").textContent = "";
+      loadFrame();
+    }
   }).catch(() => null);
 }
 
