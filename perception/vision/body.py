@@ -159,6 +159,9 @@ class MediaPipeBody:
         # MediaPipe's C++ side logs warnings for every graph it starts: keep stderr readable.
         os.environ.setdefault("GLOG_minloglevel", "2")
         os.environ.setdefault("TF_CPP_MIN_LOG_LEVEL", "2")
+        from teachbot.perception.native import filter_native_stderr
+
+        filter_native_stderr()  # TFLite's and absl's lines bypass both: keep them off fd 2
         try:
             import mediapipe as mp
         except ImportError as exc:
