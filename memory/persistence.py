@@ -487,10 +487,13 @@ class PersistentMemory:
             self._event(tx, "import", None, file=str(path), labels=labels, replace=replace)
         return labels
 
-    def copy_into(self, other: PersistentMemory) -> int:
-        """Put this memory's objects into the empty memory ``other`` (``memory copy``);
-        returns the number of objects."""
+    def copy_into(self, other: PersistentMemory, history: bool = True) -> int:
+        """Put this memory's objects into the empty memory ``other`` (``memory copy``), and
+        with ``history`` its audit trail before them (each event as it was, its original
+        number, time and memory under ``detail["copied"]``), all in one transaction; returns
+        the number of objects."""
         self._refresh()
+        trail = self.events() if history else []
         if other.learner.labels():
             raise MemoryStoreError(f"{other.location}: not empty; copy only into a new memory")
         with other._change(None) as tx:
@@ -504,6 +507,9 @@ class PersistentMemory:
             for label in other.learner.labels():
                 other._write_label(tx, label)
             other._write_global(tx)
+            for past in trail:
+                origin = {"seq": past.seq, "time": past.time, "from": self.location}
+                tx.event(past.op, past.label, {**past.detail, "copied": origin})
             other._event(
                 tx, "import", None, file=self.location, labels=other.learner.labels(), replace=True
             )

@@ -107,6 +107,7 @@ class _PgTransaction:
         self.conn = conn
         self.seq = seq
         """This change's event number, drawn under the lock (label rows carry it)."""
+        self._events = 0
 
     def put_label(self, label: str, state: bytes, n_vectors: int) -> None:
         self.conn.execute(
@@ -137,6 +138,10 @@ class _PgTransaction:
 
     def event(self, op: str, label: str | None, detail: dict[str, Any]) -> int:
         seq = self.seq
+        if self._events:  # more than one event in a transaction (a copy's history)
+            row = self.conn.execute("SELECT nextval('teachbot.events_seq_seq')").fetchone()
+            seq = int(row[0])
+        self._events += 1
         self.conn.execute(
             "INSERT INTO teachbot.events VALUES (%s, %s, %s, %s, %s)",
             (seq, time.time(), op, label, json.dumps(detail)),

@@ -212,3 +212,34 @@ def test_a_robot_stopped_in_an_outage_keeps_what_it_knew(pg_url: str, tmp_path: 
     finally:
         again.send_signal(signal.SIGTERM)
         again.wait(30)
+
+
+def test_memory_copy_keeps_each_objects_history(tmp_path: Path, pg_url: str) -> None:
+    import numpy as np
+
+    from teachbot.agent.cli import main
+    from teachbot.memory import MemoryStore
+    from teachbot.memory.postgres import PostgresMemory
+
+    rng = np.random.default_rng(0)
+    source = tmp_path / "robot.sqlite"
+    with MemoryStore.open(source, descriptor="hsv") as lite:
+        for label in ("cup", "cup", "ball", "boat"):
+            lite.learn_one(rng.normal(size=8), label)
+        lite.forget("ball")
+        lite.relabel("boat", "yellow boat")
+        before = [(e.op, e.label, e.detail.get("old")) for e in lite.events()]
+    assert main(["memory", "copy", str(source), pg_url]) == 0
+    with PostgresMemory.open(pg_url) as pg:
+        trail = pg.events()
+        assert [(e.op, e.label, e.detail.get("old")) for e in trail[:-1]] == before
+        assert trail[-1].op == "import"
+        assert all(e.detail["copied"]["from"] == str(source) for e in trail[:-1])
+        assert [e.op for e in pg.events(label="cup")] == ["learn", "learn"]
+        assert sorted(pg.labels()) == ["cup", "yellow boat"]
+    back = tmp_path / "back.sqlite"
+    assert main(["memory", "copy", pg_url, str(back)]) == 0
+    with MemoryStore.open(back, read_only=True) as again:
+        ops = [e.op for e in again.events()]
+        assert ops == [*[op for op, _, _ in before], "import", "import"]
+        assert [e.op for e in again.events(label="yellow boat")] == ["relabel"]
