@@ -364,7 +364,7 @@ def create_app(
         frame = await image(request)
         timing = Timing(decode_ms=(time.perf_counter() - t0) * 1e3)
         out = await run_in_threadpool(service.see_frame, frame, stream, timing)
-        return JSONResponse(out, headers={"Server-Timing": timing.header()})
+        return _turn_response(out, timing.header())
 
     @app.post(
         "/views",
