@@ -95,9 +95,12 @@ def serve(url: str, *extra: str) -> tuple[subprocess.Popen[str], str]:
 
 
 def test_a_fresh_robot_starts_on_the_fleet_memory(pg_url: str, tmp_path: Path) -> None:
-    proc, url = serve(pg_url, "--no-preload")
+    proc, url = serve(pg_url)  # preloaded: ready as soon as it prints its start line
     try:
         with httpx.Client(base_url=url, timeout=30) as client:
+            ready = client.get("/ready")
+            assert ready.status_code == 200, ready.text
+            assert all(check["ok"] for check in ready.json()["checks"].values())
             assert teach(client, RED, "red cup").status_code == 200
             assert client.get("/objects/red cup/thumbnail").status_code == 200
     finally:
@@ -243,3 +246,25 @@ def test_memory_copy_keeps_each_objects_history(tmp_path: Path, pg_url: str) -> 
         ops = [e.op for e in again.events()]
         assert ops == [*[op for op, _, _ in before], "import", "import"]
         assert [e.op for e in again.events(label="yellow boat")] == ["relabel"]
+
+
+def test_a_robot_that_was_asked_nothing_keeps_what_the_fleet_taught(pg_url: str) -> None:
+    proxy = TcpProxy(int(urlsplit(pg_url).port or 5432))
+    quiet = via(pg_url, proxy.port)
+    b, _ = serve(quiet, "--no-preload")  # B: never asked anything
+    try:
+        with robot(pg_url) as (_, a):
+            assert teach(a, YELLOW, "yellow boat").status_code == 200
+            time.sleep(1.0)  # B follows on its own
+        proxy.cut()
+        time.sleep(0.5)
+    finally:
+        b.send_signal(signal.SIGTERM)
+        assert b.wait(30) == -signal.SIGTERM
+    again, url = serve(quiet, "--no-preload")  # restarted in the outage
+    try:
+        with httpx.Client(base_url=url, timeout=30) as client:
+            assert labels(client) == ["yellow boat"]
+    finally:
+        again.send_signal(signal.SIGTERM)
+        again.wait(30)
