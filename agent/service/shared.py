@@ -10,7 +10,9 @@ frame, in worker processes) and speech recognition run beforehand, so a text tur
 behind a frame's body tracking, only behind other agent turns (milliseconds). Whatever need not
 be serial stays off that thread: reads (the memory listing, the dialogue state, the live view's
 status) come from snapshots it refreshes, gallery thumbnails are encoded and written on a
-thread of their own, and the overlay is drawn on the caller's thread.
+thread of their own, and the overlay is drawn on the caller's thread. On a fleet memory the
+agent's thread also follows the other robots every 0.1 s (``PostgresMemory.follow``: a socket
+poll unless something changed), so the listing, the status and ``/events`` show their changes.
 """
 
 from __future__ import annotations
