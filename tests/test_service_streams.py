@@ -101,20 +101,20 @@ def test_a_stream_stays_on_its_worker_and_waits_for_no_other() -> None:
     from teachbot.agent.service.perceive import MAX_STREAMS
     from teachbot.agent.service.shared import SharedAgent
 
-    service = SharedAgent(perceivers=2)
-    assert service._free_worker("front") == 0
-    assert service._free_worker("arm") == 1  # the less loaded worker
-    assert service._free_worker("front") == 0  # and each stream keeps its own
-    service._busy[0] = True
-    assert service._free_worker("front") is None  # dropped, though worker 1 is free
-    assert service._free_worker(None) == 1
-    service._busy[1] = True
-    assert service._free_worker(None) is None
-    service._busy = [False, False]
+    gate = SharedAgent(perceivers=2).gate
+    assert gate.free_worker("front") == 0
+    assert gate.free_worker("arm") == 1  # the less loaded worker
+    assert gate.free_worker("front") == 0  # and each stream keeps its own
+    gate._busy[0] = True
+    assert gate.free_worker("front") is None  # dropped, though worker 1 is free
+    assert gate.free_worker(None) == 1
+    gate._busy[1] = True
+    assert gate.free_worker(None) is None
+    gate._busy = [False, False]
     for name in ("c", "d", "e"):  # 2 workers x MAX_STREAMS names at most
-        service._free_worker(name)
-    assert len(service._stream_workers) == 2 * MAX_STREAMS
-    assert "arm" not in service._stream_workers  # the least recently seen went first
+        gate.free_worker(name)
+    assert len(gate._stream_workers) == 2 * MAX_STREAMS
+    assert "arm" not in gate._stream_workers  # the least recently seen went first
 
 
 @pytest.mark.shared_data
