@@ -57,6 +57,24 @@ PLACE_SYNSETS = frozenset({4105893})
 TOY_SYNSETS = frozenset({3964744})
 #: How far up the hypernym chain a place is looked for (kitchen -> room -> area -> ...).
 _PLACE_DEPTH = 6
+#: structure.n.01 (building, fort, bridge, shed) and facility.n.01 (a garrison, a station):
+#: artifacts one rarely holds up or points at across a table, so a name heard as one is less
+#: likely than a thing (a toy castle is said).
+STRUCTURE_SYNSETS = frozenset({4341686, 3315023})  # structure.n.01, facility.n.01
+
+#: :meth:`WordNetLexicon.object_prior`: what a sense is worth as the name of an object shown
+#: to a robot, by lexicographer file (the rest, body parts and talk, are worth 0).
+_THING_WORTH = {5: 1.0, 6: 1.0, 13: 1.0, 20: 1.0, 27: 1.0, 21: 0.9, 17: 0.7, 10: 0.2}
+#: A building or a fort (structure.n.01 below a 06 sense) is worth this much of a thing.
+_STRUCTURE_WORTH = 0.3
+#: The prior is ``_PRIOR_FLOOR + _PRIOR_GAIN * share`` (at most 1), ``share`` being the
+#: thing-worth of the word's uses in WordNet's sense-tagged corpus (``cntlist.rev``), with
+#: one pseudo-use of its best sense: rare words (mug: no tagged use) rest on that one.
+_PRIOR_FLOOR = 0.2
+_PRIOR_GAIN = 1.5
+#: A name WordNet does not have (a brand, a toy's name, a made-up word): not implausible,
+#: but it must be heard more clearly than a common thing.
+PRIOR_UNKNOWN = 0.85
 
 #: WordNet's own detachment rules for noun plurals (morphy).
 _NOUN_SUFFIXES = (("ses", "s"), ("xes", "x"), ("zes", "z"), ("ches", "ch"), ("shes", "sh"),
@@ -98,8 +116,10 @@ class WordNetLexicon:
 
     def setup(self) -> None:
         """Map the index and data files; raises LexiconError naming a missing file."""
-        for name in ("index.noun", "index.adj", "data.noun"):
+        for name in ("index.noun", "index.adj", "data.noun", "cntlist.rev"):
             path = self.folder / name
+            if name == "cntlist.rev" and not path.is_file():
+                continue  # sense counts are optional: the object prior then uses senses only
             try:
                 with path.open("rb") as f:
                     self._maps[name] = mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ)
@@ -224,6 +244,72 @@ class WordNetLexicon:
                 if self._senses(base):
                     return base
         return word
+
+    def object_prior(self, name: str) -> float:
+        """How plausible ``name`` is as the name of an object a person shows a robot, in
+        (0, 1]: the share of the head noun's uses in WordNet's sense-tagged corpus that are a
+        thing (fork, mouse, cup: 1; a building such as "fort" counts 0.3 of a thing; body
+        parts and talk nothing: "mouth" 0.3, "head" 0.3, "back" 0.5), squashed to
+        ``0.2 + 1.5 * share``; :data:`PRIOR_UNKNOWN` for a name WordNet does not have. The
+        head is the longest WordNet entry at the name's end, as in :meth:`kind` ("rubber
+        duck" -> duck). It weighs a heard name against the recogniser's alternatives
+        (``dialogue/hearing.py``); it never refuses a name."""
+        if not self._maps:
+            raise RuntimeError("WordNetLexicon.setup() has not been called")
+        words = name.lower().replace("'", "").split()
+        if not words:
+            return _PRIOR_FLOOR
+        if any(w.isdigit() for w in words):
+            return 1.0  # "block 3": a name someone made up for a thing
+        for start in range(max(0, len(words) - 3), len(words)):
+            lemma = "_".join(words[start:])
+            senses = self._noun_senses(lemma)
+            if senses:
+                return self._prior(lemma if self._senses(lemma) else self.singular(lemma), senses)
+        return PRIOR_UNKNOWN
+
+    def _prior(self, lemma: str, senses: tuple[tuple[int, int], ...]) -> float:
+        # a file's worth is its senses' mean: "fort" (garrison, fortress) is no thing at all,
+        # "pen" (writing tool, enclosure, ...) mostly one
+        per_file: dict[int, list[float]] = {}
+        for file, offset in senses:
+            w = _THING_WORTH.get(file, 0.0)
+            if file == 6 and self._reaches(offset, STRUCTURE_SYNSETS):
+                w = _STRUCTURE_WORTH
+            per_file.setdefault(file, []).append(w)
+        worth = {f: sum(ws) / len(ws) for f, ws in per_file.items()}
+        uses = self._tagged_uses(lemma)
+        total = sum(uses.values()) + 1
+        share = (sum(worth.get(f, 0.0) * n for f, n in uses.items()) + max(worth.values())) / total
+        return min(1.0, _PRIOR_FLOOR + _PRIOR_GAIN * share)
+
+    def _tagged_uses(self, lemma: str) -> dict[int, int]:
+        """Tagged uses of each lexicographer file's noun senses of ``lemma`` (SemCor counts in
+        ``cntlist.rev``, sorted by sense key: binary-searched like the index)."""
+        data = self._maps.get("cntlist.rev")
+        if data is None:
+            return {}
+        key = lemma.encode("utf-8") + b"%1:"
+        low, high = 0, len(data)
+        while low < high:  # the first line not below key
+            mid = (low + high) // 2
+            start = data.rfind(b"\n", 0, mid) + 1
+            end = data.find(b"\n", start)
+            end = len(data) if end < 0 else end
+            if data[start:end] < key:
+                low = end + 1
+            else:
+                high = start
+        uses: dict[int, int] = {}
+        pos = low
+        while data[pos : pos + len(key)] == key:
+            end = data.find(b"\n", pos)
+            end = len(data) if end < 0 else end
+            fields = data[pos:end].split()
+            file = int(fields[0][len(key) : len(key) + 2])
+            uses[file] = uses.get(file, 0) + int(fields[2])
+            pos = end + 1
+        return uses
 
     def kind(self, name: str, strict: bool = False) -> NameKind:
         """OBJECT, SURPRISING or UNKNOWN for a cleaned name ("red mug", "beautiful day").

@@ -35,12 +35,15 @@ class Transcript:
     """False for a partial result while the person is still speaking."""
     first_pass: str | None = None
     """When a second (grammar) pass replaced the result: what the open first pass heard."""
+    alternatives: tuple[str, ...] = ()
+    """The other transcripts the engine considered (whisper: its beam), best first; the
+    dialogue weighs a name against them (``dialogue/hearing.py``)."""
 
     def as_utterance(self, offset: float = 0.0) -> Utterance:
         words = tuple(Word(w.word, w.start + offset, w.end + offset, w.conf) for w in self.words)
         start = words[0].start if words else offset
         end = words[-1].end if words else offset
-        return Utterance(self.text, start, end, words, self.engine)
+        return Utterance(self.text, start, end, words, self.engine, self.alternatives)
 
 
 @runtime_checkable

@@ -70,6 +70,28 @@ def _words(text: str, start: float, end: float, probability: float) -> list[Word
     ]
 
 
+def _plain(text: str) -> str:
+    """A hypothesis's text as the dialogue's words (lower case, no punctuation)."""
+    return " ".join(_TOKEN.findall(text.lower().replace("\u2019", "'")))
+
+
+#: Words a second of speech can hold at most: a fast talker says about 3-4 English words a
+#: second (6-7 syllables); more is text the decoder made up.
+MAX_WORDS_PER_SECOND = 6.0
+
+
+def _within(words: list[Word], seconds: float) -> list[Word]:
+    """The words the audio can hold: a word the alignment puts after the audio's end is
+    made up (decoders go on into the silence they were padded with), and text longer than
+    ``MAX_WORDS_PER_SECOND`` allows for the whole utterance is not trusted at all (nothing
+    is returned, so the person is asked to say it again rather than heard wrong)."""
+    inside = [w for w in words if w.start < seconds]
+    if len(inside) > 1 + MAX_WORDS_PER_SECOND * seconds:
+        log.info("whisper: %d words in %.2f s of audio: dropped as made up", len(inside), seconds)
+        return []
+    return inside
+
+
 def _once(tokenizer: Any, tokens: list[int]) -> list[int]:
     """Tokens of an utterance the decoder said more than once ("yes yes yes ...", "this is a
     cup this is a", "... toothbrush this is the tooth": the token budget may end the last
@@ -89,7 +111,64 @@ def _once(tokenizer: Any, tokens: list[int]) -> list[int]:
         ].startswith(words[-1]):
             last_piece = flat[period - 1][0]
             return [t for group in piece_tokens[: last_piece + 1] for t in group]
-    return tokens
+    kept = set(_unrepeated(words))
+    if len(kept) == len(words):
+        return tokens
+    pieces_kept = [
+        i
+        for i in range(len(pieces) - 1)
+        if all(k in kept for k, (p, _) in enumerate(flat) if p == i)
+    ]
+    return [t for i in pieces_kept for t in piece_tokens[i]]
+
+
+#: A span of at least this many words said twice in a row inside one utterance is the
+#: decoder looping ("what this is my coffee cup this is my coffee cup"), not the person.
+_MIN_REPEAT = 2
+
+
+def _unrepeated(words: list[str]) -> list[int]:
+    """The indices of ``words`` left once every span of ``_MIN_REPEAT`` or more words said
+    again right after itself is cut back to once, a trailing start of such a repeat (the
+    token budget ended it) is dropped, and a word said three or more times in a row is kept
+    once ("yes yes yes"). "no no it's a cup" keeps its two words."""
+    keep = [
+        i
+        for i, w in enumerate(words)
+        if i == 0 or words[i - 1] != w or _run(words, i) < 3  # the first of a run of 3+
+    ]
+    while True:
+        cut = _repeat([words[i] for i in keep])
+        if cut is None:
+            return keep
+        del keep[cut[0] : cut[1]]
+
+
+def _run(words: list[str], i: int) -> int:
+    """How many times ``words[i]`` is said in a row around ``i``."""
+    lo = i
+    while lo > 0 and words[lo - 1] == words[i]:
+        lo -= 1
+    hi = i
+    while hi + 1 < len(words) and words[hi + 1] == words[i]:
+        hi += 1
+    return hi - lo + 1
+
+
+def _repeat(seq: list[str]) -> tuple[int, int] | None:
+    """The (start, end) of the first repeated copy in ``seq``: a span said twice in a row, or
+    a trailing restart of the span before it; None when there is none (longest spans first)."""
+    n = len(seq)
+    for k in range(n // 2, _MIN_REPEAT - 1, -1):
+        for i in range(n - 2 * k + 1):
+            if seq[i : i + k] == seq[i + k : i + 2 * k]:
+                return i + k, i + 2 * k
+    for k in range(n - _MIN_REPEAT, _MIN_REPEAT, -1):
+        for i in range(n - k - _MIN_REPEAT + 1):
+            tail = seq[i + k :]
+            if _MIN_REPEAT <= len(tail) < k and seq[i : i + len(tail)] == tail:
+                return i + k, n
+    return None
 
 
 def bundled_model_path() -> Path:
@@ -234,6 +313,10 @@ class WhisperOptions:
     ``transcribe``); > 0 feeds the encoder the utterance plus silence, at least this long
     (CTranslate2 accepts a shorter input: 8 s measured as accurate as 30 s on the dev phrases
     and about 6 times faster, docs/speech.md)."""
+    second_below: float = 0.8
+    """Two-pass models (``bundled:tiny.en+base``): the second model decodes the utterance
+    again when a word of the first's is less sure than this (the dialogue's
+    ``confirm_name_below``: what it would ask back)."""
     max_no_speech: float = 0.9
     """A result whose no-speech probability is above this is silence or noise, not words:
     digital silence gave 0.99 ("you"), white noise 0.94 ("I'm"); short flite/espeak-ng
@@ -280,6 +363,13 @@ class WhisperRecognizer:
         self.prompt = prompt
         self.hotwords = hotwords
         self.choose = choose
+        self.second: WhisperRecognizer | None = None
+        """``bundled:FIRST+SECOND``: the model that decodes again what the first was unsure
+        of (:attr:`WhisperOptions.second_below`)."""
+        if model is not None and model.startswith(BUNDLED) and "+" in model:
+            first, _, second = model.partition("+")
+            self.model_path = first
+            self.second = WhisperRecognizer(BUNDLED + second, self.options, cache=cache)
         self._model: Any = None
         self._kwargs: dict[str, Any] = {}
         self._audio: list[np.ndarray] = []
@@ -363,6 +453,8 @@ class WhisperRecognizer:
         )
         self._suppress = list(get_suppressed_tokens(self._tokenizer, [-1]) or ())
         log.info("whisper model %s loaded (%s)", folder, self.options.compute_type)
+        if self.second is not None:
+            self.second.setup()
 
     def start(self) -> None:
         self._audio = []
@@ -394,7 +486,27 @@ class WhisperRecognizer:
         return self.decode(samples, partial=True)
 
     def decode(self, samples: np.ndarray, partial: bool = False) -> Transcript:
-        """One utterance (16 kHz mono int16) in one piece."""
+        """One utterance (16 kHz mono int16) in one piece; with a second model, decoded
+        again by it when a word of the first's is unsure (never for a partial result)."""
+        first = self._decode_one(samples, partial)
+        second = self.second
+        if second is None or partial or not first.words:
+            return first
+        if min(w.conf for w in first.words) >= self.options.second_below:
+            return first
+        second.prompt, second.hotwords, second.choose = self.prompt, self.hotwords, self.choose
+        again = second._decode_one(samples, partial)
+        if not again.words:
+            return first
+        return Transcript(
+            again.text,
+            again.words,
+            self.name,
+            first_pass=first.text,
+            alternatives=again.alternatives,
+        )
+
+    def _decode_one(self, samples: np.ndarray, partial: bool = False) -> Transcript:
         if self._model is None:
             raise AudioError("WhisperRecognizer.setup() has not been called")
         if samples.size < SAMPLE_RATE // 10:
@@ -403,11 +515,13 @@ class WhisperRecognizer:
         hotwords = self.hotwords() if self.hotwords is not None else None
         seconds = samples.size / SAMPLE_RATE
         audio = samples.astype(np.float32) / 32768.0
+        alternatives: tuple[str, ...] = ()
         if self.options.window > 0 and seconds + _PAD_SECONDS <= 30.0:
-            words = self._decode_window(audio, prompt, hotwords, partial)
+            words, alternatives = self._decode_window(audio, prompt, hotwords, partial)
         else:
             words = self._decode_full(audio, prompt, hotwords)
-        return Transcript(" ".join(w.word for w in words), tuple(words), self.name)
+        text = " ".join(w.word for w in words)
+        return Transcript(text, tuple(words), self.name, alternatives=alternatives)
 
     def _decode_full(
         self, audio: np.ndarray, prompt: str | None, hotwords: str | None
@@ -427,10 +541,11 @@ class WhisperRecognizer:
 
     def _decode_window(
         self, audio: np.ndarray, prompt: str | None, hotwords: str | None, partial: bool = False
-    ) -> list[Word]:
+    ) -> tuple[list[Word], tuple[str, ...]]:
         """The encoder sees the utterance plus silence up to ``window`` seconds, not 30 s; one
         beam pass, an utterance said twice over cut back to once, then the
-        cross-attention alignment gives word times and probabilities."""
+        cross-attention alignment gives word times and probabilities. Returns the words and
+        the beam's other hypotheses (lower-case words, best first)."""
         import ctranslate2
 
         model, tokenizer = self._model, self._tokenizer
@@ -465,23 +580,29 @@ class WhisperRecognizer:
             suppress_tokens=self._suppress,
         )[0]
         if result.no_speech_prob > self.options.max_no_speech:
-            return []  # silence or noise: Whisper's "you" / "Thank you." is not words
+            return [], ()  # silence or noise: Whisper's "you" / "Thank you." is not words
         beam = [
             _once(tokenizer, [t for t in ids if t < tokenizer.eot]) for ids in result.sequences_ids
         ]
+        texts = [tokenizer.decode(ids).strip() for ids in beam]
         pick = 0
         if choose is not None and len(beam) > 1:
-            pick = choose([tokenizer.decode(ids).strip() for ids in beam])
+            pick = choose(texts)
             pick = pick if 0 <= pick < len(beam) else 0
         tokens = beam[pick]
         if not tokens:
-            return []
+            return [], ()
         content = int(seconds * 100)
         aligned = model.find_alignment(tokenizer, [tokens], encoded, content)[0]
         words: list[Word] = []
         for w in aligned:
             words += _words(w["word"], float(w["start"]), float(w["end"]), float(w["probability"]))
-        return words
+        words = _within(words, seconds)
+        others = tuple(dict.fromkeys(_plain(t) for k, t in enumerate(texts) if k != pick))
+        kept = " ".join(w.word for w in words)
+        return words, tuple(t for t in others if t and t != kept)
 
     def close(self) -> None:
         self._model = None
+        if self.second is not None:
+            self.second.close()
