@@ -28,7 +28,6 @@ def main() -> None:
     ap.add_argument("--voices", default=",".join(VOICES))
     ap.add_argument("--engines", default="whisper,pocketsphinx")
     args = ap.parse_args()
-    exe = Path(sys.executable).with_name("teachbot")
     print(
         "| voice | engine | commands understood | answers right | WER | median end of speech "
         "to reply | audio / wall |"
@@ -40,10 +39,12 @@ def main() -> None:
             for spec in args.engines.split(","):
                 engine, model = engine_model(spec)
                 config.write_text(speech_yaml(engine, model), encoding="utf-8")
-                out = subprocess.run(
-                    [str(exe), "demo", "--voice", voice, "--json", "--config", str(config)],
+                command = [sys.executable, "-m", "teachbot", "demo", "--voice", voice]
+                out = subprocess.run(  # this checkout's code, not the installed script's
+                    [*command, "--json", "--config", str(config)],
                     capture_output=True,
                     text=True,
+                    cwd=ROOT,
                 )
                 if out.returncode != 0:
                     raise SystemExit(f"demo failed: {out.stderr.strip()}")

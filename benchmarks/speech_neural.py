@@ -135,13 +135,18 @@ def mix(audio: np.ndarray, noise: str, rng: np.random.Generator) -> np.ndarray:
 
 
 def variant_config(spec: str) -> TeachbotConfig:
-    """``tiny.en`` / ``base`` / ``tiny.en+base`` (a bundled model spec), with ``/beam1`` for
-    greedy decoding."""
-    model, _, beam = spec.partition("/")
+    """``tiny.en`` / ``base`` / ``tiny.en+base`` (a bundled model spec), then ``/key=value``
+    for any other ``speech:`` key (``base/whisper_beam_size=1``, ``tiny.en/bias=none``) or
+    ``/flag`` for a :class:`WhisperOptions` switch (``tiny.en/denoise``)."""
+    model, *keys = spec.split("/")
     base = TeachbotConfig()
     speech = replace(base.speech, asr="whisper", asr_model=f"bundled:{model}")
-    if beam:
-        speech = replace(speech, whisper_beam_size=int(beam.removeprefix("beam")))
+    for key in keys:
+        if "=" not in key:
+            continue  # an engine option (``denoise``): set on the recogniser
+        name, _, value = key.partition("=")
+        kind = type(getattr(speech, name))
+        speech = replace(speech, **{name: kind(value)})
     return replace(base, speech=speech, descriptor=replace(base.descriptor, cache=False))
 
 
@@ -258,6 +263,12 @@ def main() -> None:
             for i, s in enumerate(specs)
         }
         transcribers = {s: a.make_transcriber() for s, a in agents.items()}
+        for spec, transcriber in transcribers.items():
+            flags = {k: True for k in spec.split("/")[1:] if "=" not in k}  # tiny.en/denoise
+            recognizer = transcriber.recognizer
+            recognizer.options = replace(recognizer.options, **flags)
+            if recognizer.second is not None:
+                recognizer.second.options = recognizer.options
         clock = 0.0
         for voice in args.voices.split(","):
             clips = [voices.say(voice, text, tmp) for text, _, _ in phrases]

@@ -28,6 +28,7 @@ up). Prints markdown tables.
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import os
 import subprocess
@@ -35,6 +36,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -49,6 +51,7 @@ from teachbot.perception.events import Word  # noqa: E402
 from teachbot.perception.speech import SAMPLE_RATE, name_confidence, read_audio, write_wav  # noqa: E402
 
 VOICES = ["flite:slt", "flite:rms", "flite:awb", "flite:kal", "espeak-ng:en-us"]
+#: ``piper:STYLE`` voices (the human-like Piper joe, speech_neural.py's styles) are allowed too.
 LIBRIVOX = ROOT.parent.parent / "shared" / "data" / "speech" / "librivox"
 if not LIBRIVOX.is_dir():
     LIBRIVOX = Path("/work/shared/data/speech/librivox")
@@ -78,11 +81,21 @@ def speech_yaml(engine: str, model: str | None) -> str:
 
 def synthesise(voice: str, text: str, out: Path) -> np.ndarray:
     engine, name = voice.split(":")
+    if engine == "piper":
+        return _piper().say(voice, text, out.parent)
     if engine == "flite":
         subprocess.run(["flite", "-voice", name, "-t", text, "-o", str(out)], check=True)
     else:
         subprocess.run(["espeak-ng", "-v", name, "-w", str(out), text], check=True)
     return read_audio(out)
+
+
+@functools.cache
+def _piper() -> Any:
+    """Piper's joe voice, loaded once (speech_neural.py's styles)."""
+    from speech_neural import Voices
+
+    return Voices()
 
 
 def recording(
@@ -141,14 +154,15 @@ def replay(
     cfg.write_text(speech + f"session:\n  log: {log}\n", encoding="utf-8")
     memory = tmp / "memory.sqlite"
     memory.unlink(missing_ok=True)
-    exe = Path(sys.executable).with_name("teachbot")
-    command = [str(exe), "replay", "--audio", str(wav), "--json", "--config", str(cfg)]
-    command += ["--memory", str(memory)]
+    # this checkout's code (the console script runs whichever checkout was installed)
+    command = [sys.executable, "-m", "teachbot", "replay", "--audio", str(wav), "--json"]
+    command += ["--config", str(cfg), "--memory", str(memory)]
     t0 = time.perf_counter()
     out = subprocess.run(
         command,
         capture_output=True,
         text=True,
+        cwd=ROOT,
         env={**os.environ, "OMP_NUM_THREADS": "2"},
     )
     wall = time.perf_counter() - t0
@@ -236,8 +250,9 @@ def main() -> None:
     ap.add_argument(
         "--set",
         default="held",
-        choices=("held", "held2", "dev"),
-        help="held: HELDOUT_PHRASES, held2: HELDOUT_2, dev: speech_phrases.py's sets",
+        choices=("held", "held2", "dev", "neural"),
+        help="held: HELDOUT_PHRASES, held2: HELDOUT_2, dev: speech_phrases.py's sets, "
+        "neural: speech_neural_phrases.py's NEURAL_HELDOUT",
     )
     ap.add_argument("--show", action="store_true", help="each phrase and what was heard")
     args = ap.parse_args()
@@ -248,6 +263,10 @@ def main() -> None:
         from speech_phrases import HELDOUT, PHRASES
 
         phrases = (PHRASES + HELDOUT)[: args.limit or None]
+    elif args.set == "neural":
+        from speech_neural_phrases import NEURAL_HELDOUT
+
+        phrases = NEURAL_HELDOUT[: args.limit or None]
     else:
         phrases = (HELDOUT_2 if args.set == "held2" else HELDOUT_PHRASES)[: args.limit or None]
     dump: list[dict] = []
