@@ -16,7 +16,9 @@ the agent's beam re-scoring and prompt, as sessions do), the variants taking tur
 phrase so they share the machine's load; each final utterance goes to ``Agent.hear`` with a
 view shown just before.
 
-Per row: commands right (exactly one utterance whose intent and label are right), asked back
+Per row: commands right (exactly one utterance whose intent and label are right; an
+utterance the endpointer did not end within the clip is ended at its end and counted under
+"not ended"), asked back
 (the doubt rule's extra turns: a turn that would change memory with its score below
 ``dialogue.confirm_name_below`` / ``confirm_heard_below``), false teaches (a teach or
 correction with a wrong name the rule would not ask: learned unchecked), end of speech to
@@ -157,6 +159,9 @@ class Tally:
     asked: dict[str, int] = field(default_factory=lambda: {"old": 0, "new": 0})
     false_teach: dict[str, int] = field(default_factory=lambda: {"old": 0, "new": 0})
     latency: list[float] = field(default_factory=list)
+    unended: int = 0
+    """Utterances the endpointer did not end within the clip's 1.5 s of pause (noise kept
+    it voiced): ended at the clip's end, no reply latency counted."""
     misses: list[str] = field(default_factory=list)
 
 
@@ -212,9 +217,10 @@ def rescore(path: Path, show: bool) -> None:
 def report(tallies: dict[tuple[str, str, str], Tally], show: bool) -> None:
     print(
         "| model | voice | noise | phrases | right (old) | right (new) | asked back (old) | "
-        "asked back (new) | false teaches (old) | false teaches (new) | reply ms median | p95 |"
+        "asked back (new) | false teaches (old) | false teaches (new) | reply ms median | p95 | "
+        "not ended |"
     )
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for (spec, voice, noise), t in tallies.items():
         n = t.phrases
         lat = t.latency or [float("nan")]
@@ -222,7 +228,7 @@ def report(tallies: dict[tuple[str, str, str], Tally], show: bool) -> None:
             f"| {spec} | {voice} | {noise} | {n} | {t.right['old'] / n:.2f} | "
             f"{t.right['new'] / n:.2f} | {t.asked['old'] / n:.2f} | {t.asked['new'] / n:.2f} | "
             f"{t.false_teach['old']} | {t.false_teach['new']} | {statistics.median(lat):.0f} | "
-            f"{np.percentile(lat, 95):.0f} |"
+            f"{np.percentile(lat, 95):.0f} | {t.unended} |"
         )
         if show:
             for miss in t.misses:
@@ -293,6 +299,11 @@ def main() -> None:
                                         event.latency_ms + (time.perf_counter() - t0) * 1e3
                                     )
                                     finals.append(event.utterance)
+                        for event in transcriber.flush():  # noise kept the utterance open
+                            if event.final:
+                                tally.unended += 1
+                                agent.hear(event.utterance)
+                                finals.append(event.utterance)
                         judge(agent, finals, intent, label, tally, text)
                         if dump is not None:
                             record = {"model": spec, "voice": voice, "noise": noise, "text": text}
