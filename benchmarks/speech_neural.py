@@ -200,7 +200,7 @@ def judge(
 
 
 def rescore(path: Path, show: bool) -> None:
-    """The doubt rules on the utterances of a ``--dump`` file (no latency: nothing decoded)."""
+    """The doubt rules on the utterances of a ``--dump`` file (the latencies it recorded)."""
     from teachbot.perception.events import Utterance
 
     agent = Agent(TeachbotConfig())
@@ -210,6 +210,7 @@ def rescore(path: Path, show: bool) -> None:
         r = json.loads(line)
         tally = tallies.setdefault((r["model"], r["voice"], r["noise"]), Tally())
         finals = [Utterance.from_dict(u) for u in r["utterances"]]
+        tally.latency += r.get("latency_ms", [])
         judge(agent, finals, r["intent"], r["label"], tally, r["text"])
     report(tallies, show)
 
@@ -290,6 +291,7 @@ def main() -> None:
                             Interaction(InteractionKind.SHOW, clock + 0.4, (ObjectView(str(VIEW)),))
                         )
                         finals = []
+                        timed = len(tally.latency)
                         for j in range(0, stream.size, SAMPLE_RATE // 10):
                             for event in transcriber.feed(stream[j : j + SAMPLE_RATE // 10]):
                                 if event.final:
@@ -309,6 +311,7 @@ def main() -> None:
                             record = {"model": spec, "voice": voice, "noise": noise, "text": text}
                             record |= {"intent": intent, "label": label}
                             record["utterances"] = [u.to_dict() for u in finals]
+                            record["latency_ms"] = tally.latency[timed:]
                             dump.write(json.dumps(record) + "\n")
                     clock += stream.size / SAMPLE_RATE
         for t in transcribers.values():
