@@ -211,6 +211,7 @@ def rescore(path: Path, show: bool) -> None:
         tally = tallies.setdefault((r["model"], r["voice"], r["noise"]), Tally())
         finals = [Utterance.from_dict(u) for u in r["utterances"]]
         tally.latency += r.get("latency_ms", [])
+        tally.unended += r.get("not_ended", 0)
         judge(agent, finals, r["intent"], r["label"], tally, r["text"])
     report(tallies, show)
 
@@ -291,7 +292,7 @@ def main() -> None:
                             Interaction(InteractionKind.SHOW, clock + 0.4, (ObjectView(str(VIEW)),))
                         )
                         finals = []
-                        timed = len(tally.latency)
+                        timed, unended = len(tally.latency), tally.unended
                         for j in range(0, stream.size, SAMPLE_RATE // 10):
                             for event in transcriber.feed(stream[j : j + SAMPLE_RATE // 10]):
                                 if event.final:
@@ -312,6 +313,7 @@ def main() -> None:
                             record |= {"intent": intent, "label": label}
                             record["utterances"] = [u.to_dict() for u in finals]
                             record["latency_ms"] = tally.latency[timed:]
+                            record["not_ended"] = tally.unended - unended
                             dump.write(json.dumps(record) + "\n")
                     clock += stream.size / SAMPLE_RATE
         for t in transcribers.values():

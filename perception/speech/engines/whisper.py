@@ -12,8 +12,11 @@ opened with ``local_files_only``.
 Whisper is not a streaming decoder: ``accept`` buffers the utterance and ``finish`` decodes it
 in one piece (on a short encoder window, ``speech.whisper_window``); ``peek`` decodes it so
 far, which the endpointer uses to decode during the trailing silence. Word
-confidences are Whisper's word probabilities, so the dialogue's doubt rule
-(``dialogue.confirm_name_below``) asks a doubtful teach back.
+confidences are Whisper's word probabilities and the beam's other hypotheses come as the
+transcript's ``alternatives``, so the dialogue's doubt rule (``dialogue/hearing.py``) asks a
+doubtful or implausible name back. Text the decoder made up is cut: spans said twice in a row,
+words after the audio's end, more words than the audio can hold, text over silence.
+``bundled:tiny.en+base`` decodes again with base what tiny.en was unsure of.
 """
 
 from __future__ import annotations
