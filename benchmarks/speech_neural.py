@@ -139,13 +139,13 @@ def mix(audio: np.ndarray, noise: str, rng: np.random.Generator) -> np.ndarray:
 def variant_config(spec: str) -> TeachbotConfig:
     """``tiny.en`` / ``base`` / ``tiny.en+base`` (a bundled model spec), then ``/key=value``
     for any other ``speech:`` key (``base/whisper_beam_size=1``, ``tiny.en/bias=none``) or
-    ``/flag`` for a :class:`WhisperOptions` switch (``tiny.en/denoise``)."""
+    ``/flag`` for a boolean :class:`WhisperOptions` field (``denoise`` was one, removed)."""
     model, *keys = spec.split("/")
     base = TeachbotConfig()
     speech = replace(base.speech, asr="whisper", asr_model=f"bundled:{model}")
     for key in keys:
         if "=" not in key:
-            continue  # an engine option (``denoise``): set on the recogniser
+            continue  # a boolean engine option: set on the recogniser below
         name, _, value = key.partition("=")
         kind = type(getattr(speech, name))
         speech = replace(speech, **{name: kind(value)})
@@ -272,7 +272,7 @@ def main() -> None:
         }
         transcribers = {s: a.make_transcriber() for s, a in agents.items()}
         for spec, transcriber in transcribers.items():
-            flags = {k: True for k in spec.split("/")[1:] if "=" not in k}  # tiny.en/denoise
+            flags = {k: True for k in spec.split("/")[1:] if "=" not in k}  # a boolean option
             recognizer = transcriber.recognizer
             recognizer.options = replace(recognizer.options, **flags)
             if recognizer.second is not None:

@@ -316,9 +316,6 @@ class WhisperOptions:
     ``transcribe``); > 0 feeds the encoder the utterance plus silence, at least this long
     (CTranslate2 accepts a shorter input: 8 s measured as accurate as 30 s on the dev phrases
     and about 6 times faster, docs/speech.md)."""
-    denoise: bool = False
-    """Spectral gating (``noisereduce``, its noise profile estimated from the utterance
-    itself) before decoding; measured in white, pink and babble noise (docs/speech.md)."""
     second_below: float = 0.8
     """Two-pass models (``bundled:tiny.en+base``): the second model decodes the utterance
     again when a word of the first's is less sure than this (the dialogue's
@@ -521,10 +518,6 @@ class WhisperRecognizer:
         hotwords = self.hotwords() if self.hotwords is not None else None
         seconds = samples.size / SAMPLE_RATE
         audio = samples.astype(np.float32) / 32768.0
-        if self.options.denoise:
-            import noisereduce
-
-            audio = noisereduce.reduce_noise(y=audio, sr=SAMPLE_RATE, n_jobs=1).astype(np.float32)
         alternatives: tuple[str, ...] = ()
         if self.options.window > 0 and seconds + _PAD_SECONDS <= 30.0:
             words, alternatives = self._decode_window(audio, prompt, hotwords, partial)
