@@ -269,7 +269,7 @@ class Agent:
         result = TurnResult(
             "utterance",
             max(utterance.end, utterance.start),
-            parse,
+            outcome.parse or parse,
             outcome.fusion.mode if outcome.fusion is not None else None,
             outcome.decisions,
             errors + outcome.errors,

@@ -28,7 +28,7 @@ from dataclasses import dataclass, field, replace
 
 from teachbot.dialogue.conversation import Conversation
 from teachbot.dialogue.fusion import Fusion, GestureWindow, fuse
-from teachbot.dialogue.hearing import heard_score
+from teachbot.dialogue.hearing import rehear
 from teachbot.dialogue.machine import IDLE, VIEW
 from teachbot.dialogue.records import Decision
 from teachbot.dialogue.understanding import Intent, Parse
@@ -59,6 +59,9 @@ class TurnOutcome:
     """What the utterance's words and gestures were taken to mean (utterances only)."""
     errors: tuple[str, ...] = ()
     """Views that could not be described (a missing file); the dialogue goes on."""
+    parse: Parse | None = None
+    """What the words were taken to mean (re-ranked to a more plausible name the recogniser
+    also heard, when there was one: ``dialogue.hearing.rehear``)."""
 
 
 @dataclass
@@ -114,6 +117,10 @@ class TurnTaker:
         steps.add(c.tick(utterance.start))
         for held in [h for h in self._held if not self._claims(utterance, h.gesture)]:
             self._settle(held, utterance.start, steps)
+        # How sure the robot is of the words (their confidences, the name's plausibility; a
+        # more plausible name from the recogniser's beam is taken, but only to be asked).
+        heard = rehear(utterance, parse, c.parser)
+        parse = heard.parse
         # Talk shaped like a teach ("this is my favourite", "this is a ...") looks for the
         # object a teach would, so the robot can ask back about it or ask for its name.
         shaped = parse.surprising is not None or parse.kind == "unfinished"
@@ -133,10 +140,10 @@ class TurnTaker:
         if side_of is not None:
             fusion = replace(fusion, side_of=side_of)
         fusion = self._described(fusion, steps)
-        decision = c.handle(parse, fusion, now, heard_score(utterance, parse))
+        decision = c.handle(parse, fusion, now, heard.score)
         steps.add(decision)
         self._close_floor(utterance, fusion, now, steps)
-        return TurnOutcome(tuple(steps.decisions), fusion, tuple(steps.errors))
+        return TurnOutcome(tuple(steps.decisions), fusion, tuple(steps.errors), parse)
 
     def see(self, interaction: Interaction, speaking: bool = False) -> TurnOutcome:
         """One detector report (its views described or left to be described when used).

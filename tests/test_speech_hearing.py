@@ -131,11 +131,6 @@ def test_no_fork_without_a_comma_fixes_it_in_one_turn(tmp_path: Path) -> None:
         assert _doubted_fort_then(agent, "no fork") == ["fork"]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="agent/core.py still calls heard_score(utterance, parse) without the parser's "
-    "lexicon and does not re-rank: the lead wires dialogue.hearing.rehear into Agent.hear",
-)
 def test_the_agent_asks_a_confidently_heard_implausible_name(tmp_path: Path) -> None:
     with _agent(tmp_path) as agent:
         agent.see(_show(0.0))
