@@ -9,10 +9,10 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
+import stat
 import types
 import typing
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any, TypeVar
 
 import yaml
@@ -38,6 +38,7 @@ __all__ = [
     "TeachbotConfig",
     "build_section",
     "load_config",
+    "read_text_file",
     "read_yaml",
 ]
 
@@ -334,24 +335,53 @@ def _build(cls: type[T], data: Any, source: str, section: str, line: int) -> T:
     return cls(**values)
 
 
+#: The largest text file (config, scenario, grammar) read whole: a robot's config is a few KiB;
+#: a bigger "file" is a mistake (``/dev/zero``, a log named by accident), refused unread.
+MAX_TEXT_FILE = 4 * 1024 * 1024
+
+
+def read_text_file(
+    path: str | os.PathLike[str], what: str, error: type[TeachbotError] = ConfigError
+) -> str:
+    """The UTF-8 text of a regular file, or ``error`` naming it. A FIFO or a device is refused
+    before it is opened (opening a FIFO waits for a writer; ``/dev/zero`` never ends), and a
+    file over :data:`MAX_TEXT_FILE` is refused at that size, not read into memory."""
+    source = str(path)
+    try:
+        info = os.stat(path)
+        if stat.S_ISDIR(info.st_mode):
+            raise error(f"{source}: is a folder, not a {what}")
+        if not stat.S_ISREG(info.st_mode):
+            raise error(f"{source}: not a regular file (a pipe or a device?); give a {what}")
+        with open(path, "rb") as handle:
+            data = handle.read(MAX_TEXT_FILE + 1)
+    except FileNotFoundError:
+        raise error(f"{source}: no such {what}") from None
+    except OSError as exc:
+        raise error(f"{source}: cannot read ({exc.strerror or exc})") from None
+    if len(data) > MAX_TEXT_FILE:
+        raise error(f"{source}: larger than {MAX_TEXT_FILE // 1024 // 1024} MiB; not a {what}")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise error(
+            f"{source}: not UTF-8 text (byte {exc.start}: {data[exc.start : exc.start + 1]!r})"
+        ) from None
+
+
 def read_yaml(path: str | os.PathLike[str], what: str = "config file") -> Any:
     """Parse a YAML file whose mappings remember their lines (``.lines``, ``.line``).
 
     Errors are ConfigError starting with ``file:line:``.
     """
     source = str(path)
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise ConfigError(f"{source}: no such {what}") from None
-    except IsADirectoryError:
-        raise ConfigError(f"{source}: is a folder, not a {what}") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ConfigError(f"{source}: cannot read ({exc})") from None
+    text = read_text_file(path, what)
     try:
         return yaml.load(text, Loader=_LineLoader)
     except ConfigError as exc:
         raise ConfigError(f"{source}:{exc}") from None
+    except RecursionError:  # PyYAML composes and constructs nested nodes recursively
+        raise ConfigError(f"{source}: nested too deeply to be a {what}") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"{source}:{mark.line + 1}" if mark is not None else source
@@ -369,4 +399,9 @@ def load_config(path: str | os.PathLike[str] | None = None) -> TeachbotConfig:
     if path is None:
         return TeachbotConfig()
     data = read_yaml(path)
-    return _build(TeachbotConfig, data, str(path), "", 1)
+    config = _build(TeachbotConfig, data, str(path), "", 1)
+    if config.dialogue.grammar is not None:  # read later by the dialogue, which knows no line
+        section = data.get("dialogue") if isinstance(data, dict) else None
+        line = getattr(section, "lines", {}).get("grammar", 1)
+        read_text_file(config.dialogue.grammar, f"grammar file (dialogue.grammar, {path}:{line})")
+    return config

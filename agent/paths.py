@@ -17,11 +17,20 @@ __all__ = [
     "cache_dir",
     "data_dir",
     "descriptor_cache_path",
+    "expand_user",
     "is_memory_url",
     "memory_path",
     "replica_path",
     "whisper_cache_dir",
 ]
+
+
+def expand_user(text: str, where: str) -> Path:
+    """``~`` and ``~user`` expanded; a user with no home folder is a ConfigError naming it."""
+    try:
+        return Path(text).expanduser()
+    except RuntimeError:  # pathlib: "Could not determine home directory."
+        raise ConfigError(f"{where}: {text}: no such user's home folder") from None
 
 
 def _xdg(variable: str, default: Path) -> Path:
@@ -38,7 +47,7 @@ def cache_dir() -> Path:
     """``$TEACHBOT_CACHE_DIR``, else ``$XDG_CACHE_HOME/teachbot``."""
     explicit = os.environ.get("TEACHBOT_CACHE_DIR")
     if explicit:
-        return Path(explicit).expanduser()
+        return expand_user(explicit, "TEACHBOT_CACHE_DIR")
     return _xdg("XDG_CACHE_HOME", Path.home() / ".cache") / "teachbot"
 
 
@@ -61,7 +70,7 @@ def replica_path(url: str, config: TeachbotConfig) -> Path | None:
     if choice != "auto":
         if not choice.strip():
             raise ConfigError("memory.replica: empty; say none to keep no replica file")
-        return Path(choice).expanduser()
+        return expand_user(choice, "memory.replica")
     from teachbot.memory.postgres import display_url
 
     key = hashlib.sha256(display_url(url).encode("utf-8")).hexdigest()[:16]
@@ -85,5 +94,5 @@ def memory_path(explicit: str | os.PathLike[str] | None, config: TeachbotConfig)
             raise ConfigError(f"{where}: an empty path names no memory")
         if is_memory_url(text):
             return text
-        return Path(text).expanduser()
+        return expand_user(text, where)
     return data_dir() / "memory.sqlite"

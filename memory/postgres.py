@@ -25,12 +25,12 @@ from __future__ import annotations
 import json
 import logging
 import os
+import re
 import time
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
-from urllib.parse import urlsplit, urlunsplit
 
 import numpy as np
 
@@ -49,7 +49,7 @@ from teachbot.memory.persistence import (
 )
 from teachbot.memory.replica import load_replica, save_replica
 
-__all__ = ["CHANNEL", "PostgresMemory"]
+__all__ = ["CHANNEL", "PostgresMemory", "display_url", "redact"]
 
 log = logging.getLogger(__name__)
 
@@ -88,16 +88,27 @@ CREATE TABLE teachbot.events (
 """
 
 
+#: A password in a server URL's user part (``user:secret@``), or as a ``password=`` /
+#: ``sslpassword=`` query parameter or libpq keyword, wherever it stands in a text.
+_SECRET = re.compile(
+    r"(?P<user>postgres(?:ql)?://[^:/?#@\s\"']*):[^\s\"']*@"
+    r"|(?P<key>\b(?:ssl)?password\s*=\s*)(?:'(?:[^'\\]|\\.)*'|[^\s&#;,'\"]*)",
+    re.IGNORECASE,
+)
+
+
+def redact(text: str) -> str:
+    """``text`` with every database password taken out: ``user:secret@`` -> ``user@``,
+    ``password=secret`` -> ``password=***``. The one function every URL, error and log line
+    that may name a server memory goes through (docs/embedding.md: secrets appear nowhere)."""
+    return _SECRET.sub(
+        lambda m: f"{m['user']}@" if m["user"] is not None else f"{m['key']}***", text
+    )
+
+
 def display_url(url: str) -> str:
     """The URL without its password, for messages and ``memory show``."""
-    parts = urlsplit(url)
-    if parts.password is None:
-        return url
-    host = parts.hostname or ""
-    netloc = f"{parts.username}@{host}" if parts.username else host
-    if parts.port:
-        netloc += f":{parts.port}"
-    return urlunsplit(parts._replace(netloc=netloc))
+    return redact(url)
 
 
 class _PgTransaction:
@@ -210,12 +221,16 @@ class PostgresMemory(PersistentMemory):
         try:
             return psycopg.connect(url, autocommit=True, connect_timeout=max(1, round(timeout)))
         except psycopg.OperationalError as exc:
-            reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            reason = (
+                redact(str(exc).strip().splitlines()[0]) if str(exc).strip() else type(exc).__name__
+            )
             raise MemoryUnavailableError(
                 f"{display_url(url)}: the memory server cannot be reached ({reason})"
             ) from None
         except psycopg.Error as exc:
-            raise MemoryStoreError(f"{display_url(url)}: cannot open the memory ({exc})") from None
+            raise MemoryStoreError(
+                f"{display_url(url)}: cannot open the memory ({redact(str(exc))})"
+            ) from None
 
     def _start_listening(self) -> None:
         try:
@@ -253,7 +268,7 @@ class PostgresMemory(PersistentMemory):
     def _unavailable(self, exc: Exception) -> MemoryUnavailableError:
         self._drop()
         reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-        reason = reason.removeprefix(f"{self.path}: ")
+        reason = redact(reason).removeprefix(f"{self.path}: ")
         return MemoryUnavailableError(
             f"{self.path}: cannot learn right now: the memory server is unreachable "
             f"({reason}); nothing was changed, and recognition goes on from this robot's replica"
@@ -312,10 +327,12 @@ class PostgresMemory(PersistentMemory):
             created = _created(conn) if loaded is not None else ""
         except psycopg.OperationalError as exc:
             conn.close()
-            raise MemoryUnavailableError(f"{display_url(url)}: {exc}") from None
+            raise MemoryUnavailableError(f"{display_url(url)}: {redact(str(exc))}") from None
         except psycopg.Error as exc:
             conn.close()
-            raise MemoryStoreError(f"{display_url(url)}: not a teachbot memory ({exc})") from None
+            raise MemoryStoreError(
+                f"{display_url(url)}: not a teachbot memory ({redact(str(exc))})"
+            ) from None
         except BaseException:
             conn.close()
             raise
@@ -530,7 +547,7 @@ class PostgresMemory(PersistentMemory):
                 raise self._unavailable(exc) from None
             if isinstance(exc, psycopg.Error):
                 raise MemoryStoreError(
-                    f"{self.path}: write failed ({exc}); nothing changed"
+                    f"{self.path}: write failed ({redact(str(exc))}); nothing changed"
                 ) from None
             raise
 

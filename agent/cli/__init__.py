@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import errno
+import io
 import logging
 import os
 import sqlite3
@@ -24,7 +25,7 @@ from teachbot.agent.cli import (
     sessions,
     speech,
 )
-from teachbot.agent.cli.common import Parser
+from teachbot.agent.cli.common import Parser, UsageError
 from teachbot.agent.config import load_config
 from teachbot.common import LOGGER_ROOT, TeachbotError, __version__
 
@@ -50,6 +51,14 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run one command. Bad input (a :class:`TeachbotError`, an OS error on the user's own
     path) is exit 2 with one line on stderr; anything else is a bug and keeps its traceback."""
+    if sys.stdout is None:  # started with stdout closed (``>&-``): refuse before any change
+        return _fail("standard output is closed; nothing was done")
+    if sys.stdin is None:  # ``<&-``: only a command that reads it fails, and it fails clean
+        sys.stdin = _ClosedInput()
+    argv = list(sys.argv[1:] if argv is None else argv)
+    for number, arg in enumerate(argv, 1):
+        if not _encodable(arg):
+            return _fail(f"argument {number} is not valid UTF-8 ({arg!r})")
     try:
         args = build_parser().parse_args(argv)
         _configure_logging(args.verbose)
@@ -105,6 +114,29 @@ def _configure_logging(verbose: bool) -> None:
         own.propagate = False
 
 
+def _encodable(text: str) -> bool:
+    """False for text holding lone surrogates (bytes that were not UTF-8 in ``argv``): no
+    label, path or utterance may carry them into the memory or the output."""
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:
+        return False
+    return True
+
+
+class _ClosedInput(io.TextIOBase):
+    """Standard input when the process started without one: reading it is a usage error."""
+
+    def read(self, size: int | None = -1) -> str:
+        raise UsageError("standard input is closed; nothing to read")
+
+    def readline(self, size: int | None = -1) -> str:  # type: ignore[override]
+        raise UsageError("standard input is closed; nothing to read")
+
+    def readable(self) -> bool:
+        return True
+
+
 def _closed_pipe() -> int:
     """The reader went away (``teachbot parse - | head -1``): end quietly, as cat does."""
     try:
@@ -116,9 +148,12 @@ def _closed_pipe() -> int:
 
 
 def _fail(message: str) -> int:
-    line = " ".join(message.split()) or "error"
+    from teachbot.memory.postgres import redact  # a server URL's password never reaches stderr
+
+    line = redact(" ".join(message.split())) or "error"
     prefix = "teachbot: "
     while line.startswith(prefix):
         line = line[len(prefix) :]
-    sys.stderr.write(f"teachbot: error: {line}\n")
+    if sys.stderr is not None:  # ``2>&-``: the exit status still says it
+        sys.stderr.write(f"teachbot: error: {line}\n")
     return 2

@@ -12,7 +12,7 @@ from teachbot.agent import paths
 from teachbot.agent.config import TeachbotConfig
 from teachbot.common import TeachbotError
 
-__all__ = ["Parser", "UsageError", "memory_path", "open_store", "print_json"]
+__all__ = ["Parser", "UsageError", "memory_path", "open_store", "print_json", "shown"]
 
 
 class UsageError(TeachbotError, ValueError):
@@ -28,6 +28,17 @@ class Parser(argparse.ArgumentParser):
 
 def print_json(obj: Any) -> None:
     sys.stdout.write(json.dumps(obj, ensure_ascii=False) + "\n")
+
+
+def shown(path: Path | str) -> str:
+    """A memory as printed: a server URL without its password (``memory.postgres.redact``)."""
+    from teachbot.agent.paths import is_memory_url
+
+    if not is_memory_url(path):
+        return str(path)
+    from teachbot.memory.postgres import redact
+
+    return redact(str(path))
 
 
 def memory_path(args: argparse.Namespace, config: TeachbotConfig) -> Path | str:

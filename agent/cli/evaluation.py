@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING, Any
 
 from teachbot.agent.cli.common import UsageError, print_json
 from teachbot.agent.config import TeachbotConfig
-from teachbot.agent.paths import descriptor_cache_path
+from teachbot.agent.paths import descriptor_cache_path, expand_user
 from teachbot.agent.views import PATCHES, ViewDescriber, progress_bar
 
 if TYPE_CHECKING:
@@ -24,6 +24,13 @@ def _parse_cap(text: str) -> int | None:
         return None
     if not text.isdigit() or int(text) < 1:
         raise argparse.ArgumentTypeError(f"cap must be a positive integer or none, got {text!r}")
+    return int(text)
+
+
+def _positive(text: str) -> int:
+    """A count of at least 1 (``--k``, ``--n``, ``--jobs``), refused before any work starts."""
+    if not text.strip().isdigit() or int(text) < 1:
+        raise argparse.ArgumentTypeError(f"must be a positive integer, got {text!r}")
     return int(text)
 
 
@@ -96,7 +103,7 @@ def _cmd_eval(args: argparse.Namespace, config: TeachbotConfig) -> int:
     )
     for output in (args.json, args.plot):
         if output and output != "-":
-            folder = Path(output).expanduser().resolve().parent
+            folder = expand_user(output, "--json/--plot").resolve().parent
             if not folder.is_dir() or not os.access(folder, os.W_OK):
                 raise UsageError(f"{output}: cannot write there (no such folder or no permission)")
     dataset = load_manifest(args.dataset)
@@ -135,8 +142,8 @@ def register(sub: Any) -> None:
         help="manual: the manifest's box or mask; full: the whole frame; auto: perception's own",
     )
     ev.add_argument("--cap", type=_parse_cap, default=20, help="clusters per class, or none")
-    ev.add_argument("--n", type=int, default=3, help="merges before each replacement")
-    ev.add_argument("--k", type=int, default=3, help="voting neighbours")
+    ev.add_argument("--n", type=_positive, default=3, help="merges before each replacement")
+    ev.add_argument("--k", type=_positive, default=3, help="voting neighbours")
     ev.add_argument(
         "--distance",
         default="auto",
@@ -145,7 +152,7 @@ def register(sub: Any) -> None:
     )
     ev.add_argument("--seed", type=int, default=0, help="shuffles the stream within each group")
     ev.add_argument("--fractions", type=_parse_fractions, help="e.g. 0.5,1.0 (default every 0.1)")
-    ev.add_argument("--jobs", type=int, default=1, help="folds in parallel processes")
+    ev.add_argument("--jobs", type=_positive, default=1, help="folds in parallel processes")
     ev.add_argument("--json", help="write the report here (- for stdout)")
     ev.add_argument("--plot", help="write a PNG of accuracy against stream fraction")
     ev.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")

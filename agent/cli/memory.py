@@ -10,7 +10,14 @@ from typing import Any
 
 import numpy as np
 
-from teachbot.agent.cli.common import Parser, UsageError, memory_path, open_store, print_json
+from teachbot.agent.cli.common import (
+    Parser,
+    UsageError,
+    memory_path,
+    open_store,
+    print_json,
+    shown,
+)
 from teachbot.agent.config import TeachbotConfig
 from teachbot.agent.paths import descriptor_cache_path
 from teachbot.agent.views import ViewDescriber
@@ -123,14 +130,15 @@ def _copy(args: argparse.Namespace, config: TeachbotConfig) -> int:
         with open_store(target_path, config, write=False) as target:
             if target.labels():
                 raise UsageError(
-                    f"memory copy: {target_path} already holds objects; copy into a new memory"
+                    f"memory copy: {shown(target_path)} already holds objects; "
+                    "copy into a new memory"
                 )
         with open_store(target_path, config, write=True) as target:
             count = source.copy_into(target)
             print_json(
                 {
-                    "copied": str(source_path),
-                    "to": str(target_path),
+                    "copied": shown(source_path),
+                    "to": shown(target_path),
                     "labels": count,
                     "stored_vectors": target.stats().stored_vectors,
                 }
@@ -149,7 +157,7 @@ def _memory_read(args: argparse.Namespace, store: Any, vectors: np.ndarray | Non
         stats = store.stats()
         print_json(
             {
-                "path": str(store.path),
+                "path": shown(store.path),
                 "learner": store.learner_name,
                 "params": store.learner.params(),
                 "descriptor": store.descriptor,

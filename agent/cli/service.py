@@ -3,13 +3,16 @@
 from __future__ import annotations
 
 import argparse
+import logging
 import os
 import sys
 from typing import Any
 
-from teachbot.agent.cli.common import UsageError, memory_path, print_json
+from teachbot.agent.cli.common import UsageError, memory_path, print_json, shown
 from teachbot.agent.config import TeachbotConfig
 from teachbot.agent.service.perceive import PERCEIVER_NICE
+
+log = logging.getLogger(__name__)
 
 
 def _cmd_serve(args: argparse.Namespace, config: TeachbotConfig) -> int:
@@ -31,11 +34,11 @@ def _cmd_serve(args: argparse.Namespace, config: TeachbotConfig) -> int:
     if not 0 <= args.perceiver_nice <= 19:
         raise UsageError(f"--perceiver-nice must be 0..19, got {args.perceiver_nice}")
     if args.wyoming is not None:
-        _check_wyoming_uri(args.wyoming, stdio=False)
+        _check_wyoming_uri(args.wyoming, stdio=False, opt_in=args.wyoming_unauthenticated)
     path = memory_path(args, config)
     sock = open_socket(args.host, args.port)
     host, port = sock.getsockname()[:2]
-    shown = f"[{host}]" if ":" in host else host
+    address = f"[{host}]" if ":" in host else host
     service = SharedAgent(
         config, path, perceivers=args.perceivers, perceiver_nice=args.perceiver_nice
     )
@@ -47,7 +50,7 @@ def _cmd_serve(args: argparse.Namespace, config: TeachbotConfig) -> int:
         raise
 
     def ready(wyoming: str | None) -> None:
-        started = {"url": f"http://{shown}:{port}", "memory": str(path)}
+        started = {"url": f"http://{address}:{port}", "memory": shown(path)}
         if wyoming is not None:
             started["wyoming"] = wyoming
         print_json(started)
@@ -57,17 +60,39 @@ def _cmd_serve(args: argparse.Namespace, config: TeachbotConfig) -> int:
     return 0
 
 
-def _check_wyoming_uri(uri: str, stdio: bool) -> Any:
-    """The parsed Wyoming URI, or a usage error naming the forms allowed."""
+def _check_wyoming_uri(uri: str, stdio: bool, opt_in: bool) -> Any:
+    """The parsed Wyoming URI, or a usage error naming the forms allowed. The Wyoming protocol
+    has no authentication: off loopback anyone on the network could teach and make the robot
+    forget, so that needs ``--wyoming-unauthenticated`` (and is then logged as a warning)."""
     from urllib.parse import urlparse
+
+    from teachbot.agent.service.http import is_loopback
 
     parsed = urlparse(uri)
     schemes = ("tcp", "unix", "stdio") if stdio else ("tcp", "unix")
     if parsed.scheme not in schemes:
         forms = "tcp://HOST:PORT, unix://PATH" + (" or stdio://" if stdio else "")
         raise UsageError(f"Wyoming URI must be {forms}, got {uri}")
-    if parsed.scheme == "tcp" and (parsed.hostname is None or parsed.port is None):
+    if parsed.scheme != "tcp":
+        return parsed
+    try:
+        port = parsed.port
+    except ValueError:  # urllib: "Port out of range 0-65535" or not a number
+        raise UsageError(f"Wyoming URI {uri}: the port must be 0..65535") from None
+    if parsed.hostname is None or port is None:
         raise UsageError(f"Wyoming URI {uri}: give tcp://HOST:PORT")
+    if not is_loopback(parsed.hostname):
+        if not opt_in:
+            raise UsageError(
+                f"Wyoming URI {uri} is not loopback and the Wyoming protocol has no "
+                "authentication: anyone on that network could teach the robot or make it "
+                "forget; give --wyoming-unauthenticated to serve it anyway (on a trusted network)"
+            )
+        log.warning(
+            "Wyoming on %s: no authentication; anyone who can reach it can teach the robot "
+            "and make it forget",
+            uri,
+        )
     return parsed
 
 
@@ -76,11 +101,11 @@ def _cmd_wyoming(args: argparse.Namespace, config: TeachbotConfig) -> int:
 
     from teachbot.agent.service.wyoming import run_wyoming
 
-    parsed = _check_wyoming_uri(args.uri, stdio=True)
+    parsed = _check_wyoming_uri(args.uri, stdio=True, opt_in=args.wyoming_unauthenticated)
 
     def ready(uri: str) -> None:
         if parsed.scheme != "stdio":
-            print_json({"uri": uri, "memory": str(path)})
+            print_json({"uri": uri, "memory": shown(path)})
             sys.stdout.flush()
 
     path = memory_path(args, config)
@@ -106,6 +131,11 @@ def register(sub: Any) -> None:
         "voice pipeline speaks there while the robot's camera posts frames to HTTP",
     )
     se.add_argument(
+        "--wyoming-unauthenticated",
+        action="store_true",
+        help="allow --wyoming off loopback: the Wyoming protocol has no authentication",
+    )
+    se.add_argument(
         "--perceivers", type=int, default=1, help="frames perceived at once (default 1)"
     )
     se.add_argument(
@@ -121,5 +151,10 @@ def register(sub: Any) -> None:
     wy = sub.add_parser("wyoming", help="the agent as a Wyoming protocol service (voice pipelines)")
     wy.add_argument("--uri", default="tcp://127.0.0.1:10700", help="tcp://HOST:PORT (default)")
     wy.add_argument("--memory", help="the memory file (default from the config)")
+    wy.add_argument(
+        "--wyoming-unauthenticated",
+        action="store_true",
+        help="allow a --uri off loopback: the Wyoming protocol has no authentication",
+    )
     wy.add_argument("--config", default=argparse.SUPPRESS, help="YAML configuration file")
     wy.set_defaults(handler=_cmd_wyoming)

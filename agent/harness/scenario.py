@@ -202,11 +202,18 @@ def _text(path: Path, data: Any, key: str) -> str:
     return value
 
 
-def _number(path: Path, data: Any, key: str, low: float = 0.0) -> float:
+#: The longest ``wait:`` a scenario may ask for (a day: dialogue timeouts are seconds).
+MAX_WAIT = 86_400.0
+
+
+def _number(path: Path, data: Any, key: str, low: float = 0.0, high: float = MAX_WAIT) -> float:
     value = data[key]
-    if isinstance(value, bool) or not isinstance(value, int | float) or value < low:
+    # compared before float(): a 400-digit integer is no float (OverflowError), nor is NaN a wait
+    if isinstance(value, bool) or not isinstance(value, int | float) or not low <= value <= high:
+        shown = repr(value) if len(repr(value)) <= 40 else f"{repr(value)[:40]}..."
         raise ScenarioError(
-            f"{_where(path, data, key)}: {key} must be a number ≥ {low}, got {value!r}"
+            f"{_where(path, data, key)}: {key} must be a number from {low:g} to {high:g}, "
+            f"got {shown}"
         )
     return float(value)
 

@@ -40,7 +40,18 @@ from teachbot.agent.service.shared import SharedAgent
 from teachbot.common import TeachbotError, __version__
 from teachbot.perception.events import InteractionKind
 
-__all__ = ["MAX_BODY", "MAX_JSON", "create_app", "is_loopback", "open_socket", "serve"]
+__all__ = [
+    "HEADER_TIMEOUT",
+    "MAX_BODY",
+    "MAX_HEADERS",
+    "MAX_JSON",
+    "allowed_hosts",
+    "create_app",
+    "is_loopback",
+    "open_socket",
+    "serve",
+    "server_config",
+]
 
 log = logging.getLogger(__name__)
 
@@ -48,6 +59,14 @@ log = logging.getLogger(__name__)
 MAX_BODY = 16 * 1024 * 1024
 #: Largest JSON body.
 MAX_JSON = 64 * 1024
+#: Largest request line plus headers: refused while they arrive (h11's buffer limit) and,
+#: for headers that came in one read, before any route or token check (431).
+MAX_HEADERS = 64 * 1024
+#: Seconds a connection may take to send its request line and headers (slow-header clients
+#: are closed; a robot's client sends them in one packet).
+HEADER_TIMEOUT = 10.0
+#: Seconds an idle keep-alive connection is kept (uvicorn's default).
+KEEP_ALIVE = 5.0
 _STATIC = Path(__file__).parent / "static"
 _EVENT_QUEUE = 256
 
@@ -107,12 +126,16 @@ async def _answer(start: Callable[[Timing], Future[Any]]) -> JSONResponse:
 
 
 def create_app(
-    service: SharedAgent, token: str | None = None, wyoming: str | None = None
+    service: SharedAgent,
+    token: str | None = None,
+    wyoming: str | None = None,
+    hosts: "Hosts | None" = None,
 ) -> FastAPI:
     """The FastAPI app for ``service`` (set up and closed by the app's lifespan). With
     ``wyoming`` (a ``tcp://`` or ``unix://`` URI) a Wyoming server runs beside it on the same
     agent, so a voice pipeline's spoken teach meets the frames the camera posts here; the URI
-    it listens on is ``app.state.wyoming`` once started."""
+    it listens on is ``app.state.wyoming`` once started. ``hosts``: the ``Host`` names a
+    request may carry (:func:`allowed_hosts` of the listening address; default loopback's)."""
     expected = _digest(token) if token else None
     subscribers: set[asyncio.Queue[dict[str, Any]]] = set()
 
@@ -154,7 +177,9 @@ def create_app(
     )
 
     def error(status: int, message: str) -> JSONResponse:
-        return JSONResponse({"error": message}, status_code=status)
+        from teachbot.memory.postgres import redact
+
+        return JSONResponse({"error": redact(message)}, status_code=status)
 
     @app.exception_handler(ServiceError)
     async def _service_error(request: Request, exc: ServiceError) -> JSONResponse:
@@ -190,7 +215,7 @@ def create_app(
                 401, "missing or wrong bearer token", {"WWW-Authenticate": "Bearer"}
             )
 
-    app.add_middleware(_SameOrigin)
+    app.add_middleware(_Guard, hosts=hosts or allowed_hosts("127.0.0.1"))
     guarded = [Depends(auth)]
 
     async def body(request: Request, limit: int) -> bytes:
@@ -247,11 +272,7 @@ def create_app(
     async def utterances(request: Request) -> Any:
         kind = request.headers.get("content-type", "").split(";")[0].strip().lower()
         if kind == "application/json" or kind.endswith("+json"):
-            data = await body(request, MAX_JSON)
-            try:
-                payload = json.loads(data)
-            except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-                raise BadRequest(f"the body is not JSON ({exc})") from None
+            payload = _json_body(await body(request, MAX_JSON))
             if not isinstance(payload, dict) or set(payload) - {"text"} or "text" not in payload:
                 raise BadRequest('the JSON body must be {"text": "..."}')
             text = payload["text"]
@@ -374,11 +395,7 @@ def create_app(
         },
     )
     async def rename(label: str, request: Request) -> Any:
-        data = await body(request, MAX_JSON)
-        try:
-            payload = json.loads(data)
-        except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-            raise BadRequest(f"the body is not JSON ({exc})") from None
+        payload = _json_body(await body(request, MAX_JSON))
         if not isinstance(payload, dict) or not isinstance(payload.get("label"), str):
             raise BadRequest('the JSON body must be {"label": "new name"}')
         new = payload["label"]
@@ -428,6 +445,79 @@ def create_app(
     return app
 
 
+def _json_body(data: bytes) -> Any:
+    """A JSON body, or BadRequest before anything changes: not UTF-8, not JSON, nested past
+    the parser's recursion limit (``[[[...`` 20,000 deep), an integer of more digits than
+    Python converts (``sys.set_int_max_str_digits``), or text no answer could carry (a lone
+    surrogate such as ``"\\ud800"``: it would be learned, then fail on the way out)."""
+    try:
+        payload = json.loads(data)
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise BadRequest(f"the body is not JSON ({exc})") from None
+    except RecursionError:
+        raise BadRequest("the JSON body is nested too deeply") from None
+    except ValueError as exc:  # int digits over the interpreter's limit
+        raise BadRequest(f"the JSON body holds an unusable number ({exc})") from None
+    values = list(payload.values()) if isinstance(payload, dict) else [payload]
+    for value in values:
+        if isinstance(value, str):
+            try:
+                value.encode("utf-8")
+            except UnicodeEncodeError:
+                raise BadRequest(
+                    "the JSON body holds text that is not Unicode (a lone surrogate escape)"
+                ) from None
+    return payload
+
+
+class Hosts:
+    """The ``Host`` names a request may carry: the names the service listens under. A web page
+    on another name (``evil.example``, resolved to 127.0.0.1 by its owner: DNS rebinding)
+    carries its own name, and is refused before anything else."""
+
+    def __init__(self, names: set[str], any_address: bool) -> None:
+        self.names = frozenset(n.lower() for n in names)
+        self.any_address = any_address
+        """Listening on every address (0.0.0.0, ::): any IP literal is the machine itself
+        (no page can make a browser send an IP literal it did not connect to)."""
+
+    def allows(self, header: str | None) -> bool:
+        if header is None:  # HTTP/1.0 without Host: not a browser
+            return True
+        name = _host_name(header)
+        if name in self.names:
+            return True
+        if self.any_address:
+            with contextlib.suppress(ValueError):
+                ipaddress.ip_address(name)
+                return True
+        return False
+
+
+def _host_name(header: str) -> str:
+    """``Host`` without its port, lower case, brackets and a trailing dot removed."""
+    text = header.strip().lower()
+    if text.startswith("["):
+        text = text[1 : text.find("]")] if "]" in text else text[1:]
+    elif text.count(":") == 1:
+        text = text.split(":")[0]
+    return text.rstrip(".")
+
+
+def allowed_hosts(host: str) -> Hosts:
+    """The :class:`Hosts` of a service listening on ``host``: loopback answers to
+    ``localhost`` and every loopback address; one address to itself (and the machine's
+    names); a wildcard (``0.0.0.0``, ``::``) to any address and the machine's names."""
+    bare = host.strip("[]").lower()
+    names = {bare}
+    if is_loopback(bare):
+        return Hosts({"localhost", "127.0.0.1", "::1", bare}, any_address=False)
+    wildcard = bare in ("0.0.0.0", "::", "")
+    names |= {"localhost", socket.gethostname(), socket.getfqdn()}
+    names |= {f"{n}.local" for n in list(names) if n and "." not in n}
+    return Hosts(names, any_address=wildcard)
+
+
 def _same_origin(headers: Headers) -> bool:
     """A browser names the page that sends a request in ``Origin``: another site's page must
     not teach the robot or read its events (programs send no Origin and pass)."""
@@ -439,24 +529,45 @@ def _same_origin(headers: Headers) -> bool:
     return urlparse(origin).netloc == headers.get("host", "")
 
 
-class _SameOrigin:
-    """A page from another origin may not post, patch or delete (403). Plain ASGI: Starlette's
+def _header_bytes(scope: Scope) -> int:
+    """The request line and headers' size as sent (give or take the separators)."""
+    size = len(scope.get("raw_path") or b"") + len(scope.get("query_string") or b"") + 16
+    return size + sum(len(k) + len(v) + 4 for k, v in scope.get("headers", ()))
+
+
+class _Guard:
+    """Before routing and before the token: headers over :data:`MAX_HEADERS` (431), a ``Host``
+    the service does not listen under (400, HTTP and WebSocket: DNS rebinding), and a page of
+    another origin posting, patching or deleting (403). Plain ASGI: Starlette's
     ``@app.middleware("http")`` runs every request through task groups and memory streams, a
     cost measured on every answer under load (docs/embedding.md)."""
 
-    def __init__(self, app: ASGIApp) -> None:
+    def __init__(self, app: ASGIApp, hosts: Hosts) -> None:
         self.app = app
+        self.hosts = hosts
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        if (
+        if scope["type"] not in ("http", "websocket"):
+            await self.app(scope, receive, send)
+            return
+        headers = Headers(scope=scope)
+        refused: tuple[int, str] | None = None
+        if _header_bytes(scope) > MAX_HEADERS:
+            refused = 431, f"request headers over {MAX_HEADERS // 1024} KiB"
+        elif not self.hosts.allows(headers.get("host")):
+            refused = 400, "unknown Host: this service answers only to the names it listens on"
+        elif (
             scope["type"] == "http"
             and scope["method"] not in ("GET", "HEAD", "OPTIONS")
-            and not _same_origin(Headers(scope=scope))
+            and not _same_origin(headers)
         ):
-            refused = {"error": "cross-origin request refused (the live view is same-origin)"}
-            await JSONResponse(refused, status_code=403)(scope, receive, send)
-            return
-        await self.app(scope, receive, send)
+            refused = 403, "cross-origin request refused (the live view is same-origin)"
+        if refused is None:
+            await self.app(scope, receive, send)
+        elif scope["type"] == "websocket":
+            await send({"type": "websocket.close", "code": 1008, "reason": refused[1]})
+        else:
+            await JSONResponse({"error": refused[1]}, status_code=refused[0])(scope, receive, send)
 
 
 async def _drain(ws: WebSocket) -> None:
@@ -498,9 +609,8 @@ def serve(
     ``on_ready`` gets the Wyoming URI (None without ``wyoming``)."""
     import uvicorn
 
-    app = create_app(service, token, wyoming)
-    config = uvicorn.Config(app, log_level="warning", lifespan="on", ws="auto", access_log=False)
-    server = uvicorn.Server(config)
+    app = create_app(service, token, wyoming, hosts=allowed_hosts(sock.getsockname()[0]))
+    server = uvicorn.Server(server_config(app))
     if on_ready is not None:
         original = server.startup
 
@@ -511,3 +621,24 @@ def serve(
 
         server.startup = startup  # type: ignore[method-assign]
     server.run(sockets=[sock])
+
+
+def server_config(app: ASGIApp) -> Any:
+    """uvicorn's config for the service: h11 (its receive buffer caps headers at
+    :data:`MAX_HEADERS` while they arrive; httptools has no such cap), with a
+    :data:`HEADER_TIMEOUT` for the request line and headers and :data:`KEEP_ALIVE` for idle
+    connections, so slow-header clients cannot hold sockets (docs/embedding.md: threat model)."""
+    import uvicorn
+
+    from teachbot.agent.service.headers import HeaderTimeoutProtocol
+
+    return uvicorn.Config(
+        app,
+        log_level="warning",
+        lifespan="on",
+        ws="auto",
+        access_log=False,
+        http=HeaderTimeoutProtocol,
+        h11_max_incomplete_event_size=MAX_HEADERS,
+        timeout_keep_alive=int(KEEP_ALIVE),
+    )

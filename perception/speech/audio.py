@@ -60,8 +60,10 @@ def resample(samples: np.ndarray, rate: int, target: int = SAMPLE_RATE) -> np.nd
     return np.clip(out, -32768, 32767).astype(np.int16)
 
 
-def _data_chunk_size(path: Path) -> int | None:
-    """The byte length the ``data`` chunk's header claims (None when not found)."""
+def _data_chunk_size(path: Path, size: int) -> int | None:
+    """The byte length the ``data`` chunk's header claims (None when not found). Every chunk
+    before it must fit in the file: a ``fmt`` chunk that claims 4 GB is a broken header, which
+    wave.py would otherwise fail on with a bare RuntimeError."""
     with path.open("rb") as handle:
         head = handle.read(12)
         if len(head) < 12 or head[:4] != b"RIFF" or head[8:12] != b"WAVE":
@@ -70,10 +72,16 @@ def _data_chunk_size(path: Path) -> int | None:
             chunk = handle.read(8)
             if len(chunk) < 8:
                 return None
-            size = int.from_bytes(chunk[4:], "little")
+            claimed = int.from_bytes(chunk[4:], "little")
             if chunk[:4] == b"data":
-                return size
-            handle.seek(size + (size & 1), 1)
+                return claimed
+            if handle.tell() + claimed > size:
+                name = chunk[:4].decode("latin-1")
+                raise AudioError(
+                    f"{path}: bad WAV header (a {name!r} chunk of {claimed} bytes in a "
+                    f"{size}-byte file)"
+                )
+            handle.seek(claimed + (claimed & 1), 1)
 
 
 def read_audio(path: str | Path, max_seconds: float = MAX_FILE_SECONDS) -> np.ndarray:
@@ -85,6 +93,7 @@ def read_audio(path: str | Path, max_seconds: float = MAX_FILE_SECONDS) -> np.nd
     if size == 0:
         raise AudioError(f"{path}: empty file")
     try:
+        claimed = _data_chunk_size(path, size) or 0
         with wave.open(str(path), "rb") as handle:
             channels, width, rate = (
                 handle.getnchannels(),
@@ -95,7 +104,6 @@ def read_audio(path: str | Path, max_seconds: float = MAX_FILE_SECONDS) -> np.nd
                 raise AudioError(f"{path}: bad WAV header ({rate} Hz, {channels} channels)")
             if width not in (1, 2, 3, 4):
                 raise AudioError(f"{path}: {8 * width}-bit samples are not supported")
-            claimed = _data_chunk_size(path) or 0
             if claimed > size:
                 raise AudioError(
                     f"{path}: bad WAV header (data chunk of {claimed} bytes in a {size}-byte file)"
@@ -107,7 +115,7 @@ def read_audio(path: str | Path, max_seconds: float = MAX_FILE_SECONDS) -> np.nd
                     "(stream it instead)"
                 )
             raw = handle.readframes(frames)
-    except (wave.Error, EOFError, struct.error) as exc:
+    except (wave.Error, EOFError, struct.error, RuntimeError) as exc:  # RuntimeError: wave's chunks
         raise AudioError(f"{path}: not a PCM WAV file ({exc})") from None
     except OSError as exc:
         raise AudioError(f"{path}: cannot read ({exc})") from None
