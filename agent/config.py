@@ -400,8 +400,9 @@ def load_config(path: str | os.PathLike[str] | None = None) -> TeachbotConfig:
         return TeachbotConfig()
     data = read_yaml(path)
     config = _build(TeachbotConfig, data, str(path), "", 1)
-    if config.dialogue.grammar is not None:  # read later by the dialogue, which knows no line
+    if config.dialogue.grammar is not None:  # read (and checked) later by the dialogue, which
+        # knows no config line and takes any file: a FIFO, /dev/zero, YAML 5,000 deep
         section = data.get("dialogue") if isinstance(data, dict) else None
         line = getattr(section, "lines", {}).get("grammar", 1)
-        read_text_file(config.dialogue.grammar, f"grammar file (dialogue.grammar, {path}:{line})")
+        read_yaml(config.dialogue.grammar, f"grammar file (dialogue.grammar, {path}:{line})")
     return config

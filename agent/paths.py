@@ -94,5 +94,8 @@ def memory_path(explicit: str | os.PathLike[str] | None, config: TeachbotConfig)
             raise ConfigError(f"{where}: an empty path names no memory")
         if is_memory_url(text):
             return text
-        return expand_user(text, where)
+        path = expand_user(text, where)
+        if path.exists() and not (path.is_file() or path.is_dir()):  # a folder: its own error
+            raise ConfigError(f"{where}: {path}: not a memory file (a device or a pipe?)")
+        return path
     return data_dir() / "memory.sqlite"

@@ -59,6 +59,19 @@ CHANNEL = "teachbot_memory"
 _LOCK = 0x7465616368626F74
 #: Seconds between reconnection attempts while the server is away (reads never wait longer).
 _RETRY_SECONDS = 1.0
+#: Seconds one exchange with the server may take: the server's ``statement_timeout`` (a slow
+#: query) and the client's own deadline on every wait (a frozen server enforces nothing: a
+#: SIGSTOPped or hung host still ACKs TCP, so neither it nor keepalives would end the wait).
+STATEMENT_SECONDS = 3.0
+#: TCP keepalives and a send timeout, so a vanished peer (cable, host gone) is noticed in
+#: seconds on idle and busy connections alike, not after the kernel's two hours.
+_TCP_OPTIONS = {
+    "keepalives": 1,
+    "keepalives_idle": 5,
+    "keepalives_interval": 2,
+    "keepalives_count": 2,
+    "tcp_user_timeout": int(STATEMENT_SECONDS * 1000),
+}
 
 #: One simple query: the transaction, the write lock, then (a statement after the lock, so
 #: its snapshot holds every earlier commit) the newest event and this change's number.
@@ -162,6 +175,25 @@ class _PgTransaction:
         return [(int(s), str(o), lab) for s, o, lab in rows]
 
 
+_DEADLINED: Any = None
+
+
+def _connection_class(psycopg: Any) -> Any:
+    """psycopg's Connection whose every wait ends after :data:`STATEMENT_SECONDS` with an
+    OperationalError (``_WaitTimeout``), which the store treats as the server being away."""
+    global _DEADLINED
+    if _DEADLINED is None:
+
+        class DeadlinedConnection(psycopg.Connection):  # type: ignore[misc, name-defined]
+            def wait(self, gen: Any, interval: float = 0.1, timeout: float | None = None) -> Any:
+                return super().wait(
+                    gen, interval, STATEMENT_SECONDS if timeout is None else timeout
+                )
+
+        _DEADLINED = DeadlinedConnection
+    return _DEADLINED
+
+
 def _psycopg() -> Any:
     try:
         import psycopg
@@ -219,7 +251,14 @@ class PostgresMemory(PersistentMemory):
     def _connect(cls, url: str, timeout: float) -> Any:
         psycopg = _psycopg()
         try:
-            return psycopg.connect(url, autocommit=True, connect_timeout=max(1, round(timeout)))
+            given = psycopg.conninfo.conninfo_to_dict(url).get("options") or ""
+            return _connection_class(psycopg).connect(
+                url,
+                autocommit=True,
+                connect_timeout=max(1, round(timeout)),
+                options=f"{given} -c statement_timeout={int(STATEMENT_SECONDS * 1000)}".strip(),
+                **_TCP_OPTIONS,
+            )
         except psycopg.OperationalError as exc:
             reason = (
                 redact(str(exc).strip().splitlines()[0]) if str(exc).strip() else type(exc).__name__
@@ -288,7 +327,7 @@ class PostgresMemory(PersistentMemory):
         read_only: bool = False,
         check_learner: bool = True,
         new_descriptor: str | None = None,
-        connect_timeout: float = 5.0,
+        connect_timeout: float = 3.0,
         replica: str | os.PathLike[str] | None = None,
     ) -> PostgresMemory:
         """Open (or create) the shared memory at ``url``; the arguments mean what they mean

@@ -3,6 +3,8 @@ engines' native chatter stays off the terminal, a closed pipe ends quietly."""
 
 from __future__ import annotations
 
+import os
+import shlex
 import subprocess
 import sys
 import time
@@ -194,3 +196,115 @@ def test_wrong_memory_commands_change_nothing(
     err = one_line_error(capsys, ["memory", "--memory", str(memory), "import", str(memory)])
     assert "not a teachbot memory export" in err and "pickle" not in err
     assert memory.read_bytes() == before
+
+
+# -- issue 27: hostile input from the shell ----------------------------------------------
+
+
+def _child(argv: list[str], tmp: Path, **kwargs: object) -> subprocess.CompletedProcess[bytes]:
+    """``python -m teachbot`` with raw bytes (argv that is not UTF-8, closed descriptors)."""
+    from tests.hostile import env_for
+
+    return subprocess.run(
+        [sys.executable, "-m", "teachbot", *argv],
+        capture_output=True,
+        cwd=ROOT,
+        env=env_for(tmp),
+        timeout=30,
+        check=False,
+        **kwargs,  # type: ignore[arg-type]
+    )
+
+
+def _one_line(result: subprocess.CompletedProcess[bytes]) -> str:
+    err = result.stderr.decode("utf-8", "replace")
+    assert result.returncode == 2, (result.returncode, err)
+    assert len(err.strip().splitlines()) == 1 and err.startswith("teachbot: error: "), err
+    return err
+
+
+def test_fifos_and_devices_are_refused_not_waited_on(tmp_path: Path) -> None:
+    fifo = tmp_path / "fifo.yaml"
+    os.mkfifo(fifo)
+    for argv in (
+        ["--config", str(fifo), "parse", "hi"],
+        ["scenario", str(fifo)],
+        ["--config", "/dev/zero", "parse", "hi"],
+        ["memory", "--memory", "/dev/zero", "list"],
+    ):
+        started = time.monotonic()
+        err = _one_line(_child(argv, tmp_path))
+        assert time.monotonic() - started < 10, argv
+        assert "regular file" in err or "device" in err, err
+
+
+def test_closed_stdout_and_stdin_are_exit_2_and_change_nothing(tmp_path: Path) -> None:
+    import cv2
+    import numpy as np
+
+    from tests.hostile import env_for
+
+    image = tmp_path / "view.png"
+    cv2.imwrite(str(image), np.full((32, 32, 3), 120, np.uint8))
+    memory = tmp_path / "m.sqlite"
+    learn = (
+        f"memory --memory {shlex.quote(str(memory))} learn --label mug {shlex.quote(str(image))}"
+    )
+    for command in ("parse hi >&-", f"{learn} >&-", "parse - <&-"):
+        result = subprocess.run(
+            ["bash", "-c", f"exec {shlex.quote(sys.executable)} -m teachbot {command}"],
+            capture_output=True, cwd=ROOT, env=env_for(tmp_path), timeout=30, check=False,
+        )  # fmt: skip
+        _one_line(result)
+    assert not memory.exists()  # memory learn refused before it committed anything
+
+
+def test_bytes_that_are_not_utf8_in_argv_are_refused(tmp_path: Path) -> None:
+    import cv2
+    import numpy as np
+
+    image = tmp_path / "view.png"
+    cv2.imwrite(str(image), np.full((32, 32, 3), 120, np.uint8))
+    memory = tmp_path / "m.sqlite"
+    argv = [b"memory", b"--memory", str(memory).encode(), b"learn", b"--label", b"mug\xff",
+            str(image).encode()]  # fmt: skip
+    err = _one_line(_child(argv, tmp_path))  # type: ignore[arg-type]
+    assert "UTF-8" in err
+    assert not memory.exists()
+
+
+@pytest.mark.parametrize(
+    ("argv", "says"),
+    [
+        (["wyoming", "--uri", "tcp://127.0.0.1:99999"], "0..65535"),
+        (["wyoming", "--uri", "tcp://[::1"], "IPv6"),
+        (["memory", "--memory", "~nosuchuser/x", "list"], "nosuchuser"),
+        (["eval", "--dataset", ".", "--k", "-1"], "positive"),
+    ],
+)
+def test_bad_values_are_one_line(
+    argv: list[str], says: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    started = time.monotonic()
+    assert says in one_line_error(capsys, argv)
+    assert time.monotonic() - started < 3
+
+
+def test_hostile_files_are_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from tests.hostile import base_wav, hostile_files
+
+    files = hostile_files(tmp_path / "files")
+    for argv, says in (
+        (["--config", str(files["config-grammar-not-utf8"]), "parse", "hi"], "UTF-8"),
+        (["--config", str(files["deep-list"]), "parse", "hi"], "nested"),
+        (["--config", str(files["config-grammar-deep"]), "parse", "hi"], "nested"),
+        (["scenario", str(files["wait-400-digits"])], "wait"),
+        (["--config", str(files["big"]), "parse", "hi"], "MiB"),
+    ):
+        assert says in one_line_error(capsys, argv), argv
+    from teachbot import read_audio
+    from teachbot.perception.speech import AudioError
+
+    assert len(base_wav()) > 44
+    with pytest.raises(AudioError, match="chunk"):
+        read_audio(files["wav-fmt-4gb"])

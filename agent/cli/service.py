@@ -68,7 +68,10 @@ def _check_wyoming_uri(uri: str, stdio: bool, opt_in: bool) -> Any:
 
     from teachbot.agent.service.http import is_loopback
 
-    parsed = urlparse(uri)
+    try:
+        parsed = urlparse(uri)
+    except ValueError as exc:  # urllib: "Invalid IPv6 URL"
+        raise UsageError(f"Wyoming URI {uri}: {exc}") from None
     schemes = ("tcp", "unix", "stdio") if stdio else ("tcp", "unix")
     if parsed.scheme not in schemes:
         forms = "tcp://HOST:PORT, unix://PATH" + (" or stdio://" if stdio else "")
