@@ -1,7 +1,8 @@
 """Hostile callers and hostile input, the long form (issue 27); loopback only, bounded.
 
     python benchmarks/bench_hostile.py flood   # header floods: uvicorn's defaults vs serve()'s
-    python benchmarks/bench_hostile.py fuzz    # 400+ CLI cases, 2,000 WAVs, 1,000 images, 5,000 texts
+    python benchmarks/bench_hostile.py fuzz    # 400+ CLI cases, 2,000 WAVs, 1,000 images,
+                                               # 5,000 texts
 
 ``flood`` starts the same app twice, each in its own process: with the uvicorn config that
 ``teachbot serve`` used before issue 27 (uvicorn's defaults: httptools, no header cap, no
@@ -167,7 +168,8 @@ def flood(args: argparse.Namespace) -> None:
                 proc.wait(30)
             rows.append((mode, quiet, loaded, sent, rss1 - rss0, after))
     print(
-        f"\n{args.connections} slow-header connections for {args.seconds:.0f} s; /health every 50 ms"
+        f"\n{args.connections} slow-header connections for {args.seconds:.0f} s; "
+        "/health every 50 ms"
     )
     print(
         "| uvicorn config | quiet p50 / p95 ms | flood p50 / p95 / max ms | failed | "
@@ -208,12 +210,14 @@ def fuzz(args: argparse.Namespace) -> None:
         for label, run in (
             ("WAV files (read_audio)", lambda: hostile.run_wavs(tmp, args.wavs, args.seed)),
             ("images (decode_image)", lambda: hostile.run_images(args.images, args.seed)),
-            ("texts (Agent.hear)", lambda: hostile.run_texts(tmp / "t.sqlite", args.texts, args.seed)),
+            ("texts (Agent.hear)",
+             lambda: hostile.run_texts(tmp / "t.sqlite", args.texts, args.seed)),
         ):  # fmt: skip
             started = time.perf_counter()
             results.append((label, run(), time.perf_counter() - started))
     print(
-        "\n| suite | cases | accepted | refused (own error) | foreign / traceback / hang | slowest ms | s |"
+        "\n| suite | cases | accepted | refused (own error) | foreign / traceback / hang "
+        "| slowest ms | s |"
     )
     print("|---|---|---|---|---|---|---|")
     for label, outcome, seconds in results:

@@ -184,7 +184,7 @@ def _connection_class(psycopg: Any) -> Any:
     global _DEADLINED
     if _DEADLINED is None:
 
-        class DeadlinedConnection(psycopg.Connection):  # type: ignore[misc, name-defined]
+        class DeadlinedConnection(psycopg.Connection):
             def wait(self, gen: Any, interval: float = 0.1, timeout: float | None = None) -> Any:
                 return super().wait(
                     gen, interval, STATEMENT_SECONDS if timeout is None else timeout
