@@ -207,3 +207,28 @@ def test_wyoming_off_loopback_with_the_opt_in_warns(tmp_path: Path) -> None:
         proc.terminate()
         _, err = proc.communicate(timeout=30)
     assert "no authentication" in err, err
+
+
+def test_a_wyoming_transcript_with_a_lone_surrogate_is_an_error_event(tmp_path: Path) -> None:
+    import asyncio
+
+    from tests.test_wyoming import wyoming_server
+
+    async def scenario(host: str, port: int) -> list[dict]:
+        reader, writer = await asyncio.open_connection(host, port)
+        answers = []
+        for text in ("this is a mug\\ud800", "what do you know?"):
+            line = '{"type": "transcript", "data": {"text": "' + text + '"}}\n'
+            writer.write(line.encode("ascii"))
+            await writer.drain()
+            answers.append(json.loads(await asyncio.wait_for(reader.readline(), 30)))
+            length = answers[-1].get("data_length") or 0
+            if length:
+                answers[-1]["data"] = json.loads(await reader.readexactly(length))
+        writer.close()
+        return answers
+
+    with wyoming_server(tmp_path) as (host, port):
+        refused, still = asyncio.run(scenario(host, port))
+    assert refused["type"] == "error" and "surrogate" in refused["data"]["text"], refused
+    assert still["type"] in ("handled", "not-handled"), still

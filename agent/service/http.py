@@ -35,7 +35,7 @@ from starlette.datastructures import Headers
 from starlette.exceptions import HTTPException
 from starlette.types import ASGIApp, Receive, Scope, Send
 
-from teachbot.agent.service.inputs import BadRequest, ServiceError, Timing
+from teachbot.agent.service.inputs import BadRequest, ServiceError, Timing, check_text
 from teachbot.agent.service.shared import SharedAgent
 from teachbot.common import TeachbotError, __version__
 from teachbot.perception.events import InteractionKind
@@ -458,15 +458,10 @@ def _json_body(data: bytes) -> Any:
         raise BadRequest("the JSON body is nested too deeply") from None
     except ValueError as exc:  # int digits over the interpreter's limit
         raise BadRequest(f"the JSON body holds an unusable number ({exc})") from None
-    values = list(payload.values()) if isinstance(payload, dict) else [payload]
-    for value in values:
+    values = list(payload.items()) if isinstance(payload, dict) else [("body", payload)]
+    for key, value in values:
         if isinstance(value, str):
-            try:
-                value.encode("utf-8")
-            except UnicodeEncodeError:
-                raise BadRequest(
-                    "the JSON body holds text that is not Unicode (a lone surrogate escape)"
-                ) from None
+            check_text(value, f"the JSON body's {key!r}")
     return payload
 
 

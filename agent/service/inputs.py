@@ -22,6 +22,7 @@ __all__ = [
     "NotFound",
     "ServiceError",
     "Timing",
+    "check_text",
     "decode_image",
     "decode_wav",
 ]
@@ -67,6 +68,19 @@ class Timing:
         if self.decode_ms is not None:
             parts[:0] = [("decode", self.decode_ms), ("perceive", self.perceive_ms)]
         return ", ".join(f"{name};dur={ms:.2f}" for name, ms in parts)
+
+
+def check_text(text: str, what: str = "the text") -> str:
+    """``text`` if every character can be encoded; a lone surrogate (``"\\ud800"`` in JSON, a
+    Wyoming transcript) is refused before a turn runs: it would be learned, then fail on the
+    way out (UTF-8 cannot carry it), and a client that retried would teach twice."""
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError as exc:
+        raise BadRequest(
+            f"{what} is not Unicode text (a lone surrogate at character {exc.start})"
+        ) from None
+    return text
 
 
 def decode_image(data: bytes, max_pixels: int = MAX_FRAME_PIXELS) -> np.ndarray:

@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from teachbot.agent.config import TeachbotConfig
-from teachbot.agent.service.inputs import MAX_AUDIO_SECONDS, ServiceError
+from teachbot.agent.service.inputs import MAX_AUDIO_SECONDS, ServiceError, check_text
 from teachbot.agent.service.shared import SharedAgent
 from teachbot.common import __version__
 
@@ -125,7 +125,7 @@ def handler_factory(service: SharedAgent, info: Any) -> Callable[[Any, Any], Any
                 elif Ping.is_type(event.type):
                     await self.write_event(Pong(text=Ping.from_event(event).text).event())
                 elif Transcript.is_type(event.type):
-                    text = Transcript.from_event(event).text or ""
+                    text = check_text(Transcript.from_event(event).text or "", "the transcript")
                     if not text.strip():
                         await self.write_event(NotHandled().event())
                         return True
