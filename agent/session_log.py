@@ -46,13 +46,18 @@ class SessionLog:
         self._file.flush()
 
     def write_header(self, config: TeachbotConfig, memory_path: Path | None) -> None:
+        from teachbot.memory.postgres import redact  # a server URL's password stays out
+
+        settings = asdict(config)
+        if settings["memory"]["path"] is not None:
+            settings["memory"]["path"] = redact(settings["memory"]["path"])
         self._put(
             {
                 "type": "session",
                 "version": LOG_VERSION,
                 "wall_time": time.time(),
-                "memory": str(memory_path) if memory_path is not None else None,
-                "config": asdict(config),
+                "memory": redact(str(memory_path)) if memory_path is not None else None,
+                "config": settings,
             }
         )
 

@@ -145,44 +145,57 @@ async def _big_header(port: int, limit_mib: int) -> int:
     return sent
 
 
+def _one(mode: str, args: argparse.Namespace, tmp: str) -> dict[str, float]:
+    env = {**os.environ, "TEACHBOT_CACHE_DIR": f"{tmp}/cache", "XDG_DATA_HOME": tmp}
+    proc = subprocess.Popen(
+        [sys.executable, __file__, "_child", mode, f"{tmp}/{mode}.sqlite"],
+        stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, cwd=ROOT, env=env,
+    )  # fmt: skip
+    try:
+        assert proc.stdout is not None
+        port = json.loads(proc.stdout.readline())["port"]
+        quiet = asyncio.run(_flood(port, 0, 6))
+        loaded = asyncio.run(_flood(port, args.connections, args.seconds))
+        rss0 = _rss_mb(proc.pid)
+        sent = asyncio.run(_big_header(port, args.big_mib))
+        rss1 = _rss_mb(proc.pid)
+        after = asyncio.run(_health(port))
+    finally:
+        proc.terminate()
+        proc.wait(30)
+    return {
+        "quiet_p50": quiet["p50"], "quiet_p95": quiet["p95"], "p50": loaded["p50"],
+        "p95": loaded["p95"], "max": loaded["max"], "failed": loaded["failures"],
+        "asked": loaded["asked"], "still_open": loaded["still_open"], "mib": sent / 2**20,
+        "rss": rss1 - rss0, "after": float(after is not None),
+    }  # fmt: skip
+
+
 def flood(args: argparse.Namespace) -> None:
-    rows = []
+    """``--rounds`` alternating runs of each config (before, after, before, ...); medians."""
+    runs: dict[str, list[dict[str, float]]] = {"before": [], "after": []}
     with tempfile.TemporaryDirectory() as tmp:
-        for mode in ("before", "after"):
-            env = {**os.environ, "TEACHBOT_CACHE_DIR": f"{tmp}/cache", "XDG_DATA_HOME": tmp}
-            proc = subprocess.Popen(
-                [sys.executable, __file__, "_child", mode, f"{tmp}/{mode}.sqlite"],
-                stdout=subprocess.PIPE, text=True, cwd=ROOT, env=env,
-            )  # fmt: skip
-            try:
-                assert proc.stdout is not None
-                port = json.loads(proc.stdout.readline())["port"]
-                quiet = asyncio.run(_flood(port, 0, 6))
-                loaded = asyncio.run(_flood(port, args.connections, args.seconds))
-                rss0 = _rss_mb(proc.pid)
-                sent = asyncio.run(_big_header(port, args.big_mib))
-                rss1 = _rss_mb(proc.pid)
-                after = asyncio.run(_health(port))
-            finally:
-                proc.terminate()
-                proc.wait(30)
-            rows.append((mode, quiet, loaded, sent, rss1 - rss0, after))
+        for _ in range(args.rounds):
+            for mode in runs:
+                runs[mode].append(_one(mode, args, tmp))
+    load = os.getloadavg()[0]
     print(
-        f"\n{args.connections} slow-header connections for {args.seconds:.0f} s; "
-        "/health every 50 ms"
+        f"\n{args.connections} slow-header connections for {args.seconds:.0f} s, /health every "
+        f"50 ms; medians of {args.rounds} alternating runs; load average {load:.1f}"
     )
     print(
         "| uvicorn config | quiet p50 / p95 ms | flood p50 / p95 / max ms | failed | "
         "slow conns still open | one header: MiB taken | RSS growth MB | /health after |"
     )
     print("|---|---|---|---|---|---|---|---|")
-    for mode, quiet, loaded, sent, growth, after in rows:
+    for mode, rows in runs.items():
+        m = {key: statistics.median(r[key] for r in rows) for key in rows[0]}
         name = "before (defaults, httptools)" if mode == "before" else "after (server_config, h11)"
         print(
-            f"| {name} | {quiet['p50']:.1f} / {quiet['p95']:.1f} | {loaded['p50']:.1f} / "
-            f"{loaded['p95']:.1f} / {loaded['max']:.0f} | {loaded['failures']:.0f}/"
-            f"{loaded['asked']:.0f} | {loaded['still_open']:.0f} | {sent / 2**20:.2f} | "
-            f"{growth:.0f} | {'ok' if after is not None else 'FAILED'} |"
+            f"| {name} | {m['quiet_p50']:.1f} / {m['quiet_p95']:.1f} | {m['p50']:.1f} / "
+            f"{m['p95']:.1f} / {m['max']:.0f} | {m['failed']:.0f}/{m['asked']:.0f} | "
+            f"{m['still_open']:.0f} | {m['mib']:.2f} | {m['rss']:.0f} | "
+            f"{sum(r['after'] for r in rows):.0f}/{len(rows)} ok |"
         )
 
 
@@ -237,6 +250,7 @@ def main() -> None:
     fl.add_argument("--connections", type=int, default=600)
     fl.add_argument("--seconds", type=float, default=20.0)
     fl.add_argument("--big-mib", type=int, default=64)
+    fl.add_argument("--rounds", type=int, default=3)
     fz = sub.add_parser("fuzz")
     fz.add_argument("--wavs", type=int, default=2000)
     fz.add_argument("--images", type=int, default=1000)

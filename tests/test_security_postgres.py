@@ -132,3 +132,15 @@ def test_passwords_never_appear(
         _, err = proc.communicate(timeout=30)
     assert line and "hunter2" not in line + err, line + err
     assert json.loads(line)["memory"].endswith("password=***")
+
+
+def test_the_session_log_holds_no_password(tmp_path: Path) -> None:
+    from teachbot.agent.config import MemoryConfig, TeachbotConfig
+    from teachbot.agent.session_log import SessionLog
+
+    url = "postgresql://robot:hunter2@fleet.example:5432/memory?sslpassword=hunter2"
+    log = SessionLog(tmp_path / "session.jsonl")
+    log.write_header(TeachbotConfig(memory=MemoryConfig(path=url)), url)  # type: ignore[arg-type]
+    log.close()
+    text = (tmp_path / "session.jsonl").read_text(encoding="utf-8")
+    assert "hunter2" not in text and "robot@fleet.example:5432" in text
