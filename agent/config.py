@@ -9,6 +9,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
+import re
 import stat
 import types
 import typing
@@ -369,6 +370,25 @@ def read_text_file(
         ) from None
 
 
+#: The deepest nesting a YAML file may have: configs and scenarios nest 3-5 levels; PyYAML's
+#: pure-Python parser takes seconds on thousands of levels before its RecursionError.
+MAX_YAML_DEPTH = 64
+
+
+def _check_depth(text: str, source: str, what: str) -> None:
+    """Refuse flow nesting (``[[[``, ``{{{``) or block indentation past :data:`MAX_YAML_DEPTH`
+    in one linear pass (numpy: 4 MiB in milliseconds), before the parser sees it."""
+    import numpy as np
+
+    data = np.frombuffer(text.encode("utf-8", "surrogatepass"), np.uint8)
+    step = np.isin(data, (ord("["), ord("{"))).astype(np.int32)
+    step -= np.isin(data, (ord("]"), ord("}")))
+    depth = int(np.cumsum(step).max()) if data.size else 0
+    indent = max((len(m) for m in re.findall(r"(?m)^[ \t-]*", text)), default=0)
+    if depth > MAX_YAML_DEPTH or indent > 4 * MAX_YAML_DEPTH:
+        raise ConfigError(f"{source}: nested too deeply to be a {what}")
+
+
 def read_yaml(path: str | os.PathLike[str], what: str = "config file") -> Any:
     """Parse a YAML file whose mappings remember their lines (``.lines``, ``.line``).
 
@@ -376,6 +396,7 @@ def read_yaml(path: str | os.PathLike[str], what: str = "config file") -> Any:
     """
     source = str(path)
     text = read_text_file(path, what)
+    _check_depth(text, source, what)
     try:
         return yaml.load(text, Loader=_LineLoader)
     except ConfigError as exc:
