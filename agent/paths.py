@@ -71,7 +71,7 @@ def replica_path(url: str, config: TeachbotConfig) -> Path | None:
         if not choice.strip():
             raise ConfigError("memory.replica: empty; say none to keep no replica file")
         return expand_user(choice, "memory.replica")
-    from teachbot.memory.postgres import display_url
+    from teachbot.memory.pg_connection import display_url
 
     key = hashlib.sha256(display_url(url).encode("utf-8")).hexdigest()[:16]
     return cache_dir() / "replicas" / f"{key}.npz"

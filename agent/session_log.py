@@ -46,7 +46,7 @@ class SessionLog:
         self._file.flush()
 
     def write_header(self, config: TeachbotConfig, memory_path: Path | None) -> None:
-        from teachbot.memory.postgres import redact  # a server URL's password stays out
+        from teachbot.memory.pg_connection import redact  # a server URL's password stays out
 
         settings = asdict(config)
         if settings["memory"]["path"] is not None:

@@ -25,7 +25,6 @@ from __future__ import annotations
 import json
 import logging
 import os
-import re
 import time
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -47,6 +46,13 @@ from teachbot.memory.persistence import (
     encode_state,
     new_meta,
 )
+from teachbot.memory.pg_connection import (
+    STATEMENT_SECONDS,
+    TCP_OPTIONS,
+    connection_class,
+    display_url,
+    redact,
+)
 from teachbot.memory.replica import load_replica, save_replica
 
 __all__ = ["CHANNEL", "PostgresMemory", "display_url", "redact"]
@@ -59,20 +65,6 @@ CHANNEL = "teachbot_memory"
 _LOCK = 0x7465616368626F74
 #: Seconds between reconnection attempts while the server is away (reads never wait longer).
 _RETRY_SECONDS = 1.0
-#: Seconds one exchange with the server may take: the server's ``statement_timeout`` (a slow
-#: query) and the client's own deadline on every wait (a frozen server enforces nothing: a
-#: SIGSTOPped or hung host still ACKs TCP, so neither it nor keepalives would end the wait).
-STATEMENT_SECONDS = 3.0
-#: TCP keepalives and a send timeout, so a vanished peer (cable, host gone) is noticed in
-#: seconds on idle and busy connections alike, not after the kernel's two hours.
-_TCP_OPTIONS = {
-    "keepalives": 1,
-    "keepalives_idle": 5,
-    "keepalives_interval": 2,
-    "keepalives_count": 2,
-    "tcp_user_timeout": int(STATEMENT_SECONDS * 1000),
-}
-
 #: One simple query: the transaction, the write lock, then (a statement after the lock, so
 #: its snapshot holds every earlier commit) the newest event and this change's number.
 _BEGIN = (
@@ -99,29 +91,6 @@ CREATE TABLE teachbot.events (
     label text, detail jsonb NOT NULL
 );
 """
-
-
-#: A password in a server URL's user part (``user:secret@``), or as a ``password=`` /
-#: ``sslpassword=`` query parameter or libpq keyword, wherever it stands in a text.
-_SECRET = re.compile(
-    r"(?P<user>postgres(?:ql)?://[^:/?#@\s\"']*):[^\s\"']*@"
-    r"|(?P<key>\b(?:ssl)?password\s*=\s*)(?:'(?:[^'\\]|\\.)*'|[^\s&#;,'\"]*)",
-    re.IGNORECASE,
-)
-
-
-def redact(text: str) -> str:
-    """``text`` with every database password taken out: ``user:secret@`` -> ``user@``,
-    ``password=secret`` -> ``password=***``. The one function every URL, error and log line
-    that may name a server memory goes through (docs/embedding.md: secrets appear nowhere)."""
-    return _SECRET.sub(
-        lambda m: f"{m['user']}@" if m["user"] is not None else f"{m['key']}***", text
-    )
-
-
-def display_url(url: str) -> str:
-    """The URL without its password, for messages and ``memory show``."""
-    return redact(url)
 
 
 class _PgTransaction:
@@ -173,25 +142,6 @@ class _PgTransaction:
             "SELECT seq, op, label FROM teachbot.events WHERE seq > %s ORDER BY seq", (seq,)
         ).fetchall()
         return [(int(s), str(o), lab) for s, o, lab in rows]
-
-
-_DEADLINED: Any = None
-
-
-def _connection_class(psycopg: Any) -> Any:
-    """psycopg's Connection whose every wait ends after :data:`STATEMENT_SECONDS` with an
-    OperationalError (``_WaitTimeout``), which the store treats as the server being away."""
-    global _DEADLINED
-    if _DEADLINED is None:
-
-        class DeadlinedConnection(psycopg.Connection):
-            def wait(self, gen: Any, interval: float = 0.1, timeout: float | None = None) -> Any:
-                return super().wait(
-                    gen, interval, STATEMENT_SECONDS if timeout is None else timeout
-                )
-
-        _DEADLINED = DeadlinedConnection
-    return _DEADLINED
 
 
 def _psycopg() -> Any:
@@ -252,12 +202,12 @@ class PostgresMemory(PersistentMemory):
         psycopg = _psycopg()
         try:
             given = psycopg.conninfo.conninfo_to_dict(url).get("options") or ""
-            return _connection_class(psycopg).connect(
+            return connection_class(psycopg).connect(
                 url,
                 autocommit=True,
                 connect_timeout=max(1, round(timeout)),
                 options=f"{given} -c statement_timeout={int(STATEMENT_SECONDS * 1000)}".strip(),
-                **_TCP_OPTIONS,
+                **TCP_OPTIONS,
             )
         except psycopg.OperationalError as exc:
             reason = (

@@ -148,7 +148,7 @@ def _closed_pipe() -> int:
 
 
 def _fail(message: str) -> int:
-    from teachbot.memory.postgres import redact  # a server URL's password never reaches stderr
+    from teachbot.memory.pg_connection import redact  # a server URL's password never reaches stderr
 
     line = redact(" ".join(message.split())) or "error"
     prefix = "teachbot: "

@@ -36,7 +36,7 @@ def shown(path: Path | str) -> str:
 
     if not is_memory_url(path):
         return str(path)
-    from teachbot.memory.postgres import redact
+    from teachbot.memory.pg_connection import redact
 
     return redact(str(path))
 

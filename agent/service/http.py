@@ -177,7 +177,7 @@ def create_app(
     )
 
     def error(status: int, message: str) -> JSONResponse:
-        from teachbot.memory.postgres import redact
+        from teachbot.memory.pg_connection import redact
 
         return JSONResponse({"error": redact(message)}, status_code=status)
 

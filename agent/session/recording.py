@@ -76,7 +76,7 @@ class SessionRecorder:
 
     def snapshot_memory(self, memory_path: Path | None) -> None:
         """Copy the memory as the session finds it (before the agent opens it)."""
-        from teachbot.memory.postgres import redact  # a server URL's password stays out
+        from teachbot.memory.pg_connection import redact  # a server URL's password stays out
 
         self.meta["memory"] = redact(str(memory_path)) if memory_path is not None else None
         if memory_path is None or not memory_path.is_file() or memory_path.stat().st_size == 0:
