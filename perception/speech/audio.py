@@ -47,6 +47,12 @@ def to_int16(samples: np.ndarray) -> np.ndarray:
     raise AudioError(f"audio samples must be int16 or float, got {samples.dtype}")
 
 
+#: The largest up or down factor resampled with a polyphase filter (44.1 kHz: 441); an odd
+#: header rate with a larger reduced ratio goes through the FFT instead, whose cost does not
+#: grow with the ratio (a 16 KB WAV claiming 383,999 Hz took 4-11 s, issue 27's fuzz).
+_MAX_POLY_FACTOR = 1000
+
+
 def resample(samples: np.ndarray, rate: int, target: int = SAMPLE_RATE) -> np.ndarray:
     """Mono int16 at ``rate`` -> mono int16 at ``target`` (scipy's polyphase filter)."""
     if rate == target:
@@ -56,7 +62,14 @@ def resample(samples: np.ndarray, rate: int, target: int = SAMPLE_RATE) -> np.nd
     from scipy.signal import resample_poly
 
     g = gcd(rate, target)
-    out = resample_poly(samples.astype(np.float32), target // g, rate // g)
+    up, down = target // g, rate // g
+    if max(up, down) > _MAX_POLY_FACTOR:  # e.g. 383,999 Hz: a filter of millions of taps
+        from scipy.signal import resample as resample_fft
+
+        size = max(1, round(len(samples) * target / rate))
+        out = resample_fft(samples.astype(np.float32), size)
+    else:
+        out = resample_poly(samples.astype(np.float32), up, down)
     return np.clip(out, -32768, 32767).astype(np.int16)
 
 
