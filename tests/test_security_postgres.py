@@ -2,18 +2,20 @@
 server frozen (SIGSTOP of every server process, as a hung host) and passwords in URLs.
 
 First run on the unchanged code (eade909): with the server stopped, the first ``learn_one``
-blocked until the server came back (the 12 s stall here; 29,978 ms of a 30 s stall in the
-issue), and a URL's ``?password=`` came out whole in ``memory show``'s ``path`` and in
-``serve``'s start line.
+blocked until the server came back (that run had no timer to resume it and was killed after
+200 s; 29,978 ms of a 30 s stall in the issue), and a URL's ``?password=`` came out whole in
+``memory show``'s ``path`` and in ``serve``'s start line.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -58,11 +60,19 @@ def test_a_frozen_server_never_freezes_the_robot(pg_server: PgServer, pg_url: st
             acked.add(robot.learn_one(rng.random(16), f"object {i}"))
         probe = rng.random(16)
         pids = server_pids(pg_server)
+
+        def resume() -> None:
+            for pid in pids:
+                with contextlib.suppress(ProcessLookupError):
+                    os.kill(pid, signal.SIGCONT)
+
         for pid in pids:
             os.kill(pid, signal.SIGSTOP)
+        thaw = threading.Timer(STALL, resume)  # the server comes back even if a call hangs
+        thaw.start()
         worst, learned, refused, answered = 0.0, 0, 0, 0
         try:
-            end = time.monotonic() + STALL
+            end = time.monotonic() + STALL - 1
             while time.monotonic() < end:
                 started = time.monotonic()
                 try:
@@ -78,8 +88,9 @@ def test_a_frozen_server_never_freezes_the_robot(pg_server: PgServer, pg_url: st
                     answered += 1
                     worst = max(worst, time.monotonic() - started)
         finally:
-            for pid in pids:
-                os.kill(pid, signal.SIGCONT)
+            thaw.cancel()
+            resume()
+        print(f"stall: worst call {worst:.2f} s, {refused} learns refused, {answered} answers")
         assert worst < 5.0, f"one call took {worst:.1f} s during the stall"
         assert refused >= 1 and learned == 0
         assert answered >= 10
