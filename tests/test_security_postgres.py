@@ -70,6 +70,7 @@ def test_a_frozen_server_never_freezes_the_robot(pg_server: PgServer, pg_url: st
             os.kill(pid, signal.SIGSTOP)
         thaw = threading.Timer(STALL, resume)  # the server comes back even if a call hangs
         thaw.start()
+        thawed = time.monotonic() + STALL
         worst, learned, refused, answered = 0.0, 0, 0, 0
         try:
             end = time.monotonic() + STALL - 1
@@ -77,7 +78,7 @@ def test_a_frozen_server_never_freezes_the_robot(pg_server: PgServer, pg_url: st
                 started = time.monotonic()
                 try:
                     acked.add(robot.learn_one(rng.random(16), "object 0"))
-                    learned += 1
+                    learned += time.monotonic() < thawed  # not one that waited for the thaw
                 except MemoryUnavailableError as exc:
                     assert "nothing was changed" in str(exc)
                     refused += 1
