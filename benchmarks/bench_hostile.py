@@ -145,6 +145,20 @@ async def _big_header(port: int, limit_mib: int) -> int:
     return sent
 
 
+def _turns(port: int, count: int) -> tuple[float, float]:
+    """p50 and p95 ms of ``count`` text turns on one keep-alive connection (the parse cost
+    of h11 against httptools on the service's common request)."""
+    import httpx
+
+    times = []
+    with httpx.Client(base_url=f"http://127.0.0.1:{port}") as client:
+        for i in range(count):
+            started = time.perf_counter()
+            client.post("/utterances", json={"text": "hello" if i % 2 else "what is this?"})
+            times.append((time.perf_counter() - started) * 1e3)
+    return statistics.median(times), statistics.quantiles(times, n=20)[18]
+
+
 def _one(mode: str, args: argparse.Namespace, tmp: str) -> dict[str, float]:
     env = {**os.environ, "TEACHBOT_CACHE_DIR": f"{tmp}/cache", "XDG_DATA_HOME": tmp}
     proc = subprocess.Popen(
@@ -154,6 +168,7 @@ def _one(mode: str, args: argparse.Namespace, tmp: str) -> dict[str, float]:
     try:
         assert proc.stdout is not None
         port = json.loads(proc.stdout.readline())["port"]
+        turns = _turns(port, args.turns)
         quiet = asyncio.run(_flood(port, 0, 6))
         loaded = asyncio.run(_flood(port, args.connections, args.seconds))
         rss0 = _rss_mb(proc.pid)
@@ -168,6 +183,7 @@ def _one(mode: str, args: argparse.Namespace, tmp: str) -> dict[str, float]:
         "p95": loaded["p95"], "max": loaded["max"], "failed": loaded["failures"],
         "asked": loaded["asked"], "still_open": loaded["still_open"], "mib": sent / 2**20,
         "rss": rss1 - rss0, "after": float(after is not None),
+        "turn_p50": turns[0], "turn_p95": turns[1],
     }  # fmt: skip
 
 
@@ -184,15 +200,17 @@ def flood(args: argparse.Namespace) -> None:
         f"50 ms; medians of {args.rounds} alternating runs; load average {load:.1f}"
     )
     print(
-        "| uvicorn config | quiet p50 / p95 ms | flood p50 / p95 / max ms | failed | "
-        "slow conns still open | one header: MiB taken | RSS growth MB | /health after |"
+        "| uvicorn config | text turn p50 / p95 ms | quiet p50 / p95 ms | flood p50 / p95 / "
+        "max ms | failed | slow conns still open | one header: MiB taken | RSS growth MB | "
+        "/health after |"
     )
-    print("|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|")
     for mode, rows in runs.items():
         m = {key: statistics.median(r[key] for r in rows) for key in rows[0]}
         name = "before (defaults, httptools)" if mode == "before" else "after (server_config, h11)"
         print(
-            f"| {name} | {m['quiet_p50']:.1f} / {m['quiet_p95']:.1f} | {m['p50']:.1f} / "
+            f"| {name} | {m['turn_p50']:.1f} / {m['turn_p95']:.1f} "
+            f"| {m['quiet_p50']:.1f} / {m['quiet_p95']:.1f} | {m['p50']:.1f} / "
             f"{m['p95']:.1f} / {m['max']:.0f} | {m['failed']:.0f}/{m['asked']:.0f} | "
             f"{m['still_open']:.0f} | {m['mib']:.2f} | {m['rss']:.0f} | "
             f"{sum(r['after'] for r in rows):.0f}/{len(rows)} ok |"
@@ -251,6 +269,7 @@ def main() -> None:
     fl.add_argument("--seconds", type=float, default=20.0)
     fl.add_argument("--big-mib", type=int, default=64)
     fl.add_argument("--rounds", type=int, default=3)
+    fl.add_argument("--turns", type=int, default=300, help="keep-alive text turns first")
     fz = sub.add_parser("fuzz")
     fz.add_argument("--wavs", type=int, default=2000)
     fz.add_argument("--images", type=int, default=1000)
