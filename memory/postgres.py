@@ -30,7 +30,6 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
-from urllib.parse import urlsplit, urlunsplit
 
 import numpy as np
 
@@ -47,9 +46,16 @@ from teachbot.memory.persistence import (
     encode_state,
     new_meta,
 )
+from teachbot.memory.pg_connection import (
+    STATEMENT_SECONDS,
+    TCP_OPTIONS,
+    connection_class,
+    display_url,
+    redact,
+)
 from teachbot.memory.replica import load_replica, save_replica
 
-__all__ = ["CHANNEL", "PostgresMemory"]
+__all__ = ["CHANNEL", "PostgresMemory", "display_url", "redact"]
 
 log = logging.getLogger(__name__)
 
@@ -59,7 +65,6 @@ CHANNEL = "teachbot_memory"
 _LOCK = 0x7465616368626F74
 #: Seconds between reconnection attempts while the server is away (reads never wait longer).
 _RETRY_SECONDS = 1.0
-
 #: One simple query: the transaction, the write lock, then (a statement after the lock, so
 #: its snapshot holds every earlier commit) the newest event and this change's number.
 _BEGIN = (
@@ -86,18 +91,6 @@ CREATE TABLE teachbot.events (
     label text, detail jsonb NOT NULL
 );
 """
-
-
-def display_url(url: str) -> str:
-    """The URL without its password, for messages and ``memory show``."""
-    parts = urlsplit(url)
-    if parts.password is None:
-        return url
-    host = parts.hostname or ""
-    netloc = f"{parts.username}@{host}" if parts.username else host
-    if parts.port:
-        netloc += f":{parts.port}"
-    return urlunsplit(parts._replace(netloc=netloc))
 
 
 class _PgTransaction:
@@ -214,14 +207,25 @@ class PostgresMemory(PersistentMemory):
     def _connect(cls, url: str, timeout: float) -> Any:
         psycopg = _psycopg()
         try:
-            return psycopg.connect(url, autocommit=True, connect_timeout=max(1, round(timeout)))
+            given = psycopg.conninfo.conninfo_to_dict(url).get("options") or ""
+            return connection_class(psycopg).connect(
+                url,
+                autocommit=True,
+                connect_timeout=max(1, round(timeout)),
+                options=f"{given} -c statement_timeout={int(STATEMENT_SECONDS * 1000)}".strip(),
+                **TCP_OPTIONS,
+            )
         except psycopg.OperationalError as exc:
-            reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            reason = (
+                redact(str(exc).strip().splitlines()[0]) if str(exc).strip() else type(exc).__name__
+            )
             raise MemoryUnavailableError(
                 f"{display_url(url)}: the memory server cannot be reached ({reason})"
             ) from None
         except psycopg.Error as exc:
-            raise MemoryStoreError(f"{display_url(url)}: cannot open the memory ({exc})") from None
+            raise MemoryStoreError(
+                f"{display_url(url)}: cannot open the memory ({redact(str(exc))})"
+            ) from None
 
     def _start_listening(self) -> None:
         try:
@@ -259,7 +263,7 @@ class PostgresMemory(PersistentMemory):
     def _unavailable(self, exc: Exception) -> MemoryUnavailableError:
         self._drop()
         reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-        reason = reason.removeprefix(f"{self.path}: ")
+        reason = redact(reason).removeprefix(f"{self.path}: ")
         return MemoryUnavailableError(
             f"{self.path}: cannot learn right now: the memory server is unreachable "
             f"({reason}); nothing was changed, and recognition goes on from this robot's replica"
@@ -279,7 +283,7 @@ class PostgresMemory(PersistentMemory):
         read_only: bool = False,
         check_learner: bool = True,
         new_descriptor: str | None = None,
-        connect_timeout: float = 5.0,
+        connect_timeout: float = 3.0,
         replica: str | os.PathLike[str] | None = None,
     ) -> PostgresMemory:
         """Open (or create) the shared memory at ``url``; the arguments mean what they mean
@@ -318,10 +322,12 @@ class PostgresMemory(PersistentMemory):
             created = _created(conn) if loaded is not None else ""
         except psycopg.OperationalError as exc:
             conn.close()
-            raise MemoryUnavailableError(f"{display_url(url)}: {exc}") from None
+            raise MemoryUnavailableError(f"{display_url(url)}: {redact(str(exc))}") from None
         except psycopg.Error as exc:
             conn.close()
-            raise MemoryStoreError(f"{display_url(url)}: not a teachbot memory ({exc})") from None
+            raise MemoryStoreError(
+                f"{display_url(url)}: not a teachbot memory ({redact(str(exc))})"
+            ) from None
         except BaseException:
             conn.close()
             raise
@@ -556,7 +562,7 @@ class PostgresMemory(PersistentMemory):
                 raise self._unavailable(exc) from None
             if isinstance(exc, psycopg.Error):
                 raise MemoryStoreError(
-                    f"{self.path}: write failed ({exc}); nothing changed"
+                    f"{self.path}: write failed ({redact(str(exc))}); nothing changed"
                 ) from None
             raise
 

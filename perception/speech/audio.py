@@ -47,6 +47,12 @@ def to_int16(samples: np.ndarray) -> np.ndarray:
     raise AudioError(f"audio samples must be int16 or float, got {samples.dtype}")
 
 
+#: The largest up or down factor resampled with a polyphase filter (44.1 kHz: 441); an odd
+#: header rate with a larger reduced ratio goes through the FFT instead, whose cost does not
+#: grow with the ratio (a 16 KB WAV claiming 383,999 Hz took 4-11 s, issue 27's fuzz).
+_MAX_POLY_FACTOR = 1000
+
+
 def resample(samples: np.ndarray, rate: int, target: int = SAMPLE_RATE) -> np.ndarray:
     """Mono int16 at ``rate`` -> mono int16 at ``target`` (scipy's polyphase filter)."""
     if rate == target:
@@ -56,12 +62,21 @@ def resample(samples: np.ndarray, rate: int, target: int = SAMPLE_RATE) -> np.nd
     from scipy.signal import resample_poly
 
     g = gcd(rate, target)
-    out = resample_poly(samples.astype(np.float32), target // g, rate // g)
+    up, down = target // g, rate // g
+    if max(up, down) > _MAX_POLY_FACTOR:  # e.g. 383,999 Hz: a filter of millions of taps
+        from scipy.signal import resample as resample_fft
+
+        size = max(1, round(len(samples) * target / rate))
+        out = resample_fft(samples.astype(np.float32), size)
+    else:
+        out = resample_poly(samples.astype(np.float32), up, down)
     return np.clip(out, -32768, 32767).astype(np.int16)
 
 
-def _data_chunk_size(path: Path) -> int | None:
-    """The byte length the ``data`` chunk's header claims (None when not found)."""
+def _data_chunk_size(path: Path, size: int) -> int | None:
+    """The byte length the ``data`` chunk's header claims (None when not found). Every chunk
+    before it must fit in the file: a ``fmt`` chunk that claims 4 GB is a broken header, which
+    wave.py would otherwise fail on with a bare RuntimeError."""
     with path.open("rb") as handle:
         head = handle.read(12)
         if len(head) < 12 or head[:4] != b"RIFF" or head[8:12] != b"WAVE":
@@ -70,10 +85,16 @@ def _data_chunk_size(path: Path) -> int | None:
             chunk = handle.read(8)
             if len(chunk) < 8:
                 return None
-            size = int.from_bytes(chunk[4:], "little")
+            claimed = int.from_bytes(chunk[4:], "little")
             if chunk[:4] == b"data":
-                return size
-            handle.seek(size + (size & 1), 1)
+                return claimed
+            if handle.tell() + claimed > size:
+                name = chunk[:4].decode("latin-1")
+                raise AudioError(
+                    f"{path}: bad WAV header (a {name!r} chunk of {claimed} bytes in a "
+                    f"{size}-byte file)"
+                )
+            handle.seek(claimed + (claimed & 1), 1)
 
 
 def read_audio(path: str | Path, max_seconds: float = MAX_FILE_SECONDS) -> np.ndarray:
@@ -85,6 +106,7 @@ def read_audio(path: str | Path, max_seconds: float = MAX_FILE_SECONDS) -> np.nd
     if size == 0:
         raise AudioError(f"{path}: empty file")
     try:
+        claimed = _data_chunk_size(path, size) or 0
         with wave.open(str(path), "rb") as handle:
             channels, width, rate = (
                 handle.getnchannels(),
@@ -95,7 +117,6 @@ def read_audio(path: str | Path, max_seconds: float = MAX_FILE_SECONDS) -> np.nd
                 raise AudioError(f"{path}: bad WAV header ({rate} Hz, {channels} channels)")
             if width not in (1, 2, 3, 4):
                 raise AudioError(f"{path}: {8 * width}-bit samples are not supported")
-            claimed = _data_chunk_size(path) or 0
             if claimed > size:
                 raise AudioError(
                     f"{path}: bad WAV header (data chunk of {claimed} bytes in a {size}-byte file)"
@@ -107,7 +128,7 @@ def read_audio(path: str | Path, max_seconds: float = MAX_FILE_SECONDS) -> np.nd
                     "(stream it instead)"
                 )
             raw = handle.readframes(frames)
-    except (wave.Error, EOFError, struct.error) as exc:
+    except (wave.Error, EOFError, struct.error, RuntimeError) as exc:  # RuntimeError: wave's chunks
         raise AudioError(f"{path}: not a PCM WAV file ({exc})") from None
     except OSError as exc:
         raise AudioError(f"{path}: cannot read ({exc})") from None
