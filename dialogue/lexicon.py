@@ -44,6 +44,8 @@ DEFAULT_WORDNET = Path("/usr/share/wordnet")
 #: (coin, gift, but also share, bargain, loss) nor 10 noun.communication (letter, ticket, but
 #: also question, joke): such names are asked back, never learned unasked.
 OBJECT_FILES = frozenset({5, 6, 13, 17, 20, 27})
+#: 18 noun.person.
+PERSON_FILE = 18
 #: Files whose first sense marks a word as talk, not a thing (act, attribute, cognition,
 #: communication, event, feeling, location, motive, phenomenon, process, relation, state, time).
 ABSTRACT_FILES = frozenset({4, 7, 9, 10, 11, 12, 15, 16, 19, 22, 24, 26, 28})
@@ -87,6 +89,8 @@ class NameLexicon(Protocol):
 
     def singular(self, word: str) -> str: ...
 
+    def is_person(self, word: str) -> bool: ...
+
 
 class WordNetLexicon:
     """WordNet 3.0 noun senses from the ``dict`` folder of a WordNet installation."""
@@ -95,6 +99,7 @@ class WordNetLexicon:
         self.folder = Path(folder)
         self._maps: dict[str, mmap.mmap] = {}
         self._exceptions: dict[str, str] = {}
+        self._people: frozenset[str] = frozenset()
 
     def setup(self) -> None:
         """Map the index and data files; raises LexiconError naming a missing file."""
@@ -114,6 +119,15 @@ class WordNetLexicon:
                 parts = line.split()
                 if len(parts) >= 2:
                     self._exceptions[parts[0]] = parts[1]
+        # Lemmas used for a person in the tagged corpus (cntlist.rev: "friend%1:18:00:: 1 169").
+        cnt_path = self.folder / "cntlist.rev"
+        if cnt_path.is_file():
+            people = set()
+            for line in cnt_path.read_text(encoding="utf-8", errors="replace").splitlines():
+                key, _, rest = line.partition(" ")
+                if "%1:18:" in key and not rest.endswith(" 0"):
+                    people.add(key.split("%", 1)[0])
+            self._people = frozenset(people)
         self._senses.cache_clear()
 
     def close(self) -> None:
@@ -213,8 +227,9 @@ class WordNetLexicon:
         ("glasses", "scissors", "pants": the singular could mean something else)."""
         if not self._maps:
             raise RuntimeError("WordNetLexicon.setup() has not been called")
-        if self._senses(word):
-            return word
+        own = self._senses(word)
+        if own and any(file in OBJECT_FILES for file, _ in own):
+            return word  # "glasses", "scissors": a thing of its own
         base = self._exceptions.get(word)
         if base is not None:
             return base if self._senses(base) else word
@@ -224,6 +239,20 @@ class WordNetLexicon:
                 if self._senses(base):
                     return base
         return word
+
+    def is_person(self, word: str) -> bool:
+        """Whether the word's commonest noun sense is a person (noun.person: friend,
+        neighbour, boss, sister) that people use: a word of that synset is tagged as a person
+        in WordNet's sense counts (``cntlist.rev``). "calculator" and "toaster" list a person
+        first too, but no one says them of one."""
+        senses = self._noun_senses(word)
+        if not senses or senses[0][0] != PERSON_FILE:
+            return False
+        data = self._maps["data.noun"]
+        offset = senses[0][1]
+        fields = data[offset : data.find(b"\n", offset)].split()
+        lemmas = [fields[4 + 2 * k].decode().lower() for k in range(int(fields[3], 16))]
+        return any(lemma in self._people for lemma in lemmas)
 
     def kind(self, name: str, strict: bool = False) -> NameKind:
         """OBJECT, SURPRISING or UNKNOWN for a cleaned name ("red mug", "beautiful day").

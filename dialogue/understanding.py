@@ -22,6 +22,7 @@ from teachbot.common import TeachbotError
 
 if TYPE_CHECKING:
     from teachbot.dialogue.lexicon import NameKind, NameLexicon
+    from teachbot.dialogue.trained import TrainedModel
 
 __all__ = [
     "MAX_UTTERANCE_CHARS",
@@ -34,6 +35,11 @@ __all__ = [
 
 #: Longer texts are not matched (a runaway ASR result or a pasted document): they are `other`.
 MAX_UTTERANCE_CHARS = 300
+#: Below this probability the trained parser's reading is not acted on: the parse is `other`
+#: and the reading is kept in ``Parse.alternatives`` (fitted on issue 23's dev half).
+TRAINED_FLOOR = 0.5
+#: From this probability of `other` the trained parser overrules a template's name as chatter.
+TRAINED_VETO = 0.8
 
 
 class Intent(StrEnum):
@@ -52,6 +58,14 @@ class Intent(StrEnum):
 
 #: Intents whose parse carries an object name.
 NAMED_INTENTS = frozenset({Intent.TEACH, Intent.VERIFY, Intent.CORRECT, Intent.FORGET})
+
+
+#: The trained parser's classes: an intent, and the kind it implies.
+_CLASSES: dict[str, tuple[Intent, str | None]] = {
+    **{str(i): (i, None) for i in Intent},
+    "rename": (Intent.CORRECT, "rename"),
+    "undo": (Intent.DENY, "undo"),
+}
 
 
 class GrammarError(TeachbotError, ValueError):
@@ -82,6 +96,20 @@ class Parse:
     surprising: str | None = None
     """A teach whose name the lexicon knows as something else ("this is my favourite"): the
     intent is then `other` and this is the name, for the robot to ask back."""
+    source: str = "grammar"
+    """Who understood it: ``grammar`` (a template matched) or ``trained`` (the classifier and
+    the name tagger of :mod:`teachbot.dialogue.trained`, when no template matched)."""
+    alternatives: tuple[tuple[str, str | None, float], ...] = ()
+    """The trained parser's other readings, (intent, label, probability), most probable
+    first; for a parse that fell to `other` below the trained parser's floor, its best
+    readings: what the robot may ask about ("Did you want me to learn 'quackers'?")."""
+    repair: str | None = None
+    """``self`` when the person repaired their own words ("a cup, I mean a glass": the
+    repaired clause is the parse), None otherwise. An undo is ``kind == "undo"``."""
+    rejected: str | None = None
+    """A name a template captured and the name policy turned down as chatter ("my neighbour
+    at the window", "nearly ten"): the parse is `other`, and the trained parser may not teach
+    these words either."""
 
     def as_dict(self) -> dict[str, Any]:
         """The ``teachbot parse`` JSON line."""
@@ -114,8 +142,11 @@ class UtteranceParser:
         grammar: str | Path | None = None,
         lexicon: str = "auto",
         lexicon_path: str | Path | None = None,
+        trained: str | Path = "auto",
     ) -> None:
         self.language = language
+        self.trained_name = trained
+        self.model: TrainedModel | None = None
         self.grammar_path = Path(grammar) if grammar is not None else None
         self.lexicon_name = lexicon
         self.lexicon_path = lexicon_path
@@ -133,6 +164,7 @@ class UtteranceParser:
         self.lexicon = make_lexicon(self.lexicon_name, self.lexicon_path)
         if self.lexicon is not None:
             self.lexicon.setup()
+        self.model = _load_trained(self.trained_name, self.language)
         source, data = self._read()
         _check_word_lists(source, data.get("normalize"))
         self._data = data
@@ -186,6 +218,9 @@ class UtteranceParser:
             self._not_name_starts = frozenset(
                 str(w).lower() for w in norm.get("not_name_starts", [])
             )
+            self._chatter_starts = frozenset(str(w).lower() for w in norm.get("chatter_starts", []))
+            self._chatter_ends = frozenset(str(w).lower() for w in norm.get("chatter_ends", []))
+            self._measures = frozenset(str(w).lower() for w in norm.get("measures", []))
             self._name_cut_at = frozenset(str(w).lower() for w in norm.get("name_cut_at", []))
             self._hedges = frozenset(str(w).lower() for w in norm.get("hedges", []))
             self._partitives = [tuple(str(w).lower().split()) for w in norm.get("partitives", [])]
@@ -312,8 +347,17 @@ class UtteranceParser:
         from teachbot.dialogue.lexicon import NameKind
 
         assert self.lexicon is not None
-        kind = self.lexicon.kind(name)
         words = name.split()
+        if (
+            len(words) > 2
+            and words[1] == "of"
+            and words[0] in self._measures
+            and self.lexicon.kind(name) is not NameKind.SURPRISING  # the idiom "piece of cake"
+        ):
+            return self._name_kind(" ".join(words[2:]))  # "a bar of soap": the soap
+        if self._a_person(words):
+            return NameKind.SURPRISING  # "my neighbour", "my friend tom": someone, not a thing
+        kind = self.lexicon.kind(name)
         if (
             kind is NameKind.OBJECT
             and len(words) > 1
@@ -323,16 +367,29 @@ class UtteranceParser:
             return NameKind.SURPRISING
         return kind
 
-    def plausible_name(self, name: str | None) -> str | None:
-        """The name, or None when the lexicon takes it for something else than an object."""
+    def plausible_name(self, name: str | None, text: str = "") -> str | None:
+        """The name, or None when the lexicon takes it for something else than an object.
+
+        A name written as a proper name in ``text`` (capitalised past the first word, as
+        people type and Whisper writes "Rex", "Mr Whiskers") is a name whatever the lexicon
+        knows the word as."""
         from teachbot.dialogue.lexicon import NameKind
 
-        if name is None or self.name_kind(name) is NameKind.SURPRISING:
+        if name is None:
+            return None
+        if text and _proper(name, text):
+            return name
+        if self.name_kind(name) is NameKind.SURPRISING:
             return None
         return name
 
     def clean_name(self, name: str) -> str | None:
         """The object name from a captured phrase, or None if it is not an object name."""
+        return self._clean_name(name)[0]
+
+    def _clean_name(self, name: str) -> tuple[str | None, bool]:
+        """(name, whether a None is chatter: a time, the weather, a hedge, a comparison;
+        rather than a phrase of the wrong shape, such as a clause)."""
         self._require_setup()
         words = [w for w in self.normalize(name).split() if w not in self._fillers]
         # "one of my socks": one of several, so the name is the singular ("sock")
@@ -350,26 +407,72 @@ class UtteranceParser:
                     break
         while len(words) > 1 and words[0].endswith("'s"):
             words = words[1:]  # "my grandmother's teacup" -> "teacup"
+        # "the cup of my father", "the hat of Anna's": the possessor is no part of the name
+        for i in range(1, len(words) - 1):
+            if words[i] == "of" and (
+                words[i + 1] in _POSSESSIVE_DETERMINERS or words[i + 1].endswith("'s")
+            ):
+                words = words[:i]
+                break
         if one_of:
             count = next((c for c in self._counts if tuple(words[: len(c)]) == c), None)
             if count is not None and len(words) > len(count):
                 words = words[len(count) :]  # "one of my three pencils" -> "pencils"
         if any(w in self._hedges for w in words):
-            return None  # "a cup or maybe a mug", "kind of like a bowl": not sure what it is
+            return None, True  # "a cup or maybe a mug", "kind of like a bowl": not sure what
         cut = next((i for i, w in enumerate(words) if i > 0 and w in self._name_cut_at), None)
         if cut is not None:
             words = words[:cut]  # "cup for my coffee", "cup you saw before" -> "cup"
         if not words or len(words) > self.max_name_words or tuple(words) in self._determiners:
-            return None
-        if words[-1] in self._not_name_ends:
-            return None
-        if words[0] in self._not_name_starts or all(w in self._not_names for w in words):
-            return None
+            return None, False
+        if words[-1] in self._not_name_ends or words[0] in self._not_name_starts:
+            return None, False
+        if words[0] in self._chatter_starts or words[-1] in self._chatter_ends:
+            return None, True  # "nearly ten", "half past three", "the weekend soon"
+        if all(w in self._not_names for w in words):
+            return None, True
         if len(words) == 1 and (words[0].endswith("ing") or words[0].endswith("ly")):
-            return None  # "this is amazing", "it's raining", "that's lovely"
+            return None, True  # "this is amazing", "it's raining", "that's lovely"
         if one_of and self.lexicon is not None:
             words[-1] = self.lexicon.singular(words[-1])  # "red socks" -> "red sock"
-        return " ".join(words)
+        return " ".join(words), False
+
+    def _introduces_person(self, raw: str, text: str) -> bool:
+        """ "my friend Tom", "my daughter, Emma": a person noun before a proper name (written
+        with a capital, or unknown to the lexicon) introduces someone; "my friend the rubber
+        duck" names a thing."""
+        from teachbot.dialogue.lexicon import NameKind
+
+        if self.lexicon is None:
+            return False
+        words = self.normalize(raw).split()
+        said = self.normalize(text).split()
+        # the person noun may be inside the name or just before it ("this is my friend {name}")
+        for i in range(len(said) - len(words) + 1):
+            if words and said[i : i + len(words)] == words:
+                words = said[max(0, i - 1) : i] + words
+                break
+        while len(words) >= 2 and not self.lexicon.is_person(words[0]):
+            words = words[1:]  # up to the person noun ("my", "the")
+        if len(words) < 2:
+            return False
+        rest = " ".join(words[1:])
+        if rest.split()[0] in ("the", "a", "an"):
+            return False
+        return _proper(rest, text) or self.lexicon.kind(rest) is NameKind.UNKNOWN
+
+    def _a_person(self, words: list[str]) -> bool:
+        """A person noun (WordNet's commonest sense in noun.person), alone or before the
+        person's own name ("neighbour", "friend tom"): someone is introduced, not a thing."""
+        if self.lexicon is None:
+            return False
+        from teachbot.dialogue.lexicon import NameKind
+
+        people = [self.lexicon.is_person(w) for w in words]
+        return any(people) and all(
+            person or self.lexicon.kind(w) is NameKind.UNKNOWN
+            for w, person in zip(words, people, strict=True)
+        )
 
     def parse_name(self, text: str) -> str | None:
         """A bare answer to "what is it?" ("a pear", "it's called a pear") -> "pear"."""
@@ -385,6 +488,85 @@ class UtteranceParser:
 
     def parse(self, text: str) -> Parse:
         """The best parse of one utterance; never raises for any string.
+
+        The grammar first (:meth:`parse_grammar`); when no template matched, the trained
+        parser (:meth:`parse_trained`)."""
+        self._require_setup()
+        if not isinstance(text, str):
+            raise TypeError(f"parse() takes a string, got {type(text).__name__}")
+        if len(text) <= MAX_UTTERANCE_CHARS:
+            from teachbot.dialogue.repair import resolve
+
+            repaired = resolve(text, self._parse_unrepaired, self.parse_name)
+            if repaired is not None:
+                return repaired
+        return self._parse_unrepaired(text)
+
+    def _parse_unrepaired(self, text: str) -> Parse:
+        grammar = self.parse_grammar(text)
+        if self.model is None or len(text) > MAX_UTTERANCE_CHARS:
+            return grammar
+        if grammar.intent in (Intent.TEACH, Intent.CORRECT, Intent.VERIFY) and grammar.label:
+            return self._vetoed(grammar)
+        if grammar.intent is not Intent.OTHER or grammar.kind or grammar.surprising:
+            return grammar
+        trained = self.parse_trained(text)
+        if grammar.rejected and (trained.intent in NAMED_INTENTS or trained.surprising):
+            return grammar  # the name policy turned these words down: no other judge
+        return trained
+
+    def _vetoed(self, grammar: Parse) -> Parse:
+        """A template's name that the trained parser reads as chatter ("it's a small world",
+        "that's a lot of work": the shape of a teach, words no one holds up) is not taken:
+        `other`, with the template's reading kept as the alternative."""
+        assert self.model is not None
+        if self.lexicon is None:
+            return grammar  # lexicon: none learns any name a template captures
+        text = grammar.text
+        guess = self.model.guess(self.normalize(text).split(), text.rstrip().endswith("?"))
+        cls, p = guess.intents[0]
+        if cls != "other" or p < TRAINED_VETO:
+            return grammar
+        reading = (str(grammar.intent), grammar.label, 1.0 - p)
+        return Parse(text, Intent.OTHER, None, p, source="trained", alternatives=(reading,))
+
+    def parse_trained(self, text: str) -> Parse:
+        """The trained parser's reading: its most probable class with the tagged name cleaned
+        by the one name policy (:meth:`clean_name`) and checked by the lexicon; `other`, with
+        the readings kept as ``alternatives``, below :data:`TRAINED_FLOOR`."""
+        self._require_setup()
+        if self.model is None:
+            raise RuntimeError("this parser has no trained model (trained='none')")
+        normal = self.normalize(text[:MAX_UTTERANCE_CHARS])
+        question = text.rstrip().endswith("?")
+        guess = self.model.guess(normal.split(), question)
+        name = self.clean_name(guess.name) if guess.name else None
+        wrong = self.clean_name(guess.wrong) if guess.wrong else None
+        readings: list[tuple[str, str | None, float]] = []
+        for cls, p in guess.intents:
+            intent, _ = _CLASSES.get(cls, (Intent.OTHER, None))
+            if len(readings) < 3 and all(r[0] != intent for r in readings):
+                readings.append((str(intent), name if intent in NAMED_INTENTS else None, p))
+        cls, p = guess.intents[0]
+        intent, kind = _CLASSES.get(cls, (Intent.OTHER, None))
+        other = Parse(text, Intent.OTHER, None, 1.0 - p, source="trained",
+                      alternatives=tuple(readings))  # fmt: skip
+        if intent is Intent.OTHER or p < TRAINED_FLOOR:
+            return other
+        label = None
+        if intent in NAMED_INTENTS:
+            if name is None:
+                return other
+            if self.plausible_name(name, text) is None:
+                return replace(other, surprising=name) if intent is not Intent.FORGET else other
+            label = name
+        if kind == "rename" and (wrong is None or wrong == label):
+            kind, wrong = None, None
+        return Parse(text, intent, label, p, kind=kind, wrong_label=wrong if kind else None,
+                     source="trained", alternatives=tuple(readings[1:]))  # fmt: skip
+
+    def parse_grammar(self, text: str) -> Parse:
+        """The grammar's parse of one utterance.
 
         Punctuation (typed, or Whisper's) splits an utterance into clauses, and a name never
         runs across a clause boundary: "this is a cup, no wait, a mug" teaches "mug", not "cup
@@ -480,13 +662,20 @@ class UtteranceParser:
         from hassil import recognize_ranked
 
         chosen: Parse | None = None
+        rejected: str | None = None
         for result in recognize_ranked(normal, self._intents, language=self.language):
             intent = Intent(result.intent.name)
             entities = {name: e.text or str(e.value or "") for name, e in result.entities.items()}
             label = None
             if intent in NAMED_INTENTS:
-                label = self.clean_name(entities.get("name", ""))
+                raw = entities.get("name", "")
+                if intent is Intent.VERIFY:
+                    raw = _HEDGE_FIRST.sub("", raw)  # "is this maybe the toy car?"
+                label, chatter = self._clean_name(raw)
+                if label is not None and self._introduces_person(raw, text):
+                    label, chatter = None, True
                 if label is None:
+                    rejected = rejected or (raw if chatter else None)
                     continue  # "this is great": the name is chatter, try the next template
             wrong = self.clean_name(entities["wrong"]) if "wrong" in entities else None
             if intent is Intent.DENY and "wrong" in entities and wrong is None:
@@ -505,7 +694,7 @@ class UtteranceParser:
             if (
                 intent in (Intent.TEACH, Intent.CORRECT, Intent.VERIFY)
                 and label is not None
-                and self.plausible_name(label) is None
+                and self.plausible_name(label, text) is None
             ):
                 if chosen is None:
                     # "this is my favourite": the shape of a teach, a name that is not a thing
@@ -520,7 +709,7 @@ class UtteranceParser:
                 # but a correction that also names the right object says more.
                 chosen = candidate
                 break
-        return chosen or Parse(text, Intent.OTHER, None, 0.5)
+        return chosen or Parse(text, Intent.OTHER, None, 0.5, rejected=rejected)
 
     def _confidence(self, label: str | None) -> float:
         if label is None:
@@ -572,6 +761,19 @@ def _split_templates(grammar: dict[str, Any], with_slots: bool) -> dict[str, Any
     }
 
 
+def _load_trained(name: str | Path, language: str) -> TrainedModel | None:
+    """The trained parser the config names: ``auto`` the bundled one where this language has
+    one, ``none`` no trained parser (the grammar alone), else a file of your own."""
+    from teachbot.dialogue.trained import load_model, model_path
+
+    if str(name) == "none":
+        return None
+    if str(name) == "auto":
+        path = model_path(language)
+        return load_model(path) if path is not None else None
+    return load_model(name)
+
+
 @lru_cache(maxsize=4)
 def _default_parser(language: str) -> UtteranceParser:
     parser = UtteranceParser(language)
@@ -582,6 +784,23 @@ def _default_parser(language: str) -> UtteranceParser:
 def parse(text: str, language: str = "en") -> Parse:
     """Parse with the bundled grammar (loaded once per process)."""
     return _default_parser(language).parse(text)
+
+
+#: A hedge before the name of a question softens the question, not the name.
+_HEDGE_FIRST = re.compile(r"^\s*(maybe|perhaps|possibly|probably)\s+")
+#: Determiners that say whose something is ("the cup of my father").
+_POSSESSIVE_DETERMINERS = frozenset({"my", "your", "his", "her", "our", "their"})
+
+
+def _proper(name: str, text: str) -> bool:
+    """Every word of the name is capitalised in the text, and not only as its first word."""
+    words = re.findall(r"[\w'-]+", text)
+    lowered = [w.lower() for w in words]
+    parts = name.split()
+    for i in range(1, len(words) - len(parts) + 1):
+        if lowered[i : i + len(parts)] == parts:
+            return all(w[:1].isupper() and w != "I" for w in words[i : i + len(parts)])
+    return False
 
 
 def _bare_copula(words: list[str]) -> bool:

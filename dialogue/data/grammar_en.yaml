@@ -50,6 +50,11 @@ normalize:
     "we'd": we would
     "he's": he is
     "she's": she is
+    # backchannels written with a hyphen
+    "mm-hm": mhm
+    "mm-hmm": mhm
+    "mhmm": mhm
+    "uh-huh": uh huh
   # Hesitations: removed wherever they occur, so they never become part of a name.
   fillers: [um, umm, uh, uhh, uhm, er, erm, err, hmm, hm, mm, mmm, ah, ahh, eh]
   # Dropped from the front of a name: "my red mug" -> "red mug".
@@ -82,7 +87,9 @@ normalize:
               later, soon, better, worse, best, worst, more, less, much, many, lot, "a lot",
               "going", "over", "fair", "unfair", "taking so long", "taking forever", thing, things,
               stuff, object, objects, item, items, well, huh, dunno, duh, meh, eh, hmm, pardon,
-              same, whatever, idea, clue, sorry]
+              same, whatever, idea, clue, sorry, one, two, three, four, five, six, seven, eight,
+              nine, ten, eleven, twelve, noon, midnight, morning, evening, night, weekend,
+              monday, tuesday, wednesday, thursday, friday, saturday, sunday, lunchtime]
   # Nor one that ends with one of these ("it's cold in here", "this is taking forever").
   not_name_ends: [instead, in, "on", at, of, to, for, with, from, by, outside, inside, today, tonight,
                   forever, already, yet, again, anymore, is, are, was, a, an, the, and, or, but,
@@ -94,22 +101,32 @@ normalize:
                     should, could, might, must, be, been, had, does, did, am, same, sorry,
                     pardon, dunno, whatever, "yes", yeah, yep, "no", nope, nah, something,
                     anything, nothing, everything, someone, somebody]
+  # A name that starts or ends with one of these is talk about time or the weather ("nearly
+  # ten", "half past three", "the weekend soon"), never an object name: the trained parser may
+  # not teach those words either.
+  chatter_starts: [bit, nearly, almost, about, around, half, quarter, raining, pouring, snowing]
+  chatter_ends: [soon, ago, than, tonight, today, tomorrow, yesterday]
   # A name ends before one of these ("a cup for my coffee", "the cup you saw before", "a cup
   # but it's broken" -> "cup"): what follows describes the object.
   name_cut_at: [for, with, from, that, which, who, you, i, we, he, she, they, but, because,
-                since, when, where, if, not]
+                since, when, where, if, not, at, "on", in, past]
   # A name with one of these is no name: the person is not sure what the object is ("a cup or
   # maybe a mug", "kind of like a bowl").
-  hedges: [or, maybe, perhaps, probably, like]
+  hedges: [or, maybe, perhaps, probably, like, than]
   # A name after one of these is one object of several: its last word is made singular with
   # the lexicon ("one of my socks" -> "sock"; a plural WordNet lists as its own noun stays:
   # "one of the scissors").
   partitives: ["one of", "each of", "another of", "another one of", "just one of"]
+  # A measure before "of" is part of the name, and the thing it measures is what the lexicon
+  # judges ("a piece of cake", "a bar of soap", "a pair of socks": not the idiom).
+  measures: [piece, bar, pair, slice, bottle, box, bag, packet, cup, glass, jar, can, tin, bunch,
+             roll, tube, set, pack, bowl, plate, loaf, stick, sheet, ball, bucket, basket, carton]
   # Dropped after a partitive, before the name ("one of my three pencils" -> "pencil").
   counts: [many, several, few, "a few", both, two, three, four, five, six, seven, eight, nine,
            ten, twenty, hundred, "a hundred"]
   # Phrases said in one spelling only, so templates need fewer alternatives.
   rewrite:
+    "it is name": its name
     "this thing right here": this
     "this right here": this
     "this little guy": this
@@ -158,7 +175,7 @@ normalize:
             "remember this", "i want you to remember this", "please remember this",
             "could you please remember that", "can you please remember that",
             "could you remember that", "can you remember that", "could you please remember",
-            "yes", yeah, yep, yup]
+            "yes", yeah, yep, yup, really, honestly, seriously, "trust me", "believe me"]
   # Dropped from the end before matching ("what is this please"), while words are left.
   closers: [please, "please robot", "for me please", "now please"]
   # Dropped from the front of a bare answer to "what is it?" ("it's called a pear").
@@ -177,7 +194,7 @@ expansion_rules:
   plural_demo: "(these|those|the things)"
   neg: "(no [no|wait|sorry|actually|no|silly|robot|buddy|dear|dummy]|wait no|nope|nah|wrong|actually|sorry|oops|wait|incorrect|not (quite|really|exactly)|that (is|was) (wrong|not right|incorrect|not correct)|you are wrong)"
   agree: "(yes [it is|that is right|that is correct|indeed|exactly|you are right|please]|yeah|yep|yup|yea|ya|sure|correct|right|exactly|indeed|absolutely|of course|definitely|precisely|affirmative|true|that is (right|correct|true|it|the one)|you are right|you got it|got it|bingo|spot on|it is|that is|uh huh|mhm)"
-  disagree: "(no [it is not|it is not that|that is wrong|that is not right|that is not it|way|you are wrong|not really|no|wait]|wait [wait] no|hold on no|[oops|sorry|no] that was (wrong|not right|a mistake|not it)|you got it wrong|no that was wrong|nope [wrong]|nah|wrong [answer|one]|incorrect|not (really|quite|at all|that)|it is not [that]|that is (not it|wrong|not right|incorrect|not correct)|you are wrong|negative|guess again|try again)"
+  disagree: "(no [it is not|it is not that|that is wrong|that is not right|that is not it|way|you are wrong|not really|no|wait]|wait [wait] no|hold on no|[oops|sorry|no] that was (wrong|not right|a mistake|not it)|you got it wrong|no that was wrong|nope [wrong]|nah|wrong [answer|one]|incorrect|not (really|quite|at all|that)|it is not [that]|that is (not it|wrong|not right|incorrect|not correct)|you are wrong|negative|guess again|try again|you (mixed|got|have got|have mixed) (them|those|these|it) (up|mixed up|wrong)|you confused them|you swapped them)"
   call_verb: "(is called|is named|is known as|is what we call|is what i call|we call|i call|you call|they call|people call)"
 
 lists:
@@ -218,7 +235,7 @@ intents:
     data:
       # required_keywords: hassil skips the block when none of these is in the text (speed).
       - required_keywords: [is, are, think, say, tell, wonder, "true", recognize, know, see, call,
-                            am, be]
+                            am, be, right, "yes", correct]
         sentences:
           - "is <demo> [called|named] [<det>] {name}"
           - "are <plural_demo> [<det>] {name}"
@@ -231,6 +248,9 @@ intents:
           # Tag questions: "this is a spoon, isn't it?", "that's a lamp, right?"
           - "<demo> is [<det>] {name} (is not it|is it not|right|correct|am i right|yes|no)"
           - "(could|might|can) (this|that|it) be [<det>] {name}"
+          # Negative questions ("this isn't the kettle, is it?") and a name with a tag.
+          - "<demo> is not [<det>] {name} (is it|or is it|right)"
+          - "(a|an|the) {name} (right|yes|correct|am i right|is it)"
   correct:
     data:
       - required_keywords: ["no", nope, nah, wrong, actually, sorry, oops, wait, incorrect, not,
@@ -259,11 +279,14 @@ intents:
           - "[<neg>] (it|this|that) (should be|is) called [<det>] {name} instead"
           - "[<neg>] make (it|this|that) [<det>] {name} instead"
       # Renaming a known object by its name, with nothing in view: "call the jar a vase".
-      - required_keywords: [rename, relabel, call, name, called, named, change, actually, really]
+      - required_keywords: [rename, relabel, call, name, called, named, change, actually, really,
+                            today]
         sentences:
           - "[please] [can you|could you] (rename|relabel) [<det>] {wrong} (to|as|into) [<det>] {name}"
           - "[please] [can you|could you] (rename|relabel) [<det>] {wrong} [<det>] {name}"
-          - "[please] [can you|could you|from now on] (call|name) (the|my|your) {wrong} [<det>] {name} [from now on|instead]"
+          - "[please] [can you|could you|from now on|from today on|from today|starting today|let us] (call|name) (the|my|your) {wrong} [<det>] {name} [from now on|from now|from today|instead]"
+          - "(from now on|from today on|from today|starting today) (the|my|your) {wrong} (is|will be) (called|named) [<det>] {name}"
+          - "i (want|would like) (the|my|your) {wrong} to be (called|named) [<det>] {name}"
           - "(the|my|your) {wrong} (is|should be) (actually|really|in fact) [called|named] [<det>] {name}"
           - "(the|my|your) {wrong} (should be|is) (called|named) [<det>] {name} [from now on|instead]"
           - "[please] change [the name of] (the|my|your) {wrong} to [<det>] {name}"
@@ -293,6 +316,7 @@ intents:
           - "(this|that|this one|that one|this thing|that thing|these|those) [then|now|here|there]"
           - "what have i got [here]"
           - "what is in my hand"
+          - "(what is|what was|tell me|do you know|say) its name [again]"
           - "what"
   confirm:
     data:
@@ -312,7 +336,7 @@ intents:
   forget:
     data:
       - required_keywords: [forget, unlearn, delete, erase, remove, drop, discard, remember,
-                            remembering, recognizing]
+                            remembering, recognizing, know]
         sentences:
           - "[please] [can you|could you|would you] (forget|unlearn|delete|erase|remove|drop|discard) [about] [<det>] {name} [from your memory|from memory|please|for me|now]"
           - "(please) [forget|unlearn|delete|erase|remove|drop|discard] [about] [<det>] {name} [from your memory|from memory]"
@@ -320,6 +344,8 @@ intents:
           - "(do not|dont) remember [<det>] {name} [anymore]"
           - "(you can|you may|you should) forget [about] [<det>] {name}"
           - "stop (remembering|recognizing) [<det>] {name}"
+          - "you (do not|no longer) (need|have) to (know|remember) [about] [<det>] {name} [anymore|any more]"
+          - "no need to (know|remember) [about] [<det>] {name} [anymore|any more]"
           - "[please] [can you|could you] forget what [<det>] {name} (is|was|looks like)"
   list:
     data:
