@@ -188,16 +188,6 @@ class UtteranceParser:
                 reverse=True,
             )
             self._fillers = frozenset(str(w).lower() for w in norm.get("fillers", []))
-            self._determiners = sorted(
-                (tuple(str(d).lower().split()) for d in norm.get("determiners", [])),
-                key=len,
-                reverse=True,
-            )
-            self._trailing = sorted(
-                (tuple(str(d).lower().split()) for d in norm.get("trailing", [])),
-                key=len,
-                reverse=True,
-            )
             self._openers = sorted(
                 (tuple(str(d).lower().split()) for d in norm.get("openers", [])),
                 key=len,
@@ -213,23 +203,10 @@ class UtteranceParser:
                 key=len,
                 reverse=True,
             )
-            self._not_names = frozenset(str(w).lower() for w in norm.get("not_names", []))
-            self._not_name_ends = frozenset(str(w).lower() for w in norm.get("not_name_ends", []))
-            self._not_name_starts = frozenset(
-                str(w).lower() for w in norm.get("not_name_starts", [])
-            )
-            self._chatter_starts = frozenset(str(w).lower() for w in norm.get("chatter_starts", []))
-            self._chatter_ends = frozenset(str(w).lower() for w in norm.get("chatter_ends", []))
-            self._measures = frozenset(str(w).lower() for w in norm.get("measures", []))
-            self._name_cut_at = frozenset(str(w).lower() for w in norm.get("name_cut_at", []))
-            self._hedges = frozenset(str(w).lower() for w in norm.get("hedges", []))
-            self._partitives = [tuple(str(w).lower().split()) for w in norm.get("partitives", [])]
-            self._counts = sorted(
-                (tuple(str(w).lower().split()) for w in norm.get("counts", [])),
-                key=len,
-                reverse=True,
-            )
-            self.max_name_words = int(norm.get("max_name_words", 5))
+            from teachbot.dialogue.names import NamePolicy
+
+            self.names = NamePolicy(norm, self.normalize, self.lexicon)
+            self.max_name_words = self.names.max_name_words
             # Templates without a {slot} go into an exact-match table, the rest to hassil.
             self._exact = self._expand_closed_templates(
                 Intents.from_dict(_split_templates(data, with_slots=False))
@@ -332,147 +309,21 @@ class UtteranceParser:
         return " ".join(words)
 
     def name_kind(self, name: str) -> NameKind:
-        """What the lexicon makes of a cleaned name (UNKNOWN without a lexicon).
-
-        A name led by an evaluative word ("best part", "good start") must be a thing in its
-        commonest sense; a bare noun only needs a thing among its usual senses."""
-        from teachbot.dialogue.lexicon import NameKind
-
-        if self.lexicon is None:
-            return NameKind.UNKNOWN
-        return self._name_kind(name)
-
-    @lru_cache(maxsize=4096)  # noqa: B019 - one cache per parser, kept for its life
-    def _name_kind(self, name: str) -> NameKind:
-        from teachbot.dialogue.lexicon import NameKind
-
-        assert self.lexicon is not None
-        words = name.split()
-        if (
-            len(words) > 2
-            and words[1] == "of"
-            and words[0] in self._measures
-            and self.lexicon.kind(name) is not NameKind.SURPRISING  # the idiom "piece of cake"
-        ):
-            return self._name_kind(" ".join(words[2:]))  # "a bar of soap": the soap
-        if self._a_person(words):
-            return NameKind.SURPRISING  # "my neighbour", "my friend tom": someone, not a thing
-        kind = self.lexicon.kind(name)
-        if (
-            kind is NameKind.OBJECT
-            and len(words) > 1
-            and words[0] in self._not_names
-            and self.lexicon.kind(words[-1], strict=True) is not NameKind.OBJECT
-        ):
-            return NameKind.SURPRISING
-        return kind
+        """What the lexicon makes of a cleaned name (UNKNOWN without a lexicon)."""
+        self._require_setup()
+        return self.names.kind(name)
 
     def plausible_name(self, name: str | None, text: str = "") -> str | None:
-        """The name, or None when the lexicon takes it for something else than an object.
-
-        A name written as a proper name in ``text`` (capitalised past the first word, as
-        people type and Whisper writes "Rex", "Mr Whiskers") is a name whatever the lexicon
-        knows the word as."""
-        from teachbot.dialogue.lexicon import NameKind
-
-        if name is None:
-            return None
-        if text and _proper(name, text):
-            return name
-        if self.name_kind(name) is NameKind.SURPRISING:
-            return None
-        return name
+        """The name, or None when the lexicon takes it for something else than an object
+        (a proper name written with a capital in ``text`` always passes)."""
+        self._require_setup()
+        return self.names.plausible(name, text)
 
     def clean_name(self, name: str) -> str | None:
-        """The object name from a captured phrase, or None if it is not an object name."""
-        return self._clean_name(name)[0]
-
-    def _clean_name(self, name: str) -> tuple[str | None, bool]:
-        """(name, whether a None is chatter: a time, the weather, a hedge, a comparison;
-        rather than a phrase of the wrong shape, such as a clause)."""
+        """The object name from a captured phrase, or None if it is not an object name
+        (:class:`teachbot.dialogue.names.NamePolicy`)."""
         self._require_setup()
-        words = [w for w in self.normalize(name).split() if w not in self._fillers]
-        # "one of my socks": one of several, so the name is the singular ("sock")
-        one_of = any(tuple(words[: len(p)]) == p for p in self._partitives)
-        changed = True
-        while words and changed:
-            changed = False
-            for det in self._determiners:
-                if len(words) > len(det) and tuple(words[: len(det)]) == det:
-                    words, changed = words[len(det) :], True
-                    break
-            for tail in self._trailing:
-                if len(words) > len(tail) and tuple(words[-len(tail) :]) == tail:
-                    words, changed = words[: -len(tail)], True
-                    break
-        while len(words) > 1 and words[0].endswith("'s"):
-            words = words[1:]  # "my grandmother's teacup" -> "teacup"
-        # "the cup of my father", "the hat of Anna's": the possessor is no part of the name
-        for i in range(1, len(words) - 1):
-            if words[i] == "of" and (
-                words[i + 1] in _POSSESSIVE_DETERMINERS or words[i + 1].endswith("'s")
-            ):
-                words = words[:i]
-                break
-        if one_of:
-            count = next((c for c in self._counts if tuple(words[: len(c)]) == c), None)
-            if count is not None and len(words) > len(count):
-                words = words[len(count) :]  # "one of my three pencils" -> "pencils"
-        if any(w in self._hedges for w in words):
-            return None, True  # "a cup or maybe a mug", "kind of like a bowl": not sure what
-        cut = next((i for i, w in enumerate(words) if i > 0 and w in self._name_cut_at), None)
-        if cut is not None:
-            words = words[:cut]  # "cup for my coffee", "cup you saw before" -> "cup"
-        if not words or len(words) > self.max_name_words or tuple(words) in self._determiners:
-            return None, False
-        if words[-1] in self._not_name_ends or words[0] in self._not_name_starts:
-            return None, False
-        if words[0] in self._chatter_starts or words[-1] in self._chatter_ends:
-            return None, True  # "nearly ten", "half past three", "the weekend soon"
-        if all(w in self._not_names for w in words):
-            return None, True
-        if len(words) == 1 and (words[0].endswith("ing") or words[0].endswith("ly")):
-            return None, True  # "this is amazing", "it's raining", "that's lovely"
-        if one_of and self.lexicon is not None:
-            words[-1] = self.lexicon.singular(words[-1])  # "red socks" -> "red sock"
-        return " ".join(words), False
-
-    def _introduces_person(self, raw: str, text: str) -> bool:
-        """ "my friend Tom", "my daughter, Emma": a person noun before a proper name (written
-        with a capital, or unknown to the lexicon) introduces someone; "my friend the rubber
-        duck" names a thing."""
-        from teachbot.dialogue.lexicon import NameKind
-
-        if self.lexicon is None:
-            return False
-        words = self.normalize(raw).split()
-        said = self.normalize(text).split()
-        # the person noun may be inside the name or just before it ("this is my friend {name}")
-        for i in range(len(said) - len(words) + 1):
-            if words and said[i : i + len(words)] == words:
-                words = said[max(0, i - 1) : i] + words
-                break
-        while len(words) >= 2 and not self.lexicon.is_person(words[0]):
-            words = words[1:]  # up to the person noun ("my", "the")
-        if len(words) < 2:
-            return False
-        rest = " ".join(words[1:])
-        if rest.split()[0] in ("the", "a", "an"):
-            return False
-        return _proper(rest, text) or self.lexicon.kind(rest) is NameKind.UNKNOWN
-
-    def _a_person(self, words: list[str]) -> bool:
-        """A person noun (WordNet's commonest sense in noun.person), alone or before the
-        person's own name ("neighbour", "friend tom"): someone is introduced, not a thing."""
-        if self.lexicon is None:
-            return False
-        from teachbot.dialogue.lexicon import NameKind
-
-        people = [self.lexicon.is_person(w) for w in words]
-        return any(people) and all(
-            person or self.lexicon.kind(w) is NameKind.UNKNOWN
-            for w, person in zip(words, people, strict=True)
-        )
+        return self.names.clean(name)[0]
 
     def parse_name(self, text: str) -> str | None:
         """A bare answer to "what is it?" ("a pear", "it's called a pear") -> "pear"."""
@@ -482,7 +333,7 @@ class UtteranceParser:
             if len(words) > len(prefix) and tuple(words[: len(prefix)]) == prefix:
                 words = words[len(prefix) :]
                 break
-        return self.plausible_name(self.clean_name(self.strip_closers(" ".join(words))))
+        return self.plausible_name(self.clean_name(self.strip_closers(" ".join(words))), text)
 
     # -- parsing ----------------------------------------------------------------------------
 
@@ -671,8 +522,8 @@ class UtteranceParser:
                 raw = entities.get("name", "")
                 if intent is Intent.VERIFY:
                     raw = _HEDGE_FIRST.sub("", raw)  # "is this maybe the toy car?"
-                label, chatter = self._clean_name(raw)
-                if label is not None and self._introduces_person(raw, text):
+                label, chatter = self.names.clean(raw)
+                if label is not None and self.names.introduces_person(raw, text):
                     label, chatter = None, True
                 if label is None:
                     rejected = rejected or (raw if chatter else None)
@@ -788,19 +639,6 @@ def parse(text: str, language: str = "en") -> Parse:
 
 #: A hedge before the name of a question softens the question, not the name.
 _HEDGE_FIRST = re.compile(r"^\s*(maybe|perhaps|possibly|probably)\s+")
-#: Determiners that say whose something is ("the cup of my father").
-_POSSESSIVE_DETERMINERS = frozenset({"my", "your", "his", "her", "our", "their"})
-
-
-def _proper(name: str, text: str) -> bool:
-    """Every word of the name is capitalised in the text, and not only as its first word."""
-    words = re.findall(r"[\w'-]+", text)
-    lowered = [w.lower() for w in words]
-    parts = name.split()
-    for i in range(1, len(words) - len(parts) + 1):
-        if lowered[i : i + len(parts)] == parts:
-            return all(w[:1].isupper() and w != "I" for w in words[i : i + len(parts)])
-    return False
 
 
 def _bare_copula(words: list[str]) -> bool:

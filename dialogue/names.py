@@ -1,0 +1,224 @@
+"""The one name policy: what of a captured phrase is the object's name, and whether it is one.
+
+Every parse that names an object goes through here: the grammar's wildcards, the trained
+parser's tagged words, a bare answer. The rule (docs/dialogue.md, "Understanding"):
+
+- the name is the noun phrase as said, lower case, without determiners, possessive
+  determiners or possessors ("my mum's teapot", "the cup of my father" -> "teapot", "cup"),
+  fillers, a trailing "please" or "here", or what follows it as a description ("a cup for my
+  coffee", "my neighbour at the window" -> "cup", "neighbour");
+- number is kept as said ("apples", "keys", "glasses"), except for one of several ("one of my
+  shoes" -> "shoe", by WordNet's plural rules; a plural that is a thing of its own stays:
+  "one of the scissors"); a measure is part of the name ("a bar of soap", "a pair of socks"),
+  and the lexicon judges what it measures;
+- a proper name is a name ("this is Quackers", "meet Mr Whiskers"), and written with a capital
+  it passes the lexicon whatever the word also means; but a person noun, or one before a
+  person's own name, introduces someone, not an object ("my neighbour", "my friend Tom");
+- a hedge ("a cup or maybe a mug"), a comparison, talk of time or the weather ("nearly ten",
+  "half past three") is no name; neither is a head the lexicon knows only as something else
+  ("my favourite", "a beautiful day"): that one is asked back.
+
+The word lists are data, in the grammar's ``normalize`` section.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+from functools import lru_cache
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from teachbot.dialogue.lexicon import NameKind, NameLexicon
+
+__all__ = ["NamePolicy", "proper"]
+
+
+def _phrases(norm: dict[str, Any], key: str) -> list[tuple[str, ...]]:
+    """A word list of phrases, longest first."""
+    return sorted((tuple(str(d).lower().split()) for d in norm.get(key, [])), key=len, reverse=True)
+
+
+def _words(norm: dict[str, Any], key: str) -> frozenset[str]:
+    return frozenset(str(w).lower() for w in norm.get(key, []))
+
+
+class NamePolicy:
+    """The name rule over the grammar's word lists and a lexicon (or none)."""
+
+    def __init__(
+        self,
+        norm: dict[str, Any],
+        normalize: Callable[[str], str],
+        lexicon: NameLexicon | None,
+    ) -> None:
+        self.normalize = normalize
+        self.lexicon = lexicon
+        self._fillers = _words(norm, "fillers")
+        self._determiners = _phrases(norm, "determiners")
+        self._trailing = _phrases(norm, "trailing")
+        self._not_names = _words(norm, "not_names")
+        self._not_name_ends = _words(norm, "not_name_ends")
+        self._not_name_starts = _words(norm, "not_name_starts")
+        self._chatter_starts = _words(norm, "chatter_starts")
+        self._chatter_ends = _words(norm, "chatter_ends")
+        self._measures = _words(norm, "measures")
+        self._name_cut_at = _words(norm, "name_cut_at")
+        self._hedges = _words(norm, "hedges")
+        self._partitives = [tuple(str(w).lower().split()) for w in norm.get("partitives", [])]
+        self._counts = _phrases(norm, "counts")
+        self.max_name_words = int(norm.get("max_name_words", 5))
+        self.determiners = frozenset(self._determiners)
+
+    def kind(self, name: str) -> NameKind:
+        """What the lexicon makes of a cleaned name (UNKNOWN without a lexicon).
+
+        A name led by an evaluative word ("best part", "good start") must be a thing in its
+        commonest sense; a bare noun only needs a thing among its usual senses."""
+        from teachbot.dialogue.lexicon import NameKind
+
+        if self.lexicon is None:
+            return NameKind.UNKNOWN
+        return self._name_kind(name)
+
+    @lru_cache(maxsize=4096)  # noqa: B019 - one cache per policy, kept for its life
+    def _name_kind(self, name: str) -> NameKind:
+        from teachbot.dialogue.lexicon import NameKind
+
+        assert self.lexicon is not None
+        words = name.split()
+        if (
+            len(words) > 2
+            and words[1] == "of"
+            and words[0] in self._measures
+            and self.lexicon.kind(name) is not NameKind.SURPRISING  # the idiom "piece of cake"
+        ):
+            return self._name_kind(" ".join(words[2:]))  # "a bar of soap": the soap
+        if self._a_person(words):
+            return NameKind.SURPRISING  # "my neighbour", "my friend tom": someone, not a thing
+        kind = self.lexicon.kind(name)
+        if (
+            kind is NameKind.OBJECT
+            and len(words) > 1
+            and words[0] in self._not_names
+            and self.lexicon.kind(words[-1], strict=True) is not NameKind.OBJECT
+        ):
+            return NameKind.SURPRISING
+        return kind
+
+    def plausible(self, name: str | None, text: str = "") -> str | None:
+        """The name, or None when the lexicon takes it for something else than an object.
+
+        A name written as a proper name in ``text`` (capitalised past the first word, as
+        people type and Whisper writes "Rex", "Mr Whiskers") is a name whatever the lexicon
+        knows the word as."""
+        from teachbot.dialogue.lexicon import NameKind
+
+        if name is None:
+            return None
+        if text and proper(name, text):
+            return name
+        if self.kind(name) is NameKind.SURPRISING:
+            return None
+        return name
+
+    def clean(self, name: str) -> tuple[str | None, bool]:
+        """(name, whether a None is chatter: a time, the weather, a hedge, a comparison;
+        rather than a phrase of the wrong shape, such as a clause)."""
+        words = [w for w in self.normalize(name).split() if w not in self._fillers]
+        # "one of my socks": one of several, so the name is the singular ("sock")
+        one_of = any(tuple(words[: len(p)]) == p for p in self._partitives)
+        changed = True
+        while words and changed:
+            changed = False
+            for det in self._determiners:
+                if len(words) > len(det) and tuple(words[: len(det)]) == det:
+                    words, changed = words[len(det) :], True
+                    break
+            for tail in self._trailing:
+                if len(words) > len(tail) and tuple(words[-len(tail) :]) == tail:
+                    words, changed = words[: -len(tail)], True
+                    break
+        while len(words) > 1 and words[0].endswith("'s"):
+            words = words[1:]  # "my grandmother's teacup" -> "teacup"
+        # "the cup of my father", "the hat of Anna's": the possessor is no part of the name
+        for i in range(1, len(words) - 1):
+            if words[i] == "of" and (
+                words[i + 1] in _POSSESSIVE_DETERMINERS or words[i + 1].endswith("'s")
+            ):
+                words = words[:i]
+                break
+        if one_of:
+            count = next((c for c in self._counts if tuple(words[: len(c)]) == c), None)
+            if count is not None and len(words) > len(count):
+                words = words[len(count) :]  # "one of my three pencils" -> "pencils"
+        if any(w in self._hedges for w in words):
+            return None, True  # "a cup or maybe a mug", "kind of like a bowl": not sure what
+        cut = next((i for i, w in enumerate(words) if i > 0 and w in self._name_cut_at), None)
+        if cut is not None:
+            words = words[:cut]  # "cup for my coffee", "cup you saw before" -> "cup"
+        if not words or len(words) > self.max_name_words or tuple(words) in self._determiners:
+            return None, False
+        if words[-1] in self._not_name_ends or words[0] in self._not_name_starts:
+            return None, False
+        if words[0] in self._chatter_starts or words[-1] in self._chatter_ends:
+            return None, True  # "nearly ten", "half past three", "the weekend soon"
+        if all(w in self._not_names for w in words):
+            return None, True
+        if len(words) == 1 and (words[0].endswith("ing") or words[0].endswith("ly")):
+            return None, True  # "this is amazing", "it's raining", "that's lovely"
+        if one_of and self.lexicon is not None:
+            words[-1] = self.lexicon.singular(words[-1])  # "red socks" -> "red sock"
+        return " ".join(words), False
+
+    def introduces_person(self, raw: str, text: str) -> bool:
+        """ "my friend Tom", "my daughter, Emma": a person noun before a proper name (written
+        with a capital, or unknown to the lexicon) introduces someone; "my friend the rubber
+        duck" names a thing."""
+        from teachbot.dialogue.lexicon import NameKind
+
+        if self.lexicon is None:
+            return False
+        words = self.normalize(raw).split()
+        said = self.normalize(text).split()
+        # the person noun may be inside the name or just before it ("this is my friend {name}")
+        for i in range(len(said) - len(words) + 1):
+            if words and said[i : i + len(words)] == words:
+                words = said[max(0, i - 1) : i] + words
+                break
+        while len(words) >= 2 and not self.lexicon.is_person(words[0]):
+            words = words[1:]  # up to the person noun ("my", "the")
+        if len(words) < 2:
+            return False
+        rest = " ".join(words[1:])
+        if rest.split()[0] in ("the", "a", "an"):
+            return False
+        return proper(rest, text) or self.lexicon.kind(rest) is NameKind.UNKNOWN
+
+    def _a_person(self, words: list[str]) -> bool:
+        """A person noun (WordNet's commonest sense in noun.person), alone or before the
+        person's own name ("neighbour", "friend tom"): someone is introduced, not a thing."""
+        if self.lexicon is None:
+            return False
+        from teachbot.dialogue.lexicon import NameKind
+
+        people = [self.lexicon.is_person(w) for w in words]
+        return any(people) and all(
+            person or self.lexicon.kind(w) is NameKind.UNKNOWN
+            for w, person in zip(words, people, strict=True)
+        )
+
+
+#: Determiners that say whose something is ("the cup of my father").
+_POSSESSIVE_DETERMINERS = frozenset({"my", "your", "his", "her", "our", "their"})
+
+
+def proper(name: str, text: str) -> bool:
+    """Every word of the name is capitalised in the text, and not only as its first word."""
+    words = re.findall(r"[\w'-]+", text)
+    lowered = [w.lower() for w in words]
+    parts = name.split()
+    for i in range(1, len(words) - len(parts) + 1):
+        if lowered[i : i + len(parts)] == parts:
+            return all(w[:1].isupper() and w != "I" for w in words[i : i + len(parts)])
+    return False
