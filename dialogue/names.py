@@ -188,8 +188,8 @@ class NamePolicy:
                 break
         while len(words) >= 2 and not self.lexicon.is_person(words[0]):
             words = words[1:]  # up to the person noun ("my", "the")
-        if len(words) < 2:
-            return False
+        if len(words) < 2 or proper(words[0], f"x {text}"):
+            return False  # "meet Captain Fluff": the title is part of a proper name
         rest = " ".join(words[1:])
         if rest.split()[0] in ("the", "a", "an"):
             return False

@@ -32,7 +32,7 @@ from typing import Any
 
 import yaml
 
-from teachbot.dialogue.trained import FORMAT, TAGS, intent_features, token_features
+from teachbot.dialogue.trained import FORMAT, TAGS, capitals, intent_features, token_features
 from teachbot.dialogue.understanding import UtteranceParser
 
 __all__ = ["build_examples", "main", "train"]
@@ -41,8 +41,8 @@ ROOT = Path(__file__).resolve().parents[1]
 DATA = Path(__file__).resolve().parent / "data"
 
 #: One labelled utterance: normalised words, their BIO tags (None: no slot annotation, used by
-#: the classifier only), the class, a question mark, a weight.
-Example = tuple[list[str], list[str] | None, str, bool, float]
+#: the classifier only), the class, a question mark, a weight, which words had a capital.
+Example = tuple[list[str], list[str] | None, str, bool, float, tuple[bool, ...]]
 
 _DETS = ["a", "the", "my", "", "", "your", "our", "this", "his", "her", "some"]
 _ADJECTIVES = ["red", "blue", "green", "old", "new", "little", "big", "small", "yellow",
@@ -91,21 +91,27 @@ class Names:
 
 
 def _wordnet_things(folder: Path) -> list[str]:
-    """Lemmas of WordNet's noun senses in the thing files (05, 06, 13, 17, 20, 27)."""
-    path = folder / "data.noun"
-    if not path.is_file():
+    """Everyday lemmas of WordNet's noun senses in the thing files (05, 06, 13, 17, 20, 27):
+    those whose commonest sense is a thing and that the tagged corpus has seen (its
+    ``tagsense_cnt`` in ``index.noun``), so that "genus scaphosepalum" does not crowd out
+    "kettle"."""
+    path, index = folder / "data.noun", folder / "index.noun"
+    if not path.is_file() or not index.is_file():
         return []
-    out: set[str] = set()
+    files: dict[int, str] = {}
     for line in path.read_text(encoding="utf-8", errors="replace").splitlines():
-        if line.startswith("  "):
-            continue
+        if not line.startswith("  "):
+            fields = line.split(" ", 2)
+            files[int(fields[0])] = fields[1]
+    out: set[str] = set()
+    for line in index.read_text(encoding="utf-8", errors="replace").splitlines():
         fields = line.split()
-        if fields[1] not in ("05", "06", "13", "17", "20", "27"):
+        if line.startswith("  ") or not re.fullmatch(r"[a-z]+(_[a-z]+)?", fields[0]):
             continue
-        for k in range(int(fields[3], 16)):
-            lemma = fields[4 + 2 * k].lower()
-            if re.fullmatch(r"[a-z]+(_[a-z]+)?", lemma):
-                out.add(lemma.replace("_", " "))
+        senses = int(fields[2])
+        tagged, first = int(fields[-senses - 1]), int(fields[-senses])
+        if tagged > 0 and files.get(first) in ("05", "06", "13", "17", "20", "27"):
+            out.add(fields[0].replace("_", " "))
     return sorted(out)
 
 
@@ -113,31 +119,38 @@ def _wordnet_things(folder: Path) -> list[str]:
 
 
 def _fill(
-    segments: list[tuple[str, str]], names: Names, parser: UtteranceParser
-) -> tuple[list[str], list[str]]:
-    """(words, tags) of a template: ("text", words) and ("slot", name|wrong|bare|pname)."""
+    segments: list[tuple[str, str]], names: Names, parser: UtteranceParser, dets: bool = True
+) -> tuple[list[str], list[str], tuple[bool, ...]]:
+    """(words, tags, capitals) of a template: ("text", words) and ("slot",
+    name|wrong|bare|pname); a proper name is written with capitals half of the time."""
     words: list[str] = []
     tags: list[str] = []
+    caps: list[bool] = []
     for kind, value in segments:
         if kind == "text":
             ws = parser.normalize(value).split()
             words += ws
             tags += ["O"] * len(ws)
+            caps += [False] * len(ws)
             continue
         slot = "wrong" if value == "wrong" else "name"
-        name = names.proper() if value == "pname" else names.thing()
+        proper = value == "pname" or names.rng.random() < 0.1
+        name = names.proper() if proper else names.thing()
         det = ""
-        if value in ("name", "wrong") and " " not in name[:3]:
+        if dets and value in ("name", "wrong") and " " not in name[:3]:
             det, name = names.with_det(name)
         if det:
             words.append(det)
             tags.append("O")
+            caps.append(False)
         ws = parser.normalize(name).split()
         if not ws:
             continue
         words += ws
         tags += [f"B-{slot}"] + [f"I-{slot}"] * (len(ws) - 1)
-    return words, tags
+        written = proper and names.rng.random() < 0.5
+        caps += [written] * len(ws)
+    return words, tags, tuple(caps)
 
 
 def _segments(text: str) -> list[tuple[str, str]]:
@@ -194,11 +207,12 @@ def _grammar_examples(
                 expr = parse_sentence(sentence).expression
                 seen: set[str] = set()
                 for _ in range(per_template * (3 if "{" in sentence else 1)):
-                    words, tags = _fill(_expand(expr, rules, rng), names, parser)
+                    # the templates say their own determiners ("[<det>] {name}")
+                    words, tags, caps = _fill(_expand(expr, rules, rng), names, parser, False)
                     key = " ".join(words)
                     if words and key not in seen:
                         seen.add(key)
-                        yield words, tags, label, intent in ("query", "verify"), 1.0
+                        yield words, tags, label, intent in ("query", "verify"), 1.0, caps
 
 
 def _paraphrase_examples(
@@ -211,11 +225,11 @@ def _paraphrase_examples(
             segs = _segments(text)
             n = per_template if any(k == "slot" for k, _ in segs) else 1
             for _ in range(n):
-                words, tags = _fill(segs, names, parser)
-                yield words, tags, label, question, 2.0 if n == 1 else 1.0
+                words, tags, caps = _fill(segs, names, parser)
+                yield words, tags, label, question, 2.0 if n == 1 else 1.0, caps
     for text in bank["chatter"]:
         words = parser.normalize(text).split()
-        yield words, ["O"] * len(words), "other", False, 2.0
+        yield words, ["O"] * len(words), "other", False, 2.0, (False,) * len(words)
 
 
 def _locate(words: list[str], label: str) -> list[str] | None:
@@ -268,7 +282,8 @@ def _labelled(
     tags: list[str] | None = ["O"] * len(words)
     if label:
         tags = _locate(words, parser.normalize(label))
-    return words, tags, _class_of(intent, kind), text.rstrip().endswith("?"), 3.0
+    caps = tuple(capitals(words, text))
+    return words, tags, _class_of(intent, kind), text.rstrip().endswith("?"), 3.0, caps
 
 
 def build_examples(seed: int = 0, per_template: int = 6) -> list[Example]:
@@ -299,18 +314,21 @@ def train(seed: int = 0, per_template: int = 6, c: float = 4.0) -> dict[str, Any
         algorithm="lbfgs", c1=0.05, c2=0.05, max_iterations=200, all_possible_transitions=True
     )
     crf.fit(
-        [[dict.fromkeys(fs, 1.0) for fs in token_features(w, q)] for w, _, _, q, _ in tagged],
-        [t for _, t, _, _, _ in tagged],
+        [[dict.fromkeys(fs, 1.0) for fs in token_features(e[0], e[3], e[5])] for e in tagged],
+        [e[1] for e in tagged],
     )
     # The classifier sees the CRF's own tags (as at run time), not the gold ones.
     predicted = crf.predict(
-        [[dict.fromkeys(fs, 1.0) for fs in token_features(w, q)] for w, _, _, q, _ in examples]
+        [
+            [dict.fromkeys(fs, 1.0) for fs in token_features(w, q, c)]
+            for w, _, _, q, _, c in examples
+        ]
     )
     vec = DictVectorizer()
     x = vec.fit_transform(
         [
             dict.fromkeys(intent_features(w, list(tags), q), 1.0)
-            for (w, _, _, q, _), tags in zip(examples, predicted, strict=True)
+            for (w, _, _, q, _, _), tags in zip(examples, predicted, strict=True)
         ]
     )
     y = [e[2] for e in examples]
@@ -373,7 +391,8 @@ def _fit_temperature(doc: dict[str, Any]) -> float:
     for text, want in items:
         words = parser.normalize(text).split()
         model.temperature = 1.0
-        probs = model.classify(words, model.tag(words, text.endswith("?")), text.endswith("?"))
+        tags = model.tag(words, text.endswith("?"), capitals(words, text))
+        probs = model.classify(words, tags, text.endswith("?"))
         logits.append(([math.log(max(p, 1e-12)) for p in probs], model.classes.index(want)))
 
     def loss(t: float) -> float:

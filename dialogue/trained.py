@@ -17,6 +17,8 @@ from __future__ import annotations
 import itertools
 import json
 import math
+import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -44,8 +46,9 @@ class ModelError(TeachbotError, ValueError):
     """A trained-parser file that cannot be used."""
 
 
-def token_features(words: list[str], question: bool) -> list[list[str]]:
-    """The CRF's features of each word: the word, its neighbours and its shape."""
+def token_features(words: list[str], question: bool, caps: Sequence[bool] = ()) -> list[list[str]]:
+    """The CRF's features of each word: the word, its neighbours, and whether it was written
+    with a capital past the sentence's start (a proper name: "call the bear Teddy")."""
     padded = ["<s2>", "<s>", *words, "</s>", "</s2>"]
     out = []
     for i, word in enumerate(words):
@@ -70,6 +73,8 @@ def token_features(words: list[str], question: bool) -> list[list[str]]:
             feats.append("last")
         if question:
             feats.append("q")
+        if i < len(caps) and caps[i]:
+            feats += ["cap", f"capp1={p1}"]
         out.append(feats)
     return out
 
@@ -132,11 +137,11 @@ class TrainedModel:
         if len(self.intercept) != len(self.classes):
             raise ModelError(f"{source}: {len(self.classes)} classes, {len(self.intercept)} biases")
 
-    def tag(self, words: list[str], question: bool) -> list[str]:
+    def tag(self, words: list[str], question: bool, caps: Sequence[bool] = ()) -> list[str]:
         """The most probable BIO tags (Viterbi over the CRF's weights)."""
         if not words:
             return []
-        feats = token_features(words, question)
+        feats = token_features(words, question, caps)
         scores = []
         for fs in feats:
             row = dict.fromkeys(TAGS, 0.0)
@@ -175,12 +180,20 @@ class TrainedModel:
         total = sum(exps)
         return [e / total for e in exps]
 
-    def guess(self, words: list[str], question: bool) -> TrainedGuess:
+    def guess(self, words: list[str], question: bool, caps: Sequence[bool] = ()) -> TrainedGuess:
         """Intent probabilities and the tagged names of a normalised utterance."""
-        tags = self.tag(words, question)
+        tags = self.tag(words, question, caps)
         probs = self.classify(words, tags, question)
         ranked = sorted(zip(self.classes, probs, strict=True), key=lambda cp: -cp[1])
         return TrainedGuess(tuple(ranked), _span(words, tags, "name"), _span(words, tags, "wrong"))
+
+
+def capitals(words: list[str], text: str) -> list[bool]:
+    """Which normalised words the raw text wrote with a capital past its first word ("I"
+    aside)."""
+    raw = re.findall(r"[\w'-]+", text)
+    capital = {w.lower() for w in raw[1:] if w[:1].isupper() and w != "I"}
+    return [w in capital for w in words]
 
 
 def _span(words: list[str], tags: list[str], slot: str) -> str | None:

@@ -22,7 +22,7 @@ from teachbot.common import TeachbotError
 
 if TYPE_CHECKING:
     from teachbot.dialogue.lexicon import NameKind, NameLexicon
-    from teachbot.dialogue.trained import TrainedModel
+    from teachbot.dialogue.trained import TrainedGuess, TrainedModel
 
 __all__ = [
     "MAX_UTTERANCE_CHARS",
@@ -374,7 +374,7 @@ class UtteranceParser:
         if self.lexicon is None:
             return grammar  # lexicon: none learns any name a template captures
         text = grammar.text
-        guess = self.model.guess(self.normalize(text).split(), text.rstrip().endswith("?"))
+        guess = self._guess(text)
         cls, p = guess.intents[0]
         if cls != "other" or p < TRAINED_VETO:
             return grammar
@@ -388,9 +388,7 @@ class UtteranceParser:
         self._require_setup()
         if self.model is None:
             raise RuntimeError("this parser has no trained model (trained='none')")
-        normal = self.normalize(text[:MAX_UTTERANCE_CHARS])
-        question = text.rstrip().endswith("?")
-        guess = self.model.guess(normal.split(), question)
+        guess = self._guess(text)
         name = self.clean_name(guess.name) if guess.name else None
         wrong = self.clean_name(guess.wrong) if guess.wrong else None
         readings: list[tuple[str, str | None, float]] = []
@@ -415,6 +413,13 @@ class UtteranceParser:
             kind, wrong = None, None
         return Parse(text, intent, label, p, kind=kind, wrong_label=wrong if kind else None,
                      source="trained", alternatives=tuple(readings[1:]))  # fmt: skip
+
+    def _guess(self, text: str) -> TrainedGuess:
+        from teachbot.dialogue.trained import capitals
+
+        assert self.model is not None
+        words = self.normalize(text[:MAX_UTTERANCE_CHARS]).split()
+        return self.model.guess(words, text.rstrip().endswith("?"), capitals(words, text))
 
     def parse_grammar(self, text: str) -> Parse:
         """The grammar's parse of one utterance.

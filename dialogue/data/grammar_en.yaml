@@ -65,13 +65,15 @@ normalize:
                 "my little friend", "my little friend the", "our friend", "our friend the",
                 "friend the", "little friend the", "a lot of", "lot of", "lots of", "a bunch of",
                 "bunch of", "plenty of", "the same", "one more", "view of", "other view of",
-                "side of", "other side of", "back of", "front of", "angle of", "other angle of"]
+                "side of", "other side of", "back of", "front of", "angle of", "other angle of",
+                "in english", "in my language", "two of", "three of", "some of", "a few of",
+                "both of", "a couple of", "two of my", "two of the", "some of my"]
   # Dropped from the end of a name: "a stapler right here" -> "stapler".
   trailing: [instead, here, "right here", "over here", there, "over there", "right there", please,
              "i think", "i guess", "i believe", now, "by the way", too, also, okay, ok,
              "you know", "for you", again, then, "if you like", "remember", "remember that",
              "of mine", "of yours", "thank you", thanks, "in my hand", "in my hands", "as well",
-             "once more", "one more time", "of course"]
+             "once more", "one more time", "of course", really, "any more", anymore]
   # A "name" made only of these words is chatter, not an object: "this is great".
   not_names: [nice, great, good, bad, cool, awesome, amazing, fun, funny, hard, easy, late,
               early, cold, hot, warm, wet, dry, raining, snowing, sunny, cloudy, windy, weird,
@@ -105,18 +107,19 @@ normalize:
   # ten", "half past three", "the weekend soon"), never an object name: the trained parser may
   # not teach those words either.
   chatter_starts: [bit, nearly, almost, about, around, half, quarter, raining, pouring, snowing]
-  chatter_ends: [soon, ago, than, tonight, today, tomorrow, yesterday]
+  chatter_ends: [exactly, soon, ago, than, tonight, today, tomorrow, yesterday]
   # A name ends before one of these ("a cup for my coffee", "the cup you saw before", "a cup
   # but it's broken" -> "cup"): what follows describes the object.
   name_cut_at: [for, with, from, that, which, who, you, i, we, he, she, they, but, because,
-                since, when, where, if, not, at, "on", in, past]
+                since, when, where, if, not, at, "on", in, past, to]
   # A name with one of these is no name: the person is not sure what the object is ("a cup or
   # maybe a mug", "kind of like a bowl").
   hedges: [or, maybe, perhaps, probably, like, than]
   # A name after one of these is one object of several: its last word is made singular with
   # the lexicon ("one of my socks" -> "sock"; a plural WordNet lists as its own noun stays:
   # "one of the scissors").
-  partitives: ["one of", "each of", "another of", "another one of", "just one of"]
+  partitives: ["one of", "each of", "another of", "another one of", "just one of", "two of",
+               "three of", "some of", "a few of", "both of", "a couple of"]
   # A measure before "of" is part of the name, and the thing it measures is what the lexicon
   # judges ("a piece of cake", "a bar of soap", "a pair of socks": not the idiom).
   measures: [piece, bar, pair, slice, bottle, box, bag, packet, cup, glass, jar, can, tin, bunch,
@@ -193,7 +196,7 @@ expansion_rules:
   demo: "(this|that|it|the thing|the object|the one|what i am holding|the thing i am holding|the one i am holding|the thing in my hand|what i have here|what you see)"
   plural_demo: "(these|those|the things)"
   neg: "(no [no|wait|sorry|actually|no|silly|robot|buddy|dear|dummy]|wait no|nope|nah|wrong|actually|sorry|oops|wait|incorrect|not (quite|really|exactly)|that (is|was) (wrong|not right|incorrect|not correct)|you are wrong)"
-  agree: "(yes [it is|that is right|that is correct|indeed|exactly|you are right|please]|yeah|yep|yup|yea|ya|sure|correct|right|exactly|indeed|absolutely|of course|definitely|precisely|affirmative|true|that is (right|correct|true|it|the one)|you are right|you got it|got it|bingo|spot on|it is|that is|uh huh|mhm)"
+  agree: "(yes [it is|that is right|that is correct|indeed|exactly|you are right|please]|yeah|yep|yup|yea|ya|sure|correct|right|exactly [that|so|right]|indeed|absolutely|of course|definitely|precisely|affirmative|true|that is (right|correct|true|it|the one)|you are right|you got it|got it|bingo|spot on|it is|that is|uh huh|mhm)"
   disagree: "(no [it is not|it is not that|that is wrong|that is not right|that is not it|way|you are wrong|not really|no|wait]|wait [wait] no|hold on no|[oops|sorry|no] that was (wrong|not right|a mistake|not it)|you got it wrong|no that was wrong|nope [wrong]|nah|wrong [answer|one]|incorrect|not (really|quite|at all|that)|it is not [that]|that is (not it|wrong|not right|incorrect|not correct)|you are wrong|negative|guess again|try again|you (mixed|got|have got|have mixed) (them|those|these|it) (up|mixed up|wrong)|you confused them|you swapped them)"
   call_verb: "(is called|is named|is known as|is what we call|is what i call|we call|i call|you call|they call|people call)"
 
@@ -307,6 +310,7 @@ intents:
           - "(name|identify|recognize) (this|that|it) [object|thing|one|for me|please]"
           - "(can|could) you (name|identify|recognize) (this|that|it) [object|thing|one|for me]"
           - "(and|what about|how about) (this|that|this one|that one|this thing|that thing|these|those|now)"
+          - "[and|what about|how about|now] [this|that|it] from (above|below|behind|the (top|bottom|side|back|front|other side|left|right)|here|there|this side|that side|this angle|another angle)"
           - "what (is|was) the name of (this|that|it) [object|thing|one]"
           - "(do you know|can you tell me|tell me) (this|that) (one|object|thing)"
           - "what (is|do) you (think|reckon) (this|that|it) is"

@@ -1,0 +1,215 @@
+"""Understanding, old and new side by side: issue 23's targets in one table.
+
+    python benchmarks/bench_understanding.py [--baseline REV] [--repeats 3] [--no-scenarios]
+
+Three parsers in one run: the code of ``--baseline`` (a git revision, default the commit
+before issue 23's changes; its tree is extracted with ``git archive`` into a temporary folder
+and measured in a subprocess), this tree's grammar alone (``trained="none"``) and this tree's
+grammar plus the trained parser (the default). For each: issue 23's phrasings (dev and
+heldout halves: intent, name and kind right), its chatter lines taught (teach, correct or
+verify), the older phrasing sets and chatter set (regression), parse time per utterance
+(median and p95 over every text, each the median of ``repeats``), setup time, the memory the
+parser adds (RSS after setup less RSS before the import), the wall time of ``python -m
+teachbot parse "this is a mug"`` (median of 3), and issue 23's 30 conversations through
+``python -m teachbot scenario``. Prints a markdown table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tarfile
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parents[1]
+DATA = ROOT / "tests" / "data"
+#: The last commit before issue 23's code changes (it adds only the held-out sets).
+BASELINE = "7f8cb5b"
+CONVERSATIONS = DATA / "conversations_heldout"
+
+
+def _rss_mb() -> float:
+    for line in Path("/proc/self/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) / 1024
+    return float("nan")
+
+
+def measure(trained: str, repeats: int) -> dict[str, Any]:
+    """Run inside the process whose ``teachbot`` is the code to measure."""
+    import yaml
+
+    rss0 = _rss_mb()
+    from teachbot.dialogue.understanding import UtteranceParser
+
+    t0 = time.perf_counter()
+    try:
+        parser = UtteranceParser(trained=trained)  # type: ignore[call-arg]
+    except TypeError:  # the baseline has no trained parser
+        parser = UtteranceParser()
+    parser.setup()
+    setup_ms = (time.perf_counter() - t0) * 1e3
+    rss = _rss_mb() - rss0
+
+    def right(e: dict[str, Any]) -> bool:
+        p = parser.parse(e["text"])
+        return (
+            str(p.intent) == e["intent"]
+            and p.label == e["label"]
+            and ("kind" not in e or p.kind == e["kind"])
+        )
+
+    def teaches(text: str) -> bool:
+        return str(parser.parse(text).intent) in ("teach", "correct", "verify")
+
+    out: dict[str, Any] = {"setup_ms": setup_ms, "rss_mb": rss}
+    issue = yaml.safe_load((DATA / "phrasings_en_issue23.yaml").read_text("utf-8"))["phrasings"]
+    for half in ("dev", "heldout"):
+        entries = [e for e in issue if e["split"] == half]
+        out[f"phrasings_{half}"] = (sum(right(e) for e in entries), len(entries))
+    chatter = yaml.safe_load((DATA / "chatter_en_issue23.yaml").read_text("utf-8"))["chatter"]
+    for half in ("dev", "heldout"):
+        out[f"chatter_{half}"] = (sum(teaches(t) for t in chatter[half]), len(chatter[half]))
+    old_sets = [
+        e
+        for path in sorted(DATA.glob("phrasings_en*.yaml"))
+        if "issue23" not in path.name
+        for e in yaml.safe_load(path.read_text("utf-8"))["phrasings"]
+    ]
+    out["older_sets"] = (sum(right(e) for e in old_sets), len(old_sets))
+    old_chatter = yaml.safe_load((DATA / "chatter_en.yaml").read_text("utf-8"))["chatter"]
+    out["older_chatter"] = (sum(teaches(t) for t in old_chatter), len(old_chatter))
+    texts = [e["text"] for e in issue + old_sets] + chatter["dev"] + chatter["heldout"]
+    per_text = []
+    for text in texts:
+        times = []
+        for _ in range(repeats):
+            t = time.perf_counter()
+            parser.parse(text)
+            times.append((time.perf_counter() - t) * 1e3)
+        per_text.append(statistics.median(times))
+    per_text.sort()
+    out["parse_median_ms"] = statistics.median(per_text)
+    out["parse_p95_ms"] = per_text[int(0.95 * len(per_text))]
+    out["n_texts"] = len(texts)
+    return out
+
+
+def _run(code_root: Path, trained: str, repeats: int) -> dict[str, Any]:
+    """``measure`` in a fresh interpreter that imports teachbot from ``code_root``."""
+    env = {**os.environ, "PYTHONPATH": str(code_root)}
+    script = (
+        f"import sys; sys.path.insert(0, {str(ROOT / 'benchmarks')!r}); "
+        "import json, bench_understanding as b; "
+        f"print(json.dumps(b.measure({trained!r}, {repeats})))"
+    )
+    proc = subprocess.run(
+        [sys.executable, "-c", script], env=env, cwd=code_root, capture_output=True, text=True
+    )
+    if proc.returncode != 0:
+        raise SystemExit(f"measuring {code_root} failed:\n{proc.stderr[-2000:]}")
+    return dict(json.loads(proc.stdout.strip().splitlines()[-1]))
+
+
+def _startup_ms(code_root: Path, extra: list[str]) -> float:
+    env = {**os.environ, "PYTHONPATH": str(code_root)}
+    times = []
+    for _ in range(3):
+        t = time.perf_counter()
+        subprocess.run(
+            [sys.executable, "-m", "teachbot", "parse", *extra, "this is a mug"],
+            env=env,
+            cwd=code_root,
+            check=True,
+            capture_output=True,
+        )
+        times.append((time.perf_counter() - t) * 1e3)
+    return statistics.median(times)
+
+
+def _conversations(code_root: Path) -> dict[str, tuple[int, int]]:
+    env = {**os.environ, "PYTHONPATH": str(code_root)}
+    out = {}
+    for half in ("dev", "heldout"):
+        with tempfile.NamedTemporaryFile(suffix=".json") as report:
+            subprocess.run(
+                [sys.executable, "-m", "teachbot", "scenario", str(CONVERSATIONS / half),
+                 "--json", report.name],
+                env=env, cwd=code_root, capture_output=True,
+            )  # fmt: skip
+            data = json.loads(Path(report.name).read_text() or "{}")
+        out[half] = (int(data.get("passed", 0)), int(data.get("passed", 0) + data.get("failed", 0)))
+    return out
+
+
+def _extract(rev: str, into: Path) -> Path:
+    """The repository's tree at ``rev`` in ``into`` (the rooms linked into teachbot/ as in a
+    checkout)."""
+    archive = into / "tree.tar"
+    with archive.open("wb") as f:
+        subprocess.run(["git", "-C", str(ROOT), "archive", rev], stdout=f, check=True)
+    with tarfile.open(archive) as tar:
+        tar.extractall(into / "tree", filter="tar")
+    return into / "tree"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--baseline", default=BASELINE, help="git revision of the old parser")
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--no-scenarios", action="store_true", help="skip the 30 conversations")
+    args = ap.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        old_root = _extract(args.baseline, Path(tmp))
+        rows = {
+            f"baseline {args.baseline}": (old_root, "auto", []),
+            "grammar alone (trained: none)": (ROOT, "none", None),
+            "grammar + trained parser": (ROOT, "auto", []),
+        }
+        results = {}
+        for name, (root, trained, startup_args) in rows.items():
+            r = _run(root, trained, args.repeats)
+            r["startup_ms"] = _startup_ms(root, startup_args) if startup_args is not None else None
+            if not args.no_scenarios and startup_args is not None:
+                r["conversations"] = _conversations(root)
+            results[name] = r
+
+    def frac(pair: tuple[int, int]) -> str:
+        return f"{pair[0]}/{pair[1]} ({pair[0] / pair[1]:.3f})"
+
+    print(f"texts timed: {next(iter(results.values()))['n_texts']}, repeats {args.repeats}")
+    print(
+        "| parser | phrasings dev | phrasings heldout | chatter taught dev / heldout | "
+        "older sets | older chatter taught | conversations dev / heldout | parse median ms | "
+        "parse p95 ms | setup ms | RSS added MB | `teachbot parse` startup ms |"
+    )
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for name, r in results.items():
+        conv = r.get("conversations")
+        conv_s = "-"
+        if conv:
+            dev, held = conv["dev"], conv["heldout"]
+            conv_s = f"{dev[0]}/{dev[1]} / {held[0]}/{held[1]}"
+        start = f"{r['startup_ms']:.0f}" if r["startup_ms"] is not None else "-"
+        print(
+            f"| {name} | {frac(r['phrasings_dev'])} | {frac(r['phrasings_heldout'])} | "
+            f"{r['chatter_dev'][0]}/{r['chatter_dev'][1]} / "
+            f"{r['chatter_heldout'][0]}/{r['chatter_heldout'][1]} | {frac(r['older_sets'])} | "
+            f"{r['older_chatter'][0]}/{r['older_chatter'][1]} | "
+            f"{conv_s} | {r['parse_median_ms']:.3f} | "
+            f"{r['parse_p95_ms']:.3f} | {r['setup_ms']:.0f} | {r['rss_mb']:.1f} | {start} |"
+        )
+    model = ROOT / "dialogue" / "data" / "trained_en.json"
+    size = model.stat().st_size / 1e6
+    print(f"\ninstall added: {model.name} {size:.2f} MB (no new run-time package)")
+
+
+if __name__ == "__main__":
+    main()
