@@ -12,8 +12,8 @@ import yaml
 from teachbot.common import TeachbotError
 from teachbot.dialogue.names import proper
 from teachbot.dialogue.repair import split
-from teachbot.dialogue.trained import ModelError, load_model, model_path
 from teachbot.dialogue.train import _class_of
+from teachbot.dialogue.trained import ModelError, load_model, model_path
 from teachbot.dialogue.understanding import Intent, UtteranceParser, parse
 
 DATA = Path(__file__).parent / "data"
