@@ -182,7 +182,7 @@ class TrainedModel:
 
     def guess(self, words: list[str], question: bool, caps: Sequence[bool] = ()) -> TrainedGuess:
         """Intent probabilities and the tagged names of a normalised utterance."""
-        tags = self.tag(words, question, caps)
+        tags = _split_at_capitals(self.tag(words, question, caps), caps)
         probs = self.classify(words, tags, question)
         ranked = sorted(zip(self.classes, probs, strict=True), key=lambda cp: -cp[1])
         return TrainedGuess(tuple(ranked), _span(words, tags, "name"), _span(words, tags, "wrong"))
@@ -194,6 +194,27 @@ def capitals(words: list[str], text: str) -> list[bool]:
     raw = re.findall(r"[\w'-]+", text)
     capital = {w.lower() for w in raw[1:] if w[:1].isupper() and w != "I"}
     return [w in capital for w in words]
+
+
+def _split_at_capitals(tags: list[str], caps: Sequence[bool]) -> list[str]:
+    """A name span whose words turn capitalised part way ("the bear Teddy") is two names: the
+    old one, then the proper name it gets ("call the bear Teddy"), when no old name is tagged
+    already. A capital letter starts a proper name; the tagger alone cannot see where."""
+    if not caps or any(t.endswith("-wrong") for t in tags):
+        return tags
+    start = next((i for i, t in enumerate(tags) if t == "B-name"), None)
+    if start is None:
+        return tags
+    end = start + 1
+    while end < len(tags) and tags[end] == "I-name":
+        end += 1
+    turn = next((i for i in range(start + 1, end) if caps[i] and not caps[i - 1]), None)
+    if turn is None or any(caps[start:turn]):
+        return tags
+    out = list(tags)
+    out[start:turn] = ["B-wrong"] + ["I-wrong"] * (turn - start - 1)
+    out[turn] = "B-name"
+    return out
 
 
 def _span(words: list[str], tags: list[str], slot: str) -> str | None:

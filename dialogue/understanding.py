@@ -494,7 +494,12 @@ class UtteranceParser:
         if repaired:
             i = min(i for i in naming if i > repaired[-1])  # after the last denial
             corrects_robot = denials[0] == 0  # the utterance opens by denying the robot
-            return replace(parts[i], intent=Intent.CORRECT if corrects_robot else Intent.TEACH)
+            swap = any(parts[d].kind == "mixed_up" for d in denials)
+            return replace(
+                parts[i],
+                intent=Intent.CORRECT if corrects_robot or swap else Intent.TEACH,
+                kind="swap" if swap else parts[i].kind,
+            )
         if naming:
             return parts[naming[0]]
         for i in range(len(parts) - 1, -1, -1):

@@ -212,6 +212,23 @@ def test_an_undo_in_other_words(text: str) -> None:
     assert (p.intent, p.kind) == (Intent.DENY, "undo")
 
 
+@pytest.mark.parametrize(
+    ("text", "label"),
+    [
+        ("you mixed them up, that's the kettle", "kettle"),
+        ("no, it's the other way round, this is the jug", "jug"),
+    ],
+)
+def test_a_mix_up_is_a_swap(text: str, label: str) -> None:
+    """The conversation can relabel both objects of a mix-up, not only the answered view."""
+    p = parse(text)
+    assert (p.intent, p.label, p.kind) == (Intent.CORRECT, label, "swap")
+    assert (parse("you mixed them up").intent, parse("you mixed them up").kind) == (
+        Intent.DENY,
+        "mixed_up",
+    )
+
+
 # -- the one name policy --------------------------------------------------------------------
 
 

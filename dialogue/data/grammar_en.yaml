@@ -197,7 +197,7 @@ expansion_rules:
   plural_demo: "(these|those|the things)"
   neg: "(no [no|wait|sorry|actually|no|silly|robot|buddy|dear|dummy]|wait no|nope|nah|wrong|actually|sorry|oops|wait|incorrect|not (quite|really|exactly)|that (is|was) (wrong|not right|incorrect|not correct)|you are wrong)"
   agree: "(yes [it is|that is right|that is correct|indeed|exactly|you are right|please]|yeah|yep|yup|yea|ya|sure|correct|right|exactly [that|so|right]|indeed|absolutely|of course|definitely|precisely|affirmative|true|that is (right|correct|true|it|the one)|you are right|you got it|got it|bingo|spot on|it is|that is|uh huh|mhm)"
-  disagree: "(no [it is not|it is not that|that is wrong|that is not right|that is not it|way|you are wrong|not really|no|wait]|wait [wait] no|hold on no|[oops|sorry|no] that was (wrong|not right|a mistake|not it)|you got it wrong|no that was wrong|nope [wrong]|nah|wrong [answer|one]|incorrect|not (really|quite|at all|that)|it is not [that]|that is (not it|wrong|not right|incorrect|not correct)|you are wrong|negative|guess again|try again|you (mixed|got|have got|have mixed) (them|those|these|it) (up|mixed up|wrong)|you confused them|you swapped them)"
+  disagree: "(no [it is not|it is not that|that is wrong|that is not right|that is not it|way|you are wrong|not really|no|wait]|wait [wait] no|hold on no|[oops|sorry|no] that was (wrong|not right|a mistake|not it)|you got it wrong|no that was wrong|nope [wrong]|nah|wrong [answer|one]|incorrect|not (really|quite|at all|that)|it is not [that]|that is (not it|wrong|not right|incorrect|not correct)|you are wrong|negative|guess again|try again)"
   call_verb: "(is called|is named|is known as|is what we call|is what i call|we call|i call|you call|they call|people call)"
 
 lists:
@@ -337,6 +337,14 @@ intents:
           - "[please] forget (that|what i just said|the last one|the last thing)"
           - "never mind that"
         metadata: {kind: undo}
+      # The person says two objects were mixed up ("you mixed them up, that's the kettle"):
+      # a denial; before a name, a correction of kind `swap` (the conversation can relabel
+      # both objects, not only the answered view).
+      - sentences:
+          - "[no|oh no|oops] (you|we|i) (mixed|got|have got|have mixed|confused|swapped) (them|those|these|the two|it|that) [up|mixed up|wrong|around]"
+          - "[no] (they are|those are|these are) (mixed up|the other way round|the other way around|swapped)"
+          - "[no] it is the other way (round|around)"
+        metadata: {kind: mixed_up}
   forget:
     data:
       - required_keywords: [forget, unlearn, delete, erase, remove, drop, discard, remember,
