@@ -17,6 +17,7 @@ from teachbot.dialogue.trained import ModelError, load_model, model_path
 from teachbot.dialogue.understanding import Intent, UtteranceParser, parse
 
 DATA = Path(__file__).parent / "data"
+CONVERSATIONS = sorted((DATA / "conversations_heldout").rglob("*.yaml"))
 
 needs_wordnet = pytest.mark.skipif(
     not Path("/usr/share/wordnet/index.noun").is_file(),
@@ -283,3 +284,25 @@ def test_proper_needs_a_capital_past_the_first_word() -> None:
     assert proper("rex", "his name is Rex")
     assert not proper("rex", "his name is rex")
     assert not proper("this", "This is it")
+
+
+# -- issue 23's conversations ---------------------------------------------------------------
+
+
+def test_there_are_thirty_conversations() -> None:
+    assert len([p for p in CONVERSATIONS if p.parent.name == "heldout"]) == 15
+    assert len([p for p in CONVERSATIONS if p.parent.name == "dev"]) == 15
+
+
+@pytest.mark.parametrize(
+    "path", CONVERSATIONS, ids=[f"{p.parent.name}/{p.stem}" for p in CONVERSATIONS]
+)
+def test_newcomer_conversation(path: Path) -> None:
+    """First run before any change: dev 2/15, heldout 9/15 (the folder's README)."""
+    from teachbot.agent.harness.scenario import load_scenario, run_scenario
+
+    scenario = load_scenario(path)
+    if scenario.missing:
+        pytest.skip(f"needs {scenario.missing[0]} (../shared/data is absent here)")
+    result = run_scenario(scenario)
+    assert result.status == "passed", "\n".join(result.failures)
