@@ -12,10 +12,10 @@ conversation. The rule (docs/dialogue.md draws it on a timeline):
    once, unless the person is speaking: then their words have the first claim.
 3. A gesture made silently right after a one-view teach of X (the robot asked for another
    side) is held as a candidate side of X. Words naming X or asking about it claim it; words
-   that need no object, or the claim horizon passing with no words, make it X's side (if it
-   looks like X). Words naming a new object Y take
-   only Y's own later gestures, and when it is Y's only view the robot asks ("Is this still
-   the X?") instead of guessing.
+   that need no object make it X's side if it looks like X (else they spend it), and so does
+   the claim horizon passing with no words if X is its nearest object. Words naming a new
+   object Y take only Y's own later gestures, and when it is Y's only view the robot asks
+   ("Is this still the X?") instead of guessing.
 4. A gesture no utterance claimed expires when it leaves every later utterance's window; it is
    never attached to a later teach it was not shown with.
 """
@@ -131,8 +131,10 @@ class TurnTaker:
         ]
         side_of = None
         if sides and intent not in _OBJECT_INTENTS:
-            for held in sides:  # "there you go" while turning it: the side asked for
-                self._settle(held, utterance.start, steps)
+            for held in sides:  # "there you go" while turning it: the side asked for, if it
+                # looks like it; chatter over something else spends it (rule 1)
+                if c.resembles(self._views(held.gesture.views, steps), held.side_of):
+                    self._settle(held, utterance.start, steps)
         elif sides and name is not None and any(h.side_of != name for h in sides):
             side_of = self._sort_sides(utterance, sides, steps)
         now = max(utterance.end, utterance.start)

@@ -33,6 +33,7 @@ def test_the_wheel_installs_one_import_name(tmp_path: Path) -> None:
     for data in (
         "teachbot/dialogue/data/grammar_en.yaml",
         "teachbot/dialogue/data/replies_en.yaml",
+        "teachbot/dialogue/data/trained_en.json",
         "teachbot/agent/service/static/app.js",
         "teachbot/py.typed",
         "teachbot/common.py",

@@ -12,10 +12,10 @@ conversation. The rule (docs/dialogue.md draws it on a timeline):
    once, unless the person is speaking: then their words have the first claim.
 3. A gesture made silently right after a one-view teach of X (the robot asked for another
    side) is held as a candidate side of X. Words naming X or asking about it claim it; words
-   that need no object, or the claim horizon passing with no words, make it X's side (if it
-   looks like X). Words naming a new object Y take
-   only Y's own later gestures, and when it is Y's only view the robot asks ("Is this still
-   the X?") instead of guessing.
+   that need no object make it X's side if it looks like X (else they spend it), and so does
+   the claim horizon passing with no words if X is its nearest object. Words naming a new
+   object Y take only Y's own later gestures, and when it is Y's only view the robot asks
+   ("Is this still the X?") instead of guessing.
 4. A gesture no utterance claimed expires when it leaves every later utterance's window; it is
    never attached to a later teach it was not shown with.
 """
@@ -28,7 +28,7 @@ from dataclasses import dataclass, field, replace
 
 from teachbot.dialogue.conversation import Conversation
 from teachbot.dialogue.fusion import Fusion, GestureWindow, fuse
-from teachbot.dialogue.hearing import heard_score
+from teachbot.dialogue.hearing import rehear
 from teachbot.dialogue.machine import IDLE, VIEW
 from teachbot.dialogue.records import Decision
 from teachbot.dialogue.understanding import Intent, Parse
@@ -59,6 +59,9 @@ class TurnOutcome:
     """What the utterance's words and gestures were taken to mean (utterances only)."""
     errors: tuple[str, ...] = ()
     """Views that could not be described (a missing file); the dialogue goes on."""
+    parse: Parse | None = None
+    """What the words were taken to mean (re-ranked to a more plausible name the recogniser
+    also heard, when there was one: ``dialogue.hearing.rehear``)."""
 
 
 @dataclass
@@ -114,6 +117,10 @@ class TurnTaker:
         steps.add(c.tick(utterance.start))
         for held in [h for h in self._held if not self._claims(utterance, h.gesture)]:
             self._settle(held, utterance.start, steps)
+        # How sure the robot is of the words (their confidences, the name's plausibility; a
+        # more plausible name from the recogniser's beam is taken, but only to be asked).
+        heard = rehear(utterance, parse, c.parser)
+        parse = heard.parse
         # Talk shaped like a teach ("this is my favourite", "this is a ...") looks for the
         # object a teach would, so the robot can ask back about it or ask for its name.
         shaped = parse.surprising is not None or parse.kind == "unfinished"
@@ -124,8 +131,10 @@ class TurnTaker:
         ]
         side_of = None
         if sides and intent not in _OBJECT_INTENTS:
-            for held in sides:  # "there you go" while turning it: the side asked for
-                self._settle(held, utterance.start, steps)
+            for held in sides:  # "there you go" while turning it: the side asked for, if it
+                # looks like it; chatter over something else spends it (rule 1)
+                if c.resembles(self._views(held.gesture.views, steps), held.side_of):
+                    self._settle(held, utterance.start, steps)
         elif sides and name is not None and any(h.side_of != name for h in sides):
             side_of = self._sort_sides(utterance, sides, steps)
         now = max(utterance.end, utterance.start)
@@ -133,10 +142,10 @@ class TurnTaker:
         if side_of is not None:
             fusion = replace(fusion, side_of=side_of)
         fusion = self._described(fusion, steps)
-        decision = c.handle(parse, fusion, now, heard_score(utterance, parse))
+        decision = c.handle(parse, fusion, now, heard.score)
         steps.add(decision)
         self._close_floor(utterance, fusion, now, steps)
-        return TurnOutcome(tuple(steps.decisions), fusion, tuple(steps.errors))
+        return TurnOutcome(tuple(steps.decisions), fusion, tuple(steps.errors), parse)
 
     def see(self, interaction: Interaction, speaking: bool = False) -> TurnOutcome:
         """One detector report (its views described or left to be described when used).
@@ -166,8 +175,8 @@ class TurnTaker:
     def tick(self, now: float) -> TurnOutcome:
         """Let time pass: timeouts that are due, and gestures no words can claim any more."""
         steps = _Steps()
-        steps.add(self.conversation.tick(now))
         self._expire(now, steps)
+        steps.add(self.conversation.tick(now))
         return TurnOutcome(tuple(steps.decisions), errors=tuple(steps.errors))
 
     def quiet_at(self) -> float:

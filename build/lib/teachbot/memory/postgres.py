@@ -30,7 +30,6 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
-from urllib.parse import urlsplit, urlunsplit
 
 import numpy as np
 
@@ -47,9 +46,16 @@ from teachbot.memory.persistence import (
     encode_state,
     new_meta,
 )
+from teachbot.memory.pg_connection import (
+    STATEMENT_SECONDS,
+    TCP_OPTIONS,
+    connection_class,
+    display_url,
+    redact,
+)
 from teachbot.memory.replica import load_replica, save_replica
 
-__all__ = ["CHANNEL", "PostgresMemory"]
+__all__ = ["CHANNEL", "PostgresMemory", "display_url", "redact"]
 
 log = logging.getLogger(__name__)
 
@@ -59,7 +65,6 @@ CHANNEL = "teachbot_memory"
 _LOCK = 0x7465616368626F74
 #: Seconds between reconnection attempts while the server is away (reads never wait longer).
 _RETRY_SECONDS = 1.0
-
 #: One simple query: the transaction, the write lock, then (a statement after the lock, so
 #: its snapshot holds every earlier commit) the newest event and this change's number.
 _BEGIN = (
@@ -88,18 +93,6 @@ CREATE TABLE teachbot.events (
 """
 
 
-def display_url(url: str) -> str:
-    """The URL without its password, for messages and ``memory show``."""
-    parts = urlsplit(url)
-    if parts.password is None:
-        return url
-    host = parts.hostname or ""
-    netloc = f"{parts.username}@{host}" if parts.username else host
-    if parts.port:
-        netloc += f":{parts.port}"
-    return urlunsplit(parts._replace(netloc=netloc))
-
-
 class _PgTransaction:
     """The writes of one PostgreSQL transaction (see ``persistence.Transaction``)."""
 
@@ -107,6 +100,7 @@ class _PgTransaction:
         self.conn = conn
         self.seq = seq
         """This change's event number, drawn under the lock (label rows carry it)."""
+        self._events = 0
 
     def put_label(self, label: str, state: bytes, n_vectors: int) -> None:
         self.conn.execute(
@@ -137,6 +131,10 @@ class _PgTransaction:
 
     def event(self, op: str, label: str | None, detail: dict[str, Any]) -> int:
         seq = self.seq
+        if self._events:  # more than one event in a transaction (a copy's history)
+            row = self.conn.execute("SELECT nextval('teachbot.events_seq_seq')").fetchone()
+            seq = int(row[0])
+        self._events += 1
         self.conn.execute(
             "INSERT INTO teachbot.events VALUES (%s, %s, %s, %s, %s)",
             (seq, time.time(), op, label, json.dumps(detail)),
@@ -188,6 +186,7 @@ class PostgresMemory(PersistentMemory):
         self._replica: Path | None = None
         self._created = ""  # the server memory's creation stamp (another memory: reload all)
         self._saved_cursor = -1
+        self._followed: list[MemoryEvent] = []  # others' changes caught up, for follow()
         if conn is None:
             self._next_attempt = time.monotonic() + _RETRY_SECONDS  # started from the file
         elif not read_only:
@@ -208,14 +207,25 @@ class PostgresMemory(PersistentMemory):
     def _connect(cls, url: str, timeout: float) -> Any:
         psycopg = _psycopg()
         try:
-            return psycopg.connect(url, autocommit=True, connect_timeout=max(1, round(timeout)))
+            given = psycopg.conninfo.conninfo_to_dict(url).get("options") or ""
+            return connection_class(psycopg).connect(
+                url,
+                autocommit=True,
+                connect_timeout=max(1, round(timeout)),
+                options=f"{given} -c statement_timeout={int(STATEMENT_SECONDS * 1000)}".strip(),
+                **TCP_OPTIONS,
+            )
         except psycopg.OperationalError as exc:
-            reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            reason = (
+                redact(str(exc).strip().splitlines()[0]) if str(exc).strip() else type(exc).__name__
+            )
             raise MemoryUnavailableError(
                 f"{display_url(url)}: the memory server cannot be reached ({reason})"
             ) from None
         except psycopg.Error as exc:
-            raise MemoryStoreError(f"{display_url(url)}: cannot open the memory ({exc})") from None
+            raise MemoryStoreError(
+                f"{display_url(url)}: cannot open the memory ({redact(str(exc))})"
+            ) from None
 
     def _start_listening(self) -> None:
         try:
@@ -253,7 +263,7 @@ class PostgresMemory(PersistentMemory):
     def _unavailable(self, exc: Exception) -> MemoryUnavailableError:
         self._drop()
         reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-        reason = reason.removeprefix(f"{self.path}: ")
+        reason = redact(reason).removeprefix(f"{self.path}: ")
         return MemoryUnavailableError(
             f"{self.path}: cannot learn right now: the memory server is unreachable "
             f"({reason}); nothing was changed, and recognition goes on from this robot's replica"
@@ -273,7 +283,7 @@ class PostgresMemory(PersistentMemory):
         read_only: bool = False,
         check_learner: bool = True,
         new_descriptor: str | None = None,
-        connect_timeout: float = 5.0,
+        connect_timeout: float = 3.0,
         replica: str | os.PathLike[str] | None = None,
     ) -> PostgresMemory:
         """Open (or create) the shared memory at ``url``; the arguments mean what they mean
@@ -312,10 +322,12 @@ class PostgresMemory(PersistentMemory):
             created = _created(conn) if loaded is not None else ""
         except psycopg.OperationalError as exc:
             conn.close()
-            raise MemoryUnavailableError(f"{display_url(url)}: {exc}") from None
+            raise MemoryUnavailableError(f"{display_url(url)}: {redact(str(exc))}") from None
         except psycopg.Error as exc:
             conn.close()
-            raise MemoryStoreError(f"{display_url(url)}: not a teachbot memory ({exc})") from None
+            raise MemoryStoreError(
+                f"{display_url(url)}: not a teachbot memory ({redact(str(exc))})"
+            ) from None
         except BaseException:
             conn.close()
             raise
@@ -421,12 +433,13 @@ class PostgresMemory(PersistentMemory):
         """Apply every change committed after ``cursor``: the rows written since, the rows
         deleted since, the global state. An import (or ``full``) reloads everything."""
         events = conn.execute(
-            "SELECT seq, op, label, detail FROM teachbot.events WHERE seq > %s ORDER BY seq",
+            "SELECT seq, op, label, detail, time FROM teachbot.events WHERE seq > %s ORDER BY seq",
             (self.cursor,),
         ).fetchall()
         if not events and not full:
             return
-        if full or any(op == "import" for _, op, _, _ in events):
+        self._note(events)
+        if full or any(e[1] == "import" for e in events):
             loaded = self._read_rows(conn, self.url)
             if loaded is not None:
                 self.learner, self.learner_name, self.descriptor, self.cursor = loaded
@@ -437,8 +450,8 @@ class PostgresMemory(PersistentMemory):
         for label, state in changed:
             self.learner.set_label_state(label, decode_state(bytes(state)))
         written = {label for label, _ in changed}
-        touched = {label for _, _, label, _ in events if label is not None}
-        touched |= {detail["old"] for _, _, _, detail in events if "old" in detail}
+        touched = {e[2] for e in events if e[2] is not None}
+        touched |= {e[3]["old"] for e in events if "old" in e[3]}
         maybe_gone = sorted((touched - written) & set(self.learner.labels()))
         if maybe_gone:
             present = {
@@ -455,6 +468,25 @@ class PostgresMemory(PersistentMemory):
         ).fetchone()
         self.learner.set_global_state(decode_state(bytes(blob)))
         self.cursor = int(events[-1][0])
+
+    def _note(self, events: list[Any]) -> None:
+        """Keep the caught-up events for :meth:`follow` (the newest 1,000: a robot that
+        follows reads them within a second)."""
+        if any(e[1] == "import" for e in events):  # a copy's history comes with it: one event
+            events = [e for e in events if e[1] == "import"]
+        for seq, op, label, detail, when in events:
+            if int(seq) not in self._mine:
+                info = detail if isinstance(detail, dict) else json.loads(detail)
+                self._followed.append(MemoryEvent(int(seq), float(when), str(op), label, info))
+        del self._followed[:-1000]
+
+    def follow(self) -> list[MemoryEvent]:
+        """The changes other robots (or processes) committed that this replica took in since
+        the last call, oldest first; first drains the notifications (a local socket poll, no
+        round trip unless something changed). Nothing while the server is away."""
+        self._refresh()
+        found, self._followed = self._followed, []
+        return found
 
     def _refresh(self) -> None:
         """Drain this robot's notifications and fetch what the others changed; with the
@@ -530,7 +562,7 @@ class PostgresMemory(PersistentMemory):
                 raise self._unavailable(exc) from None
             if isinstance(exc, psycopg.Error):
                 raise MemoryStoreError(
-                    f"{self.path}: write failed ({exc}); nothing changed"
+                    f"{self.path}: write failed ({redact(str(exc))}); nothing changed"
                 ) from None
             raise
 
@@ -596,7 +628,9 @@ class PostgresMemory(PersistentMemory):
         return "ok" if not found else "; ".join(found[:5])
 
     def close(self) -> None:
-        if not self._closed and self.online:
+        # Offline too: the replica in RAM never holds a change the server refused, and it
+        # may hold changes taken in since the last save (a robot stopped in an outage).
+        if not self._closed:
             self.save_replica()
         self._closed = True
         for conn in (self._conn, self._listen):

@@ -27,7 +27,7 @@ import numpy as np
 
 from teachbot.agent.config import PerceptionConfig
 
-__all__ = ["MAX_STREAMS", "PERCEIVER_NICE", "PerceiverPool"]
+__all__ = ["MAX_STREAMS", "PERCEIVER_NICE", "FrameGate", "PerceiverPool"]
 
 #: Added to a perception worker's niceness (``os.nice``) when it starts.
 PERCEIVER_NICE = 10
@@ -128,7 +128,94 @@ class PerceiverPool:
             raise RuntimeError("PerceiverPool.setup() has not been called")
         return self._pools[worker].submit(_perceive, frame, now, source, stream).result()
 
+    def alive(self) -> bool:
+        """Whether every perception process is running (``GET /ready``)."""
+        if not self._pools:
+            return False
+        for pool in self._pools:
+            processes = getattr(pool, "_processes", None) or {}
+            if getattr(pool, "_broken", False) or not processes:
+                return False
+            if not all(p.is_alive() for p in processes.values()):
+                return False
+        return True
+
     def close(self) -> None:
         for pool in self._pools:
             pool.shutdown(wait=True, cancel_futures=True)
         self._pools = []
+
+
+class FrameGate:
+    """Which perception worker takes a frame, or none: a frame that finds its worker busy is
+    dropped at once, never queued (a camera's frame gate, MediaPipe's live-stream mode), so a
+    perceived frame never waits behind another and a stream's frames are perceived in order.
+
+    A still takes any free worker; a camera stream keeps its own (its tracker lives there), the
+    least loaded when first seen, and a worker keeps :data:`MAX_STREAMS` streams (the least
+    recently seen beyond that starts afresh). The pool starts on first use."""
+
+    def __init__(self, config: PerceptionConfig, perceivers: int = 1, nice: int = PERCEIVER_NICE):
+        if perceivers < 1:
+            raise ValueError(f"perceivers must be at least 1, got {perceivers}")
+        if not 0 <= nice <= 19:
+            raise ValueError(f"perceiver_nice must be 0..19, got {nice}")
+        self.config = config
+        self.perceivers = perceivers
+        self.nice = nice
+        self.dropped = 0
+        self._pool: PerceiverPool | None = None
+        self._pool_lock = threading.Lock()
+        self._slots = threading.Lock()
+        self._busy = [False] * perceivers  # each worker has one frame at a time
+        self._stream_workers: OrderedDict[str, int] = OrderedDict()
+
+    def pool(self) -> PerceiverPool:
+        """The worker processes (started, with their models, on the first call)."""
+        with self._pool_lock:
+            if self._pool is None:
+                self._pool = PerceiverPool(self.config, self.perceivers, self.nice).setup()
+            return self._pool
+
+    @property
+    def started(self) -> PerceiverPool | None:
+        """The pool if it has started (readiness reads it without starting it)."""
+        with self._pool_lock:
+            return self._pool
+
+    def claim(self, stream: str | None) -> int | None:
+        """A worker for this frame, marked busy, or None (the frame is dropped)."""
+        with self._slots:
+            worker = self.free_worker(stream)
+            if worker is None:
+                self.dropped += 1
+                return None
+            self._busy[worker] = True
+            return worker
+
+    def release(self, worker: int) -> None:
+        with self._slots:
+            self._busy[worker] = False
+
+    def free_worker(self, stream: str | None) -> int | None:
+        """A worker free for this frame (any, for a still; the stream's own, for a stream),
+        or None; a new stream is given its worker here."""
+        if stream is None:
+            return next((i for i, busy in enumerate(self._busy) if not busy), None)
+        worker = self._stream_workers.get(stream)
+        if worker is None:
+            load = [0] * self.perceivers
+            for assigned in self._stream_workers.values():
+                load[assigned] += 1
+            worker = load.index(min(load))
+            if len(self._stream_workers) >= self.perceivers * MAX_STREAMS:
+                self._stream_workers.popitem(last=False)
+        self._stream_workers[stream] = worker
+        self._stream_workers.move_to_end(stream)
+        return None if self._busy[worker] else worker
+
+    def close(self) -> None:
+        with self._pool_lock:
+            if self._pool is not None:
+                self._pool.close()
+                self._pool = None

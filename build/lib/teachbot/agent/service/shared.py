@@ -10,7 +10,9 @@ frame, in worker processes) and speech recognition run beforehand, so a text tur
 behind a frame's body tracking, only behind other agent turns (milliseconds). Whatever need not
 be serial stays off that thread: reads (the memory listing, the dialogue state, the live view's
 status) come from snapshots it refreshes, gallery thumbnails are encoded and written on a
-thread of their own, and the overlay is drawn on the caller's thread.
+thread of their own, and the overlay is drawn on the caller's thread. On a fleet memory the
+agent's thread also follows the other robots every 0.1 s (``PostgresMemory.follow``: a socket
+poll unless something changed), so the listing, the status and ``/events`` show their changes.
 """
 
 from __future__ import annotations
@@ -31,7 +33,6 @@ import numpy as np
 
 from teachbot.agent.config import TeachbotConfig
 from teachbot.agent.core import Agent, TurnResult
-from teachbot.agent.paths import data_dir
 from teachbot.agent.service.inputs import (
     MAX_AUDIO_SECONDS,
     MAX_FRAME_PIXELS,
@@ -40,7 +41,9 @@ from teachbot.agent.service.inputs import (
     ServiceError,
     Timing,
 )
-from teachbot.agent.service.perceive import MAX_STREAMS, PERCEIVER_NICE, PerceiverPool
+from teachbot.agent.service.perceive import PERCEIVER_NICE, FrameGate
+from teachbot.agent.service.status import History, readiness
+from teachbot.agent.service.thumbnails import Gallery
 from teachbot.agent.session.driver import TurnDriver
 from teachbot.memory.base import ObjectMemory
 from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance
@@ -61,21 +64,10 @@ T = TypeVar("T")
 
 #: Patches kept so that a later teach can show what it learned (a gallery thumbnail).
 _RECENT_PATCHES = 256
-_THUMB_SIZE = 160
+#: The memory's op names as the service's memory events say them.
+_OPS = {"learn": "learn", "forget": "forget", "relabel": "rename", "rollback": "rollback"}
 #: A camera stream's name (``POST /frames?stream=NAME``).
 _STREAM_NAME = re.compile(r"[A-Za-z0-9_.:-]{1,64}")
-
-
-def _thumbnail(patch: np.ndarray) -> bytes:
-    import cv2
-
-    h, w = patch.shape[:2]
-    scale = min(1.0, _THUMB_SIZE / max(h, w))
-    small = cv2.resize(patch, (max(1, round(w * scale)), max(1, round(h * scale))))
-    ok, jpeg = cv2.imencode(".jpg", cv2.cvtColor(small, cv2.COLOR_RGB2BGR))
-    if not ok:  # pragma: no cover - OpenCV always encodes a uint8 RGB patch
-        raise RuntimeError("cannot encode a thumbnail")
-    return jpeg.tobytes()
 
 
 class SharedAgent:
@@ -92,11 +84,8 @@ class SharedAgent:
         perceivers: int = 1,
         perceiver_nice: int = PERCEIVER_NICE,
         tick_interval: float = 0.25,
+        follow_interval: float = 0.1,
     ) -> None:
-        if perceivers < 1:
-            raise ValueError(f"perceivers must be at least 1, got {perceivers}")
-        if not 0 <= perceiver_nice <= 19:
-            raise ValueError(f"perceiver_nice must be 0..19, got {perceiver_nice}")
         self.config = config or TeachbotConfig()
         self.memory_path = memory_path
         self.tick_interval = tick_interval
@@ -105,26 +94,19 @@ class SharedAgent:
         self._driver: TurnDriver | None = None  # the one way in, on the agent's thread
         self._worker = ThreadPoolExecutor(1, thread_name_prefix="teachbot-agent")
         # the ThumbnailStore lives on this thread (its SQLite connection, the JPEG encoding)
-        self._thumbnailer = ThreadPoolExecutor(1, thread_name_prefix="teachbot-thumbs")
+        self._gallery = Gallery()
         self._asr = ThreadPoolExecutor(1, thread_name_prefix="teachbot-asr")
-        self._perceivers: Any = None  # the PerceiverPool, started on the first frame
-        self._perceivers_lock = threading.Lock()
-        self.perceivers = perceivers
-        self.perceiver_nice = perceiver_nice
-        self._slots = threading.Lock()
-        self._busy = [False] * perceivers  # each perception worker has one frame at a time
-        self._stream_workers: OrderedDict[str, int] = OrderedDict()  # a stream stays on one
-        self.frames_dropped = 0
+        # which perception worker takes a frame (started on the first frame)
+        self.gate = FrameGate(self.config.perception, perceivers, perceiver_nice)
         self._transcriber: Any = None
         self._asr_fed = 0.0  # seconds of audio the transcriber has had (its clock)
         self._origin = time.monotonic()
         self._count = 0
         self._count_lock = threading.Lock()
         self._patches: OrderedDict[str, np.ndarray] = OrderedDict()
-        self._thumbs: Any = None  # touched on the thumbnailer's thread only
-        self._keeps_thumbs = False
         self._state = "idle"  # the dialogue state after the latest agent call (a snapshot)
         self._latest: tuple[int, np.ndarray, Any] | None = None
+        self._latest_view: tuple[int, np.ndarray] | None = None  # from POST /views
         self._report: dict[str, Any] | None = None
         self._listing: list[dict[str, Any]] = []  # GET /objects, refreshed on every change
         self._listing_lock = threading.Lock()
@@ -132,6 +114,10 @@ class SharedAgent:
         self._overlay_lock = threading.Lock()
         self._stop = threading.Event()
         self._ticker: threading.Thread | None = None
+        self.follow_interval = follow_interval
+        self._following = False  # a fleet memory: other robots' changes are followed
+        self._follower: threading.Thread | None = None
+        self._history = History(self.now)
 
     # -- life cycle -----------------------------------------------------------------------
 
@@ -143,32 +129,44 @@ class SharedAgent:
         self._call(self._setup)
         self._ticker = threading.Thread(target=self._tick_loop, name="teachbot-tick", daemon=True)
         self._ticker.start()
+        if self._following:
+            self._follower = threading.Thread(
+                target=self._follow_loop, name="teachbot-follow", daemon=True
+            )
+            self._follower.start()
         return self
 
     def _setup(self) -> None:
-        from teachbot.agent.service.thumbnails import ThumbnailStore
-
         agent = Agent(self.config, memory_path=self.memory_path).setup()
         self._agent = agent
         self._driver = TurnDriver(agent, self.now)
         self._state = agent.state
         listing = self._objects()
+        self._following = callable(getattr(agent.memory, "follow", None))
         if agent.memory_path is not None:
-            where = agent.memory_path
-            path = (
-                ThumbnailStore.path_for(where)
-                if isinstance(where, Path)
-                else data_dir() / "server-memory.thumbnails"  # a fleet memory: kept per robot
-            )
             labels = [o["label"] for o in listing]
-            self._thumbnailer.submit(self._open_thumbs, path, labels).result()
-            self._keeps_thumbs = True
+            self._gallery.open(agent.memory_path, labels)
 
-    def _open_thumbs(self, path: Path, labels: list[str]) -> None:
-        from teachbot.agent.service.thumbnails import ThumbnailStore
+    def preload(self, frame: np.ndarray | None = None) -> None:
+        """Load the perception models and the recogniser now, each run once (on ``frame``, a
+        camera frame with a person in it, else a blank one: the hand and body landmark models
+        first run on the first person seen), so the first frame and the first WAV cost about
+        what the tenth does (``serve`` does this before it prints that it is ready)."""
+        pool = self.gate.pool()
+        warm = frame if frame is not None else np.zeros((480, 640, 3), np.uint8)
+        for worker in range(self.gate.perceivers):
+            pool.perceive(warm, 0.0, "preload", worker)
+        if self.offers_asr:
+            self._asr.submit(self._warm_asr).result()
 
-        self._thumbs = ThumbnailStore(path)
-        self._thumbs.keep_only(labels)
+    def _warm_asr(self) -> None:
+        # a second of noise straight through the recogniser (the VAD would keep it from it)
+        if self._transcriber is None:
+            self._transcriber = self.agent.make_transcriber()
+        recognizer = self._transcriber.recognizer
+        recognizer.start()
+        recognizer.accept(np.random.default_rng(0).normal(0, 300, 16000).astype(np.int16))
+        recognizer.finish()
 
     def close(self) -> None:
         """Stop the ticker, close the agent (its memory is already on disk) and the engines."""
@@ -176,30 +174,23 @@ class SharedAgent:
         if self._ticker is not None:
             self._ticker.join(2.0)
             self._ticker = None
+        if self._follower is not None:
+            self._follower.join(2.0)
+            self._follower = None
         with contextlib.suppress(RuntimeError):
             self._call(self._close)
         self._worker.shutdown(wait=True)
-        with contextlib.suppress(RuntimeError):  # after the agent's last thumbnail writes
-            self._thumbnailer.submit(self._close_thumbs).result()
-        self._thumbnailer.shutdown(wait=True)
+        self._gallery.close()  # after the agent's last thumbnail writes
         with contextlib.suppress(RuntimeError):
             self._asr.submit(self._close_asr).result()
         self._asr.shutdown(wait=True)
-        with self._perceivers_lock:
-            if self._perceivers is not None:
-                self._perceivers.close()
-                self._perceivers = None
+        self.gate.close()
 
     def _close(self) -> None:
         if self._agent is not None:
             self._agent.close()
             self._agent = None
             self._driver = None
-
-    def _close_thumbs(self) -> None:
-        if self._thumbs is not None:
-            self._thumbs.close()
-            self._thumbs = None
 
     def _close_asr(self) -> None:
         if self._transcriber is not None:
@@ -254,6 +245,7 @@ class SharedAgent:
             return f"{kind}-{self._count}"
 
     def _publish(self, message: dict[str, Any]) -> None:
+        self._history.keep(message)
         for listener in list(self.listeners):
             try:
                 listener(message)
@@ -275,6 +267,39 @@ class SharedAgent:
                 self._call(self._tick)
             except RuntimeError:  # the worker is shutting down
                 return
+
+    def _follow_loop(self) -> None:
+        while not self._stop.wait(self.follow_interval):
+            try:
+                self._call(self._follow)
+            except RuntimeError:  # the worker is shutting down
+                return
+            except Exception:  # a bug here must not stop following
+                log.exception("following the fleet memory failed")
+
+    def _follow(self) -> None:
+        """On the agent's thread: take in what other robots changed in the fleet memory (a
+        socket poll when nothing did), then refresh the listing and tell ``/events``."""
+        if self._agent is None:
+            return
+        followed = self._agent.memory.follow()  # type: ignore[attr-defined]
+        if not followed:
+            return
+        listing = self._objects()
+        for event in followed:
+            old = event.detail.get("old") if event.op == "relabel" else None
+            self._publish(
+                {
+                    "type": "memory",
+                    "op": _OPS.get(event.op, event.op),
+                    "label": event.label,
+                    "old_label": old,
+                    "origin": "fleet",
+                    "via": "fleet",
+                    "seq": event.seq,
+                    "objects": listing,
+                }
+            )
 
     def _tick(self) -> None:
         if self._driver is None:
@@ -339,10 +364,11 @@ class SharedAgent:
         self._asr_fed += stream.size / 16000
         return [e.utterance.shifted(-offset) for e in events if e.final]
 
-    def hear_audio(self, samples: np.ndarray) -> dict[str, Any]:
+    def hear_audio(self, samples: np.ndarray, received: float | None = None) -> dict[str, Any]:
         """A WAV utterance through the configured ASR, then as :meth:`say` (each utterance
-        the ASR found is one turn; the answer is the last turn with every reply)."""
-        end = self.now()
+        the ASR found is one turn; the answer is the last turn with every reply). ``received``:
+        the session time its request came in (the audio ended then, not after decoding)."""
+        end = self.now() if received is None else received
         start = end - samples.size / 16000
         utterances = [u.shifted(start) for u in self.transcribe(samples)]
         return self._call(self._hear_all, utterances, end)
@@ -384,39 +410,18 @@ class SharedAgent:
                 f"not {stream[:80]!r}"
             )
         at = _event_time(at)
-        self._pool()  # the first frame waits for the models, and is stamped after them
+        self.gate.pool()  # the first frame waits for the models, and is stamped after them
         # the frame's time: its capture time when the camera gives one, else when it arrived
         # (not when perception got to it)
         now = self.now() if at is None else at
         source = self._next("frame")
-        with self._slots:
-            worker = self._free_worker(stream)
-            if worker is None:
-                self.frames_dropped += 1
-                return self._dropped(source)
-            self._busy[worker] = True
+        worker = self.gate.claim(stream)
+        if worker is None:
+            return self._dropped(source)
         try:
             return self._perceive(frame, source, now, worker, stream, timing)
         finally:
-            with self._slots:
-                self._busy[worker] = False
-
-    def _free_worker(self, stream: str | None) -> int | None:
-        """A worker free for this frame (any, for a still; the stream's own, for a stream),
-        or None. Called under ``_slots``."""
-        if stream is None:
-            return next((i for i, busy in enumerate(self._busy) if not busy), None)
-        worker = self._stream_workers.get(stream)
-        if worker is None:
-            load = [0] * self.perceivers
-            for assigned in self._stream_workers.values():
-                load[assigned] += 1
-            worker = load.index(min(load))
-            if len(self._stream_workers) >= self.perceivers * MAX_STREAMS:
-                self._stream_workers.popitem(last=False)
-        self._stream_workers[stream] = worker
-        self._stream_workers.move_to_end(stream)
-        return None if self._busy[worker] else worker
+            self.gate.release(worker)
 
     def _dropped(self, source: str) -> dict[str, Any]:
         out = TurnResult("interaction", self.now()).to_dict(self._state)
@@ -436,19 +441,11 @@ class SharedAgent:
         timing: Timing | None,
     ) -> dict[str, Any]:
         t0 = time.perf_counter()
-        perception, event, ms = self._pool().perceive(frame, now, source, worker, stream)
+        perception, event, ms = self.gate.pool().perceive(frame, now, source, worker, stream)
         if timing is not None:
             timing.perceive_ms += (time.perf_counter() - t0) * 1e3
         args = (frame, perception, event, ms, source, stream)
         return self.submit(self._see_frame, *args, timing=timing).result()
-
-    def _pool(self) -> Any:
-        with self._perceivers_lock:
-            if self._perceivers is None:
-                self._perceivers = PerceiverPool(
-                    self.config.perception, self.perceivers, self.perceiver_nice
-                ).setup()
-            return self._perceivers
 
     def _see_frame(
         self,
@@ -524,26 +521,10 @@ class SharedAgent:
         label = _checked(label)
         if label not in {o["label"] for o in self.objects()}:
             raise NotFound(f"unknown object {label!r}")
-        jpeg = self._thumbnailer.submit(self._thumb_get, label).result()
+        jpeg = self._gallery.get(label)
         if jpeg is None:
             raise NotFound(f"no thumbnail for {label!r} (learned before the service kept them)")
         return jpeg
-
-    def _thumb_get(self, label: str) -> bytes | None:
-        return self._thumbs.get(label) if self._thumbs is not None else None
-
-    def _thumb_put(self, label: str, patch: np.ndarray) -> None:
-        if self._thumbs is not None:
-            self._thumbs.put(label, _thumbnail(patch))
-
-    def _thumb(self, op: str, *args: Any) -> None:
-        """On the agent's thread: a ThumbnailStore write, queued for the thumbnailer."""
-        if self._keeps_thumbs:
-            self._thumbnailer.submit(self._thumb_op, op, *args)
-
-    def _thumb_op(self, op: str, *args: Any) -> None:
-        if self._thumbs is not None:
-            getattr(self._thumbs, op)(*args)
 
     def forget(self, label: str) -> dict[str, Any]:
         return self.submit_forget(label).result()
@@ -555,9 +536,9 @@ class SharedAgent:
     def _forget(self, label: str) -> dict[str, Any]:
         label = self._known(label)
         self.agent.memory.forget(label)
-        self._thumb("delete", label)
+        self._gallery.op("delete", label)
         out = {"forgot": label, "objects": self._objects()}
-        self._publish({"type": "memory", "op": "forget", "label": label, **out})
+        self._publish({"type": "memory", "op": "forget", "label": label, "via": "api", **out})
         return out
 
     def rename(self, old: str, new: str) -> dict[str, Any]:
@@ -571,23 +552,28 @@ class SharedAgent:
 
     def _rename(self, old: str, new: str) -> dict[str, Any]:
         old = self._known(old)
-        new = _checked(new)
+        # the name as the dialogue takes it from speech ("the red cube" -> "red cube")
+        new = _checked(self.agent.parser.clean_name(_checked(new)) or new)
         if new == old:
             raise BadRequest(f"{old!r} is already called that")
         self.agent.memory.relabel(old, new)
-        self._thumb("rename", old, new)
+        self._gallery.op("rename", old, new)
         out = {"renamed": old, "as": new, "objects": self._objects()}
-        self._publish({"type": "memory", "op": "rename", "label": new, "old_label": old, **out})
+        event = {"type": "memory", "op": "rename", "label": new, "old_label": old, "via": "api"}
+        self._publish({**event, **out})
         return out
 
     def _known(self, label: str) -> str:
         label = _checked(label)
         if label not in self.agent.memory.labels():
+            self._objects()  # another robot may have just forgotten it: the listing says so
             raise NotFound(f"unknown object {label!r}")
         return label
 
     def _remember(self, views: tuple[ObjectView, ...]) -> None:
         for view in views:
+            if view.image is not None and view.source.startswith("view-"):
+                self._latest_view = (int(view.source.split("-")[1]), view.image)  # live view
             if view.image is not None:
                 self._patches[view.source] = view.image
                 self._patches.move_to_end(view.source)
@@ -602,13 +588,35 @@ class SharedAgent:
                 patch = next(
                     (self._patches[s] for s in reversed(change.views) if s in self._patches), None
                 )
-                if patch is not None and self._keeps_thumbs:
-                    self._thumbnailer.submit(self._thumb_put, change.label, patch)
+                if patch is not None:
+                    self._gallery.put(change.label, patch)
             elif change.op == "relabel" and change.old_label is not None:
-                self._thumb("rename", change.old_label, change.label)
+                self._gallery.op("rename", change.old_label, change.label)
         listing = self._objects()
-        self._thumb("keep_only", [o["label"] for o in listing])
-        self._publish({"type": "memory", "op": "turn", "objects": listing})
+        self._gallery.op("keep_only", [o["label"] for o in listing])
+        for change in result.changes:
+            self._publish(
+                {
+                    "type": "memory",
+                    "op": _OPS.get(change.op, change.op),
+                    "label": change.label,
+                    "old_label": change.old_label,
+                    "origin": "here",
+                    "via": "turn",
+                    "objects": listing,
+                }
+            )
+
+    def history(self) -> list[dict[str, Any]]:
+        """The recent turns and memory changes, oldest first (``GET /history``)."""
+        return self._history.entries()
+
+    def ready(self) -> tuple[bool, dict[str, Any]]:
+        """Readiness (``GET /ready``), from what is already known (never queued)."""
+        agent = self._require()
+        pool = self.gate.started
+        asr = None if not self.offers_asr else self._transcriber is not None
+        return readiness(agent.memory, agent.memory_path, pool, asr, self.config.speech.asr)
 
     # -- the live view --------------------------------------------------------------------
 
@@ -632,13 +640,15 @@ class SharedAgent:
 
         from teachbot.perception.vision.perceiver import draw_overlay
 
-        latest = self._latest
-        if latest is None:
-            raise NotFound("no frame has been posted yet")
-        number, frame, perception = latest
+        latest, view = self._latest, self._latest_view
+        if latest is None and view is None:
+            raise NotFound("no frame or view has been posted yet")
+        if view is not None and (latest is None or view[0] > latest[0]):
+            latest = (view[0], view[1], None)  # a view posted to /views: shown as it came
+        number, frame, perception = cast(tuple[int, np.ndarray, Any], latest)
         with self._overlay_lock:
             if self._overlay is None or self._overlay[0] != number:
-                drawn = draw_overlay(frame, perception)
+                drawn = frame if perception is None else draw_overlay(frame, perception)
                 ok, jpeg = cv2.imencode(".jpg", cv2.cvtColor(drawn, cv2.COLOR_RGB2BGR))
                 if not ok:  # pragma: no cover
                     raise RuntimeError("cannot encode the overlay")
