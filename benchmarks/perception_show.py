@@ -283,7 +283,7 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(result))
         return 0
     clips = {"dev": DEV, "heldout": HELDOUT, "all": DEV + HELDOUT}[args.half]
-    clips = clips + ["show_tissue_box"]
+    clips = [*clips, "show_tissue_box"]
     trees: list[tuple[str, dict[str, Any]]] = []
     with tempfile.TemporaryDirectory() as tmp:
         if args.baseline:

@@ -41,6 +41,18 @@ POSE_SHOULDER = {"left": 11, "right": 12}
 POSE_ELBOW = {"left": 13, "right": 14}
 POSE_WRIST = {"left": 15, "right": 16}
 
+#: What the models may be shown instead of the raw frame (``MediaPipeBody(enhance=...)``).
+ENHANCE = ("gain", "clahe", "none")
+#: Auto gain: a frame darker than this mean brightness (0-1) is a dim one (frames of a
+#: well-exposed camera sit near 0.5, and the hand model's detections there move with any gain)...
+GAIN_BELOW = 0.4
+#: ...and is brightened up to this mean...
+GAIN_TARGET = 0.55
+#: ...by at most this factor (and never darkened).
+GAIN_MAX = 4.0
+#: CLAHE's clip limit: contrast is raised at most this much in any tile.
+CLAHE_CLIP = 2.0
+
 
 class PerceptionError(TeachbotError, ValueError):
     """A frame or a video that cannot be used (the message says why)."""
@@ -136,14 +148,24 @@ class MediaPipeBody:
         pose: bool = True,
         max_hands: int = 2,
         parallel: bool = True,
+        enhance: str = "gain",
     ) -> None:
         """``video`` uses the models' tracking mode (consecutive frames of one stream);
         otherwise every frame is detected afresh (still images). ``parallel`` runs the body
         model on a thread of its own beside the hand model (MediaPipe releases the GIL while
         a graph runs): a frame takes the longer of the two instead of their sum when a second
-        core is free (~100 -> ~65 ms here; docs/perception.md)."""
+        core is free (~100 -> ~65 ms here; docs/perception.md). ``enhance`` is what the
+        models see of a dim frame, on their input only (the frame the targets are cut from is
+        untouched): ``gain`` (auto gain: a frame darker than ``GAIN_BELOW`` is scaled up
+        to ``GAIN_TARGET``, at most ``GAIN_MAX`` times; on the dim GestureIMT clips the hand
+        model then finds a hand on 2-4x as many frames), ``clahe`` (adaptive equalisation of
+        the lightness: it found fewer hands there, docs/perception.md) or ``none``."""
         if process_size < 64:
             raise ValueError(f"process_size must be at least 64, got {process_size}")
+        if enhance not in ENHANCE:
+            raise ValueError(f"enhance must be one of {', '.join(ENHANCE)}, got {enhance!r}")
+        self.enhance = enhance
+        self._clahe: Any = None
         self.video = video
         self.process_size = process_size
         self.model_complexity = model_complexity
@@ -198,6 +220,7 @@ class MediaPipeBody:
             method = cv2.INTER_AREA if scale < 1.0 else cv2.INTER_LINEAR
             small = cv2.resize(frame, None, fx=scale, fy=scale, interpolation=method)
         t0 = time.perf_counter()
+        small = self._enhanced(small)
         if self._pose_thread is not None:
             pending = self._pose_thread.submit(self._pose.process, small)
             try:
@@ -232,6 +255,26 @@ class MediaPipeBody:
                 ]
             )
         return BodyObservation(timestamp, width, height, tuple(hands), pose, ms)
+
+    def _enhanced(self, small: np.ndarray) -> np.ndarray:
+        """The models' input: auto gain (under 1 ms at 480x360) or CLAHE on the Lab lightness
+        (about 2 ms)."""
+        if self.enhance == "none":
+            return small
+        import cv2
+
+        if self.enhance == "gain":
+            mean = float(cv2.mean(cv2.cvtColor(small, cv2.COLOR_RGB2GRAY))[0]) / 255.0
+            if mean >= GAIN_BELOW:
+                return small
+            gain = min(GAIN_MAX, GAIN_TARGET / max(mean, 1e-3))
+            return cv2.convertScaleAbs(small, alpha=gain)
+
+        if self._clahe is None:
+            self._clahe = cv2.createCLAHE(clipLimit=CLAHE_CLIP, tileGridSize=(8, 8))
+        lab = cv2.cvtColor(small, cv2.COLOR_RGB2Lab)
+        lab[..., 0] = self._clahe.apply(np.ascontiguousarray(lab[..., 0]))
+        return cv2.cvtColor(lab, cv2.COLOR_Lab2RGB)
 
     def close(self) -> None:
         if self._pose_thread is not None:

@@ -19,7 +19,17 @@ import numpy as np
 
 from teachbot.perception.vision.images import check_rgb
 
-__all__ = ["MAX_PIXELS", "Candidate", "box_iou", "find_candidates", "refine_region"]
+__all__ = [
+    "MAX_PIXELS",
+    "Candidate",
+    "border_colours",
+    "border_distinctness",
+    "box_iou",
+    "colour_distance",
+    "find_candidates",
+    "refine_region",
+    "weighted_lab",
+]
 
 #: Frames above this many pixels are refused (a robot camera frame is ~0.3-2 Mpx).
 MAX_PIXELS = 50_000_000
@@ -104,28 +114,34 @@ def _to_work(image: np.ndarray, exclude: np.ndarray | None) -> _Work:
     wh, ww = max(1, round(h * scale)), max(1, round(w * scale))
     small = cv2.resize(image, (ww, wh), interpolation=cv2.INTER_AREA) if scale < 1 else image
     small = cv2.GaussianBlur(small, (3, 3), 0)
-    lab = _weighted_lab(small)
+    lab = weighted_lab(small)
     if exclude is None:
         excluded = np.zeros((wh, ww), bool)
     else:
         ex = cv2.resize(exclude.astype(np.uint8) * 255, (ww, wh), interpolation=cv2.INTER_AREA)
         excluded = ex > 0
-    distinct_px = _border_distinctness(lab, excluded)
+    distinct_px = border_distinctness(lab, excluded)
     labels = _superpixels(small)
     distinct = _mean_per_label(distinct_px, labels)
     distinct[excluded] = 0.0
     return _Work(scale, lab, excluded, distinct, labels)
 
 
-def _weighted_lab(rgb: np.ndarray) -> np.ndarray:
+def weighted_lab(rgb: np.ndarray) -> np.ndarray:
     """Float Lab (L 0-100, a/b about -100..100) with L scaled by _L_WEIGHT."""
     lab = np.asarray(cv2.cvtColor(rgb.astype(np.float32) / 255.0, cv2.COLOR_RGB2Lab), np.float32)
     lab[..., 0] *= _L_WEIGHT
     return lab
 
 
-def _border_distinctness(lab: np.ndarray, excluded: np.ndarray) -> np.ndarray:
+def border_distinctness(lab: np.ndarray, excluded: np.ndarray) -> np.ndarray:
     """Per pixel: weighted Lab distance to the nearest colour cluster of the frame border."""
+    return colour_distance(lab, border_colours(lab, excluded))
+
+
+def border_colours(lab: np.ndarray, excluded: np.ndarray) -> np.ndarray:
+    """The colour clusters (k-means, k <= 5, weighted Lab) of an image's border strip, the
+    excluded pixels left out: the scene's colours, as an object is seldom on every edge."""
     h, w = excluded.shape
     strip = max(2, round(0.05 * min(h, w)))
     border = np.zeros((h, w), bool)
@@ -145,7 +161,12 @@ def _border_distinctness(lab: np.ndarray, excluded: np.ndarray) -> np.ndarray:
     _, assign, centres = cv2.kmeans(data, k, best, crit, 1, cv2.KMEANS_PP_CENTERS)
     # Drop tiny clusters (a corner of an object poking into the border), keep the rest.
     counts = np.bincount(assign.ravel(), minlength=k)
-    centres = centres[counts >= max(3, 0.04 * len(samples))]
+    return np.asarray(centres[counts >= max(3, 0.04 * len(samples))], np.float32)
+
+
+def colour_distance(lab: np.ndarray, centres: np.ndarray) -> np.ndarray:
+    """Per pixel: weighted Lab distance to the nearest of ``centres``."""
+    h, w = lab.shape[:2]
     flat = lab.reshape(-1, 3)
     # |p - c|^2 = |p|^2 - 2 p.c + |c|^2, nearest centre per pixel
     d2 = (flat * flat).sum(1)[:, None] - 2.0 * flat @ centres.T + (centres * centres).sum(1)[None]
@@ -343,13 +364,13 @@ def _grabcut(
         small = small.copy()
         small[ex_small] = fill.astype(np.uint8)
     gc = np.full((sh, sw), cv2.GC_PR_BGD, np.uint8)
-    lab_small = _weighted_lab(small)
+    lab_small = weighted_lab(small)
     if seed is None:
         # A rough box may hold only part of the object (or be much larger): the pixels that
         # differ from the ROI's border colours and connect to the box are the likely object.
         gc[sy0:sy1, sx0:sx1] = cv2.GC_PR_FGD
         none = np.zeros((sh, sw), bool)
-        distinct = _border_distinctness(lab_small, none)
+        distinct = border_distinctness(lab_small, none)
         inner = distinct[sy0:sy1, sx0:sx1]
         level = max(_LEVELS[0], 0.5 * float(inner.max()))
         n, lab, _, _ = cv2.connectedComponentsWithStats((distinct > level).astype(np.uint8))

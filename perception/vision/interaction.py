@@ -36,12 +36,15 @@ from teachbot.perception.vision.body import (
 )
 
 __all__ = [
+    "TOGETHER",
     "FingerState",
     "FrameInteraction",
     "InteractionSmoother",
     "Ray",
+    "best_point",
     "classify_frame",
     "finger_states",
+    "hand_groups",
 ]
 
 #: Tip-to-wrist over middle-joint-to-wrist distance from which a finger counts as extended...
@@ -200,32 +203,96 @@ def classify_frame(body: BodyObservation) -> FrameInteraction:
     return FrameInteraction(InteractionKind.NONE, 1.0 if not body.hands else 0.7, reason=reason)
 
 
-class InteractionSmoother:
-    """A score-weighted vote over the last ``window`` seconds of frames.
+def best_point(body: BodyObservation) -> FrameInteraction | None:
+    """The most pointing hand as a point with its ray, or None when no hand points."""
+    best: tuple[float, HandObservation] | None = None
+    for hand in body.hands:
+        strength = _pointing(hand, finger_states(hand))
+        if strength > 0 and (best is None or strength > best[0]):
+            best = (strength, hand)
+    if best is None:
+        return None
+    strength, hand = best
+    return FrameInteraction(
+        InteractionKind.POINT,
+        strength,
+        hand,
+        _pointing_ray(hand, body),
+        reason="index extended, other fingers curled",
+    )
 
-    One frame of a waving hand, or one missed detection, does not flip the interaction.
+
+#: Two hands closer than this many hand sizes (wrist to wrist) may hold one object together.
+TOGETHER = 6.0
+
+
+def hand_groups(hands: tuple[HandObservation, ...]) -> list[tuple[HandObservation, ...]]:
+    """The ways the hands may hold something: both together first (when near each other),
+    then each alone."""
+    groups: list[tuple[HandObservation, ...]] = []
+    if len(hands) >= 2:
+        a, b = hands[0], hands[1]
+        gap = float(np.linalg.norm(a.landmarks[WRIST, :2] - b.landmarks[WRIST, :2]))
+        if gap < TOGETHER * max(a.size, b.size):
+            groups.append((a, b))
+    groups.extend((h,) for h in hands)
+    return groups
+
+
+class InteractionSmoother:
+    """A score-weighted vote over the last ``window`` seconds of frames, and a gesture must
+    persist ``persist`` seconds before it counts.
+
+    One frame of a waving hand, or one missed detection, does not flip the interaction; a
+    point or a show starts only once the frames have shown it without a break for
+    ``persist`` seconds (a swinging arm passes through a pointing pose for a frame or two),
+    so it is reported that much later than its first frame (docs/perception.md measures it).
     """
 
-    def __init__(self, window: float = 0.5) -> None:
+    def __init__(self, window: float = 0.5, persist: float = 0.0) -> None:
         if window < 0:
             raise ValueError(f"window must not be negative, got {window}")
+        if persist < 0:
+            raise ValueError(f"persist must not be negative, got {persist}")
         self.window = window
+        self.persist = persist
         self._recent: deque[tuple[float, FrameInteraction]] = deque()
+        self._run: tuple[InteractionKind, float] | None = None  # the raw kind, since when
+        self._current = InteractionKind.NONE
 
     def update(self, timestamp: float, frame: FrameInteraction) -> FrameInteraction:
         """Add a frame; returns the smoothed interaction (latest hand and ray of that kind)."""
         self._recent.append((timestamp, frame))
         while self._recent and self._recent[0][0] < timestamp - self.window:
             self._recent.popleft()
+        if self._run is None or self._run[0] is not frame.kind:
+            self._run = (frame.kind, timestamp)
         votes: dict[InteractionKind, float] = {}
         for _, f in self._recent:
             votes[f.kind] = votes.get(f.kind, 0.0) + f.score
         kind = max(votes, key=lambda k: (votes[k], k == frame.kind))
-        share = votes[kind] / (sum(votes.values()) or 1.0)
-        latest = next(f for _, f in reversed(self._recent) if f.kind is kind)
+        total = sum(votes.values()) or 1.0
+        if kind is not InteractionKind.NONE and kind is not self._current:
+            run_kind, since = self._run
+            if run_kind is not kind or timestamp - since < self.persist - 1e-9:
+                # a new gesture, not yet held long enough: what was before, while it lasts
+                held = self._current if votes.get(self._current, 0.0) > 0 else InteractionKind.NONE
+                self._current = held
+                if held is InteractionKind.NONE:
+                    return FrameInteraction(
+                        InteractionKind.NONE,
+                        1.0 - votes[kind] / total,
+                        reason=f"{kind} for {timestamp - since:.2f} s, not yet {self.persist} s",
+                    )
+                kind = held
+        self._current = kind
+        share = votes.get(kind, 0.0) / total
+        latest = next((f for _, f in reversed(self._recent) if f.kind is kind), frame)
         return FrameInteraction(
             kind, share, latest.hand, latest.ray, latest.hands, f"smoothed: {latest.reason}"
         )
 
     def reset(self) -> None:
         self._recent.clear()
+        self._run = None
+        self._current = InteractionKind.NONE

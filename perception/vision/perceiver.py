@@ -1,15 +1,27 @@
 """Perception of one camera stream: body and hands -> interaction type -> target patch.
 
-``Perceiver.process(frame, t)`` runs the tracker, classifies the frame, smooths it over time
-(video) and cuts out the target. A point whose ray reaches no object within reach is not an
-interaction ("none"): a hand hanging by the side with a loose index finger looks like a point
-to the finger rule, but it points at nothing.
+``Perceiver.process(frame, t)`` runs the tracker, decides the frame's interaction, smooths it
+over time (video) and keeps its target. The rule is about the object, not the finger pattern:
+
+- show: a hand (or two hands together) with an object attached, found by a segmentation
+  prompted by the landmarks (``teachbot.perception.vision.held``), whatever the fingers do: a
+  fist round a bottle, a flat palm under a ball, a thumb along a book. The object is the
+  target. A hand with nothing attached (a fist at the hip) shows nothing.
+- point: a hand whose index points (the finger rule) and whose ray reaches an object within
+  ``max_reach`` hand sizes; a pointing hand whose ray reaches nothing but that holds
+  something shows it, and one that does neither is "none" (a loose index finger hanging by
+  the side).
+- none otherwise.
+
+In a video a point or a show counts only once it has lasted ``persist`` seconds
+(``InteractionSmoother``); a still image (``video=False``) is one frame with no time around
+it, so it is decided on its own, with no persistence.
 """
 
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -21,15 +33,23 @@ from teachbot.perception.vision.body import (
     HandObservation,
     MediaPipeBody,
 )
+from teachbot.perception.vision.held import HELD_METHODS, Held, find_held
 from teachbot.perception.vision.interaction import (
     FrameInteraction,
     InteractionSmoother,
     Ray,
-    classify_frame,
+    best_point,
+    hand_groups,
 )
-from teachbot.perception.vision.targets import Target, extract_target, speak_targets
+from teachbot.perception.vision.targets import Target, point_target, speak_targets
 
-__all__ = ["Perceiver", "Perception", "draw_overlay"]
+__all__ = ["HOLD", "PERSIST", "Perceiver", "Perception", "draw_overlay"]
+
+#: Seconds a point or a show must last in a video before it counts (docs/perception.md).
+PERSIST = 0.2
+#: Seconds after a show's last hand detection that the hands' last place still prompts the
+#: held object (the hand model loses a hand behind a big object, or in motion blur).
+HOLD = 0.3
 
 
 @dataclass(frozen=True, eq=False)
@@ -56,6 +76,8 @@ class Perception:
     """Wall time for the whole frame (tracker, rules, target)."""
     reason: str = ""
     """Why this interaction."""
+    raw: InteractionKind = InteractionKind.NONE
+    """This frame's own interaction, before smoothing and persistence."""
 
     def as_dict(self) -> dict[str, Any]:
         """The ``teachbot perceive`` JSON line (docs/interfaces.md, plus time, frame, score)."""
@@ -85,12 +107,21 @@ class Perceiver:
         max_reach: float = 4.0,
         targets: bool = True,
         tracker: BodyTracker | None = None,
+        persist: float = PERSIST,
+        held: str = "grabcut",
     ) -> None:
+        """``targets=False`` leaves the targets out of the results (the show rule still
+        segments the held object: it is what decides a show). ``held`` names the held-object
+        segmentation (``grabcut`` or ``watershed``)."""
+        if held not in HELD_METHODS:
+            raise ValueError(f"held must be one of {', '.join(HELD_METHODS)}, got {held!r}")
         self.video = video
         self.max_reach = max_reach
         self.want_targets = targets
+        self.held_method = held
         self.tracker: BodyTracker = tracker or MediaPipeBody(video=video, process_size=process_size)
-        self.smoother = InteractionSmoother(smooth_window if video else 0.0)
+        self.smoother = InteractionSmoother(smooth_window if video else 0.0, persist)
+        self._holding: tuple[float, tuple[HandObservation, ...]] | None = None
 
     def setup(self) -> Perceiver:
         self.tracker.setup()
@@ -108,16 +139,11 @@ class Perceiver:
     def process(self, frame: np.ndarray, timestamp: float = 0.0, index: int = 0) -> Perception:
         t0 = time.perf_counter()
         body = self.tracker.observe(frame, timestamp)
-        raw = classify_frame(body)
-        target: Target | None = None
-        if self.want_targets and raw.kind is not InteractionKind.NONE:
-            target = extract_target(frame, body, raw, self.max_reach)
-            if raw.kind is InteractionKind.POINT and target is None:
-                raw = FrameInteraction(
-                    InteractionKind.NONE, 0.6, reason="index extended, but nothing in reach"
-                )
+        raw, target = self.decide(frame, body)
+        if self.video:
+            raw, target = self._hold_over(frame, body, timestamp, raw, target)
         smoothed = self.smoother.update(timestamp, raw) if self.video else raw
-        if smoothed.kind is not raw.kind:
+        if smoothed.kind is not raw.kind or not self.want_targets:
             target = None  # the frame disagrees with its neighbours: no target from it
         return Perception(
             timestamp,
@@ -129,8 +155,62 @@ class Perceiver:
             smoothed.ray if smoothed.kind is InteractionKind.POINT else None,
             body,
             (time.perf_counter() - t0) * 1e3,
-            raw.reason,
+            smoothed.reason if self.video else raw.reason,
+            raw.kind,
         )
+
+    def decide(
+        self, frame: np.ndarray, body: BodyObservation
+    ) -> tuple[FrameInteraction, Target | None]:
+        """One frame's interaction and target, by the rule in the module docstring."""
+        point = best_point(body)
+        holders = tuple(h for h in body.hands if point is None or h is not point.hand)
+        why = "no hand" if not body.hands else "hands hold nothing"
+        for group in hand_groups(holders):
+            found = find_held(frame, body, group, self.held_method)
+            if isinstance(found, Held):
+                return self._show(group, found)
+            why = f"hand holds nothing ({found})"
+        if point is not None and point.ray is not None and point.hand is not None:
+            target = point_target(frame, body, point.ray, point.hand, self.max_reach)
+            if target is not None:
+                return point, target
+            found = find_held(frame, body, (point.hand,), self.held_method)
+            if isinstance(found, Held):  # a thumb and index along a book held up
+                return self._show((point.hand,), found)
+            why = "index extended, but nothing in reach"
+            return FrameInteraction(InteractionKind.NONE, 0.6, reason=why), None
+        return FrameInteraction(
+            InteractionKind.NONE, 1.0 if not body.hands else 0.7, reason=why
+        ), None
+
+    def _hold_over(
+        self,
+        frame: np.ndarray,
+        body: BodyObservation,
+        timestamp: float,
+        raw: FrameInteraction,
+        target: Target | None,
+    ) -> tuple[FrameInteraction, Target | None]:
+        """A video frame where the hand model lost the hands (a hand behind the object, motion
+        blur) within ``HOLD`` seconds of a show: the hands' last place prompts the object."""
+        if raw.kind is InteractionKind.SHOW:
+            self._holding = (timestamp, raw.hands)
+        elif not body.hands and self._holding is not None:
+            since, hands = self._holding
+            if 0.0 <= timestamp - since <= HOLD:
+                found = find_held(frame, body, hands, self.held_method)
+                if isinstance(found, Held):
+                    show, target = self._show(hands, found)
+                    return replace(show, reason="holds an object (hand lost for a moment)"), target
+        return raw, target
+
+    @staticmethod
+    def _show(hands: tuple[HandObservation, ...], held: Held) -> tuple[FrameInteraction, Target]:
+        score = float(np.mean([h.score for h in hands])) * (1.0 if len(hands) > 1 else 0.8)
+        reason = "holds an object" + (" with both hands" if len(hands) > 1 else "")
+        show = FrameInteraction(InteractionKind.SHOW, score, hands[0], hands=hands, reason=reason)
+        return show, Target(InteractionKind.SHOW, held.box, held.mask, held.score)
 
     def candidates(self, frame: np.ndarray, body: BodyObservation) -> list[Target]:
         """Objects in view for speak-only teaching (no gesture)."""

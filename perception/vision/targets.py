@@ -5,7 +5,8 @@
   region reached
   is much wider than a hand (touching objects merged into one region), it is narrowed to the
   colour-coherent part at the hit point;
-- show: the region held by the hand(s): GrabCut around the hands with the skin removed;
+- show: the object the hand(s) hold, segmented from the hand landmarks
+  (``teachbot.perception.vision.held``);
 - speak: the candidate regions on the table (the dialogue takes the only one, or asks).
 
 Every target carries its full-frame mask and box and cuts its own patch for the descriptors.
@@ -235,32 +236,16 @@ def point_target(
 def show_target(
     frame: np.ndarray, body: BodyObservation, hands: tuple[HandObservation, ...]
 ) -> Target | None:
-    """The region the hands hold: GrabCut around them, skin and hands excluded."""
-    from teachbot.perception.vision.candidates import refine_region
+    """The object the hands hold (``teachbot.perception.vision.held``), both hands together
+    first, then each alone."""
+    from teachbot.perception.vision.held import held_object
+    from teachbot.perception.vision.interaction import hand_groups
 
-    if not hands:
-        return None
-    height, width = frame.shape[:2]
-    boxes = np.array([[*h.box] for h in hands], dtype=np.float64)
-    size = max(h.size for h in hands)
-    x0 = boxes[:, 0].min()
-    y0 = boxes[:, 1].min()
-    x1 = (boxes[:, 0] + boxes[:, 2]).max()
-    y1 = (boxes[:, 1] + boxes[:, 3]).max()
-    grow = 0.6 * size if len(hands) > 1 else 1.5 * size
-    x0, y0 = max(0.0, x0 - grow), max(0.0, y0 - grow)
-    x1, y1 = min(float(width), x1 + grow), min(float(height), y1 + grow)
-    seed = (int(x0), int(y0), max(2, int(x1 - x0)), max(2, int(y1 - y0)))
-    exclude = np.zeros((height, width), bool)
-    skin = skin_mask(frame)
-    for hand in hands:
-        exclude |= _hand_hull((height, width), hand, 0.15) | (
-            skin & _hand_hull((height, width), hand, 0.6)
-        )
-    candidate = refine_region(frame, seed, exclude=exclude)
-    if candidate is None:
-        return None
-    return Target(InteractionKind.SHOW, candidate.box, candidate.mask, candidate.score)
+    for group in hand_groups(hands):
+        held = held_object(frame, body, group)
+        if held is not None:
+            return Target(InteractionKind.SHOW, held.box, held.mask, held.score)
+    return None
 
 
 def _inside(inner: tuple[int, int, int, int], outer: tuple[int, int, int, int]) -> float:
