@@ -147,7 +147,9 @@ def _worker(root: Path, every: int, clips: list[str], timing: bool) -> dict[str,
                 r = p.process(f.image, f.time, f.index)
                 box = list(r.target.box) if r.target is not None else None
                 gt = paint_box(f.image) if name != "show_tissue_box" else None
-                rows.append([f.index, str(r.interaction), box, list(gt) if gt else None])
+                raw = getattr(r, "raw", None)  # this frame's own kind (trees after issue 25)
+                kinds = [str(r.interaction), None if raw is None else str(raw)]
+                rows.append([f.index, kinds[0], box, list(gt) if gt else None, f.time, kinds[1]])
         out["clips"][name] = rows
     rows = []
     with Perceiver(video=True).setup() as p:
@@ -220,6 +222,23 @@ def _clip_scores(rows: list[list[Any]]) -> dict[str, float]:
         "no_target": sum(r[2] is None for r in show) / max(1, len(show)),
         "usable_n": len(usable),
     }
+
+
+def _onset_delays(rows: list[list[Any]]) -> list[float]:
+    """Seconds from the first frame of a raw point/show run to the frame that reports it."""
+    delays: list[float] = []
+    start: tuple[str, float] | None = None
+    previous = "none"
+    for r in rows:
+        kind, t, raw = r[1], r[4], r[5]
+        if raw is None:
+            return []
+        if start is None or raw != start[0]:
+            start = (raw, t)
+        if kind in ("point", "show") and kind != previous and start[0] == kind:
+            delays.append(t - start[1])
+        previous = kind
+    return delays
 
 
 def _tissue(rows: list[list[Any]]) -> dict[str, float]:
@@ -312,6 +331,11 @@ def main(argv: list[str] | None = None) -> int:
             for _, r in trees
         ]
         line(f"{half}: usable per clip", per)
+    delays = []
+    for _, r in trees:
+        d = [x for rows in r["clips"].values() for x in _onset_delays(rows)]
+        delays.append(f"{statistics.median(d):.2f} s ({len(d)} onsets)" if d else "-")
+    line("gesture onset: median delay from its first frame to its report", delays)
     t = [_tissue(r["clips"]["show_tissue_box"]) for _, r in trees]
     line(
         "tissue box: show frames with the target on the box (IoU>=0.5 vs drawn)",

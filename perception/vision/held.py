@@ -46,6 +46,8 @@ SCENE_SIDE = 128
 GC_ITER = 3
 #: A part within this many hand sizes of a landmark is attached to the hand.
 ATTACH = 0.35
+#: Erosions (work-copy pixels) of the span between two hands before it is sure object.
+SPAN_ERODE = 3
 #: Rejections: object area over the ROI's (the scene), skin share, least area in hand sizes².
 MAX_ROI_SHARE = 0.8
 MAX_SKIN = 0.5
@@ -161,6 +163,11 @@ def _seeds(
     touching = touching[touching > 0]
     if len(hands) == 2:
         labels[(grasp > 0) & ~background] = cv2.GC_PR_FGD
+        # The middle of the span between two hands holding one thing is the thing, whatever
+        # its colour: a white box before a white ceiling would otherwise be taken for it.
+        span = (grasp > 0) & ~(cv2.dilate(hand_px, np.ones((3, 3), np.uint8), iterations=2) > 0)
+        span = cv2.erode(span.astype(np.uint8), np.ones((3, 3), np.uint8), iterations=SPAN_ERODE)
+        labels[(span > 0) & ~skin & ~background] = cv2.GC_FGD
     else:
         labels[(grasp > 0) & ~hand_area & ~background] = cv2.GC_PR_FGD
     labels[np.isin(parts, touching)] = cv2.GC_PR_FGD
