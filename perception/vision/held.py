@@ -165,9 +165,10 @@ def _seeds(
         labels[(grasp > 0) & ~background] = cv2.GC_PR_FGD
         # The middle of the span between two hands holding one thing is the thing, whatever
         # its colour: a white box before a white ceiling would otherwise be taken for it.
-        span = (grasp > 0) & ~(cv2.dilate(hand_px, np.ones((3, 3), np.uint8), iterations=2) > 0)
-        span = cv2.erode(span.astype(np.uint8), np.ones((3, 3), np.uint8), iterations=SPAN_ERODE)
-        labels[(span > 0) & ~skin & ~background] = cv2.GC_FGD
+        off_hand = (grasp > 0) & ~(cv2.dilate(hand_px, np.ones((3, 3), np.uint8), iterations=2) > 0)
+        kernel = np.ones((3, 3), np.uint8)
+        span = cv2.erode(off_hand.astype(np.uint8), kernel, iterations=SPAN_ERODE) > 0
+        labels[span & ~skin & ~background] = cv2.GC_FGD
     else:
         labels[(grasp > 0) & ~hand_area & ~background] = cv2.GC_PR_FGD
     labels[np.isin(parts, touching)] = cv2.GC_PR_FGD
