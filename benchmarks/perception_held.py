@@ -1,6 +1,6 @@
 """Held-object segmentations compared on the painted GestureIMT clips; prints a markdown table.
 
-    python benchmarks/perception_held.py [--every 3]
+    python benchmarks/perception_held.py [--every 3] [--half dev|heldout|all]
 
 On every frame where the hand model finds a hand and the painted object is in view (the
 split and the paint reference of ``benchmarks/perception_show.py``: dev 01-06, held-out
@@ -98,6 +98,7 @@ class _Selfie:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--every", type=int, default=3, help="every N-th video frame (tracking)")
+    ap.add_argument("--half", choices=("dev", "heldout", "all"), default="all")
     args = ap.parse_args(argv)
     if args.every < 1:
         print("--every must be at least 1", file=sys.stderr)
@@ -131,7 +132,9 @@ def main(argv: list[str] | None = None) -> int:
         "| IoU>=0.5 (of frames with a hand) | median ms |"
     )
     print("|---|---|---|---|---|---|---|")
-    for half, clips in (("dev 01-06", DEV), ("held-out 07-12", HELDOUT)):
+    halves = [("dev 01-06", DEV), ("held-out 07-12", HELDOUT)]
+    halves = [h for h in halves if args.half in ("all", "dev" if h[1] is DEV else "heldout")]
+    for half, clips in halves:
         for enhance in ("gain", "clahe", "none"):
             painted = with_hand = 0
             hits: dict[str, int] = dict.fromkeys(methods, 0)

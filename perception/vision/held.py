@@ -39,11 +39,11 @@ ROI_REACH = 3.0
 #: ...and this many when the object runs out of that ROI.
 WIDE_REACH = 6.0
 #: Longest side of the copy the cut works on (pixels): speed over detail.
-WORK_SIDE = 96
+WORK_SIDE = 64
 #: Longest side of the copy the scene's colours are learnt from.
-SCENE_SIDE = 128
+SCENE_SIDE = 64
 #: GrabCut iterations.
-GC_ITER = 3
+GC_ITER = 2
 #: A part within this many hand sizes of a landmark is attached to the hand.
 ATTACH = 0.35
 #: Erosions (work-copy pixels) of the span between two hands before it is sure object.
@@ -188,7 +188,7 @@ def _seeds(
 
 
 def scene_colours(frame: np.ndarray) -> np.ndarray:
-    """The colours of the frame's border (weighted Lab clusters, on a 128 px copy): the scene
+    """The colours of the frame's border (weighted Lab clusters, on a 64 px copy): the scene
     a held object stands out from. The ROI's own border would not do: a big object held close
     crosses it, and its colour would count as scene."""
     height, width = frame.shape[:2]
@@ -233,9 +233,11 @@ def held_object(
     body: BodyObservation,
     hands: tuple[HandObservation, ...],
     method: str = "grabcut",
+    scene: np.ndarray | None = None,
 ) -> Held | None:
-    """The object the hand(s) hold, or None (see the module docstring)."""
-    found = find_held(frame, body, hands, method)
+    """The object the hand(s) hold, or None (see the module docstring). ``scene`` is the
+    frame's :func:`scene_colours`, when the caller already has them."""
+    found = find_held(frame, body, hands, method, scene)
     return found if isinstance(found, Held) else None
 
 
@@ -244,6 +246,7 @@ def find_held(
     body: BodyObservation,
     hands: tuple[HandObservation, ...],
     method: str = "grabcut",
+    scene: np.ndarray | None = None,
 ) -> Held | str:
     """As :func:`held_object`, but a rejection says why (for the perceiver's reason)."""
     if method not in HELD_METHODS:
@@ -251,7 +254,8 @@ def find_held(
     if not hands:
         return "no hand"
     height, width = frame.shape[:2]
-    scene = scene_colours(frame)
+    if scene is None:
+        scene = scene_colours(frame)
     for reach in (ROI_REACH, WIDE_REACH):
         roi = _roi(hands, (height, width), reach)
         x0, y0, x1, y1, scale = roi

@@ -14,6 +14,11 @@ finger is straight, curled when the tip is nearer the wrist than that joint.
 - none: no hand, or only open or lowered hands. Speak-only teaching is "none" plus speech.
 
 Measured on ../shared/data: 17/17 NICO frames (docs/results.md, benchmarks/bench_perception.py).
+
+``classify_frame`` is this finger-only reading. The ``Perceiver`` decides by the object instead
+(a hand with a held object attached is a show whatever its fingers do; docs/perception.md) and
+uses the pieces here: ``best_point`` and its ray, ``hand_groups``, and ``InteractionSmoother``
+with its persistence.
 """
 
 from __future__ import annotations

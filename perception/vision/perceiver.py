@@ -33,7 +33,7 @@ from teachbot.perception.vision.body import (
     HandObservation,
     MediaPipeBody,
 )
-from teachbot.perception.vision.held import HELD_METHODS, Held, find_held
+from teachbot.perception.vision.held import HELD_METHODS, Held, find_held, scene_colours
 from teachbot.perception.vision.interaction import (
     FrameInteraction,
     InteractionSmoother,
@@ -166,8 +166,9 @@ class Perceiver:
         point = best_point(body)
         holders = tuple(h for h in body.hands if point is None or h is not point.hand)
         why = "no hand" if not body.hands else "hands hold nothing"
+        scene = scene_colours(frame) if body.hands else None  # once for every hand
         for group in hand_groups(holders):
-            found = find_held(frame, body, group, self.held_method)
+            found = find_held(frame, body, group, self.held_method, scene)
             if isinstance(found, Held):
                 return self._show(group, found)
             why = f"hand holds nothing ({found})"
@@ -175,7 +176,7 @@ class Perceiver:
             target = point_target(frame, body, point.ray, point.hand, self.max_reach)
             if target is not None:
                 return point, target
-            found = find_held(frame, body, (point.hand,), self.held_method)
+            found = find_held(frame, body, (point.hand,), self.held_method, scene)
             if isinstance(found, Held):  # a thumb and index along a book held up
                 return self._show((point.hand,), found)
             why = "index extended, but nothing in reach"
