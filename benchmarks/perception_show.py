@@ -22,6 +22,16 @@ MediaPipe pose + hands on the full 640x480 frame, one after the other, against t
 ``Perceiver.process`` (body, hands, rule, target), alternating frame by frame in one process;
 medians and their ratio.
 
+What was looked at while developing, honestly: clips 01-06 (tuned on), the NICO frames and the
+non-pointing clip (checked after each change, never tuned on), CORe50 (raw hand-held frames,
+for the failure cases of raw footage). The tissue-box clip was held out until the first runs
+of the new rule called show on 6%, then 35% of its frames. Two changes followed those numbers:
+the face as background reduced to the face's skin (reasoned: an object held before the face;
+it raised the dev clips too), and, after its frames' rejection reasons were looked at once,
+the span between two hands as sure object. Its number is therefore not a clean held-out one;
+clips 07-12 are: nothing was tuned on them (three of their frames each were seen in a contact
+sheet of every clip before any change, and their scores were printed by the runs in between).
+
 ``--baseline REV`` runs the same scorer on the tree of git revision REV (``git archive`` into
 a temporary folder, imported from there in a subprocess) before the working tree, so old and
 new are measured in one run. Every run of each tree is a subprocess of its own
