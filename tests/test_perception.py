@@ -233,7 +233,9 @@ def test_held_up_tissue_box_is_show() -> None:
         for frame in read_frames(clip, every=2):
             kinds.append(perceiver.process(frame.image, frame.time, frame.index).interaction)
     share = sum(k is InteractionKind.SHOW for k in kinds) / len(kinds)
-    assert share >= 0.8, share  # measured 1.00 on every frame
+    # measured 1.00 with the finger-only rule, 0.84 with the object rule (issue 25): the frames
+    # with one hand on the white box before a white ceiling get no object (docs/perception.md)
+    assert share >= 0.8, share
 
 
 @pytest.mark.shared_data
