@@ -3,6 +3,7 @@ site-packages, with every room, its data files, and nothing generic beside it.""
 
 from __future__ import annotations
 
+import shutil
 import subprocess
 import sys
 import zipfile
@@ -16,9 +17,16 @@ ROOT = Path(__file__).resolve().parents[1]
 @pytest.mark.slow
 def test_the_wheel_installs_one_import_name(tmp_path: Path) -> None:
     pytest.importorskip("setuptools", reason="building the wheel needs setuptools")
+    source = tmp_path / "source"  # built from a copy: setuptools writes build/ where it builds
+    for part in ("agent", "dialogue", "perception", "memory", "teachbot"):
+        shutil.copytree(
+            ROOT / part, source / part, symlinks=True, ignore=shutil.ignore_patterns("__pycache__")
+        )
+    for part in ("pyproject.toml", "README.md"):
+        shutil.copy(ROOT / part, source / part)
     done = subprocess.run(
         [sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-q",
-         "-w", str(tmp_path), str(ROOT)],
+         "-w", str(tmp_path), str(source)],
         capture_output=True, text=True, timeout=600,
     )  # fmt: skip
     assert done.returncode == 0, done.stderr

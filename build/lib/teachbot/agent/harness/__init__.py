@@ -1,1 +1,0 @@
-"""Harnesses that drive a real Agent from a script: scenario files and the spoken demo."""
