@@ -310,8 +310,13 @@ class Agent:
     ) -> TurnResult:
         """A whole camera frame: perception finds the interaction and the target, then as
         :meth:`see`. The body and hand models load on the first frame."""
+        from teachbot.perception.vision.images import ImageError, check_rgb
         from teachbot.perception.vision.perceiver import Perceiver
 
+        try:
+            frame = check_rgb(frame)
+        except ValueError as exc:  # a caller's frame of the wrong shape or type: input error
+            raise ImageError(f"{source}: {exc}") from None
         if self._perceiver is None:
             pc = self.config.perception
             self._perceiver = Perceiver(

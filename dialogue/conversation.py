@@ -38,7 +38,7 @@ from teachbot.dialogue.records import (
 )
 from teachbot.dialogue.replies import Replies, Reply, with_article
 from teachbot.dialogue.understanding import Intent, Parse, UtteranceParser
-from teachbot.memory.base import Recognition
+from teachbot.memory.base import MemoryInputError, Recognition
 from teachbot.memory.persistence import MemoryUnavailableError
 from teachbot.perception.events import ObjectView
 
@@ -187,6 +187,14 @@ class Conversation(Answering):
             self._out = Output()
             self._out.action = "memory_unavailable"
             self._say("memory_unavailable")
+        except MemoryInputError as exc:
+            # The memory refused the change (opened read-only, a full disk, a name it cannot
+            # store): nothing was changed; say why and start again from idle.
+            log.warning("the memory refused a change: %s", exc)
+            self.reset()
+            self._out = Output()
+            self._out.action = "memory_refused"
+            self._say("memory_refused", problem=str(exc))
         out = self._out
         if out.action not in ("ask_repeat", "ask_repeat_forget"):
             self._doubt = None

@@ -11,6 +11,7 @@ import json
 import math
 import os
 import threading
+import unicodedata
 import zipfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -126,9 +127,21 @@ class ObjectMemory(Protocol):
 
 
 def check_label(label: object) -> str:
-    """Labels are the object's name as the person said it: a non-empty string."""
+    """Labels are the object's name as the person said it: a non-empty string of printable
+    characters that can be stored (no lone surrogates, no control or zero-width characters:
+    a label must read back the way it looks)."""
     if not isinstance(label, str):
         raise MemoryInputError(f"a label must be a string, got {type(label).__name__}")
+    try:
+        label.encode("utf-8")
+    except UnicodeEncodeError:
+        raise MemoryInputError("a label must be text (it holds an unpaired surrogate)") from None
+    if any(
+        unicodedata.category(ch) in ("Cc", "Cf", "Co", "Cs") and not ch.isspace() for ch in label
+    ):
+        raise MemoryInputError(
+            "a label must hold only printable characters (no control or zero-width ones)"
+        )
     cleaned = " ".join(label.split())
     if not cleaned:
         raise MemoryInputError("a label must not be empty")

@@ -283,7 +283,7 @@ class MemoryStore(PersistentMemory):
             raise
         except sqlite3.DatabaseError as exc:
             db.close()
-            raise MemoryStoreError(f"{target}: not a teachbot memory ({exc})") from None
+            raise MemoryStoreError(_open_failure(target, exc)) from None
 
     @staticmethod
     def _tables(db: sqlite3.Connection) -> set[str]:
@@ -468,3 +468,17 @@ def copy_memory_file(source: str | os.PathLike[str], target: str | os.PathLike[s
         raise MemoryStoreError(f"{src}: cannot copy the memory ({exc})") from None
     finally:
         db.close()
+
+
+def _open_failure(target: Path, exc: sqlite3.DatabaseError) -> str:
+    """What went wrong opening a memory to write, in words: a read-only file or folder and a
+    full disk are not "not a teachbot memory"."""
+    text = str(exc)
+    if "readonly" in text or "read-only" in text:
+        return (
+            f"{target}: cannot write the memory: the file or its folder is read-only "
+            "(teachbot memory list reads it; give a writable --memory to teach)"
+        )
+    if "disk is full" in text or "disk I/O" in text:
+        return f"{target}: cannot write the memory: the disk is full or failing ({text})"
+    return f"{target}: not a teachbot memory ({text})"

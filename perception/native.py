@@ -25,10 +25,11 @@ __all__ = ["NATIVE_LINE", "filter_native_stderr"]
 
 logger = logging.getLogger("teachbot.native")
 
-#: glog/absl lines (``W0000 00:00:...``, ``I1216 ...``), TFLite's and absl's banners, libpng.
+#: glog/absl lines (``W0000 00:00:...``, ``I1216 ...``), TFLite's and absl's banners, libpng
+#: (its errors too: the image loader says once what is wrong, as an ImageError).
 NATIVE_LINE = re.compile(
     rb"^(?:[IWEF]\d{4} \d\d:\d\d:\d\d|INFO: Created TensorFlow Lite|"
-    rb"WARNING: All log messages before absl::InitializeLog|libpng warning:)"
+    rb"WARNING: All log messages before absl::InitializeLog|libpng (?:warning|error):)"
 )
 
 

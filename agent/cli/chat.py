@@ -120,6 +120,18 @@ class _Line:
         self._gap = self.scripted
 
 
+def _guarded(act: _Line, line: str, err: TextIO) -> list[TurnResult | None]:
+    """One line; a bad one (an input error of teachbot's) is one line on stderr, and the
+    conversation goes on."""
+    from teachbot.common import TeachbotError
+
+    try:
+        return act(line)
+    except TeachbotError as exc:
+        err.write(f"teachbot: {' '.join(str(exc).split())}\n")
+        return []
+
+
 def _printer(out: TextIO, err: TextIO) -> Callable[[list[TurnResult | None]], None]:
     def say(results: list[TurnResult | None]) -> None:
         for result in results:
@@ -141,7 +153,7 @@ def run_chat(driver: TurnDriver, stream: TextIO, out: TextIO, err: TextIO) -> in
     count = 0
     for raw in stream:
         count += 1
-        say(act(raw.rstrip("\r\n")))
+        say(_guarded(act, raw.rstrip("\r\n"), err))
     say([driver.pause()])
     return count
 
@@ -197,7 +209,7 @@ def run_terminal(driver: TurnDriver, out: TextIO, err: TextIO) -> int:
             out.write("\n")
             break
         count += 1
-        say(act(line))
+        say(_guarded(act, line, err))
         prompting.set()
     say([driver.pause()])
     return count

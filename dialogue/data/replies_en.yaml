@@ -152,3 +152,5 @@ side_or_new:
 side_then_wait:
   - "OK, another side of the {label}. Now show me the {new}."
   - "Got it, more of the {label}. Where is the {new}?"
+memory_refused:
+  - "I can't change my memory: {problem}"

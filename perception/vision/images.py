@@ -93,7 +93,7 @@ def _decode(path: str | os.PathLike[str], max_pixels: int, what: str) -> tuple[P
             f"limit {max_pixels})"
         )
     try:
-        pixels = cv2.imdecode(data, cv2.IMREAD_UNCHANGED)
+        pixels = _decode_quietly(data)
     except cv2.error as exc:
         raise ImageError(f"{p}: not an image or corrupt ({exc.msg.strip()})") from exc
     if pixels is None:
@@ -172,6 +172,18 @@ def load_mask(
     if not mask.any():
         raise ImageError(f"{p}: empty mask (no foreground pixel)")
     return np.ascontiguousarray(mask)
+
+
+def _decode_quietly(data: np.ndarray) -> np.ndarray | None:
+    """``cv2.imdecode`` without OpenCV's own ``[ERROR:0@...]`` lines on a corrupt file: the
+    caller says what is wrong, once, as an :class:`ImageError`."""
+    logging = cv2.utils.logging
+    level = logging.getLogLevel()
+    logging.setLogLevel(logging.LOG_LEVEL_SILENT)
+    try:
+        return cv2.imdecode(data, cv2.IMREAD_UNCHANGED)
+    finally:
+        logging.setLogLevel(level)
 
 
 def check_rgb(image: object, max_pixels: int | None = None) -> np.ndarray:
