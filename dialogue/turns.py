@@ -47,6 +47,10 @@ CLAIM_HORIZON_SPEAKING = 10.0
 #: Reports older than this (seconds, beyond the window) are dropped.
 _KEEP = 30.0
 _OBJECT_INTENTS = (Intent.TEACH, Intent.CORRECT, Intent.QUERY, Intent.VERIFY)
+#: Intents that change memory: a trained reading of them below the doubt line is asked.
+_CHANGES = (Intent.TEACH, Intent.CORRECT, Intent.FORGET)
+#: A trained parser's reading this likely (of words it did not take) is asked about.
+_ASK_FROM = 0.3
 
 
 @dataclass(frozen=True)
@@ -120,7 +124,11 @@ class TurnTaker:
         # How sure the robot is of the words (their confidences, the name's plausibility; a
         # more plausible name from the recogniser's beam is taken, but only to be asked).
         heard = rehear(utterance, parse, c.parser)
-        parse = heard.parse
+        parse, score = self._likely_reading(heard.parse, utterance), heard.score
+        if parse.source == "trained" and parse.intent in _CHANGES:
+            # a reading no template made changes memory only if the person confirms it when
+            # the trained parser is unsure (below dialogue.confirm_name_below: "Was that ...?")
+            score = min(score, parse.confidence)
         # Talk shaped like a teach ("this is my favourite", "this is a ...") looks for the
         # object a teach would, so the robot can ask back about it or ask for its name.
         shaped = parse.surprising is not None or parse.kind == "unfinished"
@@ -142,7 +150,7 @@ class TurnTaker:
         if side_of is not None:
             fusion = replace(fusion, side_of=side_of)
         fusion = self._described(fusion, steps)
-        decision = c.handle(parse, fusion, now, heard.score)
+        decision = c.handle(parse, fusion, now, score)
         steps.add(decision)
         self._close_floor(utterance, fusion, now, steps)
         return TurnOutcome(tuple(steps.decisions), fusion, tuple(steps.errors), parse)
@@ -189,6 +197,19 @@ class TurnTaker:
         self._held.clear()
 
     # -- the rule's pieces ----------------------------------------------------------------
+
+    def _likely_reading(self, parse: Parse, utterance: Utterance) -> Parse:
+        """Words nobody understood for sure, with an object shown: the trained parser's most
+        likely reading, if it teaches a name, is asked about instead of "I'm not sure what you
+        mean" (its probability is the doubt score). With nothing shown they stay chatter and
+        no question is asked."""
+        if parse.intent is not Intent.OTHER or parse.rejected or not parse.alternatives:
+            return parse
+        intent, label, p = parse.alternatives[0]
+        shown = any(i.is_gesture and i.views for i in self._inside(utterance))
+        if intent != Intent.TEACH or not label or p < _ASK_FROM or not shown:
+            return parse
+        return replace(parse, intent=Intent.TEACH, label=label, confidence=p)
 
     def _claims(self, utterance: Utterance, gesture: Interaction) -> bool:
         return self.window.contains(gesture.time, utterance.start, utterance.end)

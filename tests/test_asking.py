@@ -1,0 +1,56 @@
+"""Ask instead of guess (issue 23, item 3): a reading only the trained parser made changes the
+memory after the person confirms it, when that parser is unsure; words nobody understood get a
+question about their likely reading when something is shown, and none when nothing is."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from teachbot.agent.core import Agent
+from teachbot.agent.session.driver import TurnDriver
+from teachbot.memory.learners import make_learner
+from teachbot.perception.events import InteractionKind, ObjectView
+
+VIEWS = Path(__file__).resolve().parents[1] / "scenarios" / "views"
+
+
+def _driver(agent: Agent, shown: bool) -> TurnDriver:
+    driver = TurnDriver(agent)
+    if shown:
+        view = ObjectView(str(VIEWS / "mug_1.png"))
+        driver.show(InteractionKind.SHOW, (view,), at=0.0)
+    return driver
+
+
+@pytest.mark.parametrize(
+    ("text", "name"),
+    [
+        ("would you memorise that as my lucky coin", "lucky coin"),
+        ("please you remember this one, spoon", "spoon"),
+    ],
+)
+def test_an_unsure_reading_is_asked_and_learned_on_yes(text: str, name: str) -> None:
+    with Agent(memory=make_learner("incremental")) as agent:
+        driver = _driver(agent, shown=True)
+        asked = driver.hear(driver.utterance(text, start=0.3))
+        assert asked.changes == () and agent.state == "awaiting_confirmation"
+        assert name in asked.text and asked.text.endswith("?")
+        yes = driver.hear(driver.utterance("yes", start=4.0))
+        assert [c.label for c in yes.changes] == [name] and agent.memory.labels() == [name]
+
+
+def test_an_unsure_reading_is_dropped_on_no() -> None:
+    with Agent(memory=make_learner("incremental")) as agent:
+        driver = _driver(agent, shown=True)
+        driver.hear(driver.utterance("would you memorise that as my lucky coin", start=0.3))
+        driver.hear(driver.utterance("no", start=4.0))
+        assert agent.memory.labels() == []
+
+
+def test_words_nobody_understood_ask_nothing_with_nothing_shown() -> None:
+    with Agent(memory=make_learner("incremental")) as agent:
+        driver = _driver(agent, shown=False)
+        r = driver.hear(driver.utterance("would you memorise that as my lucky coin", start=0.3))
+        assert r.changes == () and agent.state == "idle" and not r.text.endswith("?")
