@@ -35,6 +35,8 @@ STATES: list[State] = list(State)
 #: Kinds of `other` (the grammar's metadata) that are triggers of the table under their own
 #: name: "this is a ..." (unfinished), "never mind" (dismiss), "sorry?" (pardon).
 _OWN_TRIGGER_KINDS = ("unfinished", "dismiss", "pardon")
+#: A denial that starts an answer to the robot's question ("no fork": no, it's a fork).
+_NO = ("no", "nope", "nah")
 
 # One row per transition: trigger, source(s), destination (None: stay), guards, action.
 # For one trigger and source the first row whose guards pass is taken. Guards prefixed
@@ -150,6 +152,11 @@ def choose_trigger(
             named = parser.parse_name(parse.text)
             if named is not None:
                 trigger, name = "named", named
+    if waiting and parse.intent in (Intent.OTHER, Intent.DENY) and parse.label is None:
+        head, _, rest = parser.normalize(parse.text).partition(" ")
+        named = parser.parse_name(rest) if head in _NO and rest else None
+        if named is not None:  # "no fork" (no comma, as a recogniser gives it): no, a fork
+            trigger, name = "correct", named
     return trigger, name
 
 

@@ -121,11 +121,6 @@ def test_no_fork_fixes_a_doubted_name_in_one_turn(tmp_path: Path, answer: str) -
         assert agent.memory.labels() == ["fork"]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="a recogniser gives 'no fork' without the comma, and the grammar reads only "
-    "'no, fork' as a correction (dialogue/understanding: the lead's)",
-)
 def test_no_fork_without_a_comma_fixes_it_in_one_turn(tmp_path: Path) -> None:
     with _agent(tmp_path) as agent:
         assert _doubted_fort_then(agent, "no fork") == ["fork"]
