@@ -147,6 +147,7 @@ def chat_script(events: Sequence[Event]) -> str:
 def run_chat_front(timeline: Timeline, work: Path) -> list[dict[str, Any]]:
     """``teachbot chat`` as a child process per robot run (a restart is a new process on the
     same memory), its session log read back."""
+    work.mkdir(parents=True, exist_ok=True)
     memory, log = work / "memory.sqlite", work / "chat.jsonl"
     parts: list[list[Event]] = [[]]
     for event in timeline.events:
@@ -198,6 +199,7 @@ class _Server:
         import subprocess
         import sys
 
+        work.mkdir(parents=True, exist_ok=True)
         config = work / "serve.yaml"
         config.write_text(f"session:\n  log: {log}\n", encoding="utf-8")
         extra = ["--wyoming", "tcp://127.0.0.1:0"] if wyoming else []

@@ -55,9 +55,23 @@ class Terminal:
         os.write(self.master, line.encode() + b"\r")
 
     def close(self) -> int:
-        os.write(self.master, b"\x04")  # Ctrl-D at an empty prompt ends the session
+        """Ctrl-D at an empty prompt ends the session. It is typed once the prompt is back, as
+        a person does: readline reads the key in raw mode (typed ahead, while the terminal is
+        still cooked, the line discipline keeps it as an end-of-file readline never sees)."""
         try:
-            return self.proc.wait(30)
+            deadline = time.monotonic() + 10
+            while not self.screen.endswith("you> ") and time.monotonic() < deadline:
+                if select.select([self.master], [], [], 0.2)[0]:
+                    self.screen += os.read(self.master, 4096).decode("utf-8", "replace")
+            time.sleep(0.3)
+            for _ in range(3):
+                os.write(self.master, b"\x04")
+                try:
+                    return self.proc.wait(10)
+                except subprocess.TimeoutExpired:
+                    continue
+            self.proc.kill()
+            return self.proc.wait(10)
         finally:
             os.close(self.master)
 
