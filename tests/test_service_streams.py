@@ -133,11 +133,16 @@ def test_stream_frames_over_http_and_a_bad_stream_name(tmp_path: Path) -> None:
         assert client.get("/state").status_code == 200
         still = client.post("/frames", content=frame, headers=jpeg).json()["perception"]
         assert still["stream"] is None and still["interaction"] == "point"
-        for _ in range(2):
-            r = client.post("/frames", params={"stream": "head-cam"}, content=frame, headers=jpeg)
+        # a stream's gesture counts once it has lasted the perceiver's persistence time
+        # (0.2 s): the camera stamps its frames 0.1 s apart
+        now = client.get("/state").json()["now"]
+        for k in range(5):
+            stamp = {"stream": "head-cam", "time": now + 0.1 * k}
+            r = client.post("/frames", params=stamp, content=frame, headers=jpeg)
             assert r.status_code == 200, r.text
             seen = r.json()["perception"]
-            assert seen["stream"] == "head-cam" and seen["interaction"] == "point"
+            assert seen["stream"] == "head-cam"
+        assert seen["interaction"] == "point"
         assert seen["target"] is not None
         r = client.post("/utterances", json={"text": "this is the red block"}).json()
         assert r["intent"] == "teach" and r["changes"][0]["label"] == "red block"

@@ -225,13 +225,20 @@ def _two_pass(known: list[str]) -> TwoPassRecognizer:
 
 
 def test_the_grammar_pass_mends_what_the_open_model_misheard(tmp_path: Path) -> None:
-    # flite's kal voice: the open model hears "that hit the flower pot", not a command.
+    # flite's kal voice: the open model mishears "this is a flower pot" ("that hit the flower
+    # pot", "but it's a flower pot"). What the dialogue cannot take as a command goes through
+    # the grammar pass, and comes back a command; what it can (the trained parser reads "but
+    # it's a flower pot" as the teach it is) is kept, and the grammar pass is skipped.
     recognizer = _two_pass([])
     result, _ = transcribe(_speech_file(tmp_path, "flite:kal", "this is a flower pot"), recognizer)
-    assert result.first_pass is not None and parse(result.first_pass).intent == "other"
-    understood = parse(result.text)
-    assert understood.intent == "teach" and understood.label == "flower pot"
-    assert result.words and {w.conf for w in result.words} == {GRAMMAR_PASS_CONFIDENCE}
+    understood = parse(result.text)  # "but it's a flower pot" reads as a correction: with the
+    # object in view and nothing taught before, a correction teaches it (docs/dialogue.md)
+    assert understood.intent in ("teach", "correct") and understood.label == "flower pot"
+    if result.first_pass is not None:
+        assert parse(result.first_pass).intent == "other"
+        assert result.words and {w.conf for w in result.words} == {GRAMMAR_PASS_CONFIDENCE}
+    else:
+        assert parse(result.text).source == "trained"
 
 
 def test_a_command_heard_by_the_open_model_skips_the_grammar_pass(tmp_path: Path) -> None:

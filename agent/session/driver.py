@@ -81,9 +81,14 @@ class TurnDriver:
             raise DriverError(f"an event time must be a number of seconds, got {at!r}") from None
         if not math.isfinite(value) or value < 0:
             raise DriverError(f"an event time must be finite and not negative, got {at!r}")
-        if self._clock is None:
-            self._script = max(self._script, value)
+        self._seen(value)
         return value
+
+    def _seen(self, t: float) -> None:
+        """An event's own time (a recogniser's, a detector's): a scripted clock moves to it.
+        Not checked: audio that began before the session's clock started has a time below 0."""
+        if self._clock is None:
+            self._script = max(self._script, t)
 
     # -- events ---------------------------------------------------------------------------
 
@@ -106,7 +111,7 @@ class TurnDriver:
 
     def hear(self, utterance: Utterance) -> TurnResult:
         """An utterance with its own times (a recogniser's, a log's)."""
-        self._time(max(utterance.start, utterance.end))
+        self._seen(max(utterance.start, utterance.end))
         return self._emit(self.agent.hear(utterance))
 
     def show(
@@ -124,7 +129,7 @@ class TurnDriver:
     ) -> TurnResult:
         """A detector's report with its own time. ``speaking``: the person is talking (a
         voice-activity detector says so), so the words that follow claim it first."""
-        self._time(interaction.time)
+        self._seen(interaction.time)
         return self._emit(self.agent.see(interaction, describe=describe, speaking=speaking))
 
     def frame(
