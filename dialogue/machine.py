@@ -152,7 +152,11 @@ def choose_trigger(
             named = parser.parse_name(parse.text)
             if named is not None:
                 trigger, name = "named", named
-    if waiting and parse.intent in (Intent.OTHER, Intent.DENY) and parse.label is None:
+    # (a denial the grammar knows, "no, robot", "no wait", stays a denial)
+    guessed = parse.intent is Intent.OTHER or (
+        parse.intent is Intent.DENY and parse.source == "trained"
+    )
+    if waiting and guessed and parse.label is None:
         head, _, rest = parser.normalize(parse.text).partition(" ")
         named = parser.parse_name(rest) if head in _NO and rest else None
         if named is not None:  # "no fork" (no comma, as a recogniser gives it): no, a fork
