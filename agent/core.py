@@ -185,7 +185,6 @@ class Agent:
         self._conversation: Conversation | None = None
         self._turns: TurnTaker | None = None
         self._log: SessionLog | None = None
-        self._now = 0.0
         self._perceiver: Perceiver | None = None
         self._known: tuple[str, ...] = ()
 
@@ -262,7 +261,6 @@ class Agent:
         t0 = time.perf_counter()
         parse = self.parser.parse(utterance.text)
         t1 = time.perf_counter()
-        self._now = max(self._now, utterance.end, utterance.start)
         outcome = turns.hear(utterance, parse)
         t2 = time.perf_counter()
         errors = ("empty utterance",) if not utterance.text.strip() else ()
@@ -288,7 +286,6 @@ class Agent:
         ``speaking``: the person is talking (voice activity): the words that follow get the
         first claim on this gesture (docs/dialogue.md)."""
         turns = self.turns
-        self._now = max(self._now, interaction.time)
         t0 = time.perf_counter()
         described, errors = self._describe(interaction) if describe else (interaction, ())
         t1 = time.perf_counter()
@@ -341,7 +338,6 @@ class Agent:
     def tick(self, now: float) -> TurnResult | None:
         """Let time pass: fires the timeouts that are due and settles the gestures no words
         can claim any more (call it from the robot's loop)."""
-        self._now = max(self._now, now)
         return self._ticked("tick", now, self.turns.tick(now))
 
     def _ticked(self, event: str, now: float, outcome: TurnOutcome) -> TurnResult | None:

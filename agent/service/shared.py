@@ -35,7 +35,6 @@ from teachbot.agent.config import TeachbotConfig
 from teachbot.agent.core import Agent, TurnResult
 from teachbot.agent.service.inputs import (
     MAX_AUDIO_SECONDS,
-    MAX_FRAME_PIXELS,
     BadRequest,
     NotFound,
     ServiceError,
@@ -48,15 +47,7 @@ from teachbot.agent.session.driver import TurnDriver
 from teachbot.memory.base import ObjectMemory
 from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance
 
-__all__ = [
-    "MAX_AUDIO_SECONDS",
-    "MAX_FRAME_PIXELS",
-    "BadRequest",
-    "NotFound",
-    "ServiceError",
-    "SharedAgent",
-    "Timing",
-]
+__all__ = ["SharedAgent"]
 
 log = logging.getLogger(__name__)
 
