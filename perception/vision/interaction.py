@@ -187,14 +187,7 @@ def classify_frame(body: BodyObservation) -> FrameInteraction:
         if _raised(hand, body):
             holding.append(hand)
     if best_point is not None:
-        strength, hand = best_point
-        return FrameInteraction(
-            InteractionKind.POINT,
-            strength,
-            hand,
-            _pointing_ray(hand, body),
-            reason="index extended, other fingers curled",
-        )
+        return _as_point(*best_point, body)
     if holding:
         score = float(np.mean([h.score for h in holding])) * (1.0 if len(holding) > 1 else 0.8)
         return FrameInteraction(
@@ -215,9 +208,11 @@ def best_point(body: BodyObservation) -> FrameInteraction | None:
         strength = _pointing(hand, finger_states(hand))
         if strength > 0 and (best is None or strength > best[0]):
             best = (strength, hand)
-    if best is None:
-        return None
-    strength, hand = best
+    return None if best is None else _as_point(*best, body)
+
+
+def _as_point(strength: float, hand: HandObservation, body: BodyObservation) -> FrameInteraction:
+    """A pointing hand as a point, with its ray."""
     return FrameInteraction(
         InteractionKind.POINT,
         strength,
