@@ -115,6 +115,12 @@ class TurnResult:
         }
 
 
+def memory_distance(config: TeachbotConfig) -> str:
+    """The memory's metric: the config's, or the descriptor's own for ``auto``."""
+    m = config.memory
+    return auto_distance(config.descriptor.name) if m.distance == "auto" else m.distance
+
+
 def open_memory(
     path: Path | str, config: TeachbotConfig, write: bool = True, check_descriptor: bool = True
 ) -> PersistentMemory:
@@ -129,7 +135,7 @@ def open_memory(
     descriptor = config.descriptor.name
     params = learner_params(
         m.learner,
-        distance=auto_distance(descriptor) if m.distance == "auto" else m.distance,
+        distance=memory_distance(config),
         unknown_threshold=m.unknown_threshold,
         cap=m.cap,
         n=m.n,
@@ -205,7 +211,9 @@ class Agent:
             self._memory = open_memory(self.memory_path, self.config)
         self.describer.setup()
         self._refresh_known()
-        self._conversation = Conversation(self.memory, self.replies, self.parser, self.settings)
+        self._conversation = Conversation(
+            self.memory, self.replies, self.parser, self.settings, memory_distance(self.config)
+        )
         self._turns = TurnTaker(self._conversation, self.window, self._describe_all)
         if self.log_path is not None:
             self._log = SessionLog(self.log_path)

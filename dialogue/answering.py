@@ -8,6 +8,8 @@ from collections.abc import Sequence
 from dataclasses import replace
 from typing import TYPE_CHECKING, Any
 
+import numpy as np
+
 from teachbot.dialogue.config import DialogueConfig
 from teachbot.dialogue.records import (
     DialogueMemory,
@@ -20,6 +22,7 @@ from teachbot.dialogue.records import (
 )
 from teachbot.dialogue.understanding import Intent
 from teachbot.memory.base import Recognition
+from teachbot.memory.distances import pair_distances
 from teachbot.perception.events import ObjectView
 
 __all__ = ["Answering"]
@@ -30,6 +33,7 @@ class Answering:
 
     memory: DialogueMemory
     settings: DialogueConfig
+    distance: str
     _turn: TurnContext
     _out: Output
     _pending: Pending
@@ -91,6 +95,28 @@ class Answering:
             if rec.unknown or rec.label != label:
                 return False
         return True
+
+    def other_object(
+        self, views: Sequence[ObjectView], name: str, near: Sequence[ObjectView]
+    ) -> str | None:
+        """The object other than ``name`` that the described ``views`` are nearer to than to
+        ``near`` (the views the words were said over): one the memory recognises them as, or
+        the one whose name the robot is asking about. None: nothing says they are not ``name``.
+        """
+        guess = self._pending.guess
+        pending = self._pending.views if guess is not None and guess != name else ()
+        for view in views:
+            if view.vector is None:
+                return None
+            rivals = [v.vector for v in (*near, *pending) if v.vector is not None]
+            d = pair_distances(np.stack([view.vector, *rivals]), self.distance)[0, 1:]
+            to_near = float(d[: len(near)].min())
+            rec = self.memory.recognize(view.vector)
+            if rec.label not in (None, name) and not rec.unknown and rec.distance < to_near:
+                return rec.label
+            if pending and float(d[len(near) :].min()) < to_near:
+                return guess
+        return None
 
     def extra_view_fits(self) -> bool:
         """A silent extra view is taken only if its nearest stored view is of the object just

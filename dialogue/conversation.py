@@ -78,10 +78,14 @@ class Conversation(Answering):
         replies: Replies,
         parser: UtteranceParser,
         settings: DialogueSettings | None = None,
+        distance: str = "euclidean",
     ) -> None:
+        """``distance``: the memory's metric (``teachbot.memory.distances``), used to tell
+        which of several objects shown in one teach a view is nearest."""
         from transitions import Machine
 
         self.memory = memory
+        self.distance = distance
         self.parser = parser
         self.replies = replies
         self.settings = settings or DialogueSettings()

@@ -16,7 +16,11 @@ conversation. The rule (docs/dialogue.md draws it on a timeline):
    the claim horizon passing with no words if X is its nearest object. Words naming a new
    object Y take only Y's own later gestures, and when it is Y's only view the robot asks
    ("Is this still the X?") instead of guessing.
-4. A gesture no utterance claimed expires when it leaves every later utterance's window; it is
+4. Words naming an object take the views of one object: when gestures of several objects fall in
+   one teach's window (the mug put down, the apple picked up, "and this is an apple"), the
+   gesture nearest the words decides, and a view nearer another object than to it (one the
+   memory knows, or the one whose name the robot is asking about) is not taught under the name.
+5. A gesture no utterance claimed expires when it leaves every later utterance's window; it is
    never attached to a later teach it was not shown with.
 """
 
@@ -27,7 +31,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 
 from teachbot.dialogue.conversation import Conversation
-from teachbot.dialogue.fusion import Fusion, GestureWindow, fuse
+from teachbot.dialogue.fusion import Fusion, GestureWindow, Mode, fuse
 from teachbot.dialogue.hearing import rehear
 from teachbot.dialogue.machine import IDLE, VIEW
 from teachbot.dialogue.records import Decision
@@ -149,6 +153,8 @@ class TurnTaker:
         fusion = fuse(intent, self._interactions, utterance.start, utterance.end, self.window)
         if side_of is not None:
             fusion = replace(fusion, side_of=side_of)
+        elif name is not None and fusion.mode is Mode.TEACH:
+            fusion = self._one_object(fusion, name, utterance, steps)
         fusion = self._described(fusion, steps)
         decision = c.handle(parse, fusion, now, score)
         steps.add(decision)
@@ -259,6 +265,32 @@ class TurnTaker:
             self._settle(held, utterance.start, steps)
         return None
 
+    def _one_object(self, fusion: Fusion, name: str, utterance: Utterance, steps: _Steps) -> Fusion:
+        """One object per teach (rule 4): of the gestures in a teach's window, those whose
+        views are nearer another object than to the gesture nearest the words are not the
+        object named (they are spent, untaught)."""
+        gestures = sorted(
+            (i for i in self._inside(utterance) if i.is_gesture and i.views), key=lambda i: i.time
+        )
+        if len(gestures) < 2:
+            return fusion
+        described = [self._views(g.views, steps) for g in gestures]
+        if any(len(d) != len(g.views) for d, g in zip(described, gestures, strict=True)):
+            return fusion  # a view that cannot be described: leave the choice to the turn
+        words = (utterance.start, max(utterance.start, utterance.end))
+        nearest = min(
+            range(len(gestures)), key=lambda k: (_gap(gestures[k].time, words), -gestures[k].time)
+        )
+        anchor = described[nearest]
+        views: list[ObjectView] = []
+        for k, group in enumerate(described):
+            other = None if k == nearest else self.conversation.other_object(group, name, anchor)
+            if other is None:
+                views.extend(group)
+            else:
+                log.info("a view of %s is not taught as %s", other, name)
+        return replace(fusion, views=tuple(views))
+
     def _expire(self, now: float, steps: _Steps) -> None:
         for held in sorted(self._held, key=self._until):
             if now >= self._until(held):
@@ -304,6 +336,11 @@ class TurnTaker:
         if all(v.vector is not None for v in fusion.views):
             return fusion
         return replace(fusion, views=self._views(fusion.views, steps))
+
+
+def _gap(t: float, span: tuple[float, float]) -> float:
+    """Seconds from ``t`` to the span (0 inside it)."""
+    return max(span[0] - t, t - span[1], 0.0)
 
 
 def _selected_views(interaction: Interaction) -> Sequence[ObjectView]:

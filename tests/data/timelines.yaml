@@ -114,3 +114,25 @@ timelines:
       - {at: 6.0, say: "yes"}
       - {at: 7.0, show: pear_1.png}
     memory: {apple: [apple_1.png, apple_2.png], pear: [pear_1.png]}
+
+  # Added after the first session's outside tries (the new rule 4 of dialogue/turns.py): the
+  # mug put down and the apple picked up in one teach's window. Before the rule, mug_3 was
+  # learned as the apple (the first), and mug_2 too while "is that its name?" waited (the second).
+  - name: known_object_put_down_then_new_one
+    events:
+      - {at: 0.0, show: mug_1.png}
+      - {at: 0.5, say: "this is a mug"}
+      - {at: 3.0, show: mug_2.png}
+      - {at: 30.0, show: mug_3.png}
+      - {at: 31.0, show: apple_1.png}
+      - {at: 31.3, say: "and this is an apple"}
+    memory: {mug: [mug_1.png, mug_2.png], apple: [apple_1.png]}
+
+  - name: question_unanswered_then_next_object
+    events:
+      - {at: 0.0, show: mug_1.png}
+      - {at: 0.5, say: "this is my favourite"}
+      - {at: 3.0, show: mug_2.png}
+      - {at: 4.4, show: apple_1.png}
+      - {at: 4.7, say: "and this is an apple"}
+    memory: {apple: [apple_1.png]}
