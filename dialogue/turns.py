@@ -128,7 +128,9 @@ class TurnTaker:
         # How sure the robot is of the words (their confidences, the name's plausibility; a
         # more plausible name from the recogniser's beam is taken, but only to be asked).
         heard = rehear(utterance, parse, c.parser)
-        parse, score = self._likely_reading(heard.parse, utterance), heard.score
+        likely = self._likely_reading(heard.parse, utterance)
+        # a likely reading is a guess: it is always asked ("Sorry, was that a ...?")
+        parse, score = (likely, 0.0) if likely is not None else (heard.parse, heard.score)
         if parse.source == "trained" and parse.intent in _CHANGES:
             # a reading no template made changes memory only if the person confirms it when
             # the trained parser is unsure (below dialogue.confirm_name_below: "Was that ...?")
@@ -204,17 +206,23 @@ class TurnTaker:
 
     # -- the rule's pieces ----------------------------------------------------------------
 
-    def _likely_reading(self, parse: Parse, utterance: Utterance) -> Parse:
+    def _likely_reading(self, parse: Parse, utterance: Utterance) -> Parse | None:
         """Words nobody understood for sure, with an object shown: the trained parser's most
-        likely reading, if it teaches a name, is asked about instead of "I'm not sure what you
-        mean" (its probability is the doubt score). With nothing shown they stay chatter and
-        no question is asked."""
-        if parse.intent is not Intent.OTHER or parse.rejected or not parse.alternatives:
-            return parse
+        likely reading, if it teaches a name, to be asked about instead of "I'm not sure what
+        you mean". None: no such reading. With nothing shown the words stay chatter and no
+        question is asked; a name the lexicon judged no object's ("this yellow thing...":
+        ``surprising``) is asked back as it is, never taken as a reading."""
+        if (
+            parse.intent is not Intent.OTHER
+            or parse.rejected
+            or parse.surprising is not None
+            or not parse.alternatives
+        ):
+            return None
         intent, label, p = parse.alternatives[0]
         shown = any(i.is_gesture and i.views for i in self._inside(utterance))
         if intent != Intent.TEACH or not label or p < _ASK_FROM or not shown:
-            return parse
+            return None
         return replace(parse, intent=Intent.TEACH, label=label, confidence=p)
 
     def _claims(self, utterance: Utterance, gesture: Interaction) -> bool:
