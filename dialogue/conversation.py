@@ -94,6 +94,7 @@ class Conversation(Answering):
         self._out = Output()
         self._entered_at = 0.0
         self._last_learned: LastLearned | None = None
+        self._last_rename: tuple[str, str] | None = None  # (old, new): what "undo" takes back
         self._last_answer: tuple[str, tuple[ObjectView, ...]] | None = None
         self._recognition: Recognition | None = None
         self._guessing = False
@@ -274,6 +275,10 @@ class Conversation(Answering):
     def has_last_learned(self) -> bool:
         return self._last_learned is not None
 
+    def has_last_change(self) -> bool:
+        """A teach or a rename "undo" can take back (the last change made)."""
+        return self._last_rename is not None or self._last_learned is not None
+
     def has_last_answer(self) -> bool:
         return self._last_answer is not None
 
@@ -312,6 +317,7 @@ class Conversation(Answering):
             learned.append(view.source)
         self._out.changes.append(MemoryChange("learn", label, tuple(learned)))
         self._last_learned = LastLearned(label, tuple(views), checkpoint, was_new)
+        self._last_rename = None
         self._last_answer = None
         return was_new, checkpoint
 
@@ -452,6 +458,7 @@ class Conversation(Answering):
             return
         self.memory.relabel(old, new)
         self._out.changes.append(MemoryChange("relabel", new, old_label=old))
+        self._last_rename = (old, new)
         if self._last_learned is not None and self._last_learned.label == old:
             self._last_learned = replace(self._last_learned, label=new, checkpoint=None)
         self._last_answer = None
@@ -524,10 +531,23 @@ class Conversation(Answering):
         self._last_learned = None
 
     def undo_last(self) -> None:
-        """ "undo that": take the last teach back without asking for a new name."""
-        last = self._last_learned
-        assert last is not None
+        """ "undo that": take the last change back (a rename, or a teach, without asking for
+        a new name)."""
         self._clear_pending()
+        if self._last_rename is not None:
+            old, new = self._last_rename
+            self._last_rename = None
+            if new in self.memory.labels() and old not in self.memory.labels():
+                self.memory.relabel(new, old)
+                self._out.changes.append(MemoryChange("relabel", old, old_label=new))
+                self._last_learned = None  # one step back, as for a teach
+                self._say("undone_rename", old=new, label=old)
+            else:
+                self._say("cannot_undo", label=new)
+            return
+        last = self._last_learned
+        if last is None:  # guarded by has_last_change
+            raise RuntimeError("undo_last with nothing to undo")
         if self._revert(last):
             self._out.changes.append(MemoryChange("rollback", last.label, old_label=last.label))
         elif last.was_new:
@@ -622,6 +642,7 @@ class Conversation(Answering):
         self.memory.forget(label)
         self._out.changes.append(MemoryChange("forget", label))
         self._last_learned = None
+        self._last_rename = None
         self._last_answer = None
         self._say("forgot", label=label)
 

@@ -93,7 +93,7 @@ TRANSITIONS: list[tuple[str, list[State], State | None, list[str], str]] = [
     ("surprising", _ANY, None, [], "chat"),
     # "undo that"
     ("undo", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
-    ("undo", _ANY, IDLE, ["has_last_learned"], "undo_last"),
+    ("undo", _ANY, IDLE, ["has_last_change"], "undo_last"),
     ("undo", _ANY, IDLE, [], "say_nothing_to_undo"),
     # more views of the object just taught, shown without words after "another side?"
     ("extra_view", [IDLE], None, ["wants_more_views", "extra_view_fits"], "learn_more_views"),

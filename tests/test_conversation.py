@@ -27,6 +27,7 @@ ROOT = Path(__file__).resolve().parents[1]
 APPLE = np.array([1.0, 0.0, 0.0, 0.0])
 PEAR = np.array([0.0, 1.0, 0.0, 0.0])
 MUG = np.array([0.0, 0.0, 1.0, 0.0])
+PLUM = np.array([0.0, 0.0, 0.0, 1.0])
 
 #: The chatter rule needs WordNet 3.0 (Debian's wordnet-base); without it teachbot runs with
 #: ``dialogue.lexicon: auto`` falling back to no lexicon, and these checks cannot hold.
@@ -355,6 +356,20 @@ def test_undo_that_takes_the_last_teach_back() -> None:
     d = say(c, "undo that")
     assert d.action == "undo_last" and c.state == "idle"
     assert sorted(c.memory.labels()) == ["apple"]
+    assert say(c, "undo that").action == "say_nothing_to_undo"
+
+
+def test_undo_after_a_rename_takes_the_rename_back() -> None:
+    """The last change was the rename, not the teach before it: "scratch that" used to
+    forget the pear and keep the damson."""
+    c = make()
+    say(c, "this is a plum", view("u1", PLUM), view("u2", PLUM))
+    say(c, "this is a pear", view("p1", PEAR), view("p2", PEAR))
+    say(c, "from now on call the plum a damson")
+    d = say(c, "scratch that")
+    assert d.action == "undo_last"
+    assert [(ch.op, ch.label, ch.old_label) for ch in d.changes] == [("relabel", "plum", "damson")]
+    assert sorted(c.memory.labels()) == ["pear", "plum"]
     assert say(c, "undo that").action == "say_nothing_to_undo"
 
 

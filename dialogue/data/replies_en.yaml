@@ -37,6 +37,8 @@ name_not_taken:
   - "OK, I won't learn that."
 undone:
   - "OK, I've taken that back: no {label}."
+undone_rename:
+  - "OK, I've taken that back: the {old} is the {label} again."
 nothing_to_undo:
   - "There's nothing to undo."
 cannot_undo:
