@@ -55,6 +55,8 @@ _OBJECT_INTENTS = (Intent.TEACH, Intent.CORRECT, Intent.QUERY, Intent.VERIFY)
 _CHANGES = (Intent.TEACH, Intent.CORRECT, Intent.FORGET)
 #: A trained parser's reading this likely (of words it did not take) is asked about.
 _ASK_FROM = 0.3
+#: Words beside an object name that still make it a bare name ("oh, banana!").
+_BARE_EXTRA = 2
 
 
 @dataclass(frozen=True)
@@ -128,9 +130,13 @@ class TurnTaker:
         # How sure the robot is of the words (their confidences, the name's plausibility; a
         # more plausible name from the recogniser's beam is taken, but only to be asked).
         heard = rehear(utterance, parse, c.parser)
-        likely = self._likely_reading(heard.parse, utterance)
-        # a likely reading is a guess: it is always asked ("Sorry, was that a ...?")
-        parse, score = (likely, 0.0) if likely is not None else (heard.parse, heard.score)
+        parse, score = heard.parse, heard.score
+        likely = self._likely_reading(parse, utterance)
+        if likely is not None:
+            # a trained reading of words no template took is a guess, always asked ("Sorry,
+            # was that a ...?"); a bare name is as sure as the words were heard
+            score = score if likely.source != "trained" else 0.0
+            parse = likely
         if parse.source == "trained" and parse.intent in _CHANGES:
             # a reading no template made changes memory only if the person confirms it when
             # the trained parser is unsure (below dialogue.confirm_name_below: "Was that ...?")
@@ -207,21 +213,29 @@ class TurnTaker:
     # -- the rule's pieces ----------------------------------------------------------------
 
     def _likely_reading(self, parse: Parse, utterance: Utterance) -> Parse | None:
-        """Words nobody understood for sure, with an object shown: the trained parser's most
-        likely reading, if it teaches a name, to be asked about instead of "I'm not sure what
-        you mean". None: no such reading. With nothing shown the words stay chatter and no
-        question is asked; a name the lexicon judged no object's ("this yellow thing...":
-        ``surprising``) is asked back as it is, never taken as a reading."""
+        """Words nobody understood for sure, with an object shown: their likely reading, to be
+        asked about instead of "I'm not sure what you mean": an object's bare name
+        ("banana"), or the trained parser's most likely reading if it teaches a name. None:
+        no such reading. With nothing shown the words stay chatter and no question is asked;
+        a name the lexicon judged no object's ("this yellow thing...": ``surprising``) is
+        asked back as it is, never taken as a reading."""
         if (
             parse.intent is not Intent.OTHER
             or parse.rejected
             or parse.surprising is not None
-            or not parse.alternatives
+            or self.conversation.state != IDLE  # an answer to the robot's question is its own
         ):
             return None
-        intent, label, p = parse.alternatives[0]
         shown = any(i.is_gesture and i.views for i in self._inside(utterance))
-        if intent != Intent.TEACH or not label or p < _ASK_FROM or not shown:
+        if not shown:
+            return None
+        bare = self.conversation.parser.parse_name(parse.text)  # "banana!" over a banana
+        if bare is not None and len(parse.text.split()) <= len(bare.split()) + _BARE_EXTRA:
+            return replace(parse, intent=Intent.TEACH, label=bare, source="grammar")
+        if not parse.alternatives:
+            return None
+        intent, label, p = parse.alternatives[0]
+        if intent != Intent.TEACH or not label or p < _ASK_FROM:
             return None
         return replace(parse, intent=Intent.TEACH, label=label, confidence=p)
 

@@ -21,6 +21,9 @@ from teachbot.agent.session_log import read_log
 ROOT = Path(__file__).resolve().parents[1]
 VIEWS = ROOT / "scenarios" / "views"
 TIMELINES = Path(__file__).resolve().parent / "data" / "timelines.yaml"
+#: A newcomer's rhythms, held out when written (their first run in the header); driven through
+#: the front ends with a scripted clock only, as some of them take half a minute.
+RHYTHMS = Path(__file__).resolve().parent / "data" / "timelines_rhythms.yaml"
 
 
 @dataclass(frozen=True)
@@ -49,8 +52,8 @@ class Timeline:
         return names
 
 
-def load_timelines() -> list[Timeline]:
-    data = yaml.safe_load(TIMELINES.read_text(encoding="utf-8"))
+def load_timelines(path: Path = TIMELINES) -> list[Timeline]:
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
     out = []
     for entry in data["timelines"]:
         events = []

@@ -67,3 +67,18 @@ def test_a_name_the_lexicon_refused_is_asked_back_never_learned() -> None:
         )
         assert r.changes == () and agent.memory.labels() == []
         assert r.text.endswith("?")
+
+
+def test_a_bare_object_name_over_a_shown_object_is_a_teach() -> None:
+    with Agent(memory=make_learner("incremental")) as agent:
+        driver = _driver(agent, shown=True)
+        r = driver.hear(driver.utterance("banana!", start=0.3))
+        assert [c.label for c in r.changes] == ["banana"]
+
+
+def test_a_bare_word_that_is_no_object_or_with_nothing_shown_teaches_nothing() -> None:
+    for text, shown in (("banana", False), ("perfect", True), ("hello", True)):
+        with Agent(memory=make_learner("incremental")) as agent:
+            driver = _driver(agent, shown=shown)
+            assert driver.hear(driver.utterance(text, start=0.3)).changes == (), text
+            assert agent.memory.labels() == []

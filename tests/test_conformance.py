@@ -14,9 +14,10 @@ from pathlib import Path
 
 import pytest
 
-from tests.conformance import FRONTS, Outcome, Timeline, load_timelines, outcome
+from tests.conformance import FRONTS, RHYTHMS, Outcome, Timeline, load_timelines, outcome
 
 TIMELINES = load_timelines()
+RHYTHM_TIMELINES = load_timelines(RHYTHMS)
 _SCENARIO: dict[str, Outcome] = {}
 
 
@@ -52,3 +53,13 @@ def test_every_front_end_learns_what_the_person_meant(
     assert got.problems == [], f"{front}: the invariant: {got.problems}"
     assert got.memory == timeline.memory, f"{front}: the memory left"
     assert got.changes == _reference(timeline, tmp_path).changes, f"{front}: the changes"
+
+
+@pytest.mark.parametrize("timeline", RHYTHM_TIMELINES, ids=[t.name for t in RHYTHM_TIMELINES])
+@pytest.mark.parametrize("front", ["scenario", "chat"])
+def test_a_newcomer_s_rhythms_teach_what_they_meant(
+    front: str, timeline: Timeline, tmp_path: Path
+) -> None:
+    got = outcome(FRONTS[front](timeline, tmp_path / front), timeline)
+    assert got.problems == [], f"{front}: the invariant: {got.problems}"
+    assert got.memory == timeline.memory, f"{front}: the memory left"

@@ -484,6 +484,7 @@ def run_scenario(
                     now = max(now, driver.now())
                 _check_turn(scenario, number, turn, results, driver.agent, result)
                 now += scenario.turn_gap
+            driver.pause()  # the session ends as chat's does: held gestures are settled
         finally:
             if listener is not None and listener.transcriber is not None:
                 listener.transcriber.close()

@@ -83,7 +83,7 @@ verify_unsure:
   - "I'm not sure. I think it's {a_guess}. Am I right?"
 confirmed_learned:
   - "Great, I'll remember that it's {a_label}."
-  - "Thanks! {label}, then."
+  - "Thanks! So it's {a_label}."
 corrected_relabel:
   - "Sorry. It's {a_label}, then; I've fixed it."
   - "Oops. {label}, I've corrected that."
