@@ -36,7 +36,11 @@ if TYPE_CHECKING:
     from teachbot.memory.persistence import PersistentMemory
     from teachbot.perception.vision.perceiver import Perceiver
 
-__all__ = ["Agent", "AgentError", "TurnResult", "open_memory"]
+__all__ = ["MAX_STREAMS", "Agent", "AgentError", "TurnResult", "open_memory"]
+
+#: Camera streams ``Agent.see_frame`` keeps a tracking perceiver for (each holds its own
+#: models); a new stream beyond them closes the one least recently seen.
+MAX_STREAMS = 4
 
 
 class AgentError(RuntimeError):
@@ -185,7 +189,9 @@ class Agent:
         self._conversation: Conversation | None = None
         self._turns: TurnTaker | None = None
         self._log: SessionLog | None = None
-        self._perceiver: Perceiver | None = None
+        self._perceiver: Perceiver | None = None  # still frames
+        self._streams: dict[str, Perceiver] = {}  # camera stream -> its tracking perceiver
+        self._stream_times: dict[str, float] = {}  # stream -> its last frame's time
         self._known: tuple[str, ...] = ()
 
     @property
@@ -214,9 +220,12 @@ class Agent:
 
     def close(self) -> None:
         """Close the log, the cache, the camera models and the memory (already on disk)."""
-        if self._perceiver is not None:
-            self._perceiver.close()
-            self._perceiver = None
+        for perceiver in (self._perceiver, *self._streams.values()):
+            if perceiver is not None:
+                perceiver.close()
+        self._perceiver = None
+        self._streams.clear()
+        self._stream_times.clear()
         if self._log is not None:
             self._log.close()
             self._log = None
@@ -303,32 +312,71 @@ class Agent:
         return result
 
     def see_frame(
-        self, frame: np.ndarray, timestamp: float, source: str = "frame", speaking: bool = False
+        self,
+        frame: np.ndarray,
+        timestamp: float,
+        source: str = "frame",
+        speaking: bool = False,
+        stream: str | None = None,
     ) -> TurnResult:
         """A whole camera frame: perception finds the interaction and the target, then as
-        :meth:`see`. The body and hand models load on the first frame."""
+        :meth:`see`. The body and hand models load on the first frame.
+
+        ``stream`` names the camera the frame comes from (``teachbot live``, a replay): its
+        frames go through that stream's own perceiver, in the models' tracking mode, with the
+        gesture's persistence and the held object's hold-over reckoned in ``timestamp``'s
+        seconds (docs/perception.md), so the frames must come in time order. Without it the
+        frame is a still (a scenario's ``frame:``, chat's ``/frame``), decided on its own."""
         from teachbot.perception.vision.images import ImageError, check_rgb
-        from teachbot.perception.vision.perceiver import Perceiver
 
         try:
             frame = check_rgb(frame)
         except ValueError as exc:  # a caller's frame of the wrong shape or type: input error
             raise ImageError(f"{source}: {exc}") from None
-        if self._perceiver is None:
-            pc = self.config.perception
-            self._perceiver = Perceiver(
-                video=False,
-                process_size=pc.process_size,
-                smooth_window=pc.smooth_window,
-                max_reach=pc.max_reach,
-            ).setup()
+        perceiver = self._perceiver_for(stream, timestamp)
         t0 = time.perf_counter()
-        perception = self._perceiver.process(frame, timestamp)
-        event = self._perceiver.interaction_event(perception, frame, source)
+        perception = perceiver.process(frame, timestamp)
+        event = perceiver.interaction_event(perception, frame, source)
         ms = (time.perf_counter() - t0) * 1e3
+        if stream is not None:
+            self._stream_times[stream] = timestamp
         describe = event.kind is not InteractionKind.SPEAK
         result = self.see(event, describe=describe, speaking=speaking)
         return replace(result, timings_ms={**result.timings_ms, "perceive": ms})
+
+    def _perceiver_for(self, stream: str | None, timestamp: float) -> Perceiver:
+        """The stills perceiver, or ``stream``'s video one (made on its first frame)."""
+        from teachbot.perception.vision.images import ImageError
+
+        if stream is None:
+            if self._perceiver is None:
+                self._perceiver = self._make_perceiver(video=False)
+            return self._perceiver
+        last = self._stream_times.get(stream)
+        if last is not None and timestamp < last:
+            raise ImageError(
+                f"stream {stream!r}: frame time goes back from {last:.3f} to {timestamp:.3f} s"
+            )
+        found: Perceiver | None = self._streams.pop(stream, None)
+        if found is None:
+            while len(self._streams) >= MAX_STREAMS:
+                oldest = next(iter(self._streams))
+                self._streams.pop(oldest).close()
+                self._stream_times.pop(oldest, None)
+            found = self._make_perceiver(video=True)
+        self._streams[stream] = found  # the most recently seen last
+        return found
+
+    def _make_perceiver(self, video: bool) -> Perceiver:
+        from teachbot.perception.vision.perceiver import Perceiver
+
+        pc = self.config.perception
+        return Perceiver(
+            video=video,
+            process_size=pc.process_size,
+            smooth_window=pc.smooth_window,
+            max_reach=pc.max_reach,
+        ).setup()
 
     @property
     def holding_gesture(self) -> bool:

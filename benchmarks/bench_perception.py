@@ -9,9 +9,14 @@
    (show_tissue_box: every frame; clips 01-12: frames where the red highlight painted over the
    held object is visible).
 4. Time per 640x480 frame (show_tissue_box, tracking mode): raw MediaPipe pose + hands on the
-   full frame, against teachbot's body + hands + interaction type (models at 480 px), in the
-   same run, frame by frame alternating; medians and the ratio.
-5. Target extraction per teach event (the frames of a point or show): median ms.
+   full frame, against the whole ``Perceiver.process`` (body + hands at 480 px, the rule, the
+   target), in the same run, frame by frame alternating; medians and the ratio.
+5. The rule and its target per frame of a point or show (``Perceiver.decide``: the show rule
+   is the held-object segmentation, so its target comes with the decision): median ms.
+
+Every measure goes through the ``Perceiver`` (the object-centred show rule of issue 25); the
+held-out scorer of that rule, with the painted objects as ground truth, is
+``benchmarks/perception_show.py``.
 """
 
 from __future__ import annotations
@@ -31,11 +36,8 @@ sys.path.insert(0, str(ROOT))
 DATA = ROOT.parent / "shared" / "data"
 
 from teachbot.perception.events import InteractionKind  # noqa: E402
-from teachbot.perception.vision.body import MediaPipeBody  # noqa: E402
 from teachbot.perception.vision.frames import read_frames  # noqa: E402
-from teachbot.perception.vision.interaction import classify_frame  # noqa: E402
 from teachbot.perception.vision.perceiver import Perceiver  # noqa: E402
-from teachbot.perception.vision.targets import extract_target  # noqa: E402
 from tests.conftest import block_colour  # noqa: E402
 
 
@@ -44,23 +46,17 @@ def nico() -> tuple[int, int, int, list[float]]:
     rows = list(csv.DictReader((folder / "manifest.csv").open()))
     types = targets = 0
     target_ms = []
-    body = MediaPipeBody()
-    body.setup()
-    for row in rows:
-        frame = cv2.cvtColor(cv2.imread(str(folder / row["path"])), cv2.COLOR_BGR2RGB)
-        obs = body.observe(frame)
-        raw = classify_frame(obs)
-        t0 = time.perf_counter()
-        target = extract_target(frame, obs, raw) if raw.kind is not InteractionKind.NONE else None
-        if raw.kind is not InteractionKind.NONE:
-            target_ms.append((time.perf_counter() - t0) * 1e3)
-        kind = raw.kind
-        if kind is InteractionKind.POINT and target is None:
-            kind = InteractionKind.NONE  # pointing at nothing in reach (as Perceiver does)
-        types += str(kind) == row["interaction"]
-        if row["interaction"] == "point" and target is not None:
-            targets += block_colour(*target.patch(frame)) == row["target"]
-    body.close()
+    with Perceiver(video=False) as perceiver:
+        for row in rows:
+            frame = cv2.cvtColor(cv2.imread(str(folder / row["path"])), cv2.COLOR_BGR2RGB)
+            obs = perceiver.tracker.observe(frame)
+            t0 = time.perf_counter()
+            raw, target = perceiver.decide(frame, obs)
+            if raw.kind is not InteractionKind.NONE:
+                target_ms.append((time.perf_counter() - t0) * 1e3)
+            types += str(raw.kind) == row["interaction"]
+            if row["interaction"] == "point" and target is not None:
+                targets += block_colour(*target.patch(frame)) == row["target"]
     return types, targets, len(rows), target_ms
 
 
@@ -99,39 +95,34 @@ def timing(every: int) -> dict[str, float]:
     frames = [f.image for f in read_frames(clip, every=every)]
     raw_hands = mp.solutions.hands.Hands(static_image_mode=False, max_num_hands=2)
     raw_pose = mp.solutions.pose.Pose(static_image_mode=False)
-    ours = MediaPipeBody(video=True)
-    ours.setup()
     raw_ms, our_ms = [], []
-    for i, frame in enumerate(frames):
-        for which in (0, 1) if i % 2 == 0 else (1, 0):
-            t0 = time.perf_counter()
-            if which == 0:
-                raw_hands.process(frame)
-                raw_pose.process(frame)
-                raw_ms.append((time.perf_counter() - t0) * 1e3)
-            else:
-                classify_frame(ours.observe(frame, i / 30))
-                our_ms.append((time.perf_counter() - t0) * 1e3)
+    with Perceiver(video=True) as ours:
+        for i, frame in enumerate(frames):
+            for which in (0, 1) if i % 2 == 0 else (1, 0):
+                t0 = time.perf_counter()
+                if which == 0:
+                    raw_hands.process(frame)
+                    raw_pose.process(frame)
+                    raw_ms.append((time.perf_counter() - t0) * 1e3)
+                else:
+                    ours.process(frame, i / 30, i)
+                    our_ms.append((time.perf_counter() - t0) * 1e3)
     raw_hands.close()
     raw_pose.close()
-    ours.close()
     raw, our = statistics.median(raw_ms[5:]), statistics.median(our_ms[5:])
     return {"frames": len(frames), "raw": raw, "ours": our, "ratio": our / raw}
 
 
 def show_target_ms(every: int) -> list[float]:
     clip = DATA / "gestureimt" / "clips" / "show_tissue_box.mp4"
-    body = MediaPipeBody(video=True)
-    body.setup()
     out = []
-    for frame in read_frames(clip, every=max(every, 6)):
-        obs = body.observe(frame.image, frame.time)
-        raw = classify_frame(obs)
-        if raw.kind is InteractionKind.SHOW:
+    with Perceiver(video=True) as perceiver:
+        for frame in read_frames(clip, every=max(every, 6)):
+            obs = perceiver.tracker.observe(frame.image, frame.time)
             t0 = time.perf_counter()
-            extract_target(frame.image, obs, raw)
-            out.append((time.perf_counter() - t0) * 1e3)
-    body.close()
+            raw, _ = perceiver.decide(frame.image, obs)
+            if raw.kind is InteractionKind.SHOW:
+                out.append((time.perf_counter() - t0) * 1e3)
     return out
 
 
@@ -160,12 +151,12 @@ def main() -> None:
         print(f"| clip {i:02d} show share ({m} frames) | {shares.get('show', 0):.2f} |")
     t = timing(args.every)
     print(f"| per 640x480 frame: raw MediaPipe pose+hands, median ms | {t['raw']:.1f} |")
-    print(f"| per 640x480 frame: body+hands+interaction, median ms | {t['ours']:.1f} |")
+    print(f"| per 640x480 frame: Perceiver.process, target included, ms | {t['ours']:.1f} |")
     print(f"| ratio (target ≤ 1.3) | {t['ratio']:.2f} |")
     point = statistics.median(point_ms)
-    print(f"| point target extraction (NICO 700x950), median ms | {point:.1f} |")
+    print(f"| point: rule + target (NICO 700x950), median ms | {point:.1f} |")
     show_ms = show_target_ms(args.every)
-    print(f"| show target extraction (640x480), median ms | {statistics.median(show_ms):.1f} |")
+    print(f"| show: rule + held object (640x480), median ms | {statistics.median(show_ms):.1f} |")
 
 
 if __name__ == "__main__":

@@ -62,6 +62,7 @@ class SeenFrames(list[float]):
     def __init__(self) -> None:
         super().__init__()
         self.speaking: list[bool] = []
+        self.streams: list[str | None] = []
 
 
 @pytest.fixture
@@ -75,9 +76,11 @@ def fake_perception(monkeypatch: pytest.MonkeyPatch) -> SeenFrames:
         timestamp: float,
         source: str = "frame",
         speaking: bool = False,
+        stream: str | None = None,
     ) -> TurnResult:
         seen.append(timestamp)
         seen.speaking.append(speaking)
+        seen.streams.append(stream)
         view = ObjectView(f"frame@{timestamp:.2f}", frame)
         return self.see(Interaction(InteractionKind.SHOW, timestamp, (view,)), speaking=speaking)
 
@@ -154,6 +157,8 @@ def test_streams_merge_in_time_order_with_session_times(env: Path, fake_percepti
     assert heard[0].time == pytest.approx(11.0) and heard[1].time == pytest.approx(13.5)
     assert heard[1].answer == "red mug" and heard[1].intent == "query"
     assert fake_perception == [10.2, 11.8, 12.6]  # every frame, in order (all under 5 fps)
+    # one camera's stream: tracked, with the gesture's persistence (not three stills)
+    assert fake_perception.streams == ["camera"] * 3
     assert summary.utterances == 2 and summary.frames_processed == 3
     assert summary.audio_seconds == pytest.approx(5.0)
     assert summary.duration == pytest.approx(14.9 - 10.0)

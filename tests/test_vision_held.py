@@ -10,7 +10,7 @@ from teachbot.perception.events import InteractionKind
 from teachbot.perception.vision.body import BodyObservation, HandObservation, MediaPipeBody
 from teachbot.perception.vision.held import find_held, held_object
 from teachbot.perception.vision.interaction import FrameInteraction, InteractionSmoother
-from teachbot.perception.vision.perceiver import PERSIST, Perceiver
+from teachbot.perception.vision.perceiver import HOLD, PERSIST, Perceiver, Perception
 from tests.conftest import SHARED_DATA
 from tests.test_perception import make_hand, observe
 
@@ -173,3 +173,55 @@ def test_a_painted_dev_clip_gets_a_usable_show_box() -> None:
             box = r.target.box if r.target is not None else None
             usable += r.interaction is InteractionKind.SHOW and box_iou(box, gt) >= 0.5
     assert n > 20 and usable / n >= 0.8, (usable, n)  # measured 0.97 over the whole clip
+
+
+class _LosingTracker:
+    """A BodyTracker that sees the hand until ``lost_at`` seconds, then no hand (a hand gone
+    behind the object it holds)."""
+
+    def __init__(self, hand: HandObservation, lost_at: float) -> None:
+        self.hand, self.lost_at = hand, lost_at
+
+    def setup(self) -> None:
+        pass
+
+    def observe(self, frame: np.ndarray, timestamp: float = 0.0) -> BodyObservation:
+        hands = (self.hand,) if timestamp < self.lost_at else ()
+        return BodyObservation(timestamp, frame.shape[1], frame.shape[0], hands)
+
+    def close(self) -> None:
+        pass
+
+
+def _lose_the_hand(after: np.ndarray) -> list[Perception]:
+    """A show for 0.5 s at 10 fps, then the hand model loses the hand for 1.5 s while the
+    camera sees ``after``."""
+    frame, hand, _ = _scene(with_object=True)
+    out = []
+    with Perceiver(video=True, tracker=_LosingTracker(hand, lost_at=0.5)) as perceiver:
+        for i in range(20):
+            t = i / 10.0
+            out.append(perceiver.process(frame if t < 0.5 else after, t, i))
+    return out
+
+
+def test_a_show_holds_over_while_the_hand_is_lost_for_at_most_hold_seconds() -> None:
+    frame, _, box = _scene(with_object=True)
+    seen = _lose_the_hand(frame)
+    lost = [p for p in seen if not p.hands]
+    held = [p for p in lost if p.raw is InteractionKind.SHOW]
+    assert held and all("hand lost" in p.reason for p in held)
+    assert all(p.target is None or _iou(p.target.box, box) >= 0.6 for p in lost)
+    assert max(p.time for p in held) <= 0.4 + HOLD + 1e-9  # the last show seen was at 0.4 s
+    assert seen[-1].interaction is InteractionKind.NONE  # and then it ends
+
+
+def test_no_hold_over_once_the_object_is_gone() -> None:
+    """The hand lost and, at its old place, something of another colour (the object was put
+    down): not held over."""
+    frame, _, box = _scene(with_object=True)
+    other = frame.copy()
+    x, y, w, h = box
+    cv2.rectangle(other, (x, y), (x + w, y + h), (170, 40, 160), -1)  # purple, not green
+    seen = _lose_the_hand(other)
+    assert not [p for p in seen if not p.hands and p.raw is InteractionKind.SHOW]

@@ -138,10 +138,13 @@ class TurnDriver:
         at: float | None = None,
         source: str = "frame",
         speaking: bool = False,
+        stream: str | None = None,
     ) -> TurnResult:
-        """A whole camera frame through perception."""
+        """A whole camera frame through perception: a still, or the next frame of the camera
+        ``stream`` (tracked, with the gesture's persistence: ``Agent.see_frame``)."""
         stamp = self._time(at)
-        return self._emit(self.agent.see_frame(image, stamp, source, speaking=speaking))
+        result = self.agent.see_frame(image, stamp, source, speaking=speaking, stream=stream)
+        return self._emit(result)
 
     def tick(self, at: float | None = None) -> TurnResult | None:
         """Time passes: the timeouts that are due fire and gestures no words can claim any

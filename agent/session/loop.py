@@ -237,7 +237,10 @@ class Session:
         # dialogue's pending rules): the transcriber is fed in timestamp order, so its voice
         # activity is the person's at this frame's time.
         speaking = bool(getattr(self._transcriber, "in_speech", False))
-        result = self.driver.frame(frame, stamp, speaking=speaking)
+        # The frames are one camera's stream: tracked, and a gesture must persist (seconds of
+        # the frames' own time) before it counts, as in ``teachbot perceive VIDEO``.
+        stream = getattr(self.frames, "name", "") or "camera"
+        result = self.driver.frame(frame, stamp, speaking=speaking, stream=stream)
         self._emit(result)
         return result
 

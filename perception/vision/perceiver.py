@@ -48,8 +48,15 @@ __all__ = ["HOLD", "PERSIST", "Perceiver", "Perception", "draw_overlay"]
 #: Seconds a point or a show must last in a video before it counts (docs/perception.md).
 PERSIST = 0.2
 #: Seconds after a show's last hand detection that the hands' last place still prompts the
-#: held object (the hand model loses a hand behind a big object, or in motion blur).
-HOLD = 0.3
+#: held object (the hand model loses a hand behind a big object, in motion blur, or at the
+#: frame's bottom edge under a tall box; docs/perception.md: 0.3 s -> 1.0 s, dev 0.67 -> 0.73).
+HOLD = 1.0
+#: A held-over object must look like the last one shown: its mean colour within this Lab
+#: distance, its area within this factor (else the object has gone and the segmentation found
+#: the scene at the hand's old place). Not its place: a hand that moves fast out of the hand
+#: model's sight carries the object away from where it was shown.
+HOLD_COLOUR = 20.0
+HOLD_AREA = 2.5
 
 
 @dataclass(frozen=True, eq=False)
@@ -121,7 +128,7 @@ class Perceiver:
         self.held_method = held
         self.tracker: BodyTracker = tracker or MediaPipeBody(video=video, process_size=process_size)
         self.smoother = InteractionSmoother(smooth_window if video else 0.0, persist)
-        self._holding: tuple[float, tuple[HandObservation, ...]] | None = None
+        self._holding: tuple[float, tuple[HandObservation, ...], _Look] | None = None
 
     def setup(self) -> Perceiver:
         self.tracker.setup()
@@ -194,14 +201,16 @@ class Perceiver:
         target: Target | None,
     ) -> tuple[FrameInteraction, Target | None]:
         """A video frame where the hand model lost the hands (a hand behind the object, motion
-        blur) within ``HOLD`` seconds of a show: the hands' last place prompts the object."""
-        if raw.kind is InteractionKind.SHOW:
-            self._holding = (timestamp, raw.hands)
+        blur) within ``HOLD`` seconds of the last frame that saw them show: the hands' last
+        place prompts the object, which must still look like the one last shown (its colour
+        and size, ``HOLD_COLOUR``, ``HOLD_AREA``)."""
+        if raw.kind is InteractionKind.SHOW and target is not None:
+            self._holding = (timestamp, raw.hands, _Look.of(frame, target.mask))
         elif not body.hands and self._holding is not None:
-            since, hands = self._holding
+            since, hands, last = self._holding
             if 0.0 <= timestamp - since <= HOLD:
                 found = find_held(frame, body, hands, self.held_method)
-                if isinstance(found, Held):
+                if isinstance(found, Held) and last.like(_Look.of(frame, found.mask)):
                     show, target = self._show(hands, found)
                     return replace(show, reason="holds an object (hand lost for a moment)"), target
         return raw, target
@@ -237,6 +246,28 @@ class Perceiver:
             kind = InteractionKind.SPEAK
         hand = perception.hands[0].side if perception.hands else None
         return Interaction(kind, perception.time, views, hand=hand, score=perception.score)
+
+
+@dataclass(frozen=True)
+class _Look:
+    """A shown object's mean colour (Lab) and area: what a held-over one must match."""
+
+    lab: tuple[float, float, float]
+    area: int
+
+    @staticmethod
+    def of(frame: np.ndarray, mask: np.ndarray) -> _Look:
+        import cv2
+
+        m = mask.astype(np.uint8)
+        mean = np.array([[cv2.mean(frame, m)[:3]]], np.float32) / 255.0
+        lab = cv2.cvtColor(mean, cv2.COLOR_RGB2Lab)[0, 0]
+        return _Look((float(lab[0]), float(lab[1]), float(lab[2])), int(cv2.countNonZero(m)))
+
+    def like(self, other: _Look) -> bool:
+        ratio = max(1, other.area) / max(1, self.area)
+        near = float(np.linalg.norm(np.subtract(self.lab, other.lab))) <= HOLD_COLOUR
+        return near and 1.0 / HOLD_AREA <= ratio <= HOLD_AREA
 
 
 _HAND_EDGES = [
