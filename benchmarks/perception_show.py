@@ -32,6 +32,11 @@ the span between two hands as sure object. Its number is therefore not a clean h
 clips 07-12 are: nothing was tuned on them (three of their frames each were seen in a contact
 sheet of every clip before any change, and their scores were printed by the runs in between).
 
+Later, on the dev half only (issue 25's second session): the dev frames sorted by why each
+was not usable (no hand found, outvoted after a no-hand gap, target smaller than the paint,
+...), and the hold-over's length tried at 0.3, 1.0, 2.0 s and unbounded on clips 01-06 with
+``--half dev`` (1.0 s kept); clips 07-12 were run only in the final old-and-new run.
+
 ``--baseline REV`` runs the same scorer on the tree of git revision REV (``git archive`` into
 a temporary folder, imported from there in a subprocess) before the working tree, so old and
 new are measured in one run. Every run of each tree is a subprocess of its own
