@@ -79,9 +79,13 @@ def test_a_camera_stream_through_the_agent_persists_and_holds_over(
     # within HOLD seconds of a frame whose hand was seen showing it.
     held = [i for i, p in enumerate(video) if not p.hands and p.raw is InteractionKind.SHOW]
     assert len(held) >= 3, [(p.time, len(p.hands), p.reason) for p in video]
+    gaps = []
     for i in held:
         shown = [p.time for p in video[:i] if p.hands and p.raw is InteractionKind.SHOW]
-        assert shown and video[i].time - shown[-1] <= HOLD + 1e-9
+        assert shown
+        gaps.append(video[i].time - shown[-1])
+    assert max(gaps) <= HOLD + 1e-9
+    assert max(gaps) >= 0.5, gaps  # this hand is lost for seconds: held over most of HOLD
     assert any(results[i].interaction is InteractionKind.SHOW for i in held)
 
 
