@@ -71,6 +71,10 @@ CONFIRM_BELOW = DialogueConfig().confirm_name_below
 REPEAT_BELOW = DialogueConfig().confirm_heard_below
 #: Intents the doubt rule applies to (dialogue/conversation.py's ``misheard_maybe`` rows).
 DOUBTED = ("teach", "correct", "forget", "confirm", "deny")
+#: The doubt rules judged on the same decodings: ``old`` the name's confidences only (before
+#: issue 24), ``prior`` round 5's (confidence x the lexicon's prior, re-ranking to the beam),
+#: ``new`` the fitted name score (``hearing.NAME_WEIGHTS``) with round 5's re-ranking.
+RULES = ("old", "prior", "new")
 
 
 class Voices:
@@ -138,26 +142,43 @@ def mix(audio: np.ndarray, noise: str, rng: np.random.Generator) -> np.ndarray:
 
 def variant_config(spec: str) -> TeachbotConfig:
     """``tiny.en`` / ``base`` / ``tiny.en+base`` (a bundled model spec), then ``/key=value``
-    for any other ``speech:`` key (``base/whisper_beam_size=1``, ``tiny.en/bias=none``) or
-    ``/flag`` for a boolean :class:`WhisperOptions` field (``denoise`` was one, removed)."""
+    for any other ``speech:`` key (``base/whisper_beam_size=1``, ``tiny.en/bias=none``); a
+    :class:`WhisperOptions` field is set by :func:`engine_options`."""
     model, *keys = spec.split("/")
     base = TeachbotConfig()
     speech = replace(base.speech, asr="whisper", asr_model=f"bundled:{model}")
     for key in keys:
-        if "=" not in key:
-            continue  # a boolean engine option: set on the recogniser below
         name, _, value = key.partition("=")
+        if "=" not in key or not hasattr(speech, name):
+            continue  # an engine option (WhisperOptions): set on the recogniser below
         kind = type(getattr(speech, name))
         speech = replace(speech, **{name: kind(value)})
     return replace(base, speech=speech, descriptor=replace(base.descriptor, cache=False))
 
 
+def engine_options(spec: str, options: Any) -> dict[str, Any]:
+    """The :class:`WhisperOptions` fields a variant sets: ``/flag`` (True) or ``/key=value``
+    for a field that is no ``speech:`` key (``tiny.en/prompt_prefix=`` turns the prefix off)."""
+    fields: dict[str, Any] = {}
+    speech = TeachbotConfig().speech
+    for key in spec.split("/")[1:]:
+        name, eq, value = key.partition("=")
+        if not eq:
+            fields[name] = True
+        elif not hasattr(speech, name):
+            fields[name] = type(getattr(options, name))(value)
+    return fields
+
+
 @dataclass
 class Tally:
     phrases: int = 0
-    right: dict[str, int] = field(default_factory=lambda: {"old": 0, "new": 0})
-    asked: dict[str, int] = field(default_factory=lambda: {"old": 0, "new": 0})
-    false_teach: dict[str, int] = field(default_factory=lambda: {"old": 0, "new": 0})
+    right: dict[str, int] = field(default_factory=lambda: dict.fromkeys(RULES, 0))
+    asked: dict[str, int] = field(default_factory=lambda: dict.fromkeys(RULES, 0))
+    """Phrases the rule asks back (an extra turn), right names or wrong."""
+    asked_right: dict[str, int] = field(default_factory=lambda: dict.fromkeys(RULES, 0))
+    """Right names asked back: the confirmation's cost."""
+    false_teach: dict[str, int] = field(default_factory=lambda: dict.fromkeys(RULES, 0))
     latency: list[float] = field(default_factory=list)
     unended: int = 0
     """Utterances the endpointer did not end within the clip's 1.5 s of pause (noise kept
@@ -177,18 +198,16 @@ def judge(
     parser = agent.parser
     first = parser.parse(u.text)
     rules = {"old": (first, hearing.heard_score(u, first))}  # no lexicon: the rule before
-    rehear = getattr(hearing, "rehear", None)
-    if rehear is not None:
-        heard = rehear(u, first, parser)
-        rules["new"] = (heard.parse, heard.score)
-    else:
-        rules["new"] = rules["old"]
+    for rule, weights in (("prior", None), ("new", hearing.NAME_WEIGHTS)):
+        heard = hearing.rehear(u, first, parser, weights)
+        rules[rule] = (heard.parse, heard.score)
     for rule, (parse, score) in rules.items():
         got_intent, got_label = str(parse.intent), parse.label
         right = got_intent == intent and got_label == label
         tally.right[rule] += right
         asked = got_intent in DOUBTED and score < (CONFIRM_BELOW if got_label else REPEAT_BELOW)
         tally.asked[rule] += asked
+        tally.asked_right[rule] += asked and right
         if got_intent in ("teach", "correct") and got_label and got_label != label and not asked:
             tally.false_teach[rule] += 1
         if rule == "new" and not right:
@@ -217,20 +236,19 @@ def rescore(path: Path, show: bool) -> None:
 
 
 def report(tallies: dict[tuple[str, str, str], Tally], show: bool) -> None:
-    print(
-        "| model | voice | noise | phrases | right (old) | right (new) | asked back (old) | "
-        "asked back (new) | false teaches (old) | false teaches (new) | reply ms median | p95 | "
-        "not ended |"
-    )
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    cols = [f"{what} ({rule})" for what in ("right", "asked back", "right asked") for rule in RULES]
+    cols += [f"false teaches ({rule})" for rule in RULES]
+    print("| model | voice | noise | phrases | " + " | ".join(cols) + " | reply ms median | p95 |")
+    print("|---|---|---|---|" + "---|" * (len(cols) + 2))
     for (spec, voice, noise), t in tallies.items():
         n = t.phrases
         lat = t.latency or [float("nan")]
+        shares = [d[r] / n for d in (t.right, t.asked, t.asked_right) for r in RULES]
+        cells = [f"{v:.2f}" for v in shares] + [str(t.false_teach[r]) for r in RULES]
         print(
-            f"| {spec} | {voice} | {noise} | {n} | {t.right['old'] / n:.2f} | "
-            f"{t.right['new'] / n:.2f} | {t.asked['old'] / n:.2f} | {t.asked['new'] / n:.2f} | "
-            f"{t.false_teach['old']} | {t.false_teach['new']} | {statistics.median(lat):.0f} | "
-            f"{np.percentile(lat, 95):.0f} | {t.unended} |"
+            f"| {spec} | {voice} | {noise} | {n} | " + " | ".join(cells) + " | "
+            f"{statistics.median(lat):.0f} | {np.percentile(lat, 95):.0f} |"
+            + (f" ({t.unended} not ended)" if t.unended else "")
         )
         if show:
             for miss in t.misses:
@@ -272,8 +290,8 @@ def main() -> None:
         }
         transcribers = {s: a.make_transcriber() for s, a in agents.items()}
         for spec, transcriber in transcribers.items():
-            flags = {k: True for k in spec.split("/")[1:] if "=" not in k}  # a boolean option
             recognizer = transcriber.recognizer
+            flags = engine_options(spec, recognizer.options)
             recognizer.options = replace(recognizer.options, **flags)
             if recognizer.second is not None:
                 recognizer.second.options = recognizer.options

@@ -63,6 +63,20 @@ def test_no_text_over_silence_or_noise(whisper: WhisperRecognizer) -> None:
         assert heard.text == "" and heard.alternatives == (), heard.text
 
 
+def test_the_prompt_s_sentences_make_no_text_over_silence_or_noise() -> None:
+    """The prompt's teaching sentences ("This is a fork. ...") put before the dialogue's
+    own must not come back as text when nobody speaks (a prompt-induced hallucination)."""
+    prompted = WhisperRecognizer(prompt=lambda: "What is this. Objects: apple, coffee mug.")
+    prompted.setup()
+    assert prompted.options.prompt_prefix  # on by default
+    rng = np.random.default_rng(1)
+    silence = np.zeros(2 * SAMPLE_RATE, np.int16)
+    noise = rng.normal(0, 1500, 2 * SAMPLE_RATE).astype(np.int16)
+    hum = (300 * np.sin(2 * np.pi * 50 * np.arange(2 * SAMPLE_RATE) / SAMPLE_RATE)).astype(np.int16)
+    for audio in (silence, noise, noise // 3, hum):  # without the check: "this is my cup"
+        assert prompted.decode(audio).text == ""
+
+
 @pytest.mark.skipif(not shutil.which("flite"), reason="needs flite (apt install flite)")
 def test_the_beam_s_other_hypotheses_come_with_the_utterance(
     whisper: WhisperRecognizer, tmp_path: Path
@@ -89,9 +103,16 @@ def joe() -> object:
 
 
 def piper_say(voice: object, text: str) -> np.ndarray:
+    """``text`` in the joe voice, the same samples every time: Piper (VITS) draws fresh
+    noise for each synthesis (its phoneme lengths and timbre vary, so the same phrase was
+    heard right in one run and wrong in the next); with both noise scales at 0 it says each
+    phrase one way, so this file's results are reproducible."""
+    from piper import SynthesisConfig
+
+    same = SynthesisConfig(noise_scale=0.0, noise_w_scale=0.0)
     buffer = io.BytesIO()
     with wave.open(buffer, "wb") as writer:
-        voice.synthesize_wav(text, writer)  # type: ignore[attr-defined]
+        voice.synthesize_wav(text, writer, syn_config=same)  # type: ignore[attr-defined]
     with tempfile.NamedTemporaryFile(suffix=".wav") as f:  # read_audio reads files
         f.write(buffer.getvalue())
         f.flush()
@@ -124,4 +145,6 @@ def test_the_neural_voice_s_names_are_heard_right_or_asked(
         h = rehear(utterance, parser.parse(utterance.text), parser)
         assert h.parse.label == label or h.score < below, (utterance, h)
         right += h.parse.label == label
+    # deterministic speech (piper_say): 4 of the 6 are heard right here; one of slack for
+    # another CPU's int8 kernels, while losing two (a real regression) fails
     assert right >= 3

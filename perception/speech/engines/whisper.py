@@ -63,6 +63,12 @@ _TOKEN = re.compile(r"[\w][\w'\-]*")
 
 #: Silence after the utterance in the encoder's input (Whisper expects speech to end).
 _PAD_SECONDS = 1.0
+#: With a prompt, a result at least this likely to be no speech whose words average under
+#: :data:`_PROMPTED_WORDS` is the prompt said back over noise, not words: white noise and a
+#: hum gave "this is my cup" / "what is this" (no-speech 0.54-0.82, words 0.06-0.15 on
+#: average) where Piper's voice saying them gave no-speech 0.001 and words 0.78 or more.
+_PROMPTED_NO_SPEECH = 0.5
+_PROMPTED_WORDS = 0.3
 
 
 def _words(text: str, start: float, end: float, probability: float) -> list[Word]:
@@ -320,6 +326,11 @@ class WhisperOptions:
     """Two-pass models (``bundled:tiny.en+base``): the second model decodes the utterance
     again when a word of the first's is less sure than this (the dialogue's
     ``confirm_name_below``: what it would ask back)."""
+    prompt_prefix: str = "This is a fork. What is this? This is my cup."
+    """Sentences put before the dialogue's prompt (``speech.bias``): a person teaching
+    objects, said the way people say it. The grammar's own first sentences ("This is it.")
+    taught tiny.en to hear "this is it" for "this is a lamp"; with these first, 0.72 of the
+    neural dev phrases were right against 0.68 (docs/speech.md, round 6). Empty: off."""
     max_no_speech: float = 0.9
     """A result whose no-speech probability is above this is silence or noise, not words:
     digital silence gave 0.99 ("you"), white noise 0.94 ("I'm"); short flite/espeak-ng
@@ -515,6 +526,8 @@ class WhisperRecognizer:
         if samples.size < SAMPLE_RATE // 10:
             return Transcript("", (), self.name)
         prompt = self.prompt() if self.prompt is not None else None
+        if self.options.prompt_prefix and (prompt or self.prompt is not None):
+            prompt = f"{self.options.prompt_prefix} {prompt or ''}".strip()
         hotwords = self.hotwords() if self.hotwords is not None else None
         seconds = samples.size / SAMPLE_RATE
         audio = samples.astype(np.float32) / 32768.0
@@ -601,6 +614,10 @@ class WhisperRecognizer:
         for w in aligned:
             words += _words(w["word"], float(w["start"]), float(w["end"]), float(w["probability"]))
         words = _within(words, seconds)
+        mean = sum(w.conf for w in words) / len(words) if words else 1.0
+        unsure = result.no_speech_prob > _PROMPTED_NO_SPEECH and mean < _PROMPTED_WORDS
+        if unsure and (prompt or hotwords):
+            return [], ()  # the prompt's words said back over noise (prompt-induced)
         others = tuple(dict.fromkeys(_plain(t) for k, t in enumerate(texts) if k != pick))
         kept = " ".join(w.word for w in words)
         return words, tuple(t for t in others if t and t != kept)
