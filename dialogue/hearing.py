@@ -16,6 +16,7 @@ alternatives; the lexicon's prior only weighs names that came through a recognis
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Protocol
 
@@ -26,7 +27,18 @@ from teachbot.perception.speech.base import name_confidence
 if TYPE_CHECKING:
     from teachbot.dialogue.understanding import UtteranceParser
 
-__all__ = ["PLAUSIBLE", "Heard", "ObjectPrior", "heard_score", "plausibility", "rehear"]
+__all__ = [
+    "NAME_WEIGHTS",
+    "PLAUSIBLE",
+    "Heard",
+    "NameWeights",
+    "ObjectPrior",
+    "heard_score",
+    "name_features",
+    "name_score",
+    "plausibility",
+    "rehear",
+]
 
 #: An object name whose lexicon prior reaches this is as likely as any thing; below it the
 #: recogniser's confidence in the name is scaled down by ``prior / PLAUSIBLE`` (chosen on the
@@ -39,6 +51,31 @@ RERANK_MARGIN = 0.3
 ALTERNATIVE_CAP = 0.5
 #: Intents whose name the doubt rule weighs (the rest carry no name to learn).
 _NAMED = (Intent.TEACH, Intent.CORRECT, Intent.VERIFY, Intent.FORGET)
+
+
+@dataclass(frozen=True)
+class NameWeights:
+    """A logistic regression from :func:`name_features` to "the name was heard right",
+    its intercept shifted so that the score the dialogue asks below (its
+    ``confirm_name_below``, 0.8) is the operating point chosen on the dev phrases."""
+
+    intercept: float
+    confidence: float
+    """On the logit of the name's probability (its words' confidences multiplied)."""
+    prior: float
+    """On the log of the lexicon's object prior (capped at 1)."""
+    agree: float
+    """On the share of the beam's other hypotheses that name the same thing."""
+    rival: float
+    """On the prior of the name the beam's next named command says, when it is another
+    name (0 when it agrees or the beam names nothing)."""
+
+
+#: Fitted by ``benchmarks/speech_name_fit.py`` on the neural dev phrases only
+#: (``NEURAL_DEV``, tiny.en, three styles, clean and pink 10 dB; docs/speech.md round 6).
+NAME_WEIGHTS = NameWeights(
+    intercept=-0.683, confidence=0.342, prior=0.633, agree=0.925, rival=-0.58
+)
 
 
 class ObjectPrior(Protocol):
@@ -89,7 +126,48 @@ def heard_score(utterance: Utterance, parse: Parse, lexicon: object | None = Non
     return heard
 
 
-def rehear(utterance: Utterance, parse: Parse, parser: UtteranceParser) -> Heard:
+def _logit(p: float) -> float:
+    p = min(1.0 - 1e-3, max(1e-3, p))
+    return math.log(p / (1.0 - p))
+
+
+def name_features(
+    utterance: Utterance, parse: Parse, parser: UtteranceParser
+) -> dict[str, float] | None:
+    """What :data:`NAME_WEIGHTS` weighs for a recognised turn that names an object (None
+    for typed text, a turn without a name, or a parser without a lexicon's prior)."""
+    lexicon = parser.lexicon
+    prior = getattr(lexicon, "object_prior", None)
+    if prior is None or not _is_recognised(utterance) or parse.intent not in _NAMED:
+        return None
+    if not parse.label:
+        return None
+    least = min(w.conf for w in utterance.words)
+    conf = name_confidence(utterance.words, (parse.label, parse.wrong_label))
+    others = [parser.parse(text) for text in utterance.alternatives]
+    named = [o.label for o in others if o.intent in _NAMED and o.label]
+    rival = named[0] if named and named[0] != parse.label else None
+    return {
+        "confidence": _logit(least if conf is None else conf),
+        "prior": math.log(max(1e-3, min(1.0, float(prior(parse.label))))),
+        "agree": sum(n == parse.label for n in named) / len(named) if named else 1.0,
+        "rival": min(1.0, float(prior(rival))) if rival else 0.0,
+    }
+
+
+def name_score(features: dict[str, float], weights: NameWeights = NAME_WEIGHTS) -> float:
+    """:data:`NAME_WEIGHTS` on :func:`name_features`: in (0, 1), compared with the
+    dialogue's ``confirm_name_below`` as the old score was."""
+    z = weights.intercept + sum(getattr(weights, k) * v for k, v in features.items())
+    return 1.0 / (1.0 + math.exp(-z))
+
+
+def rehear(
+    utterance: Utterance,
+    parse: Parse,
+    parser: UtteranceParser,
+    weights: NameWeights | None = NAME_WEIGHTS,
+) -> Heard:
     """``parse`` of ``utterance`` weighed against the recogniser's alternatives with the
     parser's lexicon: the first alternative (in the beam's order) that says the same kind of
     command with a name more plausible by :data:`RERANK_MARGIN` replaces it, scored at most
@@ -98,6 +176,9 @@ def rehear(utterance: Utterance, parse: Parse, parser: UtteranceParser) -> Heard
     talk ("back act") is re-ranked to an alternative that is a teach the same way."""
     lexicon = parser.lexicon
     score = heard_score(utterance, parse, lexicon)
+    features = name_features(utterance, parse, parser) if weights is not None else None
+    if features is not None:
+        score = name_score(features, weights or NAME_WEIGHTS)
     named = parse.label if parse.intent in _NAMED else parse.surprising
     if lexicon is None or not named or not _is_recognised(utterance):
         return Heard(parse, score, "heard")

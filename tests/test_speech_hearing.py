@@ -13,7 +13,14 @@ import pytest
 
 from teachbot.agent.config import TeachbotConfig
 from teachbot.agent.core import Agent
-from teachbot.dialogue.hearing import ALTERNATIVE_CAP, heard_score, plausibility, rehear
+from teachbot.dialogue.hearing import (
+    ALTERNATIVE_CAP,
+    heard_score,
+    name_features,
+    name_score,
+    plausibility,
+    rehear,
+)
 from teachbot.dialogue.lexicon import DEFAULT_WORDNET, PRIOR_UNKNOWN, WordNetLexicon
 from teachbot.dialogue.understanding import UtteranceParser
 from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance, Word
@@ -88,10 +95,34 @@ def test_a_misheard_name_is_re_ranked_to_a_plausible_alternative_and_asked(
 def test_a_plausible_name_is_not_re_ranked(parser: UtteranceParser) -> None:
     u = heard("this is a fork", 0.95, "this is a fort", "this is a four")
     h = rehear(u, parser.parse(u.text), parser)
-    assert (h.parse.label, h.reason) == ("fork", "heard") and h.score >= BELOW
+    assert (h.parse.label, h.reason) == ("fork", "heard")
+    assert h.score < BELOW  # the beam's next command says "fort": not learned unasked
     # an alternative of another kind of command is no candidate
     u = heard("this is a mouth", 0.95, "what is this")
     assert rehear(u, parser.parse(u.text), parser).parse.label == "mouth"
+
+
+def test_the_name_score_rises_with_the_confidence_the_prior_and_the_beam_s_agreement(
+    parser: UtteranceParser,
+) -> None:
+    """The fitted score (``NAME_WEIGHTS``) moves the way each piece of evidence says."""
+
+    def score(u: Utterance) -> float:
+        f = name_features(u, parser.parse(u.text), parser)
+        assert f is not None
+        return name_score(f)
+
+    sure = heard("this is a fork", 0.995, "this is the fork")
+    assert score(sure) >= BELOW  # heard sure, the beam agrees, a likely thing: learned
+    assert score(heard("this is a fork", 0.9, "this is the fork")) < score(sure)
+    assert score(heard("this is a fork", 0.995, "this is a fort")) < BELOW  # a rival name
+    assert score(heard("this is a mouth", 0.995, "this is the mouth")) < BELOW  # a body part
+    assert (
+        name_features(Utterance("this is a fork"), parser.parse("this is a fork"), parser) is None
+    )
+    u = heard("what is this", 0.5)
+    assert name_features(u, parser.parse(u.text), parser) is None  # no name: the old rule
+    assert rehear(u, parser.parse(u.text), parser).score == pytest.approx(0.5)
 
 
 def _agent(tmp_path: Path) -> Agent:
