@@ -28,7 +28,12 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from teachbot.dialogue.config import DialogueConfig  # noqa: E402
-from teachbot.dialogue.hearing import NameWeights, heard_score, name_features  # noqa: E402
+from teachbot.dialogue.hearing import (  # noqa: E402
+    NameWeights,
+    heard_score,
+    name_features,
+    name_score,
+)
 from teachbot.dialogue.understanding import UtteranceParser  # noqa: E402
 from teachbot.perception.events import Utterance  # noqa: E402
 
@@ -40,6 +45,20 @@ def logit(p: float) -> float:
     return math.log(p / (1.0 - p))
 
 
+def shipped(x: np.ndarray, y: np.ndarray, teach: np.ndarray) -> None:
+    """The shipped score's false teaches and right names asked at each threshold."""
+    score = np.array([name_score(dict(zip(FEATURES, row, strict=True))) for row in x])
+    print(f"{len(y)} named turns, {int((~y).sum())} wrong")
+    print()
+    print("| confirm_name_below | false teaches | wrong, asked | right, asked |")
+    print("|---|---|---|---|")
+    for t in (0.3, 0.4, 0.5, 0.6, 0.7, 0.8):
+        false = int(((score >= t) & ~y & teach).sum())
+        caught = int(((score < t) & ~y).sum())
+        asked = int(((score < t) & y).sum())
+        print(f"| {t:.1f} | {false} | {caught} | {asked} of {int(y.sum())} |")
+
+
 def main() -> None:
     from sklearn.linear_model import LogisticRegression
 
@@ -47,6 +66,12 @@ def main() -> None:
     ap.add_argument("dumps", nargs="+", type=Path)
     ap.add_argument("--model", default="tiny.en", help="the dump's variant to fit on")
     ap.add_argument("--C", type=float, default=1.0, help="inverse L2 strength")
+    ap.add_argument(
+        "--shipped",
+        action="store_true",
+        help="no fitting: what NAME_WEIGHTS does at each confirm_name_below (any dump)",
+    )
+    ap.add_argument("--noise", default="", help="only this noise's rows (clean, pink10)")
     args = ap.parse_args()
     parser = UtteranceParser()
     parser.setup()
@@ -55,6 +80,8 @@ def main() -> None:
         for line in dump.read_text(encoding="utf-8").splitlines():
             r = json.loads(line)
             if r["model"] != args.model or len(r["utterances"]) != 1:
+                continue
+            if args.noise and r["noise"] != args.noise:
                 continue
             u = Utterance.from_dict(r["utterances"][0])
             parse = parser.parse(u.text)
@@ -66,6 +93,8 @@ def main() -> None:
             teaches.append(str(parse.intent) in ("teach", "correct"))
             old.append(heard_score(u, parse, parser.lexicon))
     x, y, teach = np.array(xs), np.array(ys), np.array(teaches)
+    if args.shipped:
+        return shipped(x, y, teach)
     model = LogisticRegression(C=args.C, max_iter=1000).fit(x, y)
     p = model.predict_proba(x)[:, 1]
     print(f"{len(y)} named turns, {int((~y).sum())} wrong ({int((~y & teach).sum())} teaches)")

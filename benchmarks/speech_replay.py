@@ -174,6 +174,27 @@ def replay(
     return turns, utterances, wall
 
 
+@functools.cache
+def _parser() -> Any:
+    from teachbot.dialogue.understanding import UtteranceParser
+
+    parser = UtteranceParser()
+    parser.setup()
+    return parser
+
+
+def agent_heard(rec: dict) -> tuple[str | None, str | None, float]:
+    """What the agent's turn-taker acts on for a logged utterance (``dialogue.hearing.rehear``:
+    the fitted name score, the beam's re-ranking): intent, label, score."""
+    from teachbot.dialogue.hearing import rehear
+    from teachbot.perception.events import Utterance
+
+    u = Utterance.from_dict(rec["utterance"])
+    parser = _parser()
+    heard = rehear(u, parser.parse(u.text), parser)
+    return str(heard.parse.intent), heard.parse.label, heard.score
+
+
 def how_sure(rec: dict) -> float:
     """The agent's doubt rule on a logged utterance: the name's probability (the lowest word
     when the name is not among the words)."""
@@ -207,12 +228,9 @@ def score(
             split += 1
         if len(recs) != 1:
             continue
-        rec = recs[0]
-        parse = rec.get("parse") or {}
-        got_intent, got_label = parse.get("intent"), parse.get("label")
+        got_intent, got_label, conf = agent_heard(recs[0])
         right = got_intent == intent and got_label == label
         accepted += right
-        conf = how_sure(rec)
         asked = got_intent in DOUBTED and conf < (CONFIRM_BELOW if got_label else REPEAT_BELOW)
         unasked += right and not asked
         if got_intent in ("teach", "correct") and got_label:

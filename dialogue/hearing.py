@@ -6,7 +6,10 @@ object names, into the number the dialogue's doubt rule compares with
 turn without one): below it the robot asks ("Did I hear that right: a fork?") instead of
 learning. :func:`rehear` also weighs the recogniser's alternatives (Whisper's beam): a heard
 name that is no likely object ("mouth", "rubber dot") is re-ranked to an alternative that is
-("mouse", "rubber duck"), and such a name is always asked, never learned unheard.
+("mouse", "rubber duck"), and such a name is always asked, never learned unheard. For a
+recognised name its score is :func:`name_score`, a logistic regression fitted on the dev
+phrases (:data:`NAME_WEIGHTS`) over the name's confidence, the prior, and whether the beam
+agrees: a confident sound-alike the beam disputes ("fork" with "fort" below it) is asked.
 
 It judges the words that would change memory, the name taught, corrected or forgotten, not a
 doubtful "this"; without a name, or one not found among the words, the least sure word decides
@@ -172,8 +175,10 @@ def rehear(
     parser's lexicon: the first alternative (in the beam's order) that says the same kind of
     command with a name more plausible by :data:`RERANK_MARGIN` replaces it, scored at most
     :data:`ALTERNATIVE_CAP` so the robot asks it back ("Did I hear that right: a fork?");
-    otherwise the heard name with :func:`heard_score`. A "this is my ..." the parser took for
-    talk ("back act") is re-ranked to an alternative that is a teach the same way."""
+    otherwise the heard name with :func:`name_score` (``weights``; None: round 5's
+    :func:`heard_score`, confidence times prior, which the benchmarks compare). A "this is
+    my ..." the parser took for talk ("back act") is re-ranked to an alternative that is a
+    teach the same way."""
     lexicon = parser.lexicon
     score = heard_score(utterance, parse, lexicon)
     features = name_features(utterance, parse, parser) if weights is not None else None
