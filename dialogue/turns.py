@@ -28,8 +28,8 @@ from dataclasses import dataclass, field, replace
 
 from teachbot.dialogue.conversation import Conversation
 from teachbot.dialogue.fusion import Fusion, GestureWindow, fuse
-from teachbot.dialogue.hearing import rehear
-from teachbot.dialogue.machine import IDLE, VIEW
+from teachbot.dialogue.hearing import NAME_WEIGHTS, rehear
+from teachbot.dialogue.machine import CONFIRMATION, IDLE, VIEW
 from teachbot.dialogue.records import Decision
 from teachbot.dialogue.understanding import Intent, Parse
 from teachbot.perception.events import Interaction, ObjectView, Utterance
@@ -123,7 +123,10 @@ class TurnTaker:
             self._settle(held, utterance.start, steps)
         # How sure the robot is of the words (their confidences, the name's plausibility; a
         # more plausible name from the recogniser's beam is taken, but only to be asked).
-        heard = rehear(utterance, parse, c.parser)
+        # a correction answering the robot's doubt ("no, it's a fork") is held to round 5's
+        # rule (confidence x prior), so the repair takes one turn (docs/speech.md)
+        repair = c.state == CONFIRMATION and parse.intent is Intent.CORRECT
+        heard = rehear(utterance, parse, c.parser, None if repair else NAME_WEIGHTS)
         parse, score = self._likely_reading(heard.parse, utterance), heard.score
         if parse.source == "trained" and parse.intent in _CHANGES:
             # a reading no template made changes memory only if the person confirms it when

@@ -152,6 +152,18 @@ def test_no_fork_fixes_a_doubted_name_in_one_turn(tmp_path: Path, answer: str) -
         assert agent.memory.labels() == ["fork"]
 
 
+def test_a_repair_heard_at_0_9_still_takes_one_turn(tmp_path: Path) -> None:
+    """The fitted score asks a first teach heard at 0.9; an answer to the robot's own doubt
+    is held to the confidence and prior (round 5's rule), so "no, it's a fork" heard as a
+    recogniser hears it fixes the name at once instead of asking again."""
+    with _agent(tmp_path) as agent:
+        agent.see(_show(0.0))
+        r = agent.hear(heard("this is a fork", 0.9, start=0.1))
+        assert r.changes == () and agent.state == "awaiting_confirmation"
+        r = agent.hear(heard("no it's a spoon", 0.9, start=2.0))
+        assert [c.label for c in r.changes] == ["spoon"] and agent.state == "idle"
+
+
 def test_no_fork_without_a_comma_fixes_it_in_one_turn(tmp_path: Path) -> None:
     with _agent(tmp_path) as agent:
         assert _doubted_fort_then(agent, "no fork") == ["fork"]
