@@ -17,6 +17,7 @@ import threading
 import time
 import wave
 from collections.abc import Iterator
+from dataclasses import replace
 from pathlib import Path
 
 import cv2
@@ -409,7 +410,10 @@ def test_record_then_replay_gives_the_same_session(env: Path, fake_perception, c
     frames = [(0.3, temple), (0.35, temple), (2.4, temple)]  # 0.35: dropped by the fps limit
     folder = env / "rec"
     recorder = SessionRecorder(folder)
-    config = TeachbotConfig()
+    # what is compared is the recording and its replay, not the doubt rule: a name flite's
+    # voice gives at whisper's 0.9 is asked back by the fitted name score (docs/speech.md)
+    base = TeachbotConfig()
+    config = replace(base, dialogue=replace(base.dialogue, confirm_name_below=0.0))
     recorder.snapshot_memory(env / "memory.sqlite")
     recorder.start(config, None, {"audio": "scripted", "video": "scripted"}, 5.0)
     turns = []
