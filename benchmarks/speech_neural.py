@@ -22,11 +22,15 @@ utterance the endpointer did not end within the clip is ended at its end and cou
 (the doubt rule's extra turns: a turn that would change memory with its score below
 ``dialogue.confirm_name_below`` / ``confirm_heard_below``), false teaches (a teach or
 correction with a wrong name the rule would not ask: learned unchecked), end of speech to
-reply (the transcriber's latency + ``hear()``), median and p95. Two doubt rules on the same
-decodings: ``old`` = the name's word confidences only (``heard_score`` without the
-lexicon, the agent's rule before issue 24) and ``new`` = :func:`teachbot.dialogue.hearing.rehear`
-(confidences, the beam's alternatives and the lexicon's prior; re-ranking to an
-alternative's name). Prints markdown tables.
+reply (the transcriber's latency + ``hear()``), median and p95; "right asked" counts the
+right names asked back (the confirmation's cost). Three doubt rules on the same decodings
+(:data:`RULES`): ``old`` = the name's word confidences only (``heard_score`` without the
+lexicon, the agent's rule before issue 24), ``prior`` = round 5's
+:func:`teachbot.dialogue.hearing.rehear` with ``weights=None`` (confidence x the lexicon's
+prior, re-ranking to an alternative's name) and ``new`` = ``rehear`` as the agent calls it
+(the fitted name score, ``NAME_WEIGHTS``). Prints markdown tables. Piper samples its voice
+afresh for every synthesis, so two runs hear slightly different clips; the variants of one
+run share each clip.
 """
 
 from __future__ import annotations

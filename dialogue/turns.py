@@ -29,7 +29,7 @@ from dataclasses import dataclass, field, replace
 from teachbot.dialogue.conversation import Conversation
 from teachbot.dialogue.fusion import Fusion, GestureWindow, fuse
 from teachbot.dialogue.hearing import NAME_WEIGHTS, rehear
-from teachbot.dialogue.machine import CONFIRMATION, IDLE, VIEW
+from teachbot.dialogue.machine import CONFIRMATION, IDLE, LABEL, VIEW
 from teachbot.dialogue.records import Decision
 from teachbot.dialogue.understanding import Intent, Parse
 from teachbot.perception.events import Interaction, ObjectView, Utterance
@@ -123,9 +123,9 @@ class TurnTaker:
             self._settle(held, utterance.start, steps)
         # How sure the robot is of the words (their confidences, the name's plausibility; a
         # more plausible name from the recogniser's beam is taken, but only to be asked).
-        # a correction answering the robot's doubt ("no, it's a fork") is held to round 5's
-        # rule (confidence x prior), so the repair takes one turn (docs/speech.md)
-        repair = c.state == CONFIRMATION and parse.intent is Intent.CORRECT
+        # an answer to the robot's own question ("no, it's a fork"; "What is it?" - "a fork")
+        # is held to round 5's rule (confidence x prior): the repair takes one turn
+        repair = c.state == LABEL or (c.state == CONFIRMATION and parse.intent is Intent.CORRECT)
         heard = rehear(utterance, parse, c.parser, None if repair else NAME_WEIGHTS)
         parse, score = self._likely_reading(heard.parse, utterance), heard.score
         if parse.source == "trained" and parse.intent in _CHANGES:

@@ -138,13 +138,16 @@ def test_audio_turns_go_through_the_recogniser(tmp_path: Path) -> None:
     (tmp_path / "s.yaml").write_text(
         "name: spoken\nturns:\n"
         f"  - audio: teach.wav\n    view: {views / 'apple_1.png'}\n"
-        "    expect: {intent: teach, knows: [apple]}\n"
+        "    expect: {intent: teach}\n"
+        # the robot may ask back a recognised name ("Did I hear that right?"): yes; a "yes"
+        # with nothing asked changes nothing
+        "  - say: 'yes'\n    expect: {knows: [apple]}\n"
         f"  - audio: ask.wav\n    view: {views / 'apple_2.png'}\n"
         "    expect: {intent: query, answer: apple}\n"
         "  - audio: missing.wav\n    expect: {error: no such audio file}\n"
     )
     result = run_scenario(load_scenario(tmp_path / "s.yaml"))
     assert result.status == "passed", result.failures
-    heard = result.turns[1]["heard"]  # the report says what the recogniser heard
-    assert result.turns[1]["say"] == heard and "what" in heard.lower()
-    assert result.turns[1]["audio"].endswith("ask.wav")
+    heard = result.turns[2]["heard"]  # the report says what the recogniser heard
+    assert result.turns[2]["say"] == heard and "what" in heard.lower()
+    assert result.turns[2]["audio"].endswith("ask.wav")
