@@ -32,8 +32,8 @@ from dataclasses import dataclass, field, replace
 
 from teachbot.dialogue.conversation import Conversation
 from teachbot.dialogue.fusion import Fusion, GestureWindow, Mode, fuse
-from teachbot.dialogue.hearing import rehear
-from teachbot.dialogue.machine import IDLE, VIEW
+from teachbot.dialogue.hearing import NAME_WEIGHTS, rehear
+from teachbot.dialogue.machine import CONFIRMATION, IDLE, LABEL, VIEW
 from teachbot.dialogue.records import Decision
 from teachbot.dialogue.understanding import Intent, Parse
 from teachbot.perception.events import Interaction, ObjectView, Utterance
@@ -129,7 +129,10 @@ class TurnTaker:
             self._settle(held, utterance.start, steps)
         # How sure the robot is of the words (their confidences, the name's plausibility; a
         # more plausible name from the recogniser's beam is taken, but only to be asked).
-        heard = rehear(utterance, parse, c.parser)
+        # an answer to the robot's own question ("no, it's a fork"; "What is it?" - "a fork")
+        # is held to round 5's rule (confidence x prior): the repair takes one turn
+        repair = c.state == LABEL or (c.state == CONFIRMATION and parse.intent is Intent.CORRECT)
+        heard = rehear(utterance, parse, c.parser, None if repair else NAME_WEIGHTS)
         parse, score = heard.parse, heard.score
         likely = self._likely_reading(parse, utterance)
         if likely is not None:

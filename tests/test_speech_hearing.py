@@ -13,7 +13,14 @@ import pytest
 
 from teachbot.agent.config import TeachbotConfig
 from teachbot.agent.core import Agent
-from teachbot.dialogue.hearing import ALTERNATIVE_CAP, heard_score, plausibility, rehear
+from teachbot.dialogue.hearing import (
+    ALTERNATIVE_CAP,
+    heard_score,
+    name_features,
+    name_score,
+    plausibility,
+    rehear,
+)
 from teachbot.dialogue.lexicon import DEFAULT_WORDNET, PRIOR_UNKNOWN, WordNetLexicon
 from teachbot.dialogue.understanding import UtteranceParser
 from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance, Word
@@ -88,10 +95,34 @@ def test_a_misheard_name_is_re_ranked_to_a_plausible_alternative_and_asked(
 def test_a_plausible_name_is_not_re_ranked(parser: UtteranceParser) -> None:
     u = heard("this is a fork", 0.95, "this is a fort", "this is a four")
     h = rehear(u, parser.parse(u.text), parser)
-    assert (h.parse.label, h.reason) == ("fork", "heard") and h.score >= BELOW
+    assert (h.parse.label, h.reason) == ("fork", "heard")
+    assert h.score < BELOW  # the beam's next command says "fort": not learned unasked
     # an alternative of another kind of command is no candidate
     u = heard("this is a mouth", 0.95, "what is this")
     assert rehear(u, parser.parse(u.text), parser).parse.label == "mouth"
+
+
+def test_the_name_score_rises_with_the_confidence_the_prior_and_the_beam_s_agreement(
+    parser: UtteranceParser,
+) -> None:
+    """The fitted score (``NAME_WEIGHTS``) moves the way each piece of evidence says."""
+
+    def score(u: Utterance) -> float:
+        f = name_features(u, parser.parse(u.text), parser)
+        assert f is not None
+        return name_score(f)
+
+    sure = heard("this is a fork", 0.995, "this is the fork")
+    assert score(sure) >= BELOW  # heard sure, the beam agrees, a likely thing: learned
+    assert score(heard("this is a fork", 0.9, "this is the fork")) < score(sure)
+    assert score(heard("this is a fork", 0.995, "this is a fort")) < BELOW  # a rival name
+    assert score(heard("this is a mouth", 0.995, "this is the mouth")) < BELOW  # a body part
+    assert (
+        name_features(Utterance("this is a fork"), parser.parse("this is a fork"), parser) is None
+    )
+    u = heard("what is this", 0.5)
+    assert name_features(u, parser.parse(u.text), parser) is None  # no name: the old rule
+    assert rehear(u, parser.parse(u.text), parser).score == pytest.approx(0.5)
 
 
 def _agent(tmp_path: Path) -> Agent:
@@ -119,6 +150,18 @@ def test_no_fork_fixes_a_doubted_name_in_one_turn(tmp_path: Path, answer: str) -
     with _agent(tmp_path) as agent:
         assert _doubted_fort_then(agent, answer) == ["fork"] and agent.state == "idle"
         assert agent.memory.labels() == ["fork"]
+
+
+def test_a_repair_heard_at_0_9_still_takes_one_turn(tmp_path: Path) -> None:
+    """The fitted score asks a first teach heard at 0.9; an answer to the robot's own doubt
+    is held to the confidence and prior (round 5's rule), so "no, it's a fork" heard as a
+    recogniser hears it fixes the name at once instead of asking again."""
+    with _agent(tmp_path) as agent:
+        agent.see(_show(0.0))
+        r = agent.hear(heard("this is a fork", 0.9, start=0.1))
+        assert r.changes == () and agent.state == "awaiting_confirmation"
+        r = agent.hear(heard("no it's a spoon", 0.9, start=2.0))
+        assert [c.label for c in r.changes] == ["spoon"] and agent.state == "idle"
 
 
 def test_no_fork_without_a_comma_fixes_it_in_one_turn(tmp_path: Path) -> None:
