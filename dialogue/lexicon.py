@@ -107,7 +107,9 @@ class NameLexicon(Protocol):
 
     def singular(self, word: str) -> str: ...
 
-    def is_person(self, word: str) -> bool: ...
+    def is_person(self, word: str, strict: bool = False) -> bool: ...
+
+    def head(self, name: str) -> str: ...
 
 
 class WordNetLexicon:
@@ -316,11 +318,14 @@ class WordNetLexicon:
             pos = end + 1
         return uses
 
-    def is_person(self, word: str) -> bool:
+    def is_person(self, word: str, strict: bool = False) -> bool:
         """Whether the word's commonest noun sense is a person (noun.person: friend,
         neighbour, boss, sister) that people use: a word of that synset is tagged as a person
         in WordNet's sense counts (``cntlist.rev``, as :meth:`object_prior` reads them).
-        "calculator" and "toaster" list a person first too, but no one says them of one."""
+        "calculator" and "toaster" list a person first too, but no one says them of one.
+
+        ``strict``: the word itself is tagged as a person ("man", not "peeler", whose synset
+        shares a person's tagged word)."""
         senses = self._noun_senses(word)
         if not senses or senses[0][0] != PERSON_FILE:
             return False
@@ -328,7 +333,18 @@ class WordNetLexicon:
         offset = senses[0][1]
         fields = data[offset : data.find(b"\n", offset)].split()
         lemmas = [fields[4 + 2 * k].decode().lower() for k in range(int(fields[3], 16))]
+        if strict:
+            lemmas = [word if self._senses(word) else self.singular(word)]
         return any(self._tagged_uses(lemma).get(PERSON_FILE, 0) > 0 for lemma in lemmas)
+
+    def head(self, name: str) -> str:
+        """The longest WordNet noun entry at the end of a name ("teddy bear" in "old teddy
+        bear", "man" in "delivery man"); the last word when WordNet has none."""
+        words = name.lower().replace("'", "").split()
+        for start in range(max(0, len(words) - 3), len(words)):
+            if self._noun_senses("_".join(words[start:])):
+                return " ".join(words[start:])
+        return words[-1] if words else ""
 
     def kind(self, name: str, strict: bool = False) -> NameKind:
         """OBJECT, SURPRISING or UNKNOWN for a cleaned name ("red mug", "beautiful day").
@@ -350,20 +366,31 @@ class WordNetLexicon:
                     return NameKind.SURPRISING  # "my kitchen": a place, not a thing
                 if strict:
                     return NameKind.OBJECT if files[0] in OBJECT_FILES else NameKind.SURPRISING
-                return _judge(files)
+                lemma = "_".join(words[start:])
+                return _judge(
+                    files,
+                    bool(self._tagged_uses(lemma if self._senses(lemma) else self.singular(lemma))),
+                )
         head = words[-1]
         if self._index_line("index.adj", head) is not None:
             return NameKind.SURPRISING  # "this is so tricky": an adjective, not a thing
         return NameKind.UNKNOWN
 
 
-def _judge(senses: tuple[int, ...]) -> NameKind:
-    """A noun whose senses include a thing, unless its commonest sense is clearly talk."""
+def _judge(senses: tuple[int, ...], counted: bool = True) -> NameKind:
+    """A noun whose senses include a thing, unless its commonest sense is clearly talk.
+
+    ``counted``: WordNet's sense-tagged corpus has uses of the word, so its sense order says
+    which sense is commonest. A word with no tagged use ("whistle": the sound, a signal, then
+    the thing one blows) has its senses in an order that says little: any thing among them is
+    the likely reading of a name someone shows."""
     first = senses[0]
     if first in OBJECT_FILES:
         return NameKind.OBJECT
     if not any(s in OBJECT_FILES for s in senses):
         return NameKind.SURPRISING
+    if not counted:
+        return NameKind.OBJECT
     if first in ABSTRACT_FILES and not any(s in OBJECT_FILES for s in senses[:2]):
         return NameKind.SURPRISING
     return NameKind.OBJECT

@@ -69,6 +69,8 @@ class NamePolicy:
         self._counts = _phrases(norm, "counts")
         self.max_name_words = int(norm.get("max_name_words", 5))
         self.determiners = frozenset(self._determiners)
+        self._talk_question_words = _words(norm, "talk_question_words")
+        self._talk_subjects = _phrases(norm, "talk_subjects")
 
     def kind(self, name: str) -> NameKind:
         """What the lexicon makes of a cleaned name (UNKNOWN without a lexicon).
@@ -119,8 +121,25 @@ class NamePolicy:
         if text and proper(name, text):
             return name
         if self.kind(name) is NameKind.SURPRISING:
-            return None
+            return name if self._literal_measure(name, text) else None
         return name
+
+    def _literal_measure(self, name: str, text: str) -> bool:
+        """ "a piece of cake" said alone, as one names what one holds up, is the cake's piece:
+        the idiom needs a sentence around it ("that's a piece of cake", "it was a piece of
+        cake"); "this is a piece of cake" stays asked back."""
+        from teachbot.dialogue.lexicon import NameKind
+
+        words = name.split()
+        if len(words) < 3 or words[1] != "of" or words[0] not in self._measures or not text:
+            return False
+        said = self.normalize(text).split()
+        if said[-len(words) :] != words:
+            return False
+        before = said[: -len(words)]
+        if not all((w,) in self.determiners or w in _BARE_OPENERS for w in before):
+            return False
+        return self._name_kind(" ".join(words[2:])) is NameKind.OBJECT
 
     def clean(self, name: str) -> tuple[str | None, bool]:
         """(name, whether a None is chatter: a time, the weather, a hedge, a comparison;
@@ -171,6 +190,24 @@ class NamePolicy:
             words[-1] = self.lexicon.singular(words[-1])  # "red socks" -> "red sock"
         return " ".join(words), False
 
+    def framed_as_talk(self, name: str, text: str) -> bool:
+        """Whether the words before the name make the sentence talk rather than a teach: a
+        question of place, time, reason or person ("darling where did you put my glasses"),
+        or a sentence about the robot itself ("you are a clever little robot")."""
+        said = self.normalize(text).split()
+        want = name.split()
+        start = next(
+            (i for i in range(len(said) - len(want) + 1) if said[i : i + len(want)] == want), None
+        )
+        if start is None:
+            return False
+        before = said[:start]
+        if any(w in self._talk_question_words for w in before):
+            return True
+        return any(
+            tuple(before[-len(p) :]) == p for p in self._talk_subjects if len(before) >= len(p)
+        )
+
     def introduces_person(self, raw: str, text: str) -> bool:
         """ "my friend Tom", "my daughter, Emma": a person noun before a proper name (written
         with a capital, or unknown to the lexicon) introduces someone; "my friend the rubber
@@ -202,12 +239,22 @@ class NamePolicy:
             return False
         from teachbot.dialogue.lexicon import NameKind
 
+        if (
+            len(words) > 1
+            and self.lexicon.head(" ".join(words)) == words[-1]
+            and self.lexicon.is_person(words[-1], strict=True)
+        ):
+            return True  # "the delivery man", "my old friend": a person, however described
         people = [self.lexicon.is_person(w) for w in words]
         return any(people) and all(
             person or self.lexicon.kind(w) is NameKind.UNKNOWN
             for w, person in zip(words, people, strict=True)
         )
 
+
+#: Words before a bare noun phrase that leave it bare ("and a piece of cake", "next, a bag of
+#: rice").
+_BARE_OPENERS = frozenset({"and", "next", "now", "ok", "okay", "so", "here", "then", "also"})
 
 #: Determiners that say whose something is ("the cup of my father").
 _POSSESSIVE_DETERMINERS = frozenset({"my", "your", "his", "her", "our", "their"})

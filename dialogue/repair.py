@@ -43,6 +43,9 @@ MARKERS = (
     "well",
 )
 _PUNCTUATED_ONLY = frozenset({"well", "sorry", "rather", "oops", "actually"})
+#: Without punctuation (a recogniser's words) "sorry" and "actually" mark a repair only before
+#: a new noun phrase or clause: "this is a cup sorry a mug", not "sorry about the mess".
+_NEW_NAME = re.compile(r"\s*(a|an|the|it is|its|it's|that is|that's|this is)\s", re.IGNORECASE)
 _MARKER = re.compile(
     r"(?P<before>[,.;:!?]\s*|\s+)(?P<marker>" + "|".join(re.escape(m) for m in MARKERS) + r")"
     r"(?P<after>\s*[,.;:!?]|\s+|$)",
@@ -56,7 +59,7 @@ def split(text: str) -> tuple[str, str, str] | None:
     for m in _MARKER.finditer(text):
         marker = m.group("marker").lower()
         punctuated = m.group("before").strip() != "" or m.group("after").strip() != ""
-        if marker in _PUNCTUATED_ONLY and not punctuated:
+        if marker in _PUNCTUATED_ONLY and not punctuated and not _NEW_NAME.match(text[m.end() :]):
             continue
         head, tail = text[: m.start()].strip(), text[m.end() :].strip()
         if head and tail.strip(" ,.;:!?"):

@@ -39,6 +39,10 @@ __all__ = ["build_examples", "main", "train"]
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = Path(__file__).resolve().parent / "data"
+#: Sets that measure the parser (tests/data files whose names hold one of these): issue 23's
+#: dev half calibrates and its held-out half measures, round 6's dev and held-out files
+#: measure; none is trained on.
+MEASURED_SETS = ("issue23", "round6")
 
 #: One labelled utterance: normalised words, their BIO tags (None: no slot annotation, used by
 #: the classifier only), the class, a question mark, a weight, which words had a capital.
@@ -258,12 +262,12 @@ def _project_examples(parser: UtteranceParser) -> Iterator[Example]:
     for calibration and its heldout half for measuring: neither is trained on)."""
     tests = ROOT / "tests" / "data"
     for path in sorted(tests.glob("phrasings_en*.yaml")):
-        if "issue23" in path.name:
+        if any(m in path.name for m in MEASURED_SETS):
             continue
         for e in yaml.safe_load(path.read_text(encoding="utf-8"))["phrasings"]:
             yield _labelled(parser, e["text"], e["intent"], e.get("label"), e.get("kind"))
     for path in sorted(tests.glob("chatter_en*.yaml")):
-        if "issue23" in path.name:
+        if any(m in path.name for m in MEASURED_SETS):
             continue
         for text in yaml.safe_load(path.read_text(encoding="utf-8"))["chatter"]:
             yield _labelled(parser, text, "other", None, None)

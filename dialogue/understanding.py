@@ -406,6 +406,8 @@ class UtteranceParser:
         if intent in NAMED_INTENTS:
             if name is None:
                 return other
+            if intent is not Intent.FORGET and self.names.framed_as_talk(name, text):
+                return other  # "where did you put my glasses", "you are a clever robot"
             if self.plausible_name(name, text) is None:
                 return replace(other, surprising=name) if intent is not Intent.FORGET else other
             label = name
@@ -519,6 +521,9 @@ class UtteranceParser:
             return Parse(text, Intent.OTHER, None, 0.5)
         if normal in self._exact:
             intent, kind = self._exact[normal]
+            whole = self._exact.get(self.strip_closers(self.normalize(text)))
+            if kind == "praise" and whole is not None and whole[0] is Intent.CONFIRM:
+                intent, kind = whole  # "yes, good job": the yes answers, the praise adds
             return Parse(text, intent, None, 1.0, kind=kind)
         from hassil import recognize_ranked
 

@@ -115,6 +115,13 @@ normalize:
   # A name with one of these is no name: the person is not sure what the object is ("a cup or
   # maybe a mug", "kind of like a bowl").
   hedges: [or, maybe, perhaps, probably, like, than]
+  # Words before a name that make the sentence talk, not a teach (the trained parser's names
+  # only: a template says its own frame): a question of place, time, reason or person asked
+  # of someone ("darling where did you put my glasses"), and what the person says of the robot
+  # itself ("you are a clever little robot", "you're such a good listener").
+  talk_question_words: [where, when, why, who, whose]
+  talk_subjects: ["you are", "you were", "you are such", "you are really", "you are so",
+                  "you are the", "you are a", "you are an", "you are such a", "you are a real"]
   # A name after one of these is one object of several: its last word is made singular with
   # the lexicon ("one of my socks" -> "sock"; a plural WordNet lists as its own noun stays:
   # "one of the scissors").
@@ -130,6 +137,9 @@ normalize:
   # Phrases said in one spelling only, so templates need fewer alternatives.
   rewrite:
     "it is name": its name
+    # non-native English: "this is call a teapot"
+    "is call": is called
+    "are call": are called
     "this thing right here": this
     "this right here": this
     "this little guy": this
@@ -341,7 +351,7 @@ intents:
       # a denial; before a name, a correction of kind `swap` (the conversation can relabel
       # both objects, not only the answered view).
       - sentences:
-          - "[no|oh no|oops] (you|we|i) (mixed|got|have got|have mixed|confused|swapped) (them|those|these|the two|it|that) [up|mixed up|wrong|around]"
+          - "[no|oh no|oops] (you|we|i) (mixed|got|have got|have mixed|confused|swapped|switched|mixed up) (them|those|these|the two|it|that|those two|these two|the two of them|both) [up|mixed up|wrong|around|the wrong way (round|around)|the other way (round|around)]"
           - "[no] (they are|those are|these are) (mixed up|the other way round|the other way around|swapped)"
           - "[no] it is the other way (round|around)"
         metadata: {kind: mixed_up}

@@ -1,0 +1,88 @@
+# Round 6's dev batch (issue 23, session 22): newcomer phrasings of the same classes as
+# phrasings_en_round6.yaml (other sentences), written after it and before any change, to develop
+# on while the round-6 held-out file stays unlooked-at. All `dev`; not trained on
+# (dialogue/train.py skips it, so that it measures what the training did not see).
+#
+# First run, before any change of session 22 (commit 1b1ee6f, grammar + trained parser):
+#   65/80 (0.813) intent, name and kind right
+phrasings:
+  - {split: dev, text: "um ok this is a uh funnel", intent: teach, label: funnel}
+  - {split: dev, text: "alright this thing here is called a peeler", intent: teach, label: peeler}
+  - {split: dev, text: "could you learn this one it's a bottle opener", intent: teach, label: bottle opener}
+  - {split: dev, text: "please remember these are my sunglasses", intent: teach, label: sunglasses}
+  - {split: dev, text: "let me teach you this is a sieve", intent: teach, label: sieve}
+  - {split: dev, text: "look here a flashlight", intent: teach, label: flashlight}
+  - {split: dev, text: "this is call a kettle", intent: teach, label: kettle}
+  - {split: dev, text: "this object name is wrench", intent: teach, label: wrench}
+  - {split: dev, text: "its name is trowel", intent: teach, label: trowel}
+  - {split: dev, text: "you should learn this: can opener", intent: teach, label: can opener}
+  - {split: dev, text: "i give you a pencil", intent: teach, label: pencil}
+  - {split: dev, text: "now this a lamp", intent: teach, label: lamp}
+  - {split: dev, text: "it is salt shaker", intent: teach, label: salt shaker}
+  - {split: dev, text: "I'd appreciate it if you remembered this as a flask", intent: teach, label: flask}
+  - {split: dev, text: "please note this is a sharpener", intent: teach, label: sharpener}
+  - {split: dev, text: "and this one's a comb", intent: teach, label: comb}
+  - {split: dev, text: "and the tweezers", intent: teach, label: tweezers}
+  - {split: dev, text: "next up: a tape measure", intent: teach, label: tape measure}
+  - {split: dev, text: "this is a, uh, a mallet", intent: teach, label: mallet}
+  - {split: dev, text: "so yeah um this is my lunch box", intent: teach, label: lunch box}
+  - {split: dev, text: "this is my uncle's watch", intent: teach, label: watch}
+  - {split: dev, text: "that's maria's scarf", intent: teach, label: scarf}
+  - {split: dev, text: "this is one of the spoons", intent: teach, label: spoon}
+  - {split: dev, text: "these are my gloves", intent: teach, label: gloves}
+  - {split: dev, text: "a packet of crisps", intent: teach, label: packet of crisps}
+  - {split: dev, text: "it's the charger of my laptop", intent: teach, label: charger}
+  - {split: dev, text: "here's one of my dad's ties", intent: teach, label: tie}
+  - {split: dev, text: "this is Mrs Higgins", intent: teach, label: mrs higgins}
+  - {split: dev, text: "we call her Miss Daisy", intent: teach, label: miss daisy}
+  - {split: dev, text: "this little fellow is called Bean", intent: teach, label: bean}
+  - {split: dev, text: "my niece calls this one Sparky", intent: teach, label: sparky}
+  - {split: dev, text: "meet toby", intent: teach, label: toby}
+  - {split: dev, text: "her name's Lady Grey", intent: teach, label: lady grey}
+  - {split: dev, text: "this is a knife, I mean a spoon", intent: teach, label: spoon}
+  - {split: dev, text: "it's a bowl no wait a plate", intent: teach, label: plate}
+  - {split: dev, text: "this is an orange. actually, a tangerine", intent: teach, label: tangerine}
+  - {split: dev, text: "it's a jug uh i mean a vase", intent: teach, label: vase}
+  - {split: dev, text: "this is a brush, a very soft one", intent: teach, label: brush}
+  - {split: dev, text: "that's a diary. my old one", intent: teach, label: diary}
+  - {split: dev, text: "this is a cup sorry a mug", intent: teach, label: mug}
+  - {split: dev, text: "what do you call that", intent: query, label: null}
+  - {split: dev, text: "uh what's this", intent: query, label: null}
+  - {split: dev, text: "do you know what this object is", intent: query, label: null}
+  - {split: dev, text: "can you say what i'm holding", intent: query, label: null}
+  - {split: dev, text: "and that one?", intent: query, label: null}
+  - {split: dev, text: "what's the name of this", intent: query, label: null}
+  - {split: dev, text: "how do you call this", intent: query, label: null}
+  - {split: dev, text: "you recognise?", intent: query, label: null}
+  - {split: dev, text: "is this the spatula", intent: verify, label: spatula}
+  - {split: dev, text: "this is a peach, no?", intent: verify, label: peach}
+  - {split: dev, text: "would that be the charger", intent: verify, label: charger}
+  - {split: dev, text: "you think it's an apricot?", intent: verify, label: apricot}
+  - {split: dev, text: "no it's a fork", intent: correct, label: fork}
+  - {split: dev, text: "nope that's a knife", intent: correct, label: knife}
+  - {split: dev, text: "not a bowl, a plate", intent: correct, label: plate}
+  - {split: dev, text: "actually that's a bucket", intent: correct, label: bucket}
+  - {split: dev, text: "you swapped them, this one is the jug", intent: correct, label: jug, kind: swap}
+  - {split: dev, text: "you mixed those two up, that one is the mug", intent: correct, label: mug, kind: swap}
+  - {split: dev, text: "you've got them the wrong way round", intent: deny, label: null, kind: mixed_up}
+  - {split: dev, text: "you swapped them", intent: deny, label: null, kind: mixed_up}
+  - {split: dev, text: "not quite", intent: deny, label: null}
+  - {split: dev, text: "hmm nope", intent: deny, label: null}
+  - {split: dev, text: "you got that wrong", intent: deny, label: null}
+  - {split: dev, text: "yeah that's right", intent: confirm, label: null}
+  - {split: dev, text: "bang on", intent: confirm, label: null}
+  - {split: dev, text: "yes good job", intent: confirm, label: null}
+  - {split: dev, text: "forget about the whisk", intent: forget, label: whisk}
+  - {split: dev, text: "please delete the spoon", intent: forget, label: spoon}
+  - {split: dev, text: "i don't want you to remember the lamp any more", intent: forget, label: lamp}
+  - {split: dev, text: "the bunny's name is now Flopsy", intent: correct, label: flopsy, kind: rename}
+  - {split: dev, text: "from now on call the dog Rover", intent: correct, label: rover, kind: rename}
+  - {split: dev, text: "never mind that last one", intent: deny, label: null, kind: undo}
+  - {split: dev, text: "undo the last thing", intent: deny, label: null, kind: undo}
+  - {split: dev, text: "which things do you know", intent: list, label: null}
+  - {split: dev, text: "tell me what you have learned", intent: list, label: null}
+  - {split: dev, text: "list what you know please", intent: list, label: null}
+  - {split: dev, text: "this one name is whistle", intent: teach, label: whistle}
+  - {split: dev, text: "a piece of cake", intent: teach, label: piece of cake}
+  - {split: dev, text: "this is a whistle", intent: teach, label: whistle}
+  - {split: dev, text: "this is a slice of bread", intent: teach, label: slice of bread}
