@@ -77,10 +77,22 @@ def measure(trained: str, repeats: int) -> dict[str, Any]:
     chatter = yaml.safe_load((DATA / "chatter_en_issue23.yaml").read_text("utf-8"))["chatter"]
     for half in ("dev", "heldout"):
         out[f"chatter_{half}"] = (sum(teaches(t) for t in chatter[half]), len(chatter[half]))
+    for half, fname in (
+        ("dev", "phrasings_en_round6_dev.yaml"),
+        ("heldout", "phrasings_en_round6.yaml"),
+    ):
+        entries = yaml.safe_load((DATA / fname).read_text("utf-8"))["phrasings"]
+        out[f"round6_{half}"] = (sum(right(e) for e in entries), len(entries))
+    for half, fname in (
+        ("dev", "chatter_en_round6_dev.yaml"),
+        ("heldout", "chatter_en_round6.yaml"),
+    ):
+        lines = yaml.safe_load((DATA / fname).read_text("utf-8"))["chatter"][half]
+        out[f"round6_chatter_{half}"] = (sum(teaches(t) for t in lines), len(lines))
     old_sets = [
         e
         for path in sorted(DATA.glob("phrasings_en*.yaml"))
-        if "issue23" not in path.name
+        if "issue23" not in path.name and "round6" not in path.name
         for e in yaml.safe_load(path.read_text("utf-8"))["phrasings"]
     ]
     out["older_sets"] = (sum(right(e) for e in old_sets), len(old_sets))
@@ -190,7 +202,12 @@ def main() -> None:
         "older sets | older chatter taught | conversations dev / heldout | parse median ms | "
         "parse p95 ms | setup ms | RSS added MB | `teachbot parse` startup ms |"
     )
+    rows6 = []
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    r6 = (
+        "| parser | round 6 phrasings dev | round 6 phrasings heldout | "
+        "round 6 chatter taught dev / heldout |"
+    )
     for name, r in results.items():
         conv = r.get("conversations")
         conv_s = "-"
@@ -206,6 +223,13 @@ def main() -> None:
             f"{conv_s} | {r['parse_median_ms']:.3f} | "
             f"{r['parse_p95_ms']:.3f} | {r['setup_ms']:.0f} | {r['rss_mb']:.1f} | {start} |"
         )
+        rows6.append(
+            f"| {name} | {frac(r['round6_dev'])} | {frac(r['round6_heldout'])} | "
+            f"{r['round6_chatter_dev'][0]}/{r['round6_chatter_dev'][1]} / "
+            f"{r['round6_chatter_heldout'][0]}/{r['round6_chatter_heldout'][1]} |"
+        )
+    print(f"\nround 6 (session 22)\n{r6}\n|---|---|---|---|")
+    print("\n".join(rows6))
     model = ROOT / "dialogue" / "data" / "trained_en.json"
     size = model.stat().st_size / 1e6
     print(f"\ninstall added: {model.name} {size:.2f} MB (no new run-time package)")

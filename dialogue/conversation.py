@@ -424,6 +424,8 @@ class Conversation(Answering):
         if new == last.label:
             self._say("acknowledged")
             return
+        if self._swapped(last.label, new):
+            return
         if self._revert(last):
             self._out.changes.append(MemoryChange("rollback", last.label, old_label=last.label))
             self._learn(last.views, new)
@@ -455,9 +457,36 @@ class Conversation(Answering):
 
     def learn_answered_as_label(self) -> None:
         assert self._last_answer is not None and self._turn.name is not None
-        _, views = self._last_answer
+        answered, views = self._last_answer
+        if self._swapped(answered, self._turn.name):
+            return
         self._learn(views, self._turn.name)
         self._say("corrected_learned", label=self._turn.name)
+
+    def _swapped(self, said: str, meant: str) -> bool:
+        """A mix-up ("you've got those two the wrong way round, this is the kettle"): the
+        object the robot called ``said`` is ``meant``, and the one it knows as ``meant`` is
+        ``said``. Both objects are relabelled, through the memory's relabel (by way of a
+        name no one uses, since a relabel onto a known name joins the two), and the turn
+        records the three relabels. False when the correction is no swap of two known
+        objects (a plain correction then)."""
+        parse = self._turn.parse
+        if parse is None or parse.kind != "swap" or said == meant:
+            return False
+        known = self.memory.labels()
+        if said not in known or meant not in known:
+            return False
+        spare = f"{said} ({meant})"
+        while spare in known:
+            spare += "'"
+        for old, new in ((said, spare), (meant, said), (spare, meant)):
+            self.memory.relabel(old, new)
+            self._out.changes.append(MemoryChange("relabel", new, old_label=old))
+        self._clear_pending()
+        self._last_learned = None  # its checkpoint predates the swap: no undo across it
+        self._last_answer = None
+        self._say("swapped", label=meant, old=said)
+        return True
 
     def say_nothing_to_correct(self) -> None:
         self._say("nothing_to_correct")

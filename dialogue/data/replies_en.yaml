@@ -120,6 +120,9 @@ forget_unknown:
 renamed:
   - "OK, from now on the {old} is {a_label}."
   - "Done: I'll call the {old} {a_label}."
+swapped:
+  - "Sorry, I had them the wrong way round: this one is {a_label}, and the other one is the {old}."
+  - "Oops, I mixed them up. Fixed: this is {a_label}, and the other one is the {old}."
 rename_unknown:
   - "I don't know anything called {label}, so I can't rename it."
 list_empty:

@@ -1,0 +1,150 @@
+"""Issue 23, round 6: newcomer phrasings and chatter written before session 22's changes, and
+the classes its dev batch found (people however described, words WordNet never counted,
+a measure said alone, talk framed as a question or about the robot, unpunctuated repairs,
+mix-ups)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from teachbot.dialogue.understanding import Intent, parse
+
+DATA = Path(__file__).parent / "data"
+_TEACHING = (Intent.TEACH, Intent.CORRECT, Intent.VERIFY)
+
+needs_wordnet = pytest.mark.skipif(
+    not Path("/usr/share/wordnet/index.noun").is_file(),
+    reason="needs WordNet 3.0 in /usr/share/wordnet (apt install wordnet-base)",
+)
+
+
+def _right(e: dict) -> bool:
+    p = parse(e["text"])
+    return (
+        str(p.intent) == e["intent"]
+        and p.label == e["label"]
+        and ("kind" not in e or p.kind == e["kind"])
+    )
+
+
+@needs_wordnet
+@pytest.mark.parametrize(
+    ("name", "least"),
+    [
+        # first run 65/80 (header); 74/80 after session 22
+        ("phrasings_en_round6_dev.yaml", 74),
+        # held out, never tuned on: first run 88/102, 92/102 after session 22 (kept as measured)
+        ("phrasings_en_round6.yaml", 92),
+    ],
+)
+def test_round6_phrasings(name: str, least: int) -> None:
+    entries = yaml.safe_load((DATA / name).read_text("utf-8"))["phrasings"]
+    right = sum(_right(e) for e in entries)
+    assert right >= least, f"{right}/{len(entries)}"
+
+
+@needs_wordnet
+@pytest.mark.parametrize(
+    ("name", "half", "most"),
+    [
+        ("chatter_en_round6_dev.yaml", "dev", 0),  # first run 3/46
+        # held out, never tuned on: first run 3/47, still 3 (docs/dialogue.md): kept as measured
+        ("chatter_en_round6.yaml", "heldout", 3),
+    ],
+)
+def test_round6_chatter_does_not_teach(name: str, half: str, most: int) -> None:
+    lines = yaml.safe_load((DATA / name).read_text("utf-8"))["chatter"][half]
+    taught = sum(parse(t).intent in _TEACHING for t in lines)
+    assert taught <= most, f"{taught}/{len(lines)} taught"
+
+
+@needs_wordnet
+@pytest.mark.parametrize(
+    "text",
+    [
+        "that's the postman's van driver at the door",
+        "this is the delivery man",
+        "that's my old friend over there",
+        "here comes the cleaning lady",
+    ],
+)
+def test_a_person_however_described_is_not_taught(text: str) -> None:
+    assert parse(text).intent not in _TEACHING
+
+
+@needs_wordnet
+@pytest.mark.parametrize(
+    ("text", "label"),
+    [
+        ("this is a gingerbread man", "gingerbread man"),  # a WordNet entry of its own: a thing
+        ("this is a toy soldier", "toy soldier"),
+        ("this is a potato peeler", "potato peeler"),  # no tagged person use of 'peeler'
+        ("this is a whistle", "whistle"),  # no tagged use: the thing among its senses counts
+        ("a piece of cake", "piece of cake"),  # said alone: the cake, not the idiom
+        ("and a slice of bread", "slice of bread"),
+    ],
+)
+def test_likely_readings_are_taught(text: str, label: str) -> None:
+    p = parse(text)
+    assert (p.intent, p.label) == (Intent.TEACH, label)
+
+
+@needs_wordnet
+@pytest.mark.parametrize(
+    "text",
+    [
+        "that's a piece of cake",
+        "it was a piece of cake",
+        "this is a beautiful day",  # counted senses still rule: day is time
+    ],
+)
+def test_idioms_and_counted_abstract_words_stay_talk(text: str) -> None:
+    assert parse(text).intent not in _TEACHING
+
+
+@needs_wordnet
+@pytest.mark.parametrize(
+    "text",
+    [
+        "you are a clever little robot",
+        "you're such a good helper",
+        "mum where did you put my reading glasses",
+        "who took the scissors",
+    ],
+)
+def test_talk_about_the_robot_or_to_others_is_not_taught(text: str) -> None:
+    assert parse(text).intent not in _TEACHING
+
+
+def test_a_repair_without_punctuation() -> None:
+    assert (parse("this is a cup sorry a mug").label, parse("it's a jar actually a vase").label) == (
+        "mug",
+        "vase",
+    )
+    assert parse("this is a cup sorry about the mess").label != "mess"
+
+
+@pytest.mark.parametrize(
+    ("text", "intent", "kind"),
+    [
+        ("yes good job", Intent.CONFIRM, None),
+        ("good job", Intent.OTHER, "praise"),
+        ("you've got them the wrong way round", Intent.DENY, "mixed_up"),
+        ("you mixed those two up", Intent.DENY, "mixed_up"),
+    ],
+)
+def test_answers(text: str, intent: Intent, kind: str | None) -> None:
+    p = parse(text)
+    assert (p.intent, p.kind) == (intent, kind)
+
+
+def test_a_mix_up_with_those_two_is_a_swap() -> None:
+    p = parse("you mixed those two up, that one is the mug")
+    assert (p.intent, p.label, p.kind) == (Intent.CORRECT, "mug", "swap")
+
+
+def test_this_is_call_a() -> None:
+    assert parse("this is call a kettle").label == "kettle"
