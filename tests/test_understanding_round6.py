@@ -120,10 +120,8 @@ def test_talk_about_the_robot_or_to_others_is_not_taught(text: str) -> None:
 
 
 def test_a_repair_without_punctuation() -> None:
-    assert (parse("this is a cup sorry a mug").label, parse("it's a jar actually a vase").label) == (
-        "mug",
-        "vase",
-    )
+    assert parse("this is a cup sorry a mug").label == "mug"
+    assert parse("it's a jar actually a vase").label == "vase"
     assert parse("this is a cup sorry about the mess").label != "mess"
 
 
