@@ -107,9 +107,11 @@ class NameLexicon(Protocol):
 
     def singular(self, word: str) -> str: ...
 
-    def is_person(self, word: str, strict: bool = False) -> bool: ...
+    def is_person(self, word: str, strict: bool = False, uncounted: bool = False) -> bool: ...
 
     def head(self, name: str) -> str: ...
+
+    def thing_sense(self, word: str) -> bool: ...
 
 
 class WordNetLexicon:
@@ -318,14 +320,16 @@ class WordNetLexicon:
             pos = end + 1
         return uses
 
-    def is_person(self, word: str, strict: bool = False) -> bool:
+    def is_person(self, word: str, strict: bool = False, uncounted: bool = False) -> bool:
         """Whether the word's commonest noun sense is a person (noun.person: friend,
         neighbour, boss, sister) that people use: a word of that synset is tagged as a person
         in WordNet's sense counts (``cntlist.rev``, as :meth:`object_prior` reads them).
         "calculator" and "toaster" list a person first too, but no one says them of one.
 
         ``strict``: the word itself is tagged as a person ("man", not "peeler", whose synset
-        shares a person's tagged word)."""
+        shares a person's tagged word). ``uncounted``: also a word with no tagged use at all
+        whose commonest sense is a person ("flatmate": before a person's name, that is
+        enough)."""
         senses = self._noun_senses(word)
         if not senses or senses[0][0] != PERSON_FILE:
             return False
@@ -333,15 +337,22 @@ class WordNetLexicon:
         offset = senses[0][1]
         fields = data[offset : data.find(b"\n", offset)].split()
         lemmas = [fields[4 + 2 * k].decode().lower() for k in range(int(fields[3], 16))]
+        if uncounted and not any(self._tagged_uses(lemma) for lemma in lemmas):
+            return True
         if strict:
             lemmas = [word if self._senses(word) else self.singular(word)]
         return any(self._tagged_uses(lemma).get(PERSON_FILE, 0) > 0 for lemma in lemmas)
+
+    def thing_sense(self, word: str) -> bool:
+        """Whether any noun sense of the word is a thing one can hold up ("ruler": a person
+        first, then a measuring stick; "rake"; "boxer")."""
+        return any(file in OBJECT_FILES for file, _ in self._noun_senses(word))
 
     def head(self, name: str) -> str:
         """The longest WordNet noun entry at the end of a name ("teddy bear" in "old teddy
         bear", "man" in "delivery man"); the last word when WordNet has none."""
         words = name.lower().replace("'", "").split()
-        for start in range(max(0, len(words) - 3), len(words)):
+        for start in _ends(len(words)):
             if self._noun_senses("_".join(words[start:])):
                 return " ".join(words[start:])
         return words[-1] if words else ""
@@ -358,7 +369,7 @@ class WordNetLexicon:
         if any(w.isdigit() for w in words):
             return NameKind.UNKNOWN  # "block 3", "object number 2": a name someone made up
         # The longest WordNet entry at the end of the name: "teddy bear", then "bear".
-        for start in range(max(0, len(words) - 3), len(words)):
+        for start in _ends(len(words)):
             senses = self._noun_senses("_".join(words[start:]))
             if senses:
                 files = tuple(file for file, _ in senses)
@@ -375,6 +386,12 @@ class WordNetLexicon:
         if self._index_line("index.adj", head) is not None:
             return NameKind.SURPRISING  # "this is so tricky": an adjective, not a thing
         return NameKind.UNKNOWN
+
+
+def _ends(n: int) -> list[int]:
+    """Where the WordNet entry at the end of an n-word name may start, longest first: the
+    whole name (an idiom WordNet has: "water under the bridge"), then the last three words."""
+    return ([0] if n > 3 else []) + list(range(max(0, n - 3), n))
 
 
 def _judge(senses: tuple[int, ...], counted: bool = True) -> NameKind:

@@ -121,8 +121,22 @@ class NamePolicy:
         if text and proper(name, text):
             return name
         if self.kind(name) is NameKind.SURPRISING:
-            return name if self._literal_measure(name, text) else None
+            if self._literal_measure(name, text) or self._thing_with_article(name, text):
+                return name
+            return None
         return name
+
+    def _thing_with_article(self, name: str, text: str) -> bool:
+        """ "this is a ruler", "and the rake": a person noun that is also a thing, said with
+        an article, is the thing; with a possessive ("my mother", "my kid") or alone it is
+        someone."""
+        words = name.split()
+        if self.lexicon is None or not text or not self._a_person(words):
+            return False
+        if len(words) != 1 or not self.lexicon.thing_sense(words[0]):
+            return False
+        said = self.normalize(text).split()
+        return any(said[i] == words[0] and said[i - 1] in _ARTICLES for i in range(1, len(said)))
 
     def _literal_measure(self, name: str, text: str) -> bool:
         """ "a piece of cake" said alone, as one names what one holds up, is the cake's piece:
@@ -223,7 +237,7 @@ class NamePolicy:
             if words and said[i : i + len(words)] == words:
                 words = said[max(0, i - 1) : i] + words
                 break
-        while len(words) >= 2 and not self.lexicon.is_person(words[0]):
+        while len(words) >= 2 and not self.lexicon.is_person(words[0], uncounted=True):
             words = words[1:]  # up to the person noun ("my", "the")
         if len(words) < 2 or proper(words[0], f"x {text}"):
             return False  # "meet Captain Fluff": the title is part of a proper name
@@ -255,6 +269,9 @@ class NamePolicy:
 #: Words before a bare noun phrase that leave it bare ("and a piece of cake", "next, a bag of
 #: rice").
 _BARE_OPENERS = frozenset({"and", "next", "now", "ok", "okay", "so", "here", "then", "also"})
+
+#: Articles: "a ruler" is a thing, "my ruler"... is asked.
+_ARTICLES = frozenset({"a", "an", "the"})
 
 #: Determiners that say whose something is ("the cup of my father").
 _POSSESSIVE_DETERMINERS = frozenset({"my", "your", "his", "her", "our", "their"})

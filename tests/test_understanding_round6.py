@@ -14,6 +14,9 @@ from teachbot.dialogue.understanding import Intent, parse
 
 DATA = Path(__file__).parent / "data"
 _TEACHING = (Intent.TEACH, Intent.CORRECT, Intent.VERIFY)
+#: Round 6's held-out numbers as measured after session 22 (bench_understanding.py).
+HELDOUT_PHRASINGS = 92
+HELDOUT_CHATTER = 3
 
 needs_wordnet = pytest.mark.skipif(
     not Path("/usr/share/wordnet/index.noun").is_file(),
@@ -36,8 +39,9 @@ def _right(e: dict) -> bool:
     [
         # first run 65/80 (header); 74/80 after session 22
         ("phrasings_en_round6_dev.yaml", 74),
-        # held out, never tuned on: first run 88/102, 92/102 after session 22 (kept as measured)
-        ("phrasings_en_round6.yaml", 92),
+        ("phrasings_en_round6_dev2.yaml", 39),  # first run 36/40 ('coins' is asked back)
+        # held out, never tuned on: first run 88/102 (kept as measured after session 22)
+        ("phrasings_en_round6.yaml", HELDOUT_PHRASINGS),
     ],
 )
 def test_round6_phrasings(name: str, least: int) -> None:
@@ -51,8 +55,10 @@ def test_round6_phrasings(name: str, least: int) -> None:
     ("name", "half", "most"),
     [
         ("chatter_en_round6_dev.yaml", "dev", 0),  # first run 3/46
-        # held out, never tuned on: first run 3/47, still 3 (docs/dialogue.md): kept as measured
-        ("chatter_en_round6.yaml", "heldout", 3),
+        # first run 7/54; idioms WordNet does not have still teach ("tough cookie")
+        ("chatter_en_round6_dev2.yaml", "dev", 4),
+        # held out, never tuned on: first run 3/47 (docs/dialogue.md): kept as measured
+        ("chatter_en_round6.yaml", "heldout", HELDOUT_CHATTER),
     ],
 )
 def test_round6_chatter_does_not_teach(name: str, half: str, most: int) -> None:
@@ -69,6 +75,8 @@ def test_round6_chatter_does_not_teach(name: str, half: str, most: int) -> None:
         "this is the delivery man",
         "that's my old friend over there",
         "here comes the cleaning lady",
+        "this is my mother",  # a person noun with a thing sense, said with a possessive
+        "that's the nurse",
     ],
 )
 def test_a_person_however_described_is_not_taught(text: str) -> None:
@@ -85,6 +93,8 @@ def test_a_person_however_described_is_not_taught(text: str) -> None:
         ("this is a whistle", "whistle"),  # no tagged use: the thing among its senses counts
         ("a piece of cake", "piece of cake"),  # said alone: the cake, not the idiom
         ("and a slice of bread", "slice of bread"),
+        ("this is a rake", "rake"),  # a person first in WordNet, a thing with an article
+        ("this is a boxer", "boxer"),
     ],
 )
 def test_likely_readings_are_taught(text: str, label: str) -> None:

@@ -91,7 +91,9 @@ normalize:
               stuff, object, objects, item, items, well, huh, dunno, duh, meh, eh, hmm, pardon,
               same, whatever, idea, clue, sorry, one, two, three, four, five, six, seven, eight,
               nine, ten, eleven, twelve, noon, midnight, morning, evening, night, weekend,
-              monday, tuesday, wednesday, thursday, friday, saturday, sunday, lunchtime]
+              monday, tuesday, wednesday, thursday, friday, saturday, sunday, lunchtime,
+              first, second, third, fourth, fifth, last, next, final, tricky, tough, hardest,
+              easiest, toughest, trickiest]
   # Nor one that ends with one of these ("it's cold in here", "this is taking forever").
   not_name_ends: [instead, in, "on", at, of, to, for, with, from, by, outside, inside, today, tonight,
                   forever, already, yet, again, anymore, is, are, was, a, an, the, and, or, but,
@@ -329,6 +331,7 @@ intents:
           - "what do we have here"
           - "(this|that|this one|that one|this thing|that thing|these|those) [then|now|here|there]"
           - "what have i got [here]"
+          - "(do you know|can you tell me|can you guess|any idea) what i (have|have got|got) [here|in my hand]"
           - "what is in my hand"
           - "(what is|what was|tell me|do you know|say) its name [again]"
           - "what"
