@@ -156,3 +156,67 @@ def test_a_mix_up_with_those_two_is_a_swap() -> None:
 
 def test_this_is_call_a() -> None:
     assert parse("this is call a kettle").label == "kettle"
+
+
+# -- the swap in the conversation (synthetic views; the real ones: conversations 16 and 17) --
+
+
+def _conversation(memory: object | None = None):
+    import numpy as np
+
+    from teachbot.dialogue.conversation import Conversation, DialogueSettings
+    from teachbot.dialogue.fusion import Fusion, Mode
+    from teachbot.dialogue.replies import Replies
+    from teachbot.dialogue.understanding import UtteranceParser
+    from teachbot.memory.learners import make_learner
+    from teachbot.perception.events import ObjectView
+
+    parser = UtteranceParser()
+    parser.setup()
+    replies = Replies(seed=0)
+    replies.setup()
+    mem = memory if memory is not None else make_learner("incremental", distance="euclidean")
+    c = Conversation(mem, replies, parser, DialogueSettings(view_timeout=5.0))  # type: ignore[arg-type]
+    modes = {"teach": Mode.TEACH, "correct": Mode.TEACH, "query": Mode.QUERY}
+
+    def say(text: str, *views: ObjectView):
+        p = parser.parse(text)
+        mode = modes.get(str(p.intent), Mode.DIALOGUE)
+        if mode is not Mode.DIALOGUE and not views:
+            mode = Mode.CLARIFY
+        return c.handle(p, Fusion(mode, tuple(views)), 0.0)
+
+    def view(name: str, i: int) -> ObjectView:
+        x = np.zeros(4)
+        x[i] = 1.0
+        return ObjectView(name, vector=x)
+
+    return c, say, view
+
+
+@needs_wordnet
+def test_a_swap_after_an_answer_relabels_both_objects() -> None:
+    c, say, view = _conversation()
+    say("this is the mug", view("kettle_1", 0))  # the person names them the wrong way round
+    say("this is the kettle", view("mug_1", 1))
+    assert say("what is this?", view("kettle_2", 0)).answer == "mug"
+    d = say("you've got those two the wrong way round, this is the kettle")
+    assert [(ch.op, ch.old_label, ch.label) for ch in d.changes] == [
+        ("relabel", "mug", "mug (kettle)"),
+        ("relabel", "kettle", "mug"),
+        ("relabel", "mug (kettle)", "kettle"),
+    ]
+    assert "wrong way round" in d.replies[0].text or "mixed them up" in d.replies[0].text
+    assert sorted(c.memory.labels()) == ["kettle", "mug"]
+    assert say("what is this?", view("kettle_3", 0)).answer == "kettle"
+    assert say("and this?", view("mug_2", 1)).answer == "mug"
+
+
+@needs_wordnet
+def test_a_swap_naming_an_unknown_object_is_a_plain_correction() -> None:
+    _, say, view = _conversation()
+    say("this is the mug", view("cup_1", 0))
+    say("this is the kettle", view("kettle_1", 1))
+    assert say("what is this?", view("cup_2", 0)).answer == "mug"
+    d = say("you mixed them up, that's the cup")
+    assert [ch.op for ch in d.changes] == ["learn"] and d.changes[0].label == "cup"
