@@ -48,6 +48,8 @@ class Answering:
 
         def _clear_pending(self) -> None: ...
 
+        def _involved(self, label: str) -> None: ...
+
     def _recognise(self) -> Recognition:
         if self._recognition is None:
             vector = self._views[-1].vector
@@ -113,6 +115,7 @@ class Answering:
         self._record_recognition(rec.label)
         self._say("answer", label=rec.label)
         self._last_answer = (rec.label, self._views[-1:])
+        self._involved(rec.label)
         self._last_learned = None
         self._clear_pending()
 
@@ -126,6 +129,7 @@ class Answering:
         else:
             self._say("verify_no", label=asked, guess=rec.label)
         self._last_answer = (rec.label, self._views[-1:])
+        self._involved(rec.label)
         self._last_learned = None
         self._clear_pending()
 

@@ -26,6 +26,7 @@ from teachbot.dialogue.machine import (
     choose_trigger,
     mermaid_diagram,
 )
+from teachbot.dialogue.mixups import MixUps
 from teachbot.dialogue.records import (
     Decision,
     DialogueMemory,
@@ -67,7 +68,7 @@ DialogueSettings = DialogueConfig
 MORE_VIEWS = 3
 
 
-class Conversation(Answering):
+class Conversation(Answering, MixUps):
     """The machine's model: dialogue context, guards and actions."""
 
     state: State  # set by transitions
@@ -91,6 +92,7 @@ class Conversation(Answering):
         self._entered_at = 0.0
         self._last_learned: LastLearned | None = None
         self._last_answer: tuple[str, tuple[ObjectView, ...]] | None = None
+        self._recent: list[str] = []  # names lately taught or answered (mix-ups)
         self._recognition: Recognition | None = None
         self._guessing = False
         self._doubt: tuple[str, str | None] | None = None
@@ -170,6 +172,7 @@ class Conversation(Answering):
         self._clear_pending()
         self._last_learned = None
         self._last_answer = None
+        self._recent.clear()
 
     def _fire(self, trigger: str, turn: TurnContext) -> Decision:
         self._turn = turn
@@ -307,6 +310,7 @@ class Conversation(Answering):
             self.memory.learn_one(view.vector, label)
             learned.append(view.source)
         self._out.changes.append(MemoryChange("learn", label, tuple(learned)))
+        self._involved(label)
         self._last_learned = LastLearned(label, tuple(views), checkpoint, was_new)
         self._last_answer = None
         return was_new, checkpoint
@@ -462,31 +466,6 @@ class Conversation(Answering):
             return
         self._learn(views, self._turn.name)
         self._say("corrected_learned", label=self._turn.name)
-
-    def _swapped(self, said: str, meant: str) -> bool:
-        """A mix-up ("you've got those two the wrong way round, this is the kettle"): the
-        object the robot called ``said`` is ``meant``, and the one it knows as ``meant`` is
-        ``said``. Both objects are relabelled, through the memory's relabel (by way of a
-        name no one uses, since a relabel onto a known name joins the two), and the turn
-        records the three relabels. False when the correction is no swap of two known
-        objects (a plain correction then)."""
-        parse = self._turn.parse
-        if parse is None or parse.kind != "swap" or said == meant:
-            return False
-        known = self.memory.labels()
-        if said not in known or meant not in known:
-            return False
-        spare = f"{said} ({meant})"
-        while spare in known:
-            spare += "'"
-        for old, new in ((said, spare), (meant, said), (spare, meant)):
-            self.memory.relabel(old, new)
-            self._out.changes.append(MemoryChange("relabel", new, old_label=old))
-        self._clear_pending()
-        self._last_learned = None  # its checkpoint predates the swap: no undo across it
-        self._last_answer = None
-        self._say("swapped", label=meant, old=said)
-        return True
 
     def say_nothing_to_correct(self) -> None:
         self._say("nothing_to_correct")

@@ -85,6 +85,7 @@ TRANSITIONS: list[tuple[str, list[State], State | None, list[str], str]] = [
     ("confirm", [LABEL], None, [], "ask_label_again"),
     ("confirm", [IDLE, VIEW], None, [], "acknowledge"),
     ("deny", [CONFIRMATION], LABEL, [], "ask_label"),
+    ("deny", [IDLE], IDLE, ["mixed_up_pair"], "swap_pair"),  # "you mixed them up"
     ("deny", [IDLE], LABEL, ["has_last_learned"], "undo_and_ask_label"),
     ("deny", [IDLE], LABEL, ["has_last_answer"], "ask_label_for_answer"),
     ("deny", [IDLE, VIEW, LABEL], IDLE, [], "drop_pending"),

@@ -220,3 +220,26 @@ def test_a_swap_naming_an_unknown_object_is_a_plain_correction() -> None:
     assert say("what is this?", view("cup_2", 0)).answer == "mug"
     d = say("you mixed them up, that's the cup")
     assert [ch.op for ch in d.changes] == ["learn"] and d.changes[0].label == "cup"
+
+
+@needs_wordnet
+@pytest.mark.parametrize("text", ["you mixed them up", "you've got those two the wrong way round"])
+def test_a_mix_up_without_a_name_swaps_the_answer_and_the_other_object(text: str) -> None:
+    c, say, view = _conversation()
+    say("this is the mug", view("kettle_1", 0))
+    say("this is the kettle", view("mug_1", 1))
+    assert say("what is this?", view("kettle_2", 0)).answer == "mug"
+    d = say(text)
+    assert d.action == "swap_pair" and c.state == "idle"
+    assert [ch.op for ch in d.changes] == ["relabel"] * 3
+    assert say("what is this?", view("kettle_3", 0)).answer == "kettle"
+    assert say("and this?", view("mug_2", 1)).answer == "mug"
+
+
+@needs_wordnet
+def test_a_mix_up_with_one_object_asks() -> None:
+    c, say, view = _conversation()
+    say("this is the mug", view("mug_1", 0))
+    assert say("what is this?", view("mug_2", 0)).answer == "mug"
+    d = say("you mixed them up")
+    assert d.changes == () and c.state == "awaiting_label"

@@ -291,8 +291,8 @@ def test_proper_needs_a_capital_past_the_first_word() -> None:
 
 def test_there_are_thirty_conversations() -> None:
     assert len([p for p in CONVERSATIONS if p.parent.name == "heldout"]) == 15
-    # 15 written first, and session 22's two mix-up conversations (kind swap)
-    assert len([p for p in CONVERSATIONS if p.parent.name == "dev"]) == 17
+    # 15 written first, and session 22's three mix-up conversations (kind swap)
+    assert len([p for p in CONVERSATIONS if p.parent.name == "dev"]) == 18
 
 
 @pytest.mark.parametrize(
