@@ -374,7 +374,10 @@ class UtteranceParser:
         if self.lexicon is None:
             return grammar  # lexicon: none learns any name a template captures
         text = grammar.text
-        guess = self._guess(text)
+        # the clause that named it is judged, not an afterthought ("a candle, a scented one")
+        clauses = [c for c in _CLAUSE_END.split(text) if c.strip() and not _CLAUSE_END.fullmatch(c)]
+        named = [c for c in clauses if f" {grammar.label} " in f" {self.normalize(c)} "]
+        guess = self._guess(named[0] if len(clauses) > 1 and named else text)
         cls, p = guess.intents[0]
         if cls != "other" or p < TRAINED_VETO:
             return grammar

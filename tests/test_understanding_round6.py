@@ -15,7 +15,7 @@ from teachbot.dialogue.understanding import Intent, parse
 DATA = Path(__file__).parent / "data"
 _TEACHING = (Intent.TEACH, Intent.CORRECT, Intent.VERIFY)
 #: Round 6's held-out numbers as measured after session 22 (bench_understanding.py).
-HELDOUT_PHRASINGS = 92
+HELDOUT_PHRASINGS = 97
 HELDOUT_CHATTER = 3
 
 needs_wordnet = pytest.mark.skipif(
@@ -37,8 +37,8 @@ def _right(e: dict) -> bool:
 @pytest.mark.parametrize(
     ("name", "least"),
     [
-        # first run 65/80 (header); 74/80 after session 22
-        ("phrasings_en_round6_dev.yaml", 74),
+        # first run 65/80 (header); 78/80 after session 22
+        ("phrasings_en_round6_dev.yaml", 78),
         ("phrasings_en_round6_dev2.yaml", 39),  # first run 36/40 ('coins' is asked back)
         # held out, never tuned on: first run 88/102 (kept as measured after session 22)
         ("phrasings_en_round6.yaml", HELDOUT_PHRASINGS),

@@ -260,6 +260,7 @@ intents:
           - "(do you recognize|can you recognize|do you know|do you see|can you see) [<det>] {name} [here]"
           - "would you call (this|that|it) [<det>] {name}"
           - "am i holding [<det>] {name}"
+          - "(would|could|might) (this|that|it) be [<det>] {name}"
           # Tag questions: "this is a spoon, isn't it?", "that's a lamp, right?"
           - "<demo> is [<det>] {name} (is not it|is it not|right|correct|am i right|yes|no)"
           - "(could|might|can) (this|that|it) be [<det>] {name}"
@@ -304,6 +305,7 @@ intents:
           - "i (want|would like) (the|my|your) {wrong} to be (called|named) [<det>] {name}"
           - "(the|my|your) {wrong} (is|should be) (actually|really|in fact) [called|named] [<det>] {name}"
           - "(the|my|your) {wrong} (should be|is) (called|named) [<det>] {name} [from now on|instead]"
+          - "(the|my|your) {wrong}'s (name is now|new name is|name will be) [<det>] {name}"
           - "[please] change [the name of] (the|my|your) {wrong} to [<det>] {name}"
         metadata: {kind: rename}
   query:
@@ -328,6 +330,7 @@ intents:
           - "what (is|do) you (think|reckon) (this|that|it) is"
           - "what is (it|this|that) then"
           - "(do you know|do you recognize|can you recognize|do you remember) (this|that|it|this one|that one|this thing|this object)"
+          - "[do] you (recognize|recognise) [this|that|it|this one|that one]"
           - "what do we have here"
           - "(this|that|this one|that one|this thing|that thing|these|those) [then|now|here|there]"
           - "what have i got [here]"
