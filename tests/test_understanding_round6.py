@@ -37,8 +37,8 @@ def _right(e: dict) -> bool:
 @pytest.mark.parametrize(
     ("name", "least"),
     [
-        # first run 65/80 (header); 78/80 after session 22
-        ("phrasings_en_round6_dev.yaml", 78),
+        # first run 65/80 (header); 80/80 after session 22
+        ("phrasings_en_round6_dev.yaml", 80),
         ("phrasings_en_round6_dev2.yaml", 39),  # first run 36/40 ('coins' is asked back)
         # held out, never tuned on: first run 88/102 (kept as measured after session 22)
         ("phrasings_en_round6.yaml", HELDOUT_PHRASINGS),
@@ -243,3 +243,21 @@ def test_a_mix_up_with_one_object_asks() -> None:
     assert say("what is this?", view("mug_2", 0)).answer == "mug"
     d = say("you mixed them up")
     assert d.changes == () and c.state == "awaiting_label"
+
+
+@needs_wordnet
+@pytest.mark.parametrize(
+    "text", ["my name is Tom", "my name's Tom", "hi, my name is anna", "call me Bob"]
+)
+def test_the_person_saying_who_they_are_teaches_nothing(text: str) -> None:
+    p = parse(text)
+    assert (p.intent, p.kind) == (Intent.OTHER, "greeting")
+
+
+@needs_wordnet
+@pytest.mark.parametrize(
+    ("text", "label"), [("her name's Lady Grey", "lady grey"), ("his name's Biscuit", "biscuit")]
+)
+def test_name_s_is_name_is(text: str, label: str) -> None:
+    p = parse(text)
+    assert (p.intent, p.label, p.kind) == (Intent.TEACH, label, None)

@@ -11,6 +11,7 @@ normalize:
   # Spelled-out forms, so that templates need one spelling ("what's" = "what is").
   contractions:
     "what's": what is
+    "name's": name is
     "whats": what is
     "that's": that is
     "thats": that is
@@ -335,6 +336,7 @@ intents:
           - "(this|that|this one|that one|this thing|that thing|these|those) [then|now|here|there]"
           - "what have i got [here]"
           - "(do you know|can you tell me|can you guess|any idea) what i (have|have got|got) [here|in my hand]"
+          - "(can|could) you (say|tell [me]|guess) what i am (holding|showing you) [here|now]"
           - "what is in my hand"
           - "(what is|what was|tell me|do you know|say) its name [again]"
           - "what"
@@ -397,6 +399,10 @@ intents:
     data:
       - sentences:
           - "(hi|hello|hey|good morning|good afternoon|good evening|hello there|hi there|howdy|greetings) [robot|there|everyone|buddy]"
+        metadata: {kind: greeting}
+      # The person says who they are ("my name's Tom"): an introduction, not an object's name.
+      - sentences:
+          - "[hi|hello|hey] [robot] (my name is|i am called|call me|people call me|my friends call me) {name}"
         metadata: {kind: greeting}
       - sentences:
           - "(thanks|thank you|thank you so much|thanks a lot|cheers|many thanks|much appreciated|thank you very much) [robot|buddy|again]"
