@@ -26,6 +26,7 @@ from teachbot.dialogue.machine import (
     choose_trigger,
     mermaid_diagram,
 )
+from teachbot.dialogue.mixups import MixUps
 from teachbot.dialogue.records import (
     Decision,
     DialogueMemory,
@@ -67,7 +68,7 @@ DialogueSettings = DialogueConfig
 MORE_VIEWS = 3
 
 
-class Conversation(Answering):
+class Conversation(Answering, MixUps):
     """The machine's model: dialogue context, guards and actions."""
 
     state: State  # set by transitions
@@ -96,6 +97,7 @@ class Conversation(Answering):
         self._last_learned: LastLearned | None = None
         self._last_rename: tuple[str, str] | None = None  # (old, new): what "undo" takes back
         self._last_answer: tuple[str, tuple[ObjectView, ...]] | None = None
+        self._recent: list[str] = []  # names lately taught or answered (mix-ups)
         self._recognition: Recognition | None = None
         self._guessing = False
         self._doubt: tuple[str, str | None] | None = None
@@ -175,6 +177,7 @@ class Conversation(Answering):
         self._clear_pending()
         self._last_learned = None
         self._last_answer = None
+        self._recent.clear()
 
     def _fire(self, trigger: str, turn: TurnContext) -> Decision:
         self._turn = turn
@@ -316,6 +319,7 @@ class Conversation(Answering):
             self.memory.learn_one(view.vector, label)
             learned.append(view.source)
         self._out.changes.append(MemoryChange("learn", label, tuple(learned)))
+        self._involved(label)
         self._last_learned = LastLearned(label, tuple(views), checkpoint, was_new)
         self._last_rename = None
         self._last_answer = None
@@ -434,6 +438,8 @@ class Conversation(Answering):
         if new == last.label:
             self._say("acknowledged")
             return
+        if self._swapped(last.label, new):
+            return
         if self._revert(last):
             self._out.changes.append(MemoryChange("rollback", last.label, old_label=last.label))
             self._learn(last.views, new)
@@ -466,7 +472,9 @@ class Conversation(Answering):
 
     def learn_answered_as_label(self) -> None:
         assert self._last_answer is not None and self._turn.name is not None
-        _, views = self._last_answer
+        answered, views = self._last_answer
+        if self._swapped(answered, self._turn.name):
+            return
         self._learn(views, self._turn.name)
         self._say("corrected_learned", label=self._turn.name)
 

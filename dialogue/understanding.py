@@ -374,7 +374,10 @@ class UtteranceParser:
         if self.lexicon is None:
             return grammar  # lexicon: none learns any name a template captures
         text = grammar.text
-        guess = self._guess(text)
+        # the clause that named it is judged, not an afterthought ("a candle, a scented one")
+        clauses = [c for c in _CLAUSE_END.split(text) if c.strip() and not _CLAUSE_END.fullmatch(c)]
+        named = [c for c in clauses if f" {grammar.label} " in f" {self.normalize(c)} "]
+        guess = self._guess(named[0] if len(clauses) > 1 and named else text)
         cls, p = guess.intents[0]
         if cls != "other" or p < TRAINED_VETO:
             return grammar
@@ -406,6 +409,8 @@ class UtteranceParser:
         if intent in NAMED_INTENTS:
             if name is None:
                 return other
+            if intent is not Intent.FORGET and self.names.framed_as_talk(name, text):
+                return other  # "where did you put my glasses", "you are a clever robot"
             if self.plausible_name(name, text) is None:
                 return replace(other, surprising=name) if intent is not Intent.FORGET else other
             label = name
@@ -519,6 +524,9 @@ class UtteranceParser:
             return Parse(text, Intent.OTHER, None, 0.5)
         if normal in self._exact:
             intent, kind = self._exact[normal]
+            whole = self._exact.get(self.strip_closers(self.normalize(text)))
+            if kind == "praise" and whole is not None and whole[0] is Intent.CONFIRM:
+                intent, kind = whole  # "yes, good job": the yes answers, the praise adds
             return Parse(text, intent, None, 1.0, kind=kind)
         from hassil import recognize_ranked
 

@@ -11,6 +11,7 @@ normalize:
   # Spelled-out forms, so that templates need one spelling ("what's" = "what is").
   contractions:
     "what's": what is
+    "name's": name is
     "whats": what is
     "that's": that is
     "thats": that is
@@ -91,7 +92,9 @@ normalize:
               stuff, object, objects, item, items, well, huh, dunno, duh, meh, eh, hmm, pardon,
               same, whatever, idea, clue, sorry, one, two, three, four, five, six, seven, eight,
               nine, ten, eleven, twelve, noon, midnight, morning, evening, night, weekend,
-              monday, tuesday, wednesday, thursday, friday, saturday, sunday, lunchtime]
+              monday, tuesday, wednesday, thursday, friday, saturday, sunday, lunchtime,
+              first, second, third, fourth, fifth, last, next, final, tricky, tough, hardest,
+              easiest, toughest, trickiest]
   # Nor one that ends with one of these ("it's cold in here", "this is taking forever").
   not_name_ends: [instead, in, "on", at, of, to, for, with, from, by, outside, inside, today, tonight,
                   forever, already, yet, again, anymore, is, are, was, a, an, the, and, or, but,
@@ -115,6 +118,13 @@ normalize:
   # A name with one of these is no name: the person is not sure what the object is ("a cup or
   # maybe a mug", "kind of like a bowl").
   hedges: [or, maybe, perhaps, probably, like, than]
+  # Words before a name that make the sentence talk, not a teach (the trained parser's names
+  # only: a template says its own frame): a question of place, time, reason or person asked
+  # of someone ("darling where did you put my glasses"), and what the person says of the robot
+  # itself ("you are a clever little robot", "you're such a good listener").
+  talk_question_words: [where, when, why, who, whose]
+  talk_subjects: ["you are", "you were", "you are such", "you are really", "you are so",
+                  "you are the", "you are a", "you are an", "you are such a", "you are a real"]
   # A name after one of these is one object of several: its last word is made singular with
   # the lexicon ("one of my socks" -> "sock"; a plural WordNet lists as its own noun stays:
   # "one of the scissors").
@@ -130,6 +140,9 @@ normalize:
   # Phrases said in one spelling only, so templates need fewer alternatives.
   rewrite:
     "it is name": its name
+    # non-native English: "this is call a teapot"
+    "is call": is called
+    "are call": are called
     "this thing right here": this
     "this right here": this
     "this little guy": this
@@ -248,6 +261,7 @@ intents:
           - "(do you recognize|can you recognize|do you know|do you see|can you see) [<det>] {name} [here]"
           - "would you call (this|that|it) [<det>] {name}"
           - "am i holding [<det>] {name}"
+          - "(would|could|might) (this|that|it) be [<det>] {name}"
           # Tag questions: "this is a spoon, isn't it?", "that's a lamp, right?"
           - "<demo> is [<det>] {name} (is not it|is it not|right|correct|am i right|yes|no)"
           - "(could|might|can) (this|that|it) be [<det>] {name}"
@@ -292,6 +306,7 @@ intents:
           - "i (want|would like) (the|my|your) {wrong} to be (called|named) [<det>] {name}"
           - "(the|my|your) {wrong} (is|should be) (actually|really|in fact) [called|named] [<det>] {name}"
           - "(the|my|your) {wrong} (should be|is) (called|named) [<det>] {name} [from now on|instead]"
+          - "(the|my|your) {wrong}'s (name is now|new name is|name will be) [<det>] {name}"
           - "[please] change [the name of] (the|my|your) {wrong} to [<det>] {name}"
         metadata: {kind: rename}
   query:
@@ -316,9 +331,12 @@ intents:
           - "what (is|do) you (think|reckon) (this|that|it) is"
           - "what is (it|this|that) then"
           - "(do you know|do you recognize|can you recognize|do you remember) (this|that|it|this one|that one|this thing|this object)"
+          - "[do] you (recognize|recognise) [this|that|it|this one|that one]"
           - "what do we have here"
           - "(this|that|this one|that one|this thing|that thing|these|those) [then|now|here|there]"
           - "what have i got [here]"
+          - "(do you know|can you tell me|can you guess|any idea) what i (have|have got|got) [here|in my hand]"
+          - "(can|could) you (say|tell [me]|guess) what i am (holding|showing you) [here|now]"
           - "what is in my hand"
           - "(what is|what was|tell me|do you know|say) its name [again]"
           - "what"
@@ -341,7 +359,7 @@ intents:
       # a denial; before a name, a correction of kind `swap` (the conversation can relabel
       # both objects, not only the answered view).
       - sentences:
-          - "[no|oh no|oops] (you|we|i) (mixed|got|have got|have mixed|confused|swapped) (them|those|these|the two|it|that) [up|mixed up|wrong|around]"
+          - "[no|oh no|oops] (you|we|i) (mixed|got|have got|have mixed|confused|swapped|switched|mixed up) (them|those|these|the two|it|that|those two|these two|the two of them|both) [up|mixed up|wrong|around|the wrong way (round|around)|the other way (round|around)]"
           - "[no] (they are|those are|these are) (mixed up|the other way round|the other way around|swapped)"
           - "[no] it is the other way (round|around)"
         metadata: {kind: mixed_up}
@@ -381,6 +399,10 @@ intents:
     data:
       - sentences:
           - "(hi|hello|hey|good morning|good afternoon|good evening|hello there|hi there|howdy|greetings) [robot|there|everyone|buddy]"
+        metadata: {kind: greeting}
+      # The person says who they are ("my name's Tom"): an introduction, not an object's name.
+      - sentences:
+          - "[hi|hello|hey] [robot] (my name is|i am called|call me|people call me|my friends call me) {name}"
         metadata: {kind: greeting}
       - sentences:
           - "(thanks|thank you|thank you so much|thanks a lot|cheers|many thanks|much appreciated|thank you very much) [robot|buddy|again]"
