@@ -1,13 +1,25 @@
 """How the fleet's memory talks to its server: the connection options that keep a stalled or
-vanished server from freezing a robot, and the one function that takes database passwords out
-of every text (issue 27). Kept apart from :mod:`teachbot.memory.postgres`, which uses them."""
+vanished server from freezing a robot, the reconnection attempts that run beside the requests
+instead of in their way (issue 26), and the one function that takes database passwords out of
+every text (issue 27). Kept apart from :mod:`teachbot.memory.postgres`, which uses them."""
 
 from __future__ import annotations
 
+import contextlib
 import re
+import threading
+import time
+from collections.abc import Callable
 from typing import Any
 
-__all__ = ["STATEMENT_SECONDS", "TCP_OPTIONS", "connection_class", "display_url", "redact"]
+__all__ = [
+    "STATEMENT_SECONDS",
+    "TCP_OPTIONS",
+    "Dialer",
+    "connection_class",
+    "display_url",
+    "redact",
+]
 
 #: Seconds one exchange with the server may take: the server's ``statement_timeout`` (a slow
 #: query) and the client's own deadline on every wait (a frozen server enforces nothing: a
@@ -63,3 +75,83 @@ def connection_class(psycopg: Any) -> Any:
 
         _DEADLINED = DeadlinedConnection
     return _DEADLINED
+
+
+class Dialer:
+    """Connection attempts on a thread of their own, one at a time, so that no caller waits
+    on one: over a link that drops packets silently an attempt waits out its whole connect
+    timeout (3 s), and a robot's requests must not (issue 26). ``connect`` makes whatever the
+    caller needs (a connection, or a pair of them) and may raise; :meth:`take` hands over
+    what the last attempt made, or starts one."""
+
+    def __init__(self, connect: Callable[[], Any], retry: float, failed: bool = False) -> None:
+        """``retry``: seconds after a failed attempt before :meth:`take` starts another
+        unless ``force``d. ``failed``: count as having just failed (the first attempt waits)."""
+        self._connect = connect
+        self.retry = retry
+        self._lock = threading.Lock()
+        self._thread: threading.Thread | None = None
+        self._result: Any = None  # what the finished attempt made, or the error it raised
+        self._done = threading.Event()
+        self._failed_at = time.monotonic() if failed else -float("inf")
+        self._closed = False
+
+    def take(self, wait: float = 0.0, force: bool = False) -> Any:
+        """What the last attempt made (handed over once), or the error it raised, or None
+        while none has finished. Starts an attempt when none is running and either ``force``
+        or ``retry`` seconds have passed since the last failure; waits at most ``wait``
+        seconds for it."""
+        with self._lock:
+            if self._closed:
+                return None
+            due = force or time.monotonic() >= self._failed_at + self.retry
+            if self._thread is None and not self._done.is_set() and due:
+                self._thread = threading.Thread(
+                    target=self._attempt, name="teachbot-pg-connect", daemon=True
+                )
+                self._thread.start()
+        if wait > 0:
+            self._done.wait(wait)
+        with self._lock:
+            if not self._done.is_set():
+                return None
+            result, self._result = self._result, None
+            self._done.clear()
+            if isinstance(result, BaseException):
+                self._failed_at = time.monotonic()
+            return result
+
+    @property
+    def trying(self) -> bool:
+        """An attempt is under way."""
+        with self._lock:
+            return self._thread is not None
+
+    def _attempt(self) -> None:
+        try:
+            result: Any = self._connect()
+        except BaseException as exc:  # handed to the caller of take()
+            result = exc
+        with self._lock:
+            self._thread = None
+            if self._closed:  # nobody will take it
+                _close_all(result)
+                return
+            self._result = result
+            self._done.set()
+
+    def close(self) -> None:
+        """No more attempts; one under way closes what it makes."""
+        with self._lock:
+            self._closed = True
+            result, self._result = self._result, None
+            self._done.clear()
+        _close_all(result)
+
+
+def _close_all(made: Any) -> None:
+    for conn in made if isinstance(made, tuple) else (made,):
+        close = getattr(conn, "close", None)
+        if callable(close):
+            with contextlib.suppress(Exception):  # a broken socket may fail to close
+                close()

@@ -49,6 +49,7 @@ from teachbot.memory.persistence import (
 from teachbot.memory.pg_connection import (
     STATEMENT_SECONDS,
     TCP_OPTIONS,
+    Dialer,
     connection_class,
     display_url,
     redact,
@@ -63,8 +64,13 @@ log = logging.getLogger(__name__)
 CHANNEL = "teachbot_memory"
 #: pg_advisory_xact_lock key of the memory's write lock ("teachbot" in ASCII).
 _LOCK = 0x7465616368626F74
-#: Seconds between reconnection attempts while the server is away (reads never wait longer).
+#: Seconds between reconnection attempts while the server is away. Attempts run on a thread
+#: of their own (``pg_connection.Dialer``): over a link that drops packets silently one waits
+#: out the whole connect timeout, and neither a read nor a change waits on it.
 _RETRY_SECONDS = 1.0
+#: A change waits at most this long for a reconnection under way (a server that answers
+#: connects in milliseconds; behind a silent link the change is refused at once instead).
+_WRITE_WAIT = 0.25
 #: One simple query: the transaction, the write lock, then (a statement after the lock, so
 #: its snapshot holds every earlier commit) the newest event and this change's number.
 _BEGIN = (
@@ -181,15 +187,14 @@ class PostgresMemory(PersistentMemory):
         self.connect_timeout = connect_timeout
         self._conn: Any = conn
         self._listen: Any = None
-        self._next_attempt = 0.0
         self._closed = False
         self._replica: Path | None = None
         self._created = ""  # the server memory's creation stamp (another memory: reload all)
         self._saved_cursor = -1
         self._followed: list[MemoryEvent] = []  # others' changes caught up, for follow()
-        if conn is None:
-            self._next_attempt = time.monotonic() + _RETRY_SECONDS  # started from the file
-        elif not read_only:
+        # reconnections, off the callers' threads (started from the file: the first waits)
+        self._dialer = Dialer(self._dial, _RETRY_SECONDS, failed=conn is None)
+        if conn is not None and not read_only:
             self._start_listening()
 
     @property
@@ -234,6 +239,18 @@ class PostgresMemory(PersistentMemory):
         except (MemoryUnavailableError, MemoryStoreError):
             self._listen = None
 
+    def _dial(self) -> tuple[Any, Any]:
+        """Both connections anew, the listening one already listening (on the Dialer's
+        thread: it may take the whole connect timeout)."""
+        conn = self._connect(self.url, self.connect_timeout)
+        try:
+            listen = self._connect(self.url, self.connect_timeout)
+            listen.execute(f"LISTEN {CHANNEL}")
+        except BaseException:
+            conn.close()
+            raise
+        return conn, listen
+
     def _drop(self) -> None:
         for conn in (self._conn, self._listen):
             if conn is not None:
@@ -242,16 +259,25 @@ class PostgresMemory(PersistentMemory):
                 except Exception:  # a broken socket may fail to close; it is gone anyway
                     log.debug("closing a broken connection failed", exc_info=True)
         self._conn = self._listen = None
-        self._next_attempt = time.monotonic() + _RETRY_SECONDS
 
-    def _reconnect(self) -> Any:
-        """The write connection, opening it again if the server went away."""
+    def _reconnect(self, wait: float = _WRITE_WAIT, force: bool = True) -> Any:
+        """The write connection; if the server went away, the connections a background
+        attempt made (one is started if none is under way: always when ``force``d, else at
+        most once a :data:`_RETRY_SECONDS`), waiting at most ``wait`` seconds for it.
+        MemoryUnavailableError while there is none."""
         if self._closed:
             raise MemoryStoreError(f"{self.path}: memory closed")
         if self._conn is None or self._conn.closed:
             self._drop()
-            self._conn = self._connect(self.url, self.connect_timeout)
-            self._start_listening()
+            made = self._dialer.take(wait, force)
+            if made is None:
+                raise MemoryUnavailableError(
+                    f"{self.path}: the memory server cannot be reached (still trying to "
+                    "connect, in the background)"
+                )
+            if isinstance(made, BaseException):
+                raise made
+            self._conn, self._listen = made
             log.info("memory server %s reachable; catching up", self.path)
             with _snapshot(self._conn):
                 created = _created(self._conn)
@@ -495,18 +521,12 @@ class PostgresMemory(PersistentMemory):
             return
         psycopg = _psycopg()
         if self._listen is None or self._conn is None or self._conn.closed:
-            now = time.monotonic()
-            if now < self._next_attempt:
-                return
+            if self._listen is None:
+                self._drop()  # both anew, together, off this thread
             try:
-                self._reconnect()
-                if self._listen is None:
-                    self._start_listening()
+                self._reconnect(wait=0.0, force=False)  # never waits: reads go on meanwhile
             except (MemoryUnavailableError, psycopg.Error):
                 self._drop()
-                return
-            if self._listen is None:
-                self._next_attempt = now + _RETRY_SECONDS
                 return
         try:
             pg = self._listen.pgconn
@@ -529,7 +549,7 @@ class PostgresMemory(PersistentMemory):
         returns the cursor. Raises MemoryUnavailableError when the server is away."""
         psycopg = _psycopg()
         try:
-            conn = self._reconnect()
+            conn = self._reconnect(wait=self._attempt_seconds)
             with _snapshot(conn):
                 self._catch_up(conn, full=False)
         except psycopg.Error as exc:
@@ -581,7 +601,7 @@ class PostgresMemory(PersistentMemory):
             query += " LIMIT %s"
             args.append(limit)
         try:
-            conn = self._conn if self.read_only else self._reconnect()
+            conn = self._conn if self.read_only else self._reconnect(wait=self._attempt_seconds)
             if conn is None:
                 return []
             if conn.execute("SELECT to_regclass('teachbot.events')").fetchone()[0] is None:
@@ -598,7 +618,7 @@ class PostgresMemory(PersistentMemory):
         """Where this replica differs from the server after a catch-up (empty: none)."""
         psycopg = _psycopg()
         try:
-            conn = self._reconnect()
+            conn = self._reconnect(wait=self._attempt_seconds)
             with _snapshot(conn):
                 self._catch_up(conn, full=False)
                 rows = conn.execute(
@@ -627,12 +647,19 @@ class PostgresMemory(PersistentMemory):
         found = self.differences()
         return "ok" if not found else "; ".join(found[:5])
 
+    @property
+    def _attempt_seconds(self) -> float:
+        """How long one reconnection attempt may take (the calls that ask the server
+        something explicitly, ``sync``, ``events``, ``differences``, wait for one)."""
+        return 2 * max(1, round(self.connect_timeout)) + 1.0
+
     def close(self) -> None:
         # Offline too: the replica in RAM never holds a change the server refused, and it
         # may hold changes taken in since the last save (a robot stopped in an outage).
         if not self._closed:
             self.save_replica()
         self._closed = True
+        self._dialer.close()
         for conn in (self._conn, self._listen):
             if conn is not None:
                 try:

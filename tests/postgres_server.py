@@ -140,7 +140,12 @@ def pg_url(pg_server: PgServer) -> Iterator[str]:
 
 class TcpProxy:
     """A real TCP relay in front of the server whose link can be cut and restored: a
-    network partition for one robot, while the server and the other robots go on."""
+    network partition for one robot, while the server and the other robots go on.
+
+    :meth:`cut` is a link that fails loudly (connections reset, new ones refused);
+    :meth:`blackhole` one that drops everything silently, as a dead switch or a cable pulled
+    between two routers does: bytes vanish both ways, open connections stay open, and a new
+    connection is taken but never answered (a client waits out its own connect timeout)."""
 
     def __init__(self, target_port: int) -> None:
         import threading
@@ -149,7 +154,9 @@ class TcpProxy:
         self._listener = socket.create_server(("127.0.0.1", 0))
         self.port = int(self._listener.getsockname()[1])
         self._open = True
+        self._silent = False
         self._sockets: list[socket.socket] = []
+        self._held: list[socket.socket] = []  # taken while silent, never answered
         self._lock = threading.Lock()
         threading.Thread(target=self._accept, daemon=True).start()
 
@@ -164,6 +171,10 @@ class TcpProxy:
             if not self._open:
                 client.close()
                 continue
+            if self._silent:
+                with self._lock:
+                    self._held.append(client)
+                continue
             try:
                 upstream = socket.create_connection(("127.0.0.1", self.target_port))
             except OSError:
@@ -174,11 +185,11 @@ class TcpProxy:
             for a, b in ((client, upstream), (upstream, client)):
                 threading.Thread(target=self._pipe, args=(a, b), daemon=True).start()
 
-    @staticmethod
-    def _pipe(source: socket.socket, sink: socket.socket) -> None:
+    def _pipe(self, source: socket.socket, sink: socket.socket) -> None:
         try:
             while data := source.recv(65536):
-                sink.sendall(data)
+                if not self._silent:
+                    sink.sendall(data)
         except OSError:
             pass
         finally:
@@ -196,7 +207,22 @@ class TcpProxy:
                 s.close()
             self._sockets.clear()
 
+    def blackhole(self) -> None:
+        """Drop every byte from now on, both ways, without closing or refusing anything."""
+        self._silent = True
+
     def restore(self) -> None:
+        """Forward again; connections that lost bytes in a blackhole are reset (their
+        protocol state is gone), as a router coming back does to a stale TCP stream."""
+        if self._silent:
+            self._silent = False
+            with self._lock:
+                for s in self._sockets + self._held:
+                    with contextlib.suppress(OSError):
+                        s.shutdown(socket.SHUT_RDWR)
+                    s.close()
+                self._sockets.clear()
+                self._held.clear()
         self._open = True
 
     def url(self, url: str) -> str:

@@ -168,12 +168,21 @@ def test_unreachable_server_answers_from_the_replica_and_refuses_to_learn(
                 assert other.labels() == ["ball", "cup"]  # nothing half-written
                 other.learn_one(np.full(8, 20.0), "lamp")
             proxy.restore()
-            time.sleep(1.1)  # the replica tries the server again after a second
-            assert "lamp" in robot.labels()
+            assert _followed(robot, ["ball", "cup", "lamp"])
             robot.learn_one(np.full(8, 9.0), "plate")
             assert robot.differences() == []
     finally:
         proxy.close()
+
+
+def _followed(robot: PostgresMemory, labels: list[str], seconds: float = 5.0) -> bool:
+    """Whether the replica shows ``labels`` within ``seconds``: it tries the server again a
+    second after the last failure, in the background (a read never waits on it), and catches
+    up on the first read after it connected."""
+    deadline = time.monotonic() + seconds
+    while sorted(robot.labels()) != labels and time.monotonic() < deadline:
+        time.sleep(0.05)
+    return sorted(robot.labels()) == labels
 
 
 def test_unreachable_at_start_is_one_clear_error(pg_server) -> None:
@@ -313,8 +322,7 @@ def test_a_robot_starts_from_its_replica_file_while_the_server_is_away(
                 other.learn_one(np.full(8, 20.0), "lamp")
                 other.forget("cup")
             proxy.restore()
-            time.sleep(1.1)  # the replica tries the server again after a second
-            assert robot.labels() == ["ball", "lamp"] and robot.online
+            assert _followed(robot, ["ball", "lamp"]) and robot.online
             robot.learn_one(np.full(8, 9.0), "plate")
             assert robot.differences() == []
         finally:
@@ -356,8 +364,7 @@ def test_a_replica_file_of_another_memory_is_refused(
         with PostgresMemory.open(robot_url, connect_timeout=1, replica=old) as robot:
             assert robot.labels() == ["ghost"]
             proxy.restore()
-            time.sleep(1.1)
-            assert robot.labels() == ["cup"] and robot.differences() == []
+            assert _followed(robot, ["cup"]) and robot.differences() == []
     finally:
         proxy.close()
 

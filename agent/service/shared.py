@@ -136,7 +136,10 @@ class SharedAgent:
         self._following = callable(getattr(agent.memory, "follow", None))
         if agent.memory_path is not None:
             labels = [o["label"] for o in listing]
-            self._gallery.open(agent.memory_path, labels)
+            memory = agent.memory
+            self._gallery.open(
+                agent.memory_path, labels, lambda: bool(getattr(memory, "online", True))
+            )
 
     def preload(self, frame: np.ndarray | None = None) -> None:
         """Load the perception models and the recogniser now, each run once (on ``frame``, a

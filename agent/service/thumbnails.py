@@ -13,6 +13,9 @@ truth: thumbnails of labels it no longer has are dropped.
   Pictures are written after the change they illustrate commits (never in its transaction: a
   teach does not wait on a JPEG); with the server out of reach a picture is simply not kept
   (the object is, once the server answers, learned without one) and reads answer "none".
+  The gallery asks the memory whether its server is reachable before each call, and the
+  connection is (re)made on a thread of its own (``pg_connection.Dialer``): over a link that
+  drops packets silently no thumbnail request waits out a connect timeout.
 """
 
 from __future__ import annotations
@@ -20,7 +23,7 @@ from __future__ import annotations
 import logging
 import sqlite3
 import time
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any, Protocol
@@ -40,6 +43,9 @@ log = logging.getLogger(__name__)
 #: another robot's rename moves its picture a moment after the rename commits).
 ORPHAN_SECONDS = 30.0
 _RETRY_SECONDS = 2.0
+#: Seconds a call waits for a reconnection under way (the first connection: the connect
+#: timeout, at start-up).
+_WAIT = 0.25
 #: The longer side of a gallery picture, pixels.
 THUMB_SIZE = 160
 
@@ -88,8 +94,15 @@ class Gallery:
     def __init__(self) -> None:
         self._pool = ThreadPoolExecutor(1, thread_name_prefix="teachbot-thumbs")
         self._store: Thumbnails | None = None
+        self._reachable: Callable[[], bool] = lambda: True
 
-    def open(self, memory: Path | str, labels: list[str]) -> None:
+    def open(
+        self, memory: Path | str, labels: list[str], reachable: Callable[[], bool] | None = None
+    ) -> None:
+        """``reachable``: whether the memory's server answers now (a fleet memory's
+        ``online``); while it does not, pictures are neither read nor written."""
+        if reachable is not None:
+            self._reachable = reachable
         self._pool.submit(self._open, memory, labels).result()
 
     def _open(self, memory: Path | str, labels: list[str]) -> None:
@@ -101,18 +114,38 @@ class Gallery:
         if self._store is not None:
             self._pool.submit(self._put, label, patch)
 
+    def _usable(self) -> Thumbnails | None:
+        """The store, or None while the memory's server is out of reach (its connection is
+        let go: it went down with the memory's)."""
+        if self._store is None:
+            return None
+        if not self._reachable():
+            offline = getattr(self._store, "offline", None)
+            if callable(offline):
+                offline()
+            return None
+        return self._store
+
     def _put(self, label: str, patch: Any) -> None:
-        if self._store is not None:
-            self._store.put(label, encode_thumbnail(patch))
+        if (store := self._usable()) is not None:
+            store.put(label, encode_thumbnail(patch))
 
     def op(self, name: str, *args: Any) -> None:
         """Queue a store call (``delete``, ``rename``, ``keep_only``) after those before."""
         if self._store is not None:
-            self._pool.submit(lambda: getattr(self._store, name)(*args))
+            self._pool.submit(self._op, name, args)
+
+    def _op(self, name: str, args: tuple[Any, ...]) -> None:
+        if (store := self._usable()) is not None:
+            getattr(store, name)(*args)
 
     def get(self, label: str) -> bytes | None:
         """The picture, after every write queued before (None: none kept)."""
-        return self._pool.submit(lambda: self._store.get(label) if self._store else None).result()
+        return self._pool.submit(self._get, label).result()
+
+    def _get(self, label: str) -> bytes | None:
+        store = self._usable()
+        return None if store is None else store.get(label)
 
     def close(self) -> None:
         try:
@@ -184,35 +217,49 @@ class ServerThumbnails:
         "jpeg bytea NOT NULL, updated double precision NOT NULL)"
     )
 
-    def __init__(self, url: str) -> None:
-        self.url = url
-        self._conn: Any = None
-        self._next_attempt = 0.0
+    def __init__(self, url: str, connect_timeout: float = 3.0) -> None:
+        from teachbot.memory.pg_connection import Dialer
 
-    def _db(self) -> Any:
-        """The connection, (re)opened at most every few seconds while the server is away."""
-        from teachbot.memory.persistence import MemoryStoreError, MemoryUnavailableError
+        self.url = url
+        self.connect_timeout = connect_timeout
+        self._conn: Any = None
+        self._connected_once = False
+        self._dialer = Dialer(self._dial, _RETRY_SECONDS)
+
+    def _dial(self) -> Any:
         from teachbot.memory.postgres import PostgresMemory
 
-        if self._conn is not None and not self._conn.closed:
-            return self._conn
-        now = time.monotonic()
-        if now < self._next_attempt:
-            return None
-        self._next_attempt = now + _RETRY_SECONDS
-        try:
-            conn = PostgresMemory._connect(self.url, 5.0)
-        except (MemoryUnavailableError, MemoryStoreError) as exc:
-            log.warning("thumbnails: %s", exc)
-            return None
+        conn = PostgresMemory._connect(self.url, self.connect_timeout)
         try:
             conn.execute(self._TABLE)
-        except Exception as exc:
-            log.warning("thumbnails: cannot use teachbot.thumbnails (%s)", exc)
+        except BaseException:
             conn.close()
-            return None
-        self._conn = conn
+            raise
         return conn
+
+    def _db(self) -> Any:
+        """The connection; when there is none, what a background attempt made (one is
+        started at most every few seconds), or None at once while it is under way."""
+        if self._conn is not None and not self._conn.closed:
+            return self._conn
+        wait = _WAIT if self._connected_once else self.connect_timeout + 1.0
+        made = self._dialer.take(wait)
+        if made is None:
+            return None
+        if isinstance(made, BaseException):
+            log.warning("thumbnails: %s", str(made).strip().splitlines()[0] if str(made) else made)
+            return None
+        self._conn, self._connected_once = made, True
+        return made
+
+    def offline(self) -> None:
+        """Let the connection go (the memory found its server out of reach)."""
+        if self._conn is not None:
+            try:
+                self._conn.close()
+            except Exception:  # a broken socket may fail to close; it is gone anyway
+                log.debug("closing the thumbnails connection failed", exc_info=True)
+            self._conn = None
 
     def _run(self, query: str, args: tuple[Any, ...] = ()) -> Any:
         conn = self._db()
@@ -262,6 +309,5 @@ class ServerThumbnails:
         )
 
     def close(self) -> None:
-        if self._conn is not None:
-            self._conn.close()
-            self._conn = None
+        self._dialer.close()
+        self.offline()
