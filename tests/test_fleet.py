@@ -268,3 +268,27 @@ def test_a_robot_that_was_asked_nothing_keeps_what_the_fleet_taught(pg_url: str)
     finally:
         again.send_signal(signal.SIGTERM)
         again.wait(30)
+
+
+def test_memory_copy_keeps_the_thumbnails(tmp_path: Path, pg_url: str) -> None:
+    """Written before the fix: on the unchanged code the copy's robot had no picture (404)."""
+    from teachbot.agent.cli import main
+
+    source, back = tmp_path / "robot.sqlite", tmp_path / "back.sqlite"
+    with robot(source) as (_, client):  # type: ignore[arg-type]
+        for colour, name in ((RED, "red cup"), (BLUE, "blue ball"), (YELLOW, "yellow boat")):
+            assert teach(client, colour, name).status_code == 200
+        assert client.delete("/objects/blue ball").status_code == 200
+        until(lambda: client.get("/objects/yellow boat/thumbnail").status_code == 200, 3.0)
+        pictures = {n: client.get(f"/objects/{n}/thumbnail").content for n in labels(client)}
+    assert sorted(pictures) == ["red cup", "yellow boat"]
+    assert main(["memory", "copy", str(source), pg_url]) == 0
+    with robot(pg_url) as (_, client):
+        for name, jpeg in pictures.items():
+            got = client.get(f"/objects/{name}/thumbnail")
+            assert got.status_code == 200 and got.content == jpeg, name
+        assert client.get("/objects/blue ball/thumbnail").status_code == 404
+    assert main(["memory", "copy", pg_url, str(back)]) == 0
+    with robot(back) as (_, client):  # type: ignore[arg-type]
+        for name, jpeg in pictures.items():
+            assert client.get(f"/objects/{name}/thumbnail").content == jpeg, name

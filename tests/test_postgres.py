@@ -240,7 +240,9 @@ def test_memory_copy_between_sqlite_and_postgresql(tmp_path, pg_url, blob_stream
         stats = lite.stats()
     code, out, err = run_cli(capsys, "memory", "copy", str(source), pg_url)
     assert code == 0, err
-    assert out == [{"copied": str(source), "to": pg_url, "labels": 8, "stored_vectors": 40}]
+    assert out == [
+        {"copied": str(source), "to": pg_url, "labels": 8, "stored_vectors": 40, "thumbnails": 0}
+    ]
     with PostgresMemory.open(pg_url) as pg:
         assert pg.learner.predict_many(xs[200:]) == expected
         assert pg.stats() == stats and pg.descriptor == "hsv"

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import sqlite3
 from pathlib import Path
 from typing import Any
 
@@ -21,6 +22,7 @@ from teachbot.agent.cli.common import (
 from teachbot.agent.config import TeachbotConfig
 from teachbot.agent.paths import descriptor_cache_path
 from teachbot.agent.views import ViewDescriber
+from teachbot.common import TeachbotError
 
 log = logging.getLogger(__name__)
 
@@ -135,14 +137,23 @@ def _copy(args: argparse.Namespace, config: TeachbotConfig) -> int:
                 )
         with open_store(target_path, config, write=True) as target:
             count = source.copy_into(target)
-            print_json(
-                {
-                    "copied": shown(source_path),
-                    "to": shown(target_path),
-                    "labels": count,
-                    "stored_vectors": target.stats().stored_vectors,
-                }
-            )
+            vectors = target.stats().stored_vectors
+            labels = target.labels()
+    from teachbot.agent.service.thumbnails import copy_thumbnails
+    from teachbot.memory.pg_connection import redact
+
+    out: dict[str, Any] = {
+        "copied": shown(source_path),
+        "to": shown(target_path),
+        "labels": count,
+        "stored_vectors": vectors,
+    }
+    try:  # the objects are copied: pictures that do not make it are said, not undone
+        out["thumbnails"] = copy_thumbnails(source_path, target_path, labels)
+    except (TeachbotError, OSError, sqlite3.Error) as exc:
+        out["thumbnails"] = 0
+        out["warning"] = f"the thumbnails were not copied ({redact(str(exc))})"
+    print_json(out)
     return 0
 
 

@@ -33,6 +33,7 @@ __all__ = [
     "ServerThumbnails",
     "ThumbnailStore",
     "Thumbnails",
+    "copy_thumbnails",
     "encode_thumbnail",
     "open_thumbnails",
 ]
@@ -76,14 +77,43 @@ class Thumbnails(Protocol):
 
     def keep_only(self, labels: Iterable[str]) -> None: ...
 
+    def labels(self) -> list[str]: ...
+
     def close(self) -> None: ...
 
 
-def open_thumbnails(memory: Path | str) -> Thumbnails:
-    """The thumbnails of the memory at ``memory`` (a file, or a fleet memory's URL)."""
+def open_thumbnails(memory: Path | str, strict: bool = False) -> Thumbnails:
+    """The thumbnails of the memory at ``memory`` (a file, or a fleet memory's URL);
+    ``strict``: a fleet memory's server errors raise (``memory copy``) instead of being
+    logged and answered as "no picture" (the service: a picture is never worth an error)."""
     if isinstance(memory, Path):
         return ThumbnailStore(ThumbnailStore.path_for(memory))
-    return ServerThumbnails(memory)
+    return ServerThumbnails(memory, strict=strict)
+
+
+def copy_thumbnails(source: Path | str, target: Path | str, labels: Iterable[str]) -> int:
+    """The pictures of ``labels`` from one memory's thumbnails to another's, file or server
+    either way (``memory copy``, after the objects are copied); returns how many. A memory
+    file with no thumbnails beside it has none to give (no file is made for it)."""
+    if isinstance(source, Path) and not ThumbnailStore.path_for(source).is_file():
+        return 0
+    wanted = list(labels)
+    src = open_thumbnails(source, strict=True)
+    try:
+        found = [label for label in src.labels() if label in set(wanted)]
+        if not found:
+            return 0
+        dst = open_thumbnails(target, strict=True)
+        try:
+            for label in found:
+                jpeg = src.get(label)
+                if jpeg is not None:
+                    dst.put(label, jpeg)
+        finally:
+            dst.close()
+    finally:
+        src.close()
+    return len(found)
 
 
 class Gallery:
@@ -198,6 +228,10 @@ class ThumbnailStore:
         self._db.execute("DELETE FROM thumbnails WHERE label = ?", (new,))
         self._db.execute("UPDATE thumbnails SET label = ? WHERE label = ?", (new, old))
 
+    def labels(self) -> list[str]:
+        """The labels that have a picture."""
+        return [label for (label,) in self._db.execute("SELECT label FROM thumbnails")]
+
     def keep_only(self, labels: Iterable[str]) -> None:
         keep = set(labels)
         rows = self._db.execute("SELECT label FROM thumbnails").fetchall()
@@ -217,11 +251,13 @@ class ServerThumbnails:
         "jpeg bytea NOT NULL, updated double precision NOT NULL)"
     )
 
-    def __init__(self, url: str, connect_timeout: float = 3.0) -> None:
+    def __init__(self, url: str, connect_timeout: float = 3.0, strict: bool = False) -> None:
+        """``strict``: errors raise (a ``MemoryStoreError``) instead of being logged."""
         from teachbot.memory.pg_connection import Dialer
 
         self.url = url
         self.connect_timeout = connect_timeout
+        self.strict = strict
         self._conn: Any = None
         self._connected_once = False
         self._dialer = Dialer(self._dial, _RETRY_SECONDS)
@@ -244,9 +280,15 @@ class ServerThumbnails:
             return self._conn
         wait = _WAIT if self._connected_once else self.connect_timeout + 1.0
         made = self._dialer.take(wait)
+        if made is None and self.strict:
+            made = TimeoutError(f"no connection within {wait:.0f} s")
         if made is None:
             return None
         if isinstance(made, BaseException):
+            if self.strict:
+                from teachbot.memory.persistence import MemoryStoreError
+
+                raise MemoryStoreError(f"thumbnails: {made}") from None
             log.warning("thumbnails: %s", str(made).strip().splitlines()[0] if str(made) else made)
             return None
         self._conn, self._connected_once = made, True
@@ -268,6 +310,10 @@ class ServerThumbnails:
         try:
             return conn.execute(query, args)
         except Exception as exc:
+            if self.strict:
+                from teachbot.memory.persistence import MemoryStoreError
+
+                raise MemoryStoreError(f"thumbnails: {exc}") from None
             log.warning("thumbnails: %s", str(exc).strip().splitlines()[0] if str(exc) else exc)
             try:
                 conn.close()
@@ -298,6 +344,11 @@ class ServerThumbnails:
             "ON CONFLICT (label) DO UPDATE SET jpeg = EXCLUDED.jpeg, updated = EXCLUDED.updated",
             (old, new, time.time()),
         )
+
+    def labels(self) -> list[str]:
+        """The labels that have a picture."""
+        cursor = self._run("SELECT label FROM teachbot.thumbnails")
+        return [] if cursor is None else [label for (label,) in cursor.fetchall()]
 
     def keep_only(self, labels: Iterable[str]) -> None:
         """Drop the pictures of objects the fleet no longer knows (the server's labels are
