@@ -94,13 +94,15 @@ class Dialer:
         self._result: Any = None  # what the finished attempt made, or the error it raised
         self._done = threading.Event()
         self._failed_at = time.monotonic() if failed else -float("inf")
+        self._started = -float("inf")  # when the attempt under way (or the last one) began
         self._closed = False
 
     def take(self, wait: float = 0.0, force: bool = False) -> Any:
         """What the last attempt made (handed over once), or the error it raised, or None
         while none has finished. Starts an attempt when none is running and either ``force``
-        or ``retry`` seconds have passed since the last failure; waits at most ``wait``
-        seconds for it."""
+        or ``retry`` seconds have passed since the last failure; waits for it until ``wait``
+        seconds after it started (an attempt that has not connected by then is one that waits
+        out its timeout: the caller goes on at once)."""
         with self._lock:
             if self._closed:
                 return None
@@ -109,9 +111,11 @@ class Dialer:
                 self._thread = threading.Thread(
                     target=self._attempt, name="teachbot-pg-connect", daemon=True
                 )
+                self._started = time.monotonic()
                 self._thread.start()
-        if wait > 0:
-            self._done.wait(wait)
+            remaining = self._started + wait - time.monotonic()
+        if remaining > 0:
+            self._done.wait(remaining)
         with self._lock:
             if not self._done.is_set():
                 return None

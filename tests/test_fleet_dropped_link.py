@@ -66,6 +66,7 @@ def test_a_silent_link_never_holds_up_the_memory(pg_url: str) -> None:
                 for name, call in calls:
                     slowest[name] = max(slowest.get(name, 0.0), _timed(call))
                 time.sleep(0.05)
+        print("slowest call with the link silent, s:", slowest)
         assert max(slowest.values()) < QUICK, slowest
         assert memory.labels() == ["cup"] and not memory.online
 
@@ -109,6 +110,7 @@ def test_a_silent_link_never_holds_up_the_service(pg_url: str) -> None:
             ):
                 slowest[name] = max(slowest.get(name, 0.0), _timed(call))
             time.sleep(0.05)
+        print("slowest call with the link silent, s:", slowest)
         assert max(slowest.values()) < QUICK, slowest
         assert statuses == {503}
         refused = teach(client, YELLOW, "yellow boat")
