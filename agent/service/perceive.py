@@ -68,8 +68,16 @@ def _orphan_watch(parent: int) -> None:
     os._exit(0)
 
 
-def _warm() -> bool:
+def _started() -> bool:
     return _perceiver is not None
+
+
+def _warm(frame: np.ndarray | None) -> list[Any]:
+    from teachbot.agent.service.warmup import warm_perceiver
+
+    if _perceiver is None:
+        raise RuntimeError("the perception worker has not started")
+    return warm_perceiver(_perceiver, frame)
 
 
 def _stream(name: str) -> Any:
@@ -115,9 +123,18 @@ class PerceiverPool:
             )
             for _ in range(self.workers)
         ]
-        for ready in [pool.submit(_warm) for pool in self._pools]:
+        for ready in [pool.submit(_started) for pool in self._pools]:
             ready.result()
         return self
+
+    def warm(self, frame: np.ndarray | None = None) -> None:
+        """Run every worker's models on ``frame`` (blank if None) and its decision code on a
+        drawn scene (``warmup.warm_perceiver``), all workers at once; their answers are
+        unpickled here as a frame's are."""
+        if not self._pools:
+            raise RuntimeError("PerceiverPool.setup() has not been called")
+        for done in [pool.submit(_warm, frame) for pool in self._pools]:
+            done.result()
 
     def perceive(
         self, frame: np.ndarray, now: float, source: str, worker: int = 0, stream: str | None = None

@@ -142,16 +142,25 @@ class SharedAgent:
             )
 
     def preload(self, frame: np.ndarray | None = None) -> None:
-        """Load the perception models and the recogniser now, each run once (on ``frame``, a
-        camera frame with a person in it, else a blank one: the hand and body landmark models
-        first run on the first person seen), so the first frame and the first WAV cost about
-        what the tenth does (``serve`` does this before it prints that it is ready)."""
+        """Load the perception models and the recogniser now and run everything a first
+        request would run for the first time (``warmup``: the models on ``frame``, a camera
+        frame, else a blank one; the target and held-object code on a drawn scene; the body
+        decoders; the parser), so the first frame and the first WAV cost about what the
+        tenth does (``serve`` does this before it prints that it is ready)."""
+        from teachbot.agent.service.warmup import warm_decoders
+
         pool = self.gate.pool()
-        warm = frame if frame is not None else np.zeros((480, 640, 3), np.uint8)
-        for worker in range(self.gate.perceivers):
-            pool.perceive(warm, 0.0, "preload", worker)
-        if self.offers_asr:
-            self._asr.submit(self._warm_asr).result()
+        warming = self._asr.submit(self._warm_asr) if self.offers_asr else None
+        pool.warm(frame)
+        warm_decoders()
+        self._call(self._warm_parser)
+        if warming is not None:
+            warming.result()
+
+    def _warm_parser(self) -> None:
+        # the grammar's first match and the repair of a correction build their tables
+        for text in ("this is a red cup", "no, it's a stapler", "what is this?"):
+            self._require().parser.parse(text)
 
     def _warm_asr(self) -> None:
         # a second of noise straight through the recogniser (the VAD would keep it from it)
