@@ -68,8 +68,8 @@ _LOCK = 0x7465616368626F74
 #: of their own (``pg_connection.Dialer``): over a link that drops packets silently one waits
 #: out the whole connect timeout, and neither a read nor a change waits on it.
 _RETRY_SECONDS = 1.0
-#: A change waits at most this long for a reconnection under way (a server that answers
-#: connects in milliseconds; behind a silent link the change is refused at once instead).
+#: A change waits for a reconnection attempt until this long after it began (a server that
+#: answers connects in milliseconds; behind a silent link the change is refused instead).
 _WRITE_WAIT = 0.25
 #: One simple query: the transaction, the write lock, then (a statement after the lock, so
 #: its snapshot holds every earlier commit) the newest event and this change's number.
@@ -263,8 +263,8 @@ class PostgresMemory(PersistentMemory):
     def _reconnect(self, wait: float = _WRITE_WAIT, force: bool = True) -> Any:
         """The write connection; if the server went away, the connections a background
         attempt made (one is started if none is under way: always when ``force``d, else at
-        most once a :data:`_RETRY_SECONDS`), waiting at most ``wait`` seconds for it.
-        MemoryUnavailableError while there is none."""
+        most once a :data:`_RETRY_SECONDS`), waiting for it until ``wait`` seconds after it
+        began. MemoryUnavailableError while there is none."""
         if self._closed:
             raise MemoryStoreError(f"{self.path}: memory closed")
         if self._conn is None or self._conn.closed:
