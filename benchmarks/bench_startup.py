@@ -2,6 +2,7 @@
 
     python benchmarks/bench_startup.py [--data ../shared/data] [--runs 5] [--sets nico,tissue]
         [--modes no-preload,preload,warm-frame] [--code DIR]
+    python benchmarks/bench_startup.py --perceiver [--runs 3]
 
 Servers started one after another on the same machine, in turn: ``serve --no-preload`` (the
 models load on first use, the old behaviour), ``serve`` (``--preload``, the default) and
@@ -16,6 +17,12 @@ image again, so first / tenth compares the same work cold and warm (different im
 different times: 100-400 ms here). Frame sets: ``nico`` (pointing_nico frames 0-8, a person
 pointing at blocks; then frame0) and ``tissue`` (gestureimt show_tissue_box.mp4 frames 40, 45,
 ..., 80, a tissue box held up in both hands; then frame 40).
+
+``--perceiver`` looks inside one perception process instead (no server): a fresh Perceiver
+warmed three ways (the models on a blank frame only; that frame also through the speak-only
+candidate search, as the preload before issue 26's warm-up did; ``warmup.warm_perceiver``,
+the drawn scene), then the set's first frame six times; the first frame's CPU time beyond
+the median of the other five, each way ``--runs`` times in fresh processes.
 
 Printed, per mode and set (medians over the runs, with the runs' lowest and highest first /
 tenth): the first, the median of the rest and the tenth, first / tenth (target <= 1.5), and
@@ -162,6 +169,51 @@ def frame_set(name: str, data: Path) -> list[bytes]:
     return [*frames, frames[0]]
 
 
+def one_perceiver(warm: str, name: str, data: Path) -> float:
+    """In this process: the first frame's CPU ms beyond the median of the next five, after
+    warming a fresh Perceiver ``warm``'s way (``models``, ``blank``, ``scene``)."""
+    import cv2
+    import numpy as np
+
+    from teachbot.agent.service.warmup import warm_perceiver
+    from teachbot.perception.vision.perceiver import Perceiver
+
+    perceiver = Perceiver(video=False).setup()
+    blank = np.zeros((480, 640, 3), np.uint8)
+    if warm == "models":
+        perceiver.process(blank, 0.0)
+    elif warm == "blank":
+        perceiver.interaction_event(perceiver.process(blank, 0.0), blank, "warm")
+    else:
+        warm_perceiver(perceiver)
+    jpeg = np.frombuffer(frame_set(name, data)[0], np.uint8)
+    frame = cv2.cvtColor(cv2.imdecode(jpeg, cv2.IMREAD_COLOR), cv2.COLOR_BGR2RGB)
+    cpu = []
+    for _ in range(6):
+        t = time.process_time()
+        perceiver.interaction_event(perceiver.process(frame, 0.0), frame, "x")
+        cpu.append((time.process_time() - t) * 1e3)
+    perceiver.close()
+    return cpu[0] - statistics.median(cpu[1:])
+
+
+def perceiver_table(data: Path, runs: int) -> None:
+    print(f"first frame's CPU ms beyond the next five's median, {runs} fresh processes each\n")
+    print("| warmed with | set | runs | median |\n|---|---|---|---|")
+    for warm in ("models", "blank", "scene"):
+        for name in ("nico", "tissue"):
+            extra = []
+            for _ in range(runs):
+                out = subprocess.run(
+                    [sys.executable, __file__, "--data", str(data), "--one", warm, name],
+                    capture_output=True, text=True, cwd=ROOT, check=True,
+                    env={**os.environ, "PYTHONPATH": str(ROOT)},  # this checkout's teachbot
+                )  # fmt: skip
+                extra.append(float(out.stdout.split()[-1]))
+            shown = ", ".join(f"{e:+.0f}" for e in extra)
+            print(f"| {warm} | {name} | {shown} | {statistics.median(extra):+.0f} |")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--data", type=Path, default=ROOT.parent / "shared" / "data")
@@ -169,9 +221,17 @@ def main() -> None:
     parser.add_argument("--sets", default="nico,tissue")
     parser.add_argument("--modes", default=",".join(MODES))
     parser.add_argument("--code", type=Path, help="also run serve (preload) from this checkout")
+    parser.add_argument("--perceiver", action="store_true", help="one perception process")
+    parser.add_argument("--one", nargs=2, metavar=("WARM", "SET"), help=argparse.SUPPRESS)
     args = parser.parse_args()
+    if args.one:
+        print(one_perceiver(args.one[0], args.one[1], args.data))
+        return
     if not (args.data / "pointing_nico" / "frames").is_dir():
         raise SystemExit(f"no {args.data}/pointing_nico/frames: give --data (the shared data)")
+    if args.perceiver:
+        perceiver_table(args.data, args.runs)
+        return
     if not shutil.which("flite"):
         raise SystemExit("needs flite (apt install flite)")
     modes = {m: [a.format(data=args.data) for a in MODES[m]] for m in args.modes.split(",")}

@@ -1,22 +1,23 @@
 """What the first request would pay for, paid while ``serve`` preloads (issue 26).
 
-Measured in one perception process (CPU time; a pointing_nico point frame and a GestureIMT
-show frame, three runs each; docs/embedding.md, "Start-up"): after the models have run once on
-a blank frame and nothing else, the first frame costs 55-89 ms more than the next ones. Not for
-the landmark models: their first run on a hand or a body costs what every run does (their
-interpreters are built when the graphs start), so no image of a person is needed. What costs
-is the code that runs once hands are found: the target search and the held-object
-segmentation (OpenCV builds its RGB->Lab tables on the first Lab conversion; GrabCut, SLIC and
-numpy's lazily imported ``numpy.random`` pay their first call). The earlier preload's blank
-frame also went through the speak-only candidate search, which happened to warm most of it
-(0-17 ms left); :func:`warm_perceiver` runs each path on purpose, the perceiver's own decision
-code (:meth:`Perceiver.decide`, the functions a frame reaches) on a drawn scene with drawn
+Measured in one perception process (``bench_startup.py --perceiver``: CPU time, a pointing_nico
+point frame and a GestureIMT show frame, three fresh processes each; docs/embedding.md, "Start-
+up"): after the models have run once on a blank frame and nothing else, the first frame costs
+50-69 ms more than the next ones. Not for the landmark models: their first run on a hand or a
+body costs what every run does (their interpreters are built when the graphs start), so no
+image of a person is needed. What costs is the code that runs once hands are found: the target
+search and the held-object segmentation (OpenCV builds its RGB->Lab tables on the first Lab
+conversion; GrabCut, SLIC and numpy's lazily imported ``numpy.random`` pay their first call).
+The earlier preload's blank frame also went through the speak-only candidate search, which
+happened to warm all of it that can be measured (median +2 / +3 ms left).
+:func:`warm_perceiver` runs each path on purpose (-3 / +2 ms), so that the warm-up does not
+rest on what a blank frame happens to reach: the perceiver's own decision code
+(:meth:`Perceiver.decide`, the functions a frame reaches) on a drawn scene with drawn
 landmarks, since no installed package ships an image of a hand (matplotlib's Grace Hopper
 portrait has a body, no hands) and the detectors find none in a drawing: a pointing hand over
-coloured blocks, a fist holding a box up, and the blocks alone (-3 to +3 ms left). The server
-pays its own firsts too: unpickling a perception answer (importing its modules there, ~20 ms),
-the body decoders (:func:`warm_decoders`) and the parser's first parse (~25 ms,
-``SharedAgent.preload``)."""
+coloured blocks, a fist holding a box up, and the blocks alone. The server pays its own firsts
+too: unpickling a perception answer (importing its modules there, ~20 ms), the body decoders
+(:func:`warm_decoders`) and the parser's first parse (up to ~25 ms, ``SharedAgent.preload``)."""
 
 from __future__ import annotations
 
