@@ -6,20 +6,27 @@ every text (issue 27). Kept apart from :mod:`teachbot.memory.postgres`, which us
 from __future__ import annotations
 
 import contextlib
+import logging
 import re
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from typing import Any
 
 __all__ = [
     "STATEMENT_SECONDS",
     "TCP_OPTIONS",
     "Dialer",
+    "abort",
     "connection_class",
     "display_url",
+    "last_row",
     "redact",
+    "snapshot",
 ]
+
+log = logging.getLogger(__name__)
 
 #: Seconds one exchange with the server may take: the server's ``statement_timeout`` (a slow
 #: query) and the client's own deadline on every wait (a frozen server enforces nothing: a
@@ -159,3 +166,34 @@ def _close_all(made: Any) -> None:
         if callable(close):
             with contextlib.suppress(Exception):  # a broken socket may fail to close
                 close()
+
+
+def last_row(cursor: Any) -> Any:
+    """The first row of the last result of a multi-statement query."""
+    row = None
+    for result in cursor.results():
+        if result.description is not None:
+            row = result.fetchone()
+    return row
+
+
+def abort(conn: Any) -> None:
+    """End a failed transaction if the connection still stands (the server ends it
+    itself when the connection is gone)."""
+    from psycopg import pq
+
+    if conn.closed or conn.broken:
+        return
+    try:
+        if conn.info.transaction_status != pq.TransactionStatus.IDLE:
+            conn.execute("ROLLBACK")
+    except Exception:
+        log.debug("rollback after a failed change failed", exc_info=True)
+
+
+@contextmanager
+def snapshot(conn: Any) -> Iterator[None]:
+    """A read-only transaction that sees one snapshot for all its statements."""
+    with conn.transaction():
+        conn.execute("SET TRANSACTION ISOLATION LEVEL REPEATABLE READ READ ONLY")
+        yield

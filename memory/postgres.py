@@ -50,9 +50,12 @@ from teachbot.memory.pg_connection import (
     STATEMENT_SECONDS,
     TCP_OPTIONS,
     Dialer,
+    abort,
     connection_class,
     display_url,
+    last_row,
     redact,
+    snapshot,
 )
 from teachbot.memory.replica import load_replica, save_replica
 
@@ -279,7 +282,7 @@ class PostgresMemory(PersistentMemory):
                 raise made
             self._conn, self._listen = made
             log.info("memory server %s reachable; catching up", self.path)
-            with _snapshot(self._conn):
+            with snapshot(self._conn):
                 created = _created(self._conn)
                 self._catch_up(self._conn, full=bool(self._created) and created != self._created)
                 self._created = created
@@ -424,7 +427,7 @@ class PostgresMemory(PersistentMemory):
     @classmethod
     def _read(cls, conn: Any, url: str) -> tuple[ObjectLearner, str, str | None, int] | None:
         """The whole memory from one snapshot (None: no memory there yet)."""
-        with _snapshot(conn):
+        with snapshot(conn):
             return cls._read_rows(conn, url)
 
     @staticmethod
@@ -536,7 +539,7 @@ class PostgresMemory(PersistentMemory):
                 if note.extra.isdigit():
                     newest = max(newest, int(note.extra))
             if newest > self.cursor:
-                with _snapshot(self._conn):
+                with snapshot(self._conn):
                     self._catch_up(self._conn, full=False)
         except (psycopg.Error, AttributeError) as exc:
             log.warning(
@@ -550,7 +553,7 @@ class PostgresMemory(PersistentMemory):
         psycopg = _psycopg()
         try:
             conn = self._reconnect(wait=self._attempt_seconds)
-            with _snapshot(conn):
+            with snapshot(conn):
                 self._catch_up(conn, full=False)
         except psycopg.Error as exc:
             raise self._unavailable(exc) from None
@@ -570,14 +573,14 @@ class PostgresMemory(PersistentMemory):
         except (psycopg.Error, MemoryUnavailableError) as exc:
             raise self._unavailable(exc) from None
         try:
-            head, seq = _last_row(conn.execute(_BEGIN))
+            head, seq = last_row(conn.execute(_BEGIN))
             if int(head) != self.cursor:
                 self._catch_up(conn, full=False)
             with conn.pipeline():
                 yield _PgTransaction(conn, int(seq))
                 conn.execute("COMMIT")
         except BaseException as exc:
-            _abort(conn)
+            abort(conn)
             if isinstance(exc, psycopg.OperationalError | psycopg.InterfaceError):
                 raise self._unavailable(exc) from None
             if isinstance(exc, psycopg.Error):
@@ -619,7 +622,7 @@ class PostgresMemory(PersistentMemory):
         psycopg = _psycopg()
         try:
             conn = self._reconnect(wait=self._attempt_seconds)
-            with _snapshot(conn):
+            with snapshot(conn):
                 self._catch_up(conn, full=False)
                 rows = conn.execute(
                     "SELECT label, state FROM teachbot.labels", binary=True
@@ -672,41 +675,10 @@ class PostgresMemory(PersistentMemory):
         return self
 
 
-def _last_row(cursor: Any) -> Any:
-    """The first row of the last result of a multi-statement query."""
-    row = None
-    for result in cursor.results():
-        if result.description is not None:
-            row = result.fetchone()
-    return row
-
-
-def _abort(conn: Any) -> None:
-    """End a failed transaction if the connection still stands (the server ends it
-    itself when the connection is gone)."""
-    from psycopg import pq
-
-    if conn.closed or conn.broken:
-        return
-    try:
-        if conn.info.transaction_status != pq.TransactionStatus.IDLE:
-            conn.execute("ROLLBACK")
-    except Exception:
-        log.debug("rollback after a failed change failed", exc_info=True)
-
-
 def _created(conn: Any) -> str:
     """The server memory's creation stamp."""
     row = conn.execute("SELECT value FROM teachbot.meta WHERE key = 'created'").fetchone()
     return str(row[0]) if row is not None else ""
-
-
-@contextmanager
-def _snapshot(conn: Any) -> Iterator[None]:
-    """A read-only transaction that sees one snapshot for all its statements."""
-    with conn.transaction():
-        conn.execute("SET TRANSACTION ISOLATION LEVEL REPEATABLE READ READ ONLY")
-        yield
 
 
 def _same(a: dict[str, np.ndarray], b: dict[str, np.ndarray]) -> bool:
