@@ -22,7 +22,7 @@ from teachbot.dialogue.records import (
 )
 from teachbot.dialogue.understanding import Intent
 from teachbot.memory.base import Recognition
-from teachbot.memory.distances import pair_distances
+from teachbot.memory.distances import open_set_prior, pair_distances
 from teachbot.perception.events import ObjectView
 
 __all__ = ["Answering"]
@@ -120,14 +120,33 @@ class Answering:
                 return guess
         return None
 
+    def alike(self, views: Sequence[ObjectView], others: Sequence[ObjectView]) -> bool:
+        """Some of ``views`` is within the open-set threshold (the memory's, or the prior of
+        its distance before it has one) of some of ``others``: they may be one object. True
+        when that cannot be told (no descriptors, no threshold)."""
+        a = [v.vector for v in views if v.vector is not None]
+        b = [v.vector for v in others if v.vector is not None]
+        if not a or not b:
+            return True
+        threshold = self.memory.recognize(a[0]).threshold
+        if threshold is None:
+            threshold = open_set_prior(self.distance)
+        if threshold is None:
+            return True
+        d = pair_distances(np.stack([*a, *b]), self.distance)[: len(a), len(a) :]
+        return float(d.min()) <= threshold
+
     def extra_view_fits(self) -> bool:
         """A silent extra view is taken only if its nearest stored view is of the object just
         taught (a new object shown without words is not "another side"; the k-NN vote is not
-        asked, as the object just taught has one view against the others' many)."""
+        asked, as the object just taught has one view against the others' many), and near
+        enough to be asked about as a guess (``guess_within`` the open-set threshold): with
+        one object known, every view's nearest object is that one."""
         more = self._more_for
         rec = self._recognise()
-        nearest = min(rec.neighbours, key=lambda n: n[1], default=(rec.label, 0.0))[0]
-        return more is not None and nearest == more[0]
+        nearest, d = min(rec.neighbours, key=lambda n: n[1], default=(rec.label, 0.0))
+        near = rec.threshold is None or d <= self.settings.guess_within * rec.threshold
+        return more is not None and nearest == more[0] and near
 
     def _record_recognition(self, answer: str | None) -> None:
         rec = self._recognise()

@@ -61,6 +61,9 @@ __all__ = [
 
 #: The conversation's thresholds and timeouts are the dialogue config record's fields (one
 #: record for the conversation and the config file's ``dialogue`` section).
+#: Words that make a "no" deny the name just learned rather than the robot's last question.
+_NAME_DENIALS = frozenset({"not", "wrong", "incorrect", "mistake", "called"})
+
 DialogueSettings = DialogueConfig
 
 
@@ -104,6 +107,7 @@ class Conversation(Answering, MixUps):
         self._last_replies: tuple[Reply, ...] = ()  # what "pardon?" hears again
         self._state_before: State = IDLE
         self._more_for: tuple[str, float, int] | None = None  # label, until, views left
+        self._side_asked = False
         self.machine = Machine(
             model=self,
             states=State,
@@ -129,6 +133,7 @@ class Conversation(Answering, MixUps):
 
         ``heard``: the speech recogniser's confidence in the words (1 for typed text)."""
         trigger, name = choose_trigger(parse, fusion, self.state, self.parser)
+        self._side_asked = self.wants_more_views(now)  # "another side?" was the last question
         if trigger not in ("other", "surprising"):
             self._more_for = None  # the person moved on from the object just taught
         return self._fire(trigger, TurnContext(parse, fusion, name, now, heard))
@@ -152,7 +157,18 @@ class Conversation(Answering, MixUps):
             Intent.QUERY: Mode.QUERY,
             Intent.VERIFY: Mode.VERIFY,
         }[parse.intent]
-        fusion = Fusion(mode, tuple(views), reason="gesture after the words")
+        # "and this is a deodorant" while the lotion was being turned: a view that looks like
+        # the object just taught may be its other side, so the robot asks
+        last = self._last_learned
+        side = (
+            last.label
+            if mode is Mode.TEACH
+            and last is not None
+            and last.label != parse.label
+            and self.resembles(views, last.label)
+            else None
+        )
+        fusion = Fusion(mode, tuple(views), reason="gesture after the words", side_of=side)
         trigger = "teach" if mode is Mode.TEACH else str(parse.intent)
         return self._fire(
             trigger, TurnContext(parse, fusion, parse.label, now, self._pending.heard)
@@ -271,6 +287,17 @@ class Conversation(Answering, MixUps):
         return (
             fusion is not None and fusion.side_of is not None and fusion.side_of != self._turn.name
         )
+
+    def answers_side_request(self) -> bool:
+        """A bare "no" ("nope", "no, I have to go") right after "Can you show me another
+        side?" answers that question; only words that deny the name itself ("no, that's
+        wrong", "not a frog") take the teach back."""
+        last = self._last_learned
+        parse = self._turn.parse
+        if not self._side_asked or last is None or parse is None:
+            return False
+        words = set(self.parser.normalize(parse.text).split())
+        return not words & _NAME_DENIALS and not set(last.label.split()) <= words
 
     def asked_side_or_new(self) -> bool:
         return self._pending.side_of is not None and self._pending.parse is not None
@@ -400,6 +427,10 @@ class Conversation(Answering, MixUps):
     def stop_more_views(self) -> None:
         self._more_for = None
 
+    def stop_asking_sides(self) -> None:
+        self._more_for = None
+        self._say("acknowledged")
+
     def learn_more_views(self) -> None:
         assert self._more_for is not None
         label, until, left = self._more_for
@@ -410,9 +441,18 @@ class Conversation(Answering, MixUps):
     def learn_pending_as_label(self) -> None:
         label = self._turn.name
         assert label is not None  # guarded by has_pending_view
-        views = self._pending.views + tuple(
-            v for v in self._views if not any(v is p for p in self._pending.views)
-        )
+        pending = self._pending.views
+        shown = tuple(v for v in self._views if not any(v is p for p in pending))
+        if shown and not self.alike(shown, pending):
+            # the answer came with another object: the name is that one's, the one the
+            # robot asked about is left ("What is this?" ... [shows a new one] "a stapler")
+            was_new, _ = self._learn(shown, label)
+            self._say("learned_new" if was_new else "learned_more", label=label)
+            self._say("dropped_pending", label="other one")
+            self._clear_pending()
+            self._ask_for_side(label, len(shown))
+            return
+        views = pending + shown
         self._learn(views, label)
         key = "confirmed_learned" if self._pending.guess == label else "corrected_learned"
         self._say(key, label=label)

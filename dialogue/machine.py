@@ -49,7 +49,7 @@ TRANSITIONS: list[tuple[str, list[State], State | None, list[str], str]] = [
     ("teach", _WAITING, IDLE, ["has_views"], "learn_views"),
     ("teach", _WAITING, None, ["misheard_maybe", "!names_the_guess"], "ask_heard_pending"),
     ("teach", _WAITING, IDLE, ["has_pending_view"], "learn_pending_as_label"),
-    ("teach", [IDLE], CONFIRMATION, ["has_views", "side_or_new"], "ask_side_or_new"),
+    ("teach", [IDLE, VIEW], CONFIRMATION, ["has_views", "side_or_new"], "ask_side_or_new"),
     ("teach", _ANY, IDLE, ["has_views"], "learn_views"),
     ("teach", _ANY, VIEW, ["several_candidates"], "ask_which"),
     ("teach", _ANY, VIEW, [], "wait_for_view"),
@@ -86,6 +86,7 @@ TRANSITIONS: list[tuple[str, list[State], State | None, list[str], str]] = [
     ("confirm", [IDLE, VIEW], None, [], "acknowledge"),
     ("deny", [CONFIRMATION], LABEL, [], "ask_label"),
     ("deny", [IDLE], IDLE, ["mixed_up_pair"], "swap_pair"),  # "you mixed them up"
+    ("deny", [IDLE], IDLE, ["answers_side_request"], "stop_asking_sides"),  # no more sides
     ("deny", [IDLE], LABEL, ["has_last_learned"], "undo_and_ask_label"),
     ("deny", [IDLE], LABEL, ["has_last_answer"], "ask_label_for_answer"),
     ("deny", [IDLE, VIEW, LABEL], IDLE, [], "drop_pending"),

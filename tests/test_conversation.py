@@ -179,11 +179,22 @@ def test_deny_after_teach_takes_it_back_and_asks(tmp_path: Path) -> None:
     store = MemoryStore.open(tmp_path / "m.sqlite", params={"distance": "euclidean"})
     c = make(store)
     say(c, "this is a kettle", view("a1", APPLE))
-    d = say(c, "no")
+    d = say(c, "no, that's wrong")
     assert d.changes[0].op == "rollback" and store.labels() == [] and c.state == "awaiting_label"
     d = say(c, "an apple")
     assert store.labels() == ["apple"]
     store.close()
+
+
+def test_a_bare_no_after_another_side_answers_that_question(tmp_path: Path) -> None:
+    """ "Got it: kettle. Can you show me another side of it?" - "no, sorry, I have to go":
+    the question is answered, the kettle kept (it used to be taken back)."""
+    for text in ("no, sorry, I have to go now", "nope"):
+        c = make()
+        say(c, "this is a kettle", view("a1", APPLE))
+        d = say(c, text)
+        assert d.action == "stop_asking_sides" and not d.changes, text
+        assert c.memory.labels() == ["kettle"]
 
 
 def test_rollback_is_refused_after_another_change(tmp_path: Path) -> None:
@@ -340,6 +351,43 @@ def test_a_silent_view_of_another_known_object_is_not_taken_as_another_side() ->
     d = c.more_views([view("a3", APPLE)], now=1.0)
     assert d is not None and not d.changes and d.action == "stop_more_views"
     assert c.more_views([view("m2", MUG)], now=2.0) is None  # collecting has stopped
+
+
+def test_with_one_object_known_a_silent_unlike_view_is_not_its_side() -> None:
+    """With one object known, every view's nearest object is that one: a silent view far
+    from it (beyond the open-set threshold, 1.5 times) is not taken as its other side."""
+    c = make()
+    say(c, "this is a mug", view("m1", MUG))
+    d = c.more_views([view("a1", APPLE)], now=1.0)
+    assert d is not None and not d.changes and c.memory.labels() == ["mug"]
+
+
+def test_an_answer_shown_with_another_object_names_that_one() -> None:
+    """ "What is it?" about one object; the person shows another and names it: the name is
+    the new one's, the object asked about is left (both were learned under it)."""
+    c = make()
+    say(c, "this is an apple", view("a1", APPLE), view("a2", APPLE))
+    d = say(c, "what is this?", view("m1", MUG))
+    assert c.state == "awaiting_label"
+    d = say(c, "a plum", view("u1", PLUM))
+    assert [(ch.label, ch.views) for ch in d.changes] == [("plum", ("u1",))]
+    assert "dropped_pending" in [r.key for r in d.replies]
+
+
+def test_a_view_like_the_object_just_taught_while_waiting_for_the_next_is_asked() -> None:
+    """ "this is a mug" (one view), "and this is a pear" with nothing shown, then the mug's
+    other side: "is this still the mug?" - yes: the mug's side, and the pear still waited
+    for (it used to be learned as the pear)."""
+    c = make()
+    say(c, "this is a mug", view("m1", MUG))
+    say(c, "and this is a pear", now=1.0)
+    assert c.state == "awaiting_view"
+    d = c.resume_with_views([view("m2", MUG)], now=1.5)
+    assert d is not None and d.action == "ask_side_or_new" and not d.changes
+    d = say(c, "yes", now=3.0)
+    assert [ch.label for ch in d.changes] == ["mug"] and c.state == "awaiting_view"
+    d = c.resume_with_views([view("p1", PEAR)], now=4.0)
+    assert d is not None and [(ch.label, ch.views) for ch in d.changes] == [("pear", ("p1",))]
 
 
 def test_no_side_is_asked_for_after_several_views() -> None:
