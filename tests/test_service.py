@@ -140,6 +140,7 @@ def _bad_requests() -> list[tuple[str, str, dict]]:
         ("PATCH", "/objects/red cup", {"json": {"label": "   "}}),
         ("PATCH", "/objects/red cup", {"json": {"name": "x"}}),
         ("PATCH", "/objects/red cup", {"json": {"label": "red cup"}}),
+        ("PATCH", "/objects/red cup", {"json": {"label": "the"}}),
         ("DELETE", "/objects/nothing", {}),
         ("DELETE", "/objects/ ", {}),
         ("GET", "/objects/nothing/thumbnail", {}),

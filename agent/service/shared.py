@@ -556,7 +556,10 @@ class SharedAgent:
     def _rename(self, old: str, new: str) -> dict[str, Any]:
         old = self._known(old)
         # the name as the dialogue takes it from speech ("the red cube" -> "red cube")
-        new = _checked(self.agent.parser.clean_name(_checked(new)) or new)
+        cleaned = self.agent.parser.clean_name(_checked(new))
+        if cleaned is None:  # "the", "it", "um": what a person could never call it back by
+            raise BadRequest(f"{new!r} is not a name an object can be called")
+        new = _checked(cleaned)
         if new == old:
             raise BadRequest(f"{old!r} is already called that")
         self.agent.memory.relabel(old, new)
