@@ -153,11 +153,14 @@ class TurnTaker:
             h for h in self._held if h.side_of is not None and self._claims(utterance, h.gesture)
         ]
         side_of = None
+        handed = False  # the words handed over a side ("here you go"): that is their reply
         if sides and intent not in _OBJECT_INTENTS:
             for held in sides:  # "there you go" while turning it: the side asked for, if it
                 # looks like it; chatter over something else spends it (rule 1)
                 if c.resembles(self._views(held.gesture.views, steps), held.side_of):
+                    before = len(steps.decisions)
                     self._settle(held, utterance.start, steps)
+                    handed = handed or any(d.changes for d in steps.decisions[before:])
         elif sides and name is not None and any(h.side_of != name for h in sides):
             side_of = self._sort_sides(utterance, sides, steps)
         now = max(utterance.end, utterance.start)
@@ -167,8 +170,8 @@ class TurnTaker:
         elif name is not None and fusion.mode is Mode.TEACH:
             fusion = self._one_object(fusion, name, utterance, steps)
         fusion = self._described(fusion, steps)
-        decision = c.handle(parse, fusion, now, score)
-        steps.add(decision)
+        if not (handed and intent is Intent.OTHER):  # not "Thanks. I'm not sure what you mean."
+            steps.add(c.handle(parse, fusion, now, score))
         self._close_floor(utterance, fusion, now, steps)
         return TurnOutcome(tuple(steps.decisions), fusion, tuple(steps.errors), parse)
 

@@ -82,3 +82,15 @@ def test_a_bare_word_that_is_no_object_or_with_nothing_shown_teaches_nothing() -
             driver = _driver(agent, shown=shown)
             assert driver.hear(driver.utterance(text, start=0.3)).changes == (), text
             assert agent.memory.labels() == []
+
+
+def test_here_you_go_over_the_side_asked_for_gets_one_reply() -> None:
+    """Words that hand over the side the robot asked for get its thanks, not also "I'm not
+    sure what you mean"."""
+    with Agent(memory=make_learner("incremental", distance="hellinger")) as agent:
+        driver = _driver(agent, shown=True)
+        driver.hear(driver.utterance("this is a mug", start=0.3))
+        driver.show(InteractionKind.SHOW, (ObjectView(str(VIEWS / "mug_2.png")),), at=3.0)
+        r = driver.hear(driver.utterance("here you go", start=3.5))
+        assert [c.label for c in r.changes] == ["mug"]
+        assert "not sure" not in r.text and r.text
