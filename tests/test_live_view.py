@@ -265,6 +265,9 @@ def test_a_spoken_turn_from_the_pages_microphone(tmp_path: Path) -> None:
             spoken = [h for h in client.get("/history").json() if h.get("heard")]
             assert spoken and "cup" in spoken[-1]["heard"], spoken  # through the recogniser
             assert spoken[-1]["reply"] in transcript.inner_text(), spoken
+            if spoken[-1]["reply"].endswith("?"):  # "Sorry, was that a red cup?": names are
+                # checked before they are learned (docs/speech.md); the person says yes
+                page.click("#yes")
             expect(page.locator('.object[data-label="red cup"]')).to_be_visible(timeout=15000)
             assert not errors, errors
         finally:

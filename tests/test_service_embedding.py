@@ -37,8 +37,12 @@ def test_the_documented_robot_loop_runs_on_recorded_data(tmp_path: Path) -> None
     if not shutil.which("flite"):
         pytest.skip("needs flite (apt install flite) to speak the teaching sentence")
     wav = tmp_path / "said.wav"
-    subprocess.run(["flite", "-voice", "slt", "-t", "this is the red block", "-o", str(wav)],
-                   check=True)  # fmt: skip
+    said = []
+    for n, text in enumerate(("this is the red block", "yes")):  # the robot may ask back
+        part = tmp_path / f"said{n}.wav"
+        subprocess.run(["flite", "-voice", "slt", "-t", text, "-o", str(part)], check=True)
+        said.append(part)
+    _join_with_pause(said, wav)
     script = tmp_path / "robot_loop.py"
     script.write_text(robot_loop_source(), encoding="utf-8")
     memory = tmp_path / "robot.sqlite"
@@ -54,9 +58,26 @@ def test_the_documented_robot_loop_runs_on_recorded_data(tmp_path: Path) -> None
     assert heard and heard[0]["intent"] == "teach", lines
     assert {"memory": "learn", "label": heard[0]["label"]} in lines
     assert any("say" in line and heard[0]["label"] in line["say"] for line in lines)
+    assert len(heard) == 2 and heard[1]["intent"] == "confirm", heard
     assert lines[-1]["knows"] == [heard[0]["label"]]
     assert heard[0]["label"] == "red block", heard
     import teachbot
 
     with teachbot.MemoryStore.open(memory, read_only=True) as store:
         assert store.labels() == [heard[0]["label"]]
+
+
+def _join_with_pause(parts: list[Path], out: Path, pause: float = 1.5) -> None:
+    """The WAVs one after the other, ``pause`` seconds of silence between (as `sox` would)."""
+    import wave
+
+    frames, params = [], None
+    for part in parts:
+        with wave.open(str(part), "rb") as w:
+            params = w.getparams()
+            frames.append(w.readframes(w.getnframes()))
+    assert params is not None
+    gap = b"\0" * int(pause * params.framerate) * params.sampwidth * params.nchannels
+    with wave.open(str(out), "wb") as w:
+        w.setparams(params)
+        w.writeframes(gap.join(frames))
