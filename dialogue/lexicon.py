@@ -46,6 +46,12 @@ DEFAULT_WORDNET = Path("/usr/share/wordnet")
 OBJECT_FILES = frozenset({5, 6, 13, 17, 20, 27})
 #: 18 noun.person.
 PERSON_FILE = 18
+#: Files with senses one may hold up besides OBJECT_FILES: possession ("coin"), body ("a
+#: heart"), shape ("a star", "a cube"). A name with no sense in either is talk (issue 23).
+HOLDABLE_FILES = OBJECT_FILES | frozenset({8, 21, 25})
+#: written_communication.n.01: a communication sense under it is a paper one may hold
+#: ("ticket", "letter", "receipt", "postcard"), unlike "joke" or "deal".
+WRITTEN_SYNSETS = frozenset({6349220})
 #: Files whose first sense marks a word as talk, not a thing (act, attribute, cognition,
 #: communication, event, feeling, location, motive, phenomenon, process, relation, state, time).
 ABSTRACT_FILES = frozenset({4, 7, 9, 10, 11, 12, 15, 16, 19, 22, 24, 26, 28})
@@ -112,6 +118,10 @@ class NameLexicon(Protocol):
     def head(self, name: str) -> str: ...
 
     def thing_sense(self, word: str) -> bool: ...
+
+    def known(self, word: str) -> bool: ...
+
+    def holdable(self, word: str) -> bool: ...
 
 
 class WordNetLexicon:
@@ -347,6 +357,19 @@ class WordNetLexicon:
         """Whether any noun sense of the word is a thing one can hold up ("ruler": a person
         first, then a measuring stick; "rake"; "boxer")."""
         return any(file in OBJECT_FILES for file, _ in self._noun_senses(word))
+
+    def holdable(self, word: str) -> bool:
+        """Whether any noun sense of the word is something one may hold up (HOLDABLE_FILES:
+        "coin", "star", a written paper: "ticket", besides the things of :meth:`thing_sense`)."""
+        return any(
+            file in HOLDABLE_FILES or (file == 10 and self._reaches(offset, WRITTEN_SYNSETS))
+            for file, offset in self._noun_senses(word)
+        )
+
+    def known(self, word: str) -> bool:
+        """Whether WordNet has the word as a noun or an adjective (else a brand, a made-up
+        name, a word it lacks)."""
+        return bool(self._noun_senses(word)) or self._index_line("index.adj", word) is not None
 
     def head(self, name: str) -> str:
         """The longest WordNet noun entry at the end of a name ("teddy bear" in "old teddy

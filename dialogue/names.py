@@ -65,6 +65,7 @@ class NamePolicy:
         self._measures = _words(norm, "measures")
         self._name_cut_at = _words(norm, "name_cut_at")
         self._hedges = _words(norm, "hedges")
+        self._clause_verbs = _words(norm, "clause_verbs")
         self._partitives = [tuple(str(w).lower().split()) for w in norm.get("partitives", [])]
         self._counts = _phrases(norm, "counts")
         self.max_name_words = int(norm.get("max_name_words", 5))
@@ -125,6 +126,25 @@ class NamePolicy:
                 return name
             return None
         return name
+
+    def is_someone(self, name: str) -> bool:
+        """Whether the name is a person noun ("daughter", "new friend")."""
+        return self._a_person(name.split())
+
+    def may_be_thing(self, name: str, someone: bool = False) -> bool:
+        """Whether some noun sense of the name's head is a thing one can hold ("planter": a
+        person first, then a pot), or the lexicon does not know it (a brand, a made-up name):
+        such a name may be asked back or renamed to; one with no thing sense ("shame",
+        "beautiful day") is chatter, and so is a person noun unless ``someone`` (a rename's
+        new name: "planter")."""
+        if self.lexicon is None:
+            return True
+        if not someone and self._a_person(name.split()):
+            return False  # "my neighbour at the window", "my boss": someone, no question
+        head = self.lexicon.head(name).replace(" ", "_")
+        if self.lexicon.holdable(head):
+            return True
+        return not self.lexicon.known(head)
 
     def _thing_with_article(self, name: str, text: str) -> bool:
         """ "this is a ruler", "and the rake": a person noun that is also a thing, said with
@@ -190,6 +210,8 @@ class NamePolicy:
         cut = next((i for i, w in enumerate(words) if i > 0 and w in self._name_cut_at), None)
         if cut is not None:
             words = words[:cut]  # "cup for my coffee", "cup you saw before" -> "cup"
+        if any(w in self._clause_verbs for w in words[1:-1]):
+            return None, False  # "pot is a bowl": a clause, not a name
         if not words or len(words) > self.max_name_words or tuple(words) in self._determiners:
             return None, False
         if words[-1] in self._not_name_ends or words[0] in self._not_name_starts:

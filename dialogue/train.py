@@ -42,7 +42,7 @@ DATA = Path(__file__).resolve().parent / "data"
 #: Sets that measure the parser (tests/data files whose names hold one of these): issue 23's
 #: dev half calibrates and its held-out half measures, round 6's dev and held-out files
 #: measure; none is trained on.
-MEASURED_SETS = ("issue23", "round6")
+MEASURED_SETS = ("issue23", "round6", "round7")
 
 #: One labelled utterance: normalised words, their BIO tags (None: no slot annotation, used by
 #: the classifier only), the class, a question mark, a weight, which words had a capital.
@@ -206,6 +206,9 @@ def _grammar_examples(
     for intent, body in grammar["intents"].items():
         for block in body["data"]:
             kind = (block.get("metadata") or {}).get("kind")
+            if kind == "view":
+                continue  # "here is the back": exact, for the grammar; trained on, a "back
+                # scratcher" would read as chatter
             label = {"rename": "rename", "undo": "undo"}.get(kind or "", intent)
             for sentence in block["sentences"]:
                 expr = parse_sentence(sentence).expression

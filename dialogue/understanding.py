@@ -126,6 +126,9 @@ _PUNCTUATION = re.compile(r"[^\w\s'-]+|(?<!\w)['-]|['-](?!\w)")
 _REPAIR_MARKERS = frozenset({"sorry", "oops", "wait", "i mean", "i meant", "actually", "or rather"})
 #: Where one clause ends and the next begins (the separator is kept: "?" marks a question).
 _CLAUSE_END = re.compile(r"([,.;:!?]+(?:\s|$))")
+#: A clause after a name that says the robot's guess was wrong: the name corrects it.
+_YOU_ARE_WRONG = frozenset({"you are wrong", "you are wrong robot", "that is wrong",
+                            "you got it wrong", "wrong", "no you are wrong"})  # fmt: skip
 _APOSTROPHES = str.maketrans({"’": "'", "‘": "'", "`": "'", "´": "'"})
 
 
@@ -412,7 +415,9 @@ class UtteranceParser:
             if intent is not Intent.FORGET and self.names.framed_as_talk(name, text):
                 return other  # "where did you put my glasses", "you are a clever robot"
             if self.plausible_name(name, text) is None:
-                return replace(other, surprising=name) if intent is not Intent.FORGET else other
+                if intent is Intent.FORGET or not self.names.may_be_thing(name):
+                    return replace(other, rejected=name)
+                return replace(other, surprising=name)
             label = name
         if kind == "rename" and (wrong is None or wrong == label):
             kind, wrong = None, None
@@ -444,6 +449,9 @@ class UtteranceParser:
                    for i in range(0, len(pieces), 2) if pieces[i].strip()]  # fmt: skip
         if len(clauses) < 2:
             return whole
+        return self._appositive(self._parse_split(text, whole, clauses), clauses)
+
+    def _parse_split(self, text: str, whole: Parse, clauses: list[tuple[str, str]]) -> Parse:
         if whole.intent is not Intent.OTHER or whole.kind or whole.surprising:
             label = whole.label or whole.surprising
             if label is None or any(
@@ -457,6 +465,51 @@ class UtteranceParser:
         if part is not None:
             return replace(part, text=text)
         return Parse(text, Intent.OTHER, None, 0.5) if crossing else whole
+
+    def _appositive(self, parse: Parse, clauses: list[tuple[str, str]]) -> Parse:
+        """ "this is my new toy, a frog", "meet my old pal, Teddy": a name said on its own
+        right after the named clause, with "a"/"an" or as a proper name, says what the noun
+        before it is; and the clause after a name "you are wrong" makes it a correction.
+
+        A proper name said first stays ("this is Rex, a dog"), as does an afterthought that
+        names no new thing ("a candle, a scented one": "scented one" is no name)."""
+        from teachbot.dialogue.names import proper
+
+        text = parse.text
+        label = parse.label or parse.surprising or parse.rejected
+        if label is None or parse.intent not in (Intent.TEACH, Intent.OTHER) or parse.kind:
+            return parse
+        said = [f" {self.normalize(c)} " for c, _ in clauses]
+        first = label.split()
+        at = next((i for i, c in enumerate(said) if f" {label} " in c), None)
+        if at is None and parse.rejected:  # "new friend froggy": the name ran across clauses
+            ends = [c.split() for c in said]
+            starts = [i for i, c in enumerate(ends)
+                      if any(c[-k:] == first[:k] for k in range(1, len(first)))]  # fmt: skip
+            at = starts[0] if starts else None
+            label = label if at is None else " ".join(w for w in first if f" {w} " in said[at])
+        if at is None or at + 1 >= len(clauses) or "?" in clauses[at][1]:
+            return parse
+        after = said[at + 1].split()
+        if parse.intent is Intent.TEACH and " ".join(after) in _YOU_ARE_WRONG:
+            return replace(parse, intent=Intent.CORRECT)  # "it's a pear, you're wrong"
+        if proper(label, text) or not after:
+            return parse
+        before = said[at].split()
+        if self.names.is_someone(label.split()[-1]) and any(
+            before[i] in ("my", "our", "his", "her", "their")
+            and " ".join(before[i + 1 :]).startswith(label)
+            for i in range(len(before) - 1)
+        ):
+            return parse  # "this is my daughter, Emma": the person's name, no object's
+        name = self.parse_name(clauses[at + 1][0])
+        if name is None or name == label or name.split()[-1] in ("one", "ones"):
+            return parse
+        if after[0] not in ("a", "an") and not proper(name, text):
+            return parse
+        if self.plausible_name(name, text) is None:
+            return parse
+        return Parse(text, Intent.TEACH, name, self._confidence(name))
 
     def _parse_clauses(self, clauses: list[tuple[str, str]]) -> Parse | None:
         """The clause that carries the utterance, or None.
@@ -511,7 +564,7 @@ class UtteranceParser:
             part = parts[i]
             if part.intent in (Intent.TEACH, Intent.CORRECT):
                 continue  # a question's name
-            if part.intent in (Intent.CONFIRM, Intent.DENY) and i > 0:
+            if part.intent in (Intent.CONFIRM, Intent.DENY) and i > 0 and part.kind != "undo":
                 continue  # a yes or no comes first ("yes, ..."); after words, it is no answer
             if part.intent is not Intent.OTHER or part.surprising:
                 return part
@@ -536,6 +589,7 @@ class UtteranceParser:
             intent = Intent(result.intent.name)
             entities = {name: e.text or str(e.value or "") for name, e in result.entities.items()}
             label = None
+            raw = ""
             if intent in NAMED_INTENTS:
                 raw = entities.get("name", "")
                 if intent is Intent.VERIFY:
@@ -564,15 +618,24 @@ class UtteranceParser:
                 intent in (Intent.TEACH, Intent.CORRECT, Intent.VERIFY)
                 and label is not None
                 and self.plausible_name(label, text) is None
+                and not (
+                    candidate.kind == "rename" and self.names.may_be_thing(label, someone=True)
+                )
             ):
                 if chosen is None:
+                    if not self.names.may_be_thing(label):
+                        # "what a shame", "a beautiful day": no sense of it is a thing, so
+                        # the robot does not ask whether it is called that
+                        return Parse(text, Intent.OTHER, None, 0.5, rejected=label)
                     # "this is my favourite": the shape of a teach, a name that is not a thing
                     return Parse(text, Intent.OTHER, None, 0.5, surprising=label)
                 break
             if chosen is None:
                 chosen = candidate
-                if not (intent is Intent.DENY and wrong is not None):
-                    break
+                if not (intent is Intent.DENY and wrong is not None) and not (
+                    intent is Intent.CORRECT and wrong is None and " but " in f" {raw} "
+                ):
+                    break  # (a correction cut at "but" may be "I said cup but it's a glass")
             elif intent is Intent.CORRECT:
                 # "it's not a cup, it's a glass": hassil prefers the one-wildcard denial,
                 # but a correction that also names the right object says more.

@@ -21,8 +21,8 @@ turns:
   - interaction: show
     view: views/apple_2.png
     expect: {learned: [apple]}
-  - say: "this is my favourite"
+  - say: "this is my gift"
     view: views/mug_1.png
-    expect: {learned: [], reply: "favourite\\?"}
+    expect: {learned: [], reply: "gift\\?"}
   - say: "no"
-    expect: {learned: [], not_knows: [favourite]}
+    expect: {learned: [], not_knows: [gift]}

@@ -56,17 +56,17 @@ def test_words_nobody_understood_ask_nothing_with_nothing_shown() -> None:
         assert r.changes == () and agent.state == "idle" and not r.text.endswith("?")
 
 
-def test_a_name_the_lexicon_refused_is_asked_back_never_learned() -> None:
-    """The trained tagger took the colour of "this yellow thing is called a banana" as the
-    name: the lexicon says yellow is no object, and the robot asks instead of learning it (a
-    likely reading used to bypass that check and learn "yellow" outright)."""
+def test_a_name_the_lexicon_refused_is_never_learned() -> None:
+    """The trained tagger once took the colour of "this yellow thing is called a banana" as
+    the name and the robot asked back; the grammar now reads "this N is called X" (session
+    23) and learns the banana, never "yellow"."""
     with Agent(memory=make_learner("incremental")) as agent:
         driver = _driver(agent, shown=True)
         r = driver.hear(
             driver.utterance("ok robot, this yellow thing is called a banana", start=0.3)
         )
-        assert r.changes == () and agent.memory.labels() == []
-        assert r.text.endswith("?")
+        assert [c.label for c in r.changes] == ["banana"]
+        assert agent.memory.labels() == ["banana"]
 
 
 def test_a_bare_object_name_over_a_shown_object_is_a_teach() -> None:

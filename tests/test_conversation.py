@@ -299,9 +299,9 @@ def test_a_bare_name_answers_what_is_it_with_the_waiting_view() -> None:
 def test_a_question_while_a_guess_waits_is_answered_not_taken_as_a_name() -> None:
     c = make()
     say(c, "this is an apple", view("a1", APPLE), view("a2", APPLE))
-    d = say(c, "this is my favourite", view("f1", MUG))
+    d = say(c, "this is my gift", view("f1", MUG))
     assert c.state == "awaiting_confirmation" and not d.changes
-    assert "favourite" in d.replies[0].text and "?" in d.replies[0].text
+    assert "gift" in d.replies[0].text and "?" in d.replies[0].text
     d = say(c, "what is this?", view("a3", APPLE))
     assert d.answer == "apple" and not d.changes and c.state == "idle"
 
@@ -309,11 +309,11 @@ def test_a_question_while_a_guess_waits_is_answered_not_taken_as_a_name() -> Non
 @needs_wordnet
 def test_a_name_asked_back_is_learned_on_yes_and_dropped_on_no() -> None:
     c = make()
-    say(c, "this is my favourite", view("f1", MUG), view("f2", MUG))
-    assert _learned(say(c, "yes")) == [("favourite", ("f1", "f2"))]
-    say(c, "this is my life", view("l1", APPLE), view("l2", APPLE))
+    say(c, "this is my gift", view("f1", MUG), view("f2", MUG))
+    assert _learned(say(c, "yes")) == [("gift", ("f1", "f2"))]
+    say(c, "this is my mystery", view("l1", APPLE), view("l2", APPLE))
     d = say(c, "no")
-    assert not d.changes and c.state == "idle" and "life" not in c.memory.labels()
+    assert not d.changes and c.state == "idle" and "mystery" not in c.memory.labels()
 
 
 @needs_wordnet

@@ -374,8 +374,21 @@ def test_issue_12_parse_gaps(text: str, intent: str, label: str | None) -> None:
 
 @needs_wordnet
 def test_a_surprising_name_is_kept_for_asking_back() -> None:
-    assert parse("this is my favourite").surprising == "favourite"
+    assert parse("this is my gift").surprising == "gift"
     assert parse("this is a mug").surprising is None
+
+
+@needs_wordnet
+def test_a_name_with_no_sense_one_could_hold_is_chatter_not_asked() -> None:
+    """Issue 23 (the outside tester): "Is it really called a shame?" with a toy in view. A
+    name whose WordNet noun senses include nothing one can hold (a feeling, a time, an act)
+    is chatter; one with some such sense, or unknown to WordNet, may be asked back."""
+    for text in ("what a shame", "this is a shame", "it's a beautiful day", "this is my favourite",
+                 "that's my neighbour at the window"):  # fmt: skip
+        p = parse(text)
+        assert p.surprising is None and p.label is None, text
+    for text, name in (("this is a ticket", "ticket"), ("that's a relief", "relief")):
+        assert parse(text).surprising == name
 
 
 def test_the_lexicon_can_be_switched_off() -> None:

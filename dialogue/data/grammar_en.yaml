@@ -105,7 +105,7 @@ normalize:
                     being, is, are, was, were, to, for, about, and, but, or, would, will,
                     should, could, might, must, be, been, had, does, did, am, same, sorry,
                     pardon, dunno, whatever, "yes", yeah, yep, "no", nope, nah, something,
-                    anything, nothing, everything, someone, somebody]
+                    anything, nothing, everything, someone, somebody, made]
   # A name that starts or ends with one of these is talk about time or the weather ("nearly
   # ten", "half past three", "the weekend soon"), never an object name: the trained parser may
   # not teach those words either.
@@ -118,6 +118,9 @@ normalize:
   # A name with one of these is no name: the person is not sure what the object is ("a cup or
   # maybe a mug", "kind of like a bowl").
   hedges: [or, maybe, perhaps, probably, like, than]
+  # A name with one of these inside is a clause ("actually the pot is a bowl" does not name a
+  # "pot is a bowl"): the next template is tried.
+  clause_verbs: [is, are, was, were, am]
   # Words before a name that make the sentence talk, not a teach (the trained parser's names
   # only: a template says its own frame): a question of place, time, reason or person asked
   # of someone ("darling where did you put my glasses"), and what the person says of the robot
@@ -224,6 +227,9 @@ intents:
     data:
       - sentences:
           - "<demo> is [called|named] [<det>] {name}"
+          - "(this|that) {wrong} (is called|is named|is known as|we call|i call) [<det>] {name}"
+          # A learner's tag ("this is tomato, yes?") asks for no answer: the name is taught.
+          - "<demo> is [<det>] {name} (yes|ok|okay|alright|good)"
           - "<demo> is what we call [<det>] {name}"
           - "<demo> <call_verb> [<det>] {name}"
           - "<plural_demo> are [called|named] [<det>] {name}"
@@ -263,7 +269,7 @@ intents:
           - "am i holding [<det>] {name}"
           - "(would|could|might) (this|that|it) be [<det>] {name}"
           # Tag questions: "this is a spoon, isn't it?", "that's a lamp, right?"
-          - "<demo> is [<det>] {name} (is not it|is it not|right|correct|am i right|yes|no)"
+          - "<demo> is [<det>] {name} (is not it|is it not|right|correct|am i right|no)"
           - "(could|might|can) (this|that|it) be [<det>] {name}"
           # Negative questions ("this isn't the kettle, is it?") and a name with a tag.
           - "<demo> is not [<det>] {name} (is it|or is it|right)"
@@ -284,6 +290,7 @@ intents:
           - "<neg> (it|this|that) is (actually|really|in fact) [<det>] {name}"
           - "(it|this|that) is (actually|really|in fact) [<det>] {name}"
           - "actually [<demo> is] [<det>] {name}"
+          - "[<neg>] (i said|i told you|i thought|you said) [it is|it was] [<det>] {wrong} but (it is|this is|that is|it is actually|it is really|actually it is|really it is|in fact it is) [<det>] {name}"
           - "<neg> (i said|i told you|i meant|i mean) [it is] [<det>] {name}"
           - "i meant [to say] [it is] [<det>] {name}"
           - "<neg> (you are wrong|that is wrong|wrong) (it is|this is|that is) [<det>] {name}"
@@ -305,6 +312,7 @@ intents:
           - "(from now on|from today on|from today|starting today) (the|my|your) {wrong} (is|will be) (called|named) [<det>] {name}"
           - "i (want|would like) (the|my|your) {wrong} to be (called|named) [<det>] {name}"
           - "(the|my|your) {wrong} (is|should be) (actually|really|in fact) [called|named] [<det>] {name}"
+          - "(actually|in fact|really) (the|my|your) {wrong} (is|should be) [actually|really] [called|named] [<det>] {name}"
           - "(the|my|your) {wrong} (should be|is) (called|named) [<det>] {name} [from now on|instead]"
           - "(the|my|your) {wrong}'s (name is now|new name is|name will be) [<det>] {name}"
           - "[please] change [the name of] (the|my|your) {wrong} to [<det>] {name}"
@@ -313,6 +321,9 @@ intents:
     data:
       - sentences:
           - "what is <demo> [called|named] [again|now|then]"
+          - "how (is|are) (called|named) (this|that|it|these|those) [thing|one|object|things]"
+          - "how (is|are) (this|that|it|these|those) [thing|one|object|things] (called|named)"
+          - "how do (you|we|people) call (this|that|it|these|those) [thing|one|object]"
           - "what are <plural_demo> [called|named] [again]"
           - "(do you know|can you tell me|could you tell me|tell me|any idea|do you remember|can you guess|guess|you know|i wonder|would you know|remind me|would you mind telling me|could you please tell me|can you please tell me|please tell me) what <demo> is [called|named] [again]"
           - "(do you know|can you tell me|tell me|any idea) what (these|those) are"
@@ -344,6 +355,8 @@ intents:
     data:
       - sentences:
           - "<agree> [<agree>] [thank you|thanks|good|great|well done|good job|nice]"
+          # An acknowledgement that opens with "no" is no denial ("no problem", "no worries").
+          - "[<agree>|ok|okay|oh] (no problem|no worries|not a problem|no bother|no trouble|no prob|no probs) [at all|robot|buddy|here you go]"
   deny:
     data:
       - sentences:
@@ -354,6 +367,8 @@ intents:
           - "[please] undo"
           - "[please] forget (that|what i just said|the last one|the last thing)"
           - "never mind that"
+          - "[oh|sorry|no|oh no|oops] [please] (do not|dont) (learn|remember|save|keep|store|memorise|memorize|write down) (that|this|it|that one|this one|what i said) [please|after all]"
+          - "(never mind|forget) (that|that one|the last one) [please]"
         metadata: {kind: undo}
       # The person says two objects were mixed up ("you mixed them up, that's the kettle"):
       # a denial; before a name, a correction of kind `swap` (the conversation can relabel
@@ -446,6 +461,11 @@ intents:
           - "[sorry] [can you|could you] (say that again|repeat that|repeat the question|say it again)"
           - "[sorry] (what did you say|i did not catch that|i did not hear you|i did not hear that)"
         metadata: {kind: pardon}
+      # Showing the view the robot asked for ("here is the other side"): no name.
+      - sentences:
+          - "[and|ok|okay|sure|yes] (here is|here are|there is|there you go with) (the|its|another|the other|one more) (side|sides|back|front|top|bottom|underside|angle|view|other side|back side|other way) [of it|now|then|for you]"
+          - "[and|ok|okay|sure] here you go"
+        metadata: {kind: view}
       # A teach broken off before the name ("this is a ..."): the robot asks for the name.
       # "that is" and "it is" alone are a yes, so they need the article.
       - sentences:

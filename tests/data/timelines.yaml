@@ -131,7 +131,7 @@ timelines:
   - name: question_unanswered_then_next_object
     events:
       - {at: 0.0, show: mug_1.png}
-      - {at: 0.5, say: "this is my favourite"}
+      - {at: 0.5, say: "this is my gift"}
       - {at: 3.0, show: mug_2.png}
       - {at: 4.4, show: apple_1.png}
       - {at: 4.7, say: "and this is an apple"}
