@@ -92,10 +92,24 @@ def measure(trained: str, repeats: int) -> dict[str, Any]:
     old_sets = [
         e
         for path in sorted(DATA.glob("phrasings_en*.yaml"))
-        if "issue23" not in path.name and "round6" not in path.name
+        if not any(m in path.name for m in ("issue23", "round6", "round7"))
         for e in yaml.safe_load(path.read_text("utf-8"))["phrasings"]
     ]
     out["older_sets"] = (sum(right(e) for e in old_sets), len(old_sets))
+    round7 = yaml.safe_load((DATA / "phrasings_en_round7_dev.yaml").read_text("utf-8"))
+    out["round7_dev"] = (sum(right(e) for e in round7["phrasings"]), len(round7["phrasings"]))
+    # every chatter line, said with an object shown: the robot asks back "Is it really called
+    # ...?" when the parse is `surprising` (session 23's outside tester: 46 of 65)
+    every_chatter = [
+        line
+        for path in sorted(DATA.glob("chatter_en*.yaml"))
+        for lines in [yaml.safe_load(path.read_text("utf-8"))["chatter"]]
+        for line in (lines if isinstance(lines, list) else [x for v in lines.values() for x in v])
+    ]
+    out["chatter_asked"] = (
+        sum(getattr(parser.parse(t), "surprising", None) is not None for t in every_chatter),
+        len(every_chatter),
+    )
     old_chatter = yaml.safe_load((DATA / "chatter_en.yaml").read_text("utf-8"))["chatter"]
     out["older_chatter"] = (sum(teaches(t) for t in old_chatter), len(old_chatter))
     texts = [e["text"] for e in issue + old_sets] + chatter["dev"] + chatter["heldout"]
@@ -206,7 +220,8 @@ def main() -> None:
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     r6 = (
         "| parser | round 6 phrasings dev | round 6 phrasings heldout | "
-        "round 6 chatter taught dev / heldout |"
+        "round 6 chatter taught dev / heldout | round 7 dev (session 23) | "
+        "all chatter asked back |"
     )
     for name, r in results.items():
         conv = r.get("conversations")
@@ -226,9 +241,10 @@ def main() -> None:
         rows6.append(
             f"| {name} | {frac(r['round6_dev'])} | {frac(r['round6_heldout'])} | "
             f"{r['round6_chatter_dev'][0]}/{r['round6_chatter_dev'][1]} / "
-            f"{r['round6_chatter_heldout'][0]}/{r['round6_chatter_heldout'][1]} |"
+            f"{r['round6_chatter_heldout'][0]}/{r['round6_chatter_heldout'][1]} | "
+            f"{frac(r['round7_dev'])} | {r['chatter_asked'][0]}/{r['chatter_asked'][1]} |"
         )
-    print(f"\nround 6 (session 22)\n{r6}\n|---|---|---|---|")
+    print(f"\nround 6 (session 22) and round 7 (session 23)\n{r6}\n|---|---|---|---|---|---|")
     print("\n".join(rows6))
     model = ROOT / "dialogue" / "data" / "trained_en.json"
     size = model.stat().st_size / 1e6

@@ -105,11 +105,14 @@ normalize:
                     being, is, are, was, were, to, for, about, and, but, or, would, will,
                     should, could, might, must, be, been, had, does, did, am, same, sorry,
                     pardon, dunno, whatever, "yes", yeah, yep, "no", nope, nah, something,
-                    anything, nothing, everything, someone, somebody, made]
-  # A name that starts or ends with one of these is talk about time or the weather ("nearly
-  # ten", "half past three", "the weekend soon"), never an object name: the trained parser may
+                    anything, nothing, everything, someone, somebody]
+  # A name that starts or ends with one of these is talk about time, the weather, a comparison
+  # or a material ("nearly
+  # ten", "half past three", "the weekend soon", "as before", "made of plastic"), never an
+  # object name: the trained parser may
   # not teach those words either.
-  chatter_starts: [bit, nearly, almost, about, around, half, quarter, raining, pouring, snowing]
+  chatter_starts: [bit, nearly, almost, about, around, half, quarter, raining, pouring, snowing,
+                   as, made]
   chatter_ends: [exactly, soon, ago, than, tonight, today, tomorrow, yesterday]
   # A name ends before one of these ("a cup for my coffee", "the cup you saw before", "a cup
   # but it's broken" -> "cup"): what follows describes the object.

@@ -2,7 +2,10 @@
 # CLASSES before any change: for each finding, other sentences of the same shape. All `dev`;
 # not trained on.
 #
-# First run, on the code of commit 9d1f455 (unchanged): see FIRST_RUN below (filled after run).
+# First run, on the code of commit 9d1f455 (unchanged main): 11/42 (0.262). Two expectations
+# were changed after that run, each marked where it is ("forget it", "meet my old pal, Teddy").
+# After session 23's changes: 42/42 (on the set it was fixed on: a dev set, not a measure).
+# Not trained on (train.MEASURED_SETS has "round7").
 phrasings:
   # an appositive after a generic noun names the thing
   - {split: dev, text: "this is my new toy, a frog", intent: teach, label: frog}
