@@ -78,3 +78,22 @@ def test_the_cli_says_one_line_for_a_broken_header(tmp_path: Path) -> None:
     assert out.returncode == 2
     assert out.stderr.count("\n") == 1 and str(path) in out.stderr
     assert "Traceback" not in out.stderr
+
+
+def _extensible_wav(path: Path, samples: np.ndarray, rate: int, subformat: int) -> None:
+    """A WAVE_FORMAT_EXTENSIBLE file, as sox and most recorders write 24/32-bit PCM."""
+    data = samples.astype("<i2").tobytes()
+    guid = struct.pack("<H", subformat) + bytes.fromhex("000000001000800000aa00389b71")
+    fmt = struct.pack("<HHIIHHHHI", 0xFFFE, 1, rate, rate * 2, 2, 16, 22, 16, 4) + guid
+    body = b"WAVE" + b"fmt " + struct.pack("<I", len(fmt)) + fmt
+    body += b"data" + struct.pack("<I", len(data)) + data
+    path.write_bytes(b"RIFF" + struct.pack("<I", len(body)) + body)
+
+
+def test_an_extensible_pcm_wav_is_read_and_an_extensible_float_one_refused(tmp_path: Path) -> None:
+    tone = (8000 * np.sin(np.arange(16000) / 5.0)).astype(np.int16)
+    _extensible_wav(tmp_path / "pcm.wav", tone, 16000, subformat=1)
+    assert np.array_equal(read_audio(tmp_path / "pcm.wav"), tone)
+    _extensible_wav(tmp_path / "float.wav", tone, 16000, subformat=3)
+    with pytest.raises(AudioError, match="not a PCM WAV"):
+        read_audio(tmp_path / "float.wav")

@@ -6,6 +6,7 @@ the file, or an odd data length is a one-line :class:`AudioError` naming the fil
 
 from __future__ import annotations
 
+import io
 import struct
 import wave
 from pathlib import Path
@@ -97,6 +98,40 @@ def _data_chunk_size(path: Path, size: int) -> int | None:
             handle.seek(claimed + (claimed & 1), 1)
 
 
+#: WAVE_FORMAT_EXTENSIBLE, and the PCM sub-format's first two GUID bytes (sox, Audacity and
+#: most recorders write it for 24/32-bit or multichannel PCM; Python 3.11's wave reads only
+#: the plain PCM tag, so such a file is read with its tag restated as plain PCM).
+_EXTENSIBLE, _PCM = 0xFFFE, 1
+
+
+def _plain_pcm(path: Path) -> io.BytesIO | None:
+    """The file with a WAVE_FORMAT_EXTENSIBLE PCM ``fmt`` tag restated as plain PCM (None: not
+    such a file; an extensible float or compressed file stays as it is, and wave refuses it)."""
+    with path.open("rb") as handle:
+        head = handle.read(12)
+        if len(head) < 12 or head[:4] != b"RIFF" or head[8:12] != b"WAVE":
+            return None
+        while True:
+            chunk = handle.read(8)
+            if len(chunk) < 8:
+                return None
+            claimed = int.from_bytes(chunk[4:], "little")
+            if chunk[:4] == b"fmt ":
+                at = handle.tell()
+                fmt = handle.read(min(claimed, 40))
+                if (
+                    len(fmt) < 26
+                    or int.from_bytes(fmt[:2], "little") != _EXTENSIBLE
+                    or int.from_bytes(fmt[24:26], "little") != _PCM
+                ):
+                    return None
+                handle.seek(0)
+                data = bytearray(handle.read())
+                data[at : at + 2] = _PCM.to_bytes(2, "little")
+                return io.BytesIO(bytes(data))
+            handle.seek(claimed + (claimed & 1), 1)
+
+
 def read_audio(path: str | Path, max_seconds: float = MAX_FILE_SECONDS) -> np.ndarray:
     """A WAV file as 16 kHz mono int16 (any rate, channel count, 8/16/24/32-bit PCM)."""
     path = Path(path)
@@ -107,7 +142,7 @@ def read_audio(path: str | Path, max_seconds: float = MAX_FILE_SECONDS) -> np.nd
         raise AudioError(f"{path}: empty file")
     try:
         claimed = _data_chunk_size(path, size) or 0
-        with wave.open(str(path), "rb") as handle:
+        with wave.open(_plain_pcm(path) or str(path), "rb") as handle:
             channels, width, rate = (
                 handle.getnchannels(),
                 handle.getsampwidth(),
