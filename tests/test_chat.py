@@ -46,7 +46,7 @@ def test_teach_ask_and_remember_across_sessions(
     joined = "\n".join(lines)
     assert "apple" in lines[1] and "another side" in joined  # one view: asks to turn it
     assert "more of the apple" in joined or "another side of the apple" in joined
-    assert "beautiful day?" in joined.lower()  # asked back, not learned
+    assert "beautiful day" not in joined.lower()  # chatter: neither asked back nor learned
     assert lines[-1].lower().startswith("robot: this is an apple") or "apple" in lines[-1]
     code, lines, _ = chat(monkeypatch, capsys, memory, "what do you know?\n")
     assert lines == ["robot: I know one object: apple."]
