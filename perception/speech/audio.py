@@ -74,62 +74,54 @@ def resample(samples: np.ndarray, rate: int, target: int = SAMPLE_RATE) -> np.nd
     return np.clip(out, -32768, 32767).astype(np.int16)
 
 
-def _data_chunk_size(path: Path, size: int) -> int | None:
-    """The byte length the ``data`` chunk's header claims (None when not found). Every chunk
-    before it must fit in the file: a ``fmt`` chunk that claims 4 GB is a broken header, which
-    wave.py would otherwise fail on with a bare RuntimeError."""
-    with path.open("rb") as handle:
-        head = handle.read(12)
-        if len(head) < 12 or head[:4] != b"RIFF" or head[8:12] != b"WAVE":
-            return None
-        while True:
-            chunk = handle.read(8)
-            if len(chunk) < 8:
-                return None
-            claimed = int.from_bytes(chunk[4:], "little")
-            if chunk[:4] == b"data":
-                return claimed
-            if handle.tell() + claimed > size:
-                name = chunk[:4].decode("latin-1")
-                raise AudioError(
-                    f"{path}: bad WAV header (a {name!r} chunk of {claimed} bytes in a "
-                    f"{size}-byte file)"
-                )
-            handle.seek(claimed + (claimed & 1), 1)
-
-
 #: WAVE_FORMAT_EXTENSIBLE, and the PCM sub-format's first two GUID bytes (sox, Audacity and
 #: most recorders write it for 24/32-bit or multichannel PCM; Python 3.11's wave reads only
 #: the plain PCM tag, so such a file is read with its tag restated as plain PCM).
 _EXTENSIBLE, _PCM = 0xFFFE, 1
 
 
-def _plain_pcm(path: Path) -> io.BytesIO | None:
-    """The file with a WAVE_FORMAT_EXTENSIBLE PCM ``fmt`` tag restated as plain PCM (None: not
-    such a file; an extensible float or compressed file stays as it is, and wave refuses it)."""
+def _scan_header(path: Path, size: int) -> tuple[int, int | None]:
+    """One walk over the RIFF chunks up to ``data``: (the byte length the ``data`` chunk's
+    header claims, 0 when not found; the offset of the ``fmt`` tag when it is an extensible
+    PCM one, else None). Every chunk before ``data`` must fit in the file: a ``fmt`` chunk that
+    claims 4 GB is a broken header, which wave.py would otherwise fail on with a bare
+    RuntimeError."""
+    extensible_at = None
     with path.open("rb") as handle:
         head = handle.read(12)
         if len(head) < 12 or head[:4] != b"RIFF" or head[8:12] != b"WAVE":
-            return None
+            return 0, None
         while True:
             chunk = handle.read(8)
             if len(chunk) < 8:
-                return None
+                return 0, extensible_at
             claimed = int.from_bytes(chunk[4:], "little")
+            if chunk[:4] == b"data":
+                return claimed, extensible_at
+            if handle.tell() + claimed > size:
+                name = chunk[:4].decode("latin-1")
+                raise AudioError(
+                    f"{path}: bad WAV header (a {name!r} chunk of {claimed} bytes in a "
+                    f"{size}-byte file)"
+                )
             if chunk[:4] == b"fmt ":
-                at = handle.tell()
-                fmt = handle.read(min(claimed, 40))
+                fmt = handle.read(min(claimed, 26))
+                handle.seek(-len(fmt), 1)
                 if (
-                    len(fmt) < 26
-                    or int.from_bytes(fmt[:2], "little") != _EXTENSIBLE
-                    or int.from_bytes(fmt[24:26], "little") != _PCM
+                    len(fmt) == 26
+                    and int.from_bytes(fmt[:2], "little") == _EXTENSIBLE
+                    and int.from_bytes(fmt[24:26], "little") == _PCM
                 ):
-                    return None
-                handle.seek(0)
-                data = bytearray(handle.read())
-                data[at : at + 2] = _PCM.to_bytes(2, "little")
-                return io.BytesIO(bytes(data))
+                    extensible_at = handle.tell()
             handle.seek(claimed + (claimed & 1), 1)
+
+
+def _as_plain_pcm(path: Path, tag_at: int) -> io.BytesIO:
+    """The file with its extensible PCM ``fmt`` tag restated as plain PCM (an extensible
+    float or compressed file is left as it is, and wave refuses it)."""
+    data = bytearray(path.read_bytes())
+    data[tag_at : tag_at + 2] = _PCM.to_bytes(2, "little")
+    return io.BytesIO(bytes(data))
 
 
 def read_audio(path: str | Path, max_seconds: float = MAX_FILE_SECONDS) -> np.ndarray:
@@ -141,8 +133,9 @@ def read_audio(path: str | Path, max_seconds: float = MAX_FILE_SECONDS) -> np.nd
     if size == 0:
         raise AudioError(f"{path}: empty file")
     try:
-        claimed = _data_chunk_size(path, size) or 0
-        with wave.open(_plain_pcm(path) or str(path), "rb") as handle:
+        claimed, tag_at = _scan_header(path, size)
+        source = str(path) if tag_at is None else _as_plain_pcm(path, tag_at)
+        with wave.open(source, "rb") as handle:
             channels, width, rate = (
                 handle.getnchannels(),
                 handle.getsampwidth(),
