@@ -101,6 +101,15 @@ class PerceptionConfig:
     max_reach: float = field(default=4.0, metadata={"min": 0.5})
     """A point must reach an object within this many hand sizes, else it is no interaction."""
 
+    def perceiver_options(self) -> dict[str, Any]:
+        """The keywords a ``teachbot.perception.vision.perceiver.Perceiver`` takes from here
+        (the agent, the service's perception process and ``teachbot perceive`` alike)."""
+        return {
+            "process_size": self.process_size,
+            "smooth_window": self.smooth_window,
+            "max_reach": self.max_reach,
+        }
+
 
 @dataclass(frozen=True)
 class SpeechConfig:

@@ -378,13 +378,7 @@ class Agent:
     def _make_perceiver(self, video: bool) -> Perceiver:
         from teachbot.perception.vision.perceiver import Perceiver
 
-        pc = self.config.perception
-        return Perceiver(
-            video=video,
-            process_size=pc.process_size,
-            smooth_window=pc.smooth_window,
-            max_reach=pc.max_reach,
-        ).setup()
+        return Perceiver(video=video, **self.config.perception.perceiver_options()).setup()
 
     @property
     def holding_gesture(self) -> bool:

@@ -29,13 +29,8 @@ def _cmd_perceive(args: argparse.Namespace, config: TeachbotConfig) -> int:
             raise UsageError(f"{source}: {what}")
 
     def perceiver(video: bool) -> Perceiver:
-        return Perceiver(
-            video=video,
-            process_size=size,
-            smooth_window=pc.smooth_window,
-            max_reach=pc.max_reach,
-            targets=not args.no_target,
-        )
+        options = {**pc.perceiver_options(), "process_size": size}
+        return Perceiver(video=video, targets=not args.no_target, **options)
 
     last = None
 

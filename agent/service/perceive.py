@@ -44,12 +44,7 @@ def _make(video: bool) -> Any:
 
     if _config is None:
         raise RuntimeError("the perception worker has not started")
-    return Perceiver(
-        video=video,
-        process_size=_config.process_size,
-        smooth_window=_config.smooth_window,
-        max_reach=_config.max_reach,
-    ).setup()
+    return Perceiver(video=video, **_config.perceiver_options()).setup()
 
 
 def _start(config: PerceptionConfig, parent: int, nice: int) -> None:
