@@ -265,9 +265,15 @@ def test_a_spoken_turn_from_the_pages_microphone(tmp_path: Path) -> None:
             spoken = [h for h in client.get("/history").json() if h.get("heard")]
             assert spoken and "cup" in spoken[-1]["heard"], spoken  # through the recogniser
             assert spoken[-1]["reply"] in transcript.inner_text(), spoken
-            if spoken[-1]["reply"].endswith("?"):  # "Sorry, was that a red cup?": names are
-                # checked before they are learned (docs/speech.md); the person says yes
+            # "Sorry, was that a red cup?": a name may be checked before it is learned
+            # (docs/speech.md); the page then offers yes/no and the person says yes. A name
+            # heard clearly is learned at once, and "... another side of it?" needs no button.
+            asked = spoken[-1]["state"] == "awaiting_confirmation"
+            if asked:
+                expect(page.locator("#answer")).to_be_visible()
                 page.click("#yes")
+            else:
+                expect(page.locator("#answer")).to_be_hidden()
             expect(page.locator('.object[data-label="red cup"]')).to_be_visible(timeout=15000)
             assert not errors, errors
         finally:
