@@ -28,6 +28,17 @@ from teachbot.perception.events import ObjectView
 __all__ = ["Answering"]
 
 
+def _same_object(asked: str | None, known: str) -> bool:
+    """ "is this the orange mug?" about the mug: a name that is the known name with words
+    before it (or the known name is the asked one with words before it) asks about the same
+    object (English puts the head noun last)."""
+    if asked is None:
+        return False
+    a, k = asked.split(), known.split()
+    short, long = (a, k) if len(a) <= len(k) else (k, a)
+    return bool(short) and long[len(long) - len(short) :] == short
+
+
 class Answering:
     """Recognition guards (sure, unsure, looks like) and the answers they lead to."""
 
@@ -169,7 +180,7 @@ class Answering:
         asked = self._turn.name
         assert rec.label is not None
         self._record_recognition(rec.label)
-        if rec.label == asked:
+        if _same_object(asked, rec.label):
             self._say("verify_yes", label=rec.label)
         else:
             self._say("verify_no", label=asked, guess=rec.label)

@@ -443,6 +443,7 @@ class Conversation(Answering, MixUps):
         assert label is not None  # guarded by has_pending_view
         pending = self._pending.views
         shown = tuple(v for v in self._views if not any(v is p for p in pending))
+        shown = shown or self._pending.since
         if shown and not self.alike(shown, pending):
             # the answer came with another object: the name is that one's, the one the
             # robot asked about is left ("What is this?" ... [shows a new one] "a stapler")
@@ -613,8 +614,10 @@ class Conversation(Answering, MixUps):
         self._say("nothing_to_undo")
 
     def ask_heard_pending(self) -> None:
-        """Doubtful words naming the waiting object something else: ask that back too."""
-        self._pending = replace(self._pending, guess=self._turn.name)
+        """Doubtful words naming the waiting object something else: ask that back too, as a
+        yes/no question of its own (yes learns it, no asks for the name)."""
+        name = self._turn.name
+        self._pending = replace(self._pending, guess=name, asked_back=False, side_of=None)
         self._say("heard_unsure", label=self._turn.name or "that")
 
     def ask_repeat_forget(self) -> None:
@@ -706,6 +709,8 @@ class Conversation(Answering, MixUps):
 
     def chat(self) -> None:
         parse = self._turn.parse
+        if self.state in (State.AWAITING_CONFIRMATION, State.AWAITING_LABEL) and self._views:
+            self._pending = replace(self._pending, since=self._views)
         kind = parse.kind if parse is not None else None
         if kind in ("greeting", "thanks", "goodbye", "praise", "how_are_you", "help"):
             self._say(kind)

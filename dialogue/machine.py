@@ -47,7 +47,7 @@ TRANSITIONS: list[tuple[str, list[State], State | None, list[str], str]] = [
     # "this is X"
     ("teach", _ANY, CONFIRMATION, ["misheard_maybe", "has_views"], "ask_heard_right"),
     ("teach", _WAITING, IDLE, ["has_views"], "learn_views"),
-    ("teach", _WAITING, None, ["misheard_maybe", "!names_the_guess"], "ask_heard_pending"),
+    ("teach", _WAITING, CONFIRMATION, ["misheard_maybe", "!names_the_guess"], "ask_heard_pending"),
     ("teach", _WAITING, IDLE, ["has_pending_view"], "learn_pending_as_label"),
     ("teach", [IDLE, VIEW], CONFIRMATION, ["has_views", "side_or_new"], "ask_side_or_new"),
     ("teach", _ANY, IDLE, ["has_views"], "learn_views"),

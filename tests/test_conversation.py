@@ -374,6 +374,31 @@ def test_an_answer_shown_with_another_object_names_that_one() -> None:
     assert "dropped_pending" in [r.key for r in d.replies]
 
 
+def test_a_name_after_another_object_was_shown_while_waiting_names_that_one() -> None:
+    """ "What is it?" about a mug; the person shows a plum with words the robot cannot act on
+    ("and this is"), then says the name with nothing shown: the name is the plum's (the
+    mug's view was learned under it)."""
+    c = make()
+    say(c, "this is an apple", view("a1", APPLE), view("a2", APPLE))
+    say(c, "what is this?", view("m1", MUG))
+    assert c.state == "awaiting_label"
+    say(c, "oh look at that", view("u1", PLUM), now=1.0)
+    d = say(c, "no it's a plum", now=2.0)
+    assert [(ch.label, ch.views) for ch in d.changes] == [("plum", ("u1",))]
+
+
+def test_a_verify_with_a_describing_word_asks_about_the_known_object() -> None:
+    """ "is this the orange mug?" about the mug (learned as "mug"): yes, not "I don't think
+    so. It looks like a mug to me"."""
+    c = make()
+    say(c, "this is a mug", view("m1", MUG), view("m2", MUG))
+    say(c, "this is an apple", view("a1", APPLE), view("a2", APPLE))
+    d = say(c, "is this the orange mug?", view("m3", MUG))
+    assert d.action == "give_verdict" and d.replies[0].key == "verify_yes", d.replies
+    d = say(c, "is this the green apple?", view("m4", MUG))
+    assert d.replies[0].key == "verify_no", d.replies
+
+
 def test_a_view_like_the_object_just_taught_while_waiting_for_the_next_is_asked() -> None:
     """ "this is a mug" (one view), "and this is a pear" with nothing shown, then the mug's
     other side: "is this still the mug?" - yes: the mug's side, and the pear still waited
@@ -501,6 +526,18 @@ def test_a_known_object_is_renamed_by_its_name() -> None:
     assert d.trigger == "correct" and d.action == "learn_answered_as_label"
     assert [(ch.op, ch.label, ch.views) for ch in d.changes] == [("learn", "plum", ("j2",))]
     assert sorted(c.memory.labels()) == ["pear", "plum", "vase"]
+
+
+def test_a_doubtful_name_for_the_object_asked_about_is_a_yes_no_question() -> None:
+    """ "What is it?" - "it's a fork" (heard unsure) - "Sorry, was that a fork?" - "yes": the
+    yes learns the fork (it was "What is it, then?": the robot kept waiting for a name)."""
+    for answer, learned, state in (("yes", ["fork"], "idle"), ("no", [], "awaiting_label")):
+        c = make()
+        assert say(c, "what is this?", view("q1", APPLE)).action == "ask_label_unknown"
+        d = c.handle(parse("it is a fork"), Fusion(Mode.DIALOGUE, ()), 1.0, heard=0.2)
+        assert d.action == "ask_heard_pending" and c.state == "awaiting_confirmation"
+        say(c, answer, now=2.0)
+        assert c.memory.labels() == learned and c.state == state, answer
 
 
 def test_a_doubtful_rename_is_said_again_first() -> None:
