@@ -103,6 +103,7 @@ class Conversation(Answering, MixUps, Sides):
         self._state_before: State = IDLE
         self._more_for: tuple[str, float, int] | None = None  # label, until, views left
         self._side_asked = False
+        self._moved_on = False  # another object shown, words not acted on, since the change
         self.machine = Machine(
             model=self,
             states=State,
@@ -282,6 +283,14 @@ class Conversation(Answering, MixUps, Sides):
         """A teach or a rename "undo" can take back (the last change made)."""
         return self._last_rename is not None or self._last_learned is not None
 
+    def moved_on(self) -> bool:
+        """Since the last change, another object was shown with words the robot could not
+        act on ("um first aid tape this one"): "undo that" may mean that one, so ask."""
+        return self._moved_on
+
+    def asked_undo(self) -> bool:
+        return self._pending.undo
+
     def has_last_answer(self) -> bool:
         return self._last_answer is not None
 
@@ -309,6 +318,7 @@ class Conversation(Answering, MixUps, Sides):
         self._involved(label)
         self._last_learned = LastLearned(label, tuple(views), checkpoint, was_new)
         self._last_rename = None
+        self._moved_on = False
         self._last_answer = None
         return was_new, checkpoint
 
@@ -412,6 +422,7 @@ class Conversation(Answering, MixUps, Sides):
         self.memory.relabel(old, new)
         self._out.changes.append(MemoryChange("relabel", new, old_label=old))
         self._last_rename = (old, new)
+        self._moved_on = False
         if self._last_learned is not None and self._last_learned.label == old:
             self._last_learned = replace(self._last_learned, label=new, checkpoint=None)
         self._last_answer = None
@@ -489,6 +500,7 @@ class Conversation(Answering, MixUps, Sides):
         """ "undo that": take the last change back (a rename, or a teach, without asking for
         a new name)."""
         self._clear_pending()
+        self._moved_on = False
         if self._last_rename is not None:
             old, new = self._last_rename
             self._last_rename = None
@@ -514,6 +526,18 @@ class Conversation(Answering, MixUps, Sides):
         self._last_learned = None
         self._more_for = None
         self._say("undone", label=last.label)
+
+    def ask_undo(self) -> None:
+        """ "Shall I take back the yoyo?": yes undoes it, no keeps it."""
+        last = self._last_rename[1] if self._last_rename is not None else None
+        label = last or (self._last_learned.label if self._last_learned is not None else "that")
+        self._pending = Pending(undo=True)
+        self._say("ask_undo", label=label)
+
+    def keep_last(self) -> None:
+        self._moved_on = False
+        self._clear_pending()
+        self._say("kept_last")
 
     def say_nothing_to_undo(self) -> None:
         self._clear_pending()
@@ -617,6 +641,9 @@ class Conversation(Answering, MixUps, Sides):
         parse = self._turn.parse
         if self.state in (State.AWAITING_CONFIRMATION, State.AWAITING_LABEL) and self._views:
             self._pending = replace(self._pending, since=self._views)
+        last = self._last_learned
+        if self._views and last is not None and not self.alike(self._views, last.views):
+            self._moved_on = True
         kind = parse.kind if parse is not None else None
         if kind in ("greeting", "thanks", "goodbye", "praise", "how_are_you", "help"):
             self._say(kind)

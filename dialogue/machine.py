@@ -79,6 +79,8 @@ TRANSITIONS: list[tuple[str, list[State], State | None, list[str], str]] = [
     ("confirm", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
     ("deny", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
     ("deny", [CONFIRMATION], IDLE, ["asked_name_back"], "drop_name_asked_back"),
+    ("confirm", [CONFIRMATION], IDLE, ["asked_undo"], "undo_last"),
+    ("deny", [CONFIRMATION], IDLE, ["asked_undo"], "keep_last"),
     ("confirm", [CONFIRMATION], VIEW, ["asked_side_or_new"], "learn_side_then_wait"),
     ("deny", [CONFIRMATION], IDLE, ["asked_side_or_new"], "learn_pending_as_named"),
     ("confirm", [CONFIRMATION], IDLE, [], "learn_guess"),
@@ -95,6 +97,7 @@ TRANSITIONS: list[tuple[str, list[State], State | None, list[str], str]] = [
     ("surprising", _ANY, None, [], "chat"),
     # "undo that"
     ("undo", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
+    ("undo", _ANY, CONFIRMATION, ["has_last_change", "moved_on"], "ask_undo"),
     ("undo", _ANY, IDLE, ["has_last_change"], "undo_last"),
     ("undo", _ANY, IDLE, [], "say_nothing_to_undo"),
     # more views of the object just taught, shown without words after "another side?"

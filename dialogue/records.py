@@ -136,6 +136,8 @@ class Pending:
     side_of: str | None = None
     """The object just taught that the views may be another side of ("Is this still the
     apple?"): yes learns them as its side, no as the pending teach's name."""
+    undo: bool = False
+    """The robot asked whether to take the last change back ("Shall I take back the yoyo?")."""
     since: tuple[ObjectView, ...] = ()
     """What was shown, with words the robot could not act on, after it asked ("What is it?"
     - [another object] "and this is" - "a block"): the person may have moved on to it."""

@@ -540,6 +540,25 @@ def test_a_doubtful_name_for_the_object_asked_about_is_a_yes_no_question() -> No
         assert c.memory.labels() == learned and c.state == state, answer
 
 
+def test_undo_after_another_object_was_shown_asks_what_to_take_back() -> None:
+    """ "and this is a yoyo" (learned), [a tape shown] "um first aid tape this one" (not
+    understood), "oh wait undo that": the person may mean the tape, so the robot asks before
+    taking the yoyo back (it took it back at once)."""
+    for answer, labels in (("no", ["yoyo"]), ("yes", [])):
+        c = make()
+        say(c, "this is a yoyo", view("y1", APPLE), view("y2", APPLE))
+        say(c, "um first aid tape this one", view("t1", MUG), now=1.0)
+        d = say(c, "oh wait undo that", now=2.0)
+        assert d.action == "ask_undo" and not d.changes and c.state == "awaiting_confirmation"
+        assert "yoyo" in d.replies[0].text
+        say(c, answer, now=3.0)
+        assert c.memory.labels() == labels and c.state == "idle", answer
+    c = make()  # right after the teach, or with the same object still shown: at once
+    say(c, "this is a yoyo", view("y1", APPLE), view("y2", APPLE))
+    say(c, "it's a bit wobbly", view("y3", APPLE), now=1.0)
+    assert say(c, "undo that", now=2.0).action == "undo_last" and c.memory.labels() == []
+
+
 def test_a_doubtful_rename_is_said_again_first() -> None:
     c = make()
     say(c, "this is a jar", view("j1", APPLE))

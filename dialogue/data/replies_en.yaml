@@ -39,6 +39,12 @@ undone:
   - "OK, I've taken that back: no {label}."
 undone_rename:
   - "OK, I've taken that back: the {old} is the {label} again."
+ask_undo:
+  - "Shall I take back the {label}?"
+  - "Do you want me to take back the {label}?"
+kept_last:
+  - "OK, I'll keep it."
+  - "All right, it stays."
 nothing_to_undo:
   - "There's nothing to undo."
 cannot_undo:
