@@ -7,7 +7,6 @@ const $ = (id) => document.getElementById(id);
 let token = new URLSearchParams(location.hash.slice(1)).get("token") || localStorage.getItem("teachbot-token");
 let frameSize = null;
 let lastState = null;
-let lastReply = "";
 let justLearned = null;
 let objects = [];
 let lastPerceptionAt = 0;
@@ -49,9 +48,9 @@ function setState(state) {
 }
 
 function showAnswerButtons() {
-  // the robot asks a yes/no question: "... Am I right?", "Did I hear that right: X?", "Sorry, was that X?"
-  const asking = lastState === "awaiting_confirmation" || /(am i right|hear that right[^?]*|was that [^?]*)\?\s*$/i.test(lastReply);
-  $("answer").hidden = !asking;
+  // every yes/no question the robot asks ("... Am I right?", "Sorry, was that X?", "Shall I
+  // take back the X?") leaves it awaiting_confirmation: the state says when to offer buttons
+  $("answer").hidden = lastState !== "awaiting_confirmation";
 }
 
 function line(li, cls, text) {
@@ -74,7 +73,6 @@ function addTurn(turn) {
   }
   line(li, "replied", "robot: " + (turn.reply || "(listening)"));
   append(li);
-  if (turn.reply) lastReply = turn.reply;
   setState(turn.state);
 }
 
