@@ -65,6 +65,8 @@ __all__ = [
 
 DialogueSettings = DialogueConfig
 
+_ARTICLES = frozenset({"a", "an", "the"})
+
 
 class Conversation(Answering, MixUps, Sides):
     """The machine's model: dialogue context, guards and actions."""
@@ -323,7 +325,7 @@ class Conversation(Answering, MixUps, Sides):
         return was_new, checkpoint
 
     def _say(self, key: str, **values: Any) -> None:
-        if "label" in values and values["label"] is not None:
+        if values.get("label") is not None and values.get("a_label") is None:
             values["a_label"] = with_article(values["label"])
         if "guess" in values and values["guess"] is not None:
             values["a_guess"] = with_article(values["guess"])
@@ -426,7 +428,20 @@ class Conversation(Answering, MixUps, Sides):
         if self._last_learned is not None and self._last_learned.label == old:
             self._last_learned = replace(self._last_learned, label=new, checkpoint=None)
         self._last_answer = None
-        self._say("renamed", old=old, label=new)
+        self._say("renamed", old=old, label=new, a_label=self._proper(new, parse))
+
+    def _proper(self, name: str, parse: Parse | None) -> str | None:
+        """ "call the van betsy": a name said without an article that the lexicon does not
+        know is a proper name, said so ("Betsy", not "a betsy"); None: give it an article."""
+        lexicon = self.parser.lexicon
+        words = self.parser.normalize(parse.text).split() if parse is not None else []
+        n = len(name.split())
+        said_with_article = any(
+            words[i + 1 : i + 1 + n] == name.split() for i, w in enumerate(words) if w in _ARTICLES
+        )
+        if said_with_article or lexicon is None or lexicon.known(name.split()[-1]):
+            return None
+        return name.title()
 
     def learn_answered_as_label(self) -> None:
         assert self._last_answer is not None and self._turn.name is not None

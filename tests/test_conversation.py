@@ -559,6 +559,20 @@ def test_undo_after_another_object_was_shown_asks_what_to_take_back() -> None:
     assert say(c, "undo that", now=2.0).action == "undo_last" and c.memory.labels() == []
 
 
+@needs_wordnet
+def test_a_rename_to_a_proper_name_is_said_without_an_article() -> None:
+    """ "the van is called betsy now": "... the van Betsy", not "a betsy"; a common noun
+    keeps its article ("rename van to truck": "a truck")."""
+    for text, said, unsaid in (
+        ("the van is called betsy now", "Betsy", "a betsy"),
+        ("rename van to truck", "a truck", "Truck"),
+    ):
+        c = make()
+        say(c, "this is a van", view("v1", APPLE), view("v2", APPLE))
+        reply = say(c, text).replies[0].text
+        assert said in reply and unsaid not in reply, reply
+
+
 def test_a_doubtful_rename_is_said_again_first() -> None:
     c = make()
     say(c, "this is a jar", view("j1", APPLE))
