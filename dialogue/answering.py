@@ -148,15 +148,23 @@ class Answering:
         return float(d.min()) <= threshold
 
     def extra_view_fits(self) -> bool:
-        """A silent extra view is taken only if its nearest stored view is of the object just
-        taught (a new object shown without words is not "another side"; the k-NN vote is not
-        asked, as the object just taught has one view against the others' many), and near
-        enough to be asked about as a guess (``guess_within`` the open-set threshold): with
-        one object known, every view's nearest object is that one."""
+        """A silent extra view may be another side only if its nearest stored view is of the
+        object just taught (a new object shown without words is not "another side"; the k-NN
+        vote is not asked, as the object just taught has one view against the others' many),
+        and near enough to be asked about as a guess (``guess_within`` the open-set
+        threshold): with one object known, every view's nearest object is that one."""
+        return self._extra_view_within(self.settings.guess_within)
+
+    def extra_view_close(self) -> bool:
+        """As :meth:`extra_view_fits`, and within the open-set threshold itself: taken without
+        a question (between the two the robot asks "Is this the mug from another side?")."""
+        return self._extra_view_within(1.0)
+
+    def _extra_view_within(self, factor: float) -> bool:
         more = self._more_for
         rec = self._recognise()
         nearest, d = min(rec.neighbours, key=lambda n: n[1], default=(rec.label, 0.0))
-        near = rec.threshold is None or d <= self.settings.guess_within * rec.threshold
+        near = rec.threshold is None or d <= factor * rec.threshold
         return more is not None and nearest == more[0] and near
 
     def _record_recognition(self, answer: str | None) -> None:

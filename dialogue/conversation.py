@@ -296,6 +296,22 @@ class Conversation(Answering, MixUps, Sides):
     def has_last_answer(self) -> bool:
         return self._last_answer is not None
 
+    def corrects_last_learned(self) -> bool:
+        """ "no, it's a phone" is about the object just taught: said within
+        ``answer_timeout`` of the teach, with nothing shown or that object shown (another
+        object shown is named, not the last one renamed)."""
+        last = self._last_learned
+        if last is None or self._turn.now - last.at > self.settings.answer_timeout:
+            return False
+        return not self._views or self.alike(self._views, last.views)
+
+    def corrects_last_answer(self) -> bool:
+        """ "no, it's a cup" about the object just answered, as for a teach."""
+        answer = self._last_answer
+        if answer is None:
+            return False
+        return not self._views or self.alike(self._views, answer[1])
+
     def asked_for_view(self) -> bool:
         return self._pending.asked_for_view
 
@@ -318,7 +334,7 @@ class Conversation(Answering, MixUps, Sides):
             learned.append(view.source)
         self._out.changes.append(MemoryChange("learn", label, tuple(learned)))
         self._involved(label)
-        self._last_learned = LastLearned(label, tuple(views), checkpoint, was_new)
+        self._last_learned = LastLearned(label, tuple(views), checkpoint, was_new, self._turn.now)
         self._last_rename = None
         self._moved_on = False
         self._last_answer = None

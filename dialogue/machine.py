@@ -57,8 +57,8 @@ TRANSITIONS: list[tuple[str, list[State], State | None, list[str], str]] = [
     ("correct", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
     ("correct", _WAITING, IDLE, ["has_pending_view"], "learn_pending_as_label"),
     ("correct", [VIEW], None, [], "wait_for_view"),
-    ("correct", _ANY, IDLE, ["has_last_learned"], "relabel_last_learned"),
-    ("correct", _ANY, IDLE, ["has_last_answer"], "learn_answered_as_label"),
+    ("correct", _ANY, IDLE, ["corrects_last_learned"], "relabel_last_learned"),
+    ("correct", _ANY, IDLE, ["corrects_last_answer"], "learn_answered_as_label"),
     ("correct", _ANY, IDLE, ["has_views"], "learn_views"),
     ("correct", _ANY, IDLE, [], "say_nothing_to_correct"),
     # "call the jar a vase": a known object renamed by its name, nothing in view needed
@@ -89,8 +89,8 @@ TRANSITIONS: list[tuple[str, list[State], State | None, list[str], str]] = [
     ("deny", [CONFIRMATION], LABEL, [], "ask_label"),
     ("deny", [IDLE], IDLE, ["mixed_up_pair"], "swap_pair"),  # "you mixed them up"
     ("deny", [IDLE], IDLE, ["answers_side_request"], "stop_asking_sides"),  # no more sides
-    ("deny", [IDLE], LABEL, ["has_last_learned"], "undo_and_ask_label"),
-    ("deny", [IDLE], LABEL, ["has_last_answer"], "ask_label_for_answer"),
+    ("deny", [IDLE], LABEL, ["corrects_last_learned"], "undo_and_ask_label"),
+    ("deny", [IDLE], LABEL, ["corrects_last_answer"], "ask_label_for_answer"),
     ("deny", [IDLE, VIEW, LABEL], IDLE, [], "drop_pending"),
     # "this is my favourite" with an object in view: the name is asked back, not learned
     ("surprising", _ANY, CONFIRMATION, ["has_views"], "ask_name_back"),
@@ -101,7 +101,8 @@ TRANSITIONS: list[tuple[str, list[State], State | None, list[str], str]] = [
     ("undo", _ANY, IDLE, ["has_last_change"], "undo_last"),
     ("undo", _ANY, IDLE, [], "say_nothing_to_undo"),
     # more views of the object just taught, shown without words after "another side?"
-    ("extra_view", [IDLE], None, ["wants_more_views", "extra_view_fits"], "learn_more_views"),
+    ("extra_view", [IDLE], None, ["wants_more_views", "extra_view_close"], "learn_more_views"),
+    ("extra_view", [IDLE], CONFIRMATION, ["wants_more_views", "extra_view_fits"], "ask_if_side"),
     ("extra_view", [IDLE], None, ["wants_more_views"], "stop_more_views"),
     # "this is a ..." broken off before the name, with the object in view: ask for it
     ("unfinished", _ANY, LABEL, ["has_views"], "ask_label_unfinished"),

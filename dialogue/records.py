@@ -175,6 +175,8 @@ class LastLearned:
     views: tuple[ObjectView, ...]
     checkpoint: Any
     was_new: bool
+    at: float = 0.0
+    """Session time of the teach (a correction long after it is about something else)."""
 
 
 @dataclass

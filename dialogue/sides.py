@@ -127,6 +127,16 @@ class Sides:
         self._more_for = None
         self._say("acknowledged")
 
+    def ask_if_side(self) -> None:
+        """A silent view a little further from the object than the open-set threshold: "Is
+        this the mug from another side?" (yes learns it so; no: "What is it, then?")."""
+        more = self._more_for
+        if more is None:  # guarded by wants_more_views
+            raise RuntimeError("ask_if_side without an object to collect sides of")
+        self._pending = Pending(guess=more[0], views=self._views)
+        self._more_for = None
+        self._say("ask_if_side", label=more[0])
+
     def learn_more_views(self) -> None:
         assert self._more_for is not None
         label, until, left = self._more_for

@@ -19,7 +19,8 @@ conversation. The rule (docs/dialogue.md draws it on a timeline):
 4. Words naming an object take the views of one object: when gestures of several objects fall in
    one teach's window (the mug put down, the apple picked up, "and this is an apple"), the
    gesture nearest the words decides, and a view nearer another object than to it (one the
-   memory knows, or the one whose name the robot is asking about) is not taught under the name.
+   memory knows, or the one whose name the robot is asking about) or unlike it (beyond the
+   open-set threshold) is not taught under the name.
 5. A gesture no utterance claimed expires when it leaves every later utterance's window; it is
    never attached to a later teach it was not shown with.
 """
@@ -148,6 +149,9 @@ class TurnTaker:
         # object a teach would, so the robot can ask back about it or ask for its name.
         shaped = parse.surprising is not None or parse.kind == "unfinished"
         intent = Intent.TEACH if shaped else parse.intent
+        waiting = c.state in (LABEL, CONFIRMATION)
+        if intent is Intent.OTHER and waiting and c.parser.parse_name(parse.text) is not None:
+            intent = Intent.TEACH  # a bare name answering the robot: what is shown with it
         name = parse.label if intent is Intent.TEACH and not shaped else None
         sides = [
             h for h in self._held if h.side_of is not None and self._claims(utterance, h.gesture)
@@ -302,6 +306,7 @@ class TurnTaker:
         )
         if len(gestures) < 2:
             return fusion
+        c = self.conversation
         described = [self._views(g.views, steps) for g in gestures]
         if any(len(d) != len(g.views) for d, g in zip(described, gestures, strict=True)):
             return fusion  # a view that cannot be described: leave the choice to the turn
@@ -312,7 +317,9 @@ class TurnTaker:
         anchor = described[nearest]
         views: list[ObjectView] = []
         for k, group in enumerate(described):
-            other = None if k == nearest else self.conversation.other_object(group, name, anchor)
+            other = None if k == nearest else c.other_object(group, name, anchor)
+            if other is None and k != nearest and not c.alike(group, anchor):
+                other = "another object"  # unlike the nearest: a second object, unknown yet
             if other is None:
                 views.extend(group)
             else:

@@ -362,6 +362,26 @@ def test_with_one_object_known_a_silent_unlike_view_is_not_its_side() -> None:
     assert d is not None and not d.changes and c.memory.labels() == ["mug"]
 
 
+def test_a_silent_view_a_little_beyond_the_threshold_is_asked_about() -> None:
+    """Within the open-set threshold of the object just taught a silent view is its side;
+    between 1 and 1.5 times it the robot asks ("Is this the mug from another side?"): a
+    tomato held up after the mug was added to the mug without a question."""
+    for answer, labels, views in (("yes", ["mug"], 2), ("no", ["mug"], 1)):
+        c = make()
+        say(c, "this is a mug", view("m1", MUG))
+        t = c.memory.recognize(MUG).threshold
+        near = ObjectView("m2", vector=MUG + np.array([0.5 * t, 0, 0, 0]))
+        further = ObjectView("t1", vector=MUG + np.array([0, 1.2 * t, 0, 0]))
+        d = c.more_views([near], now=1.0)
+        assert d is not None and d.action == "learn_more_views"
+        d = c.more_views([further], now=2.0)
+        assert d is not None and d.action == "ask_if_side" and not d.changes
+        assert c.state == "awaiting_confirmation"
+        d = say(c, answer, now=3.0)
+        learned = [ch.views for ch in d.changes if ch.op == "learn"]
+        assert c.memory.labels() == labels and learned == ([("t1",)] if views == 2 else []), answer
+
+
 def test_an_answer_shown_with_another_object_names_that_one() -> None:
     """ "What is it?" about one object; the person shows another and names it: the name is
     the new one's, the object asked about is left (both were learned under it)."""
@@ -571,6 +591,29 @@ def test_a_rename_to_a_proper_name_is_said_without_an_article() -> None:
         say(c, "this is a van", view("v1", APPLE), view("v2", APPLE))
         reply = say(c, text).replies[0].text
         assert said in reply and unsaid not in reply, reply
+
+
+def test_a_correction_with_another_object_shown_names_that_one() -> None:
+    """ "this is a mug", then a phone shown: "no, it's a phone" learns the phone; the mug
+    stays the mug (it was renamed "phone", and the phone not learned)."""
+    c = make()
+    say(c, "this is a mug", view("m1", MUG), view("m2", MUG))
+    d = say(c, "no, it's a phone", view("p1", PEAR), now=10.0)
+    assert [(ch.op, ch.label, ch.views) for ch in d.changes] == [("learn", "phone", ("p1",))]
+    assert sorted(c.memory.labels()) == ["mug", "phone"]
+
+
+def test_a_correction_long_after_the_teach_renames_nothing() -> None:
+    """ "no, it's a vase" two minutes after "this is a mug", nothing shown: not the mug's
+    new name (the robot asks to be shown what is meant)."""
+    c = make()
+    say(c, "this is a mug", view("m1", MUG), view("m2", MUG))
+    d = say(c, "no, it's a vase", now=120.0)
+    assert not d.changes and c.memory.labels() == ["mug"]
+    c = make()  # within answer_timeout it still corrects the teach
+    say(c, "this is a mug", view("m1", MUG), view("m2", MUG))
+    d = say(c, "no, it's a vase", now=5.0)
+    assert d.action == "relabel_last_learned" and c.memory.labels() == ["vase"]
 
 
 def test_a_doubtful_rename_is_said_again_first() -> None:

@@ -22,6 +22,9 @@ wait_view_query:
 ask_turn:
   - "Could you turn it a little, so I see another side?"
   - "Can you show me another side of it?"
+ask_if_side:
+  - "Is this the {label} from another side?"
+  - "Is that still the {label}?"
 learned_side:
   - "Thanks, another side of the {label}."
   - "Got it, more of the {label}."

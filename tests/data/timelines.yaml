@@ -136,3 +136,21 @@ timelines:
       - {at: 4.4, show: apple_1.png}
       - {at: 4.7, say: "and this is an apple"}
     memory: {apple: [apple_1.png]}
+
+  # Added after the outside tester of 2026-12-18 (session 5). Two unknown objects shown one
+  # after the other, then one name: only the one nearest the words (both were learned as the
+  # vase). A bare name answering "Is that its name?" while another object is shown: that one
+  # (the object asked about was learned under it).
+  - name: two_new_objects_then_one_name
+    events:
+      - {at: 1.0, show: plum_1.png}
+      - {at: 2.0, show: pear_1.png}
+      - {at: 2.5, say: "this one is a pear"}
+    memory: {pear: [pear_1.png]}
+  - name: bare_name_with_another_object_while_asked
+    events:
+      - {at: 0.0, show: mug_1.png}
+      - {at: 0.5, say: "this is my gift"}
+      - {at: 3.0, show: apple_1.png}
+      - {at: 5.0, say: "apple"}
+    memory: {apple: [apple_1.png]}
