@@ -37,7 +37,9 @@ from teachbot.dialogue.hearing import (  # noqa: E402
 from teachbot.dialogue.understanding import UtteranceParser  # noqa: E402
 from teachbot.perception.events import Utterance  # noqa: E402
 
-FEATURES = ("confidence", "prior", "agree", "rival")
+FEATURES = ("confidence", "prior", "agree", "rival", "margin", "near")
+#: Round 6's four (the round-7 fit adds the beam's margin and the sound-alike's).
+ROUND6 = FEATURES[:4]
 BELOW = DialogueConfig().confirm_name_below
 
 
@@ -59,6 +61,28 @@ def shipped(x: np.ndarray, y: np.ndarray, teach: np.ndarray) -> None:
         print(f"| {t:.1f} | {false} | {caught} | {asked} of {int(y.sum())} |")
 
 
+def no_false_teach_cost(p: np.ndarray, y: np.ndarray, teach: np.ndarray) -> int:
+    """Right names asked at the lowest threshold that lets no wrong teach through."""
+    safe = [t for t in np.unique(p) if not ((p >= t) & ~y & teach).any()]
+    point = float(min(safe)) if safe else 1.0
+    return int(((p < point) & y).sum())
+
+
+def cross_validated(
+    x: np.ndarray, y: np.ndarray, teach: np.ndarray, groups: list[str], c: float
+) -> int:
+    """:func:`no_false_teach_cost` of out-of-fold scores, the folds split by phrase (every
+    style and noise of a phrase in one fold), so features are compared on turns no fit saw."""
+    from sklearn.linear_model import LogisticRegression
+    from sklearn.model_selection import GroupKFold
+
+    p = np.zeros(len(y))
+    for train, test in GroupKFold(5).split(x, y, groups):
+        fitted = LogisticRegression(C=c, max_iter=1000).fit(x[train], y[train])
+        p[test] = fitted.predict_proba(x[test])[:, 1]
+    return no_false_teach_cost(p, y, teach)
+
+
 def main() -> None:
     from sklearn.linear_model import LogisticRegression
 
@@ -72,10 +96,15 @@ def main() -> None:
         help="no fitting: what NAME_WEIGHTS does at each confirm_name_below (any dump)",
     )
     ap.add_argument("--noise", default="", help="only this noise's rows (clean, pink10)")
+    ap.add_argument(
+        "--features",
+        default=",".join(FEATURES),
+        help="the features to fit (the others get weight 0; round 6: " + ",".join(ROUND6) + ")",
+    )
     args = ap.parse_args()
     parser = UtteranceParser()
     parser.setup()
-    xs, ys, teaches, old = [], [], [], []
+    xs, ys, teaches, old, groups = [], [], [], [], []
     for dump in args.dumps:
         for line in dump.read_text(encoding="utf-8").splitlines():
             r = json.loads(line)
@@ -91,10 +120,22 @@ def main() -> None:
             xs.append([f[k] for k in FEATURES])
             ys.append(parse.label == r["label"])
             teaches.append(str(parse.intent) in ("teach", "correct"))
+            groups.append(r["text"])
             old.append(heard_score(u, parse, parser.lexicon))
     x, y, teach = np.array(xs), np.array(ys), np.array(teaches)
     if args.shipped:
         return shipped(x, y, teach)
+    chosen = args.features.split(",")
+    columns = [FEATURES.index(k) for k in chosen]
+    print("phrase-grouped 5-fold cross-validation (right names asked at no false teach):")
+    for name, cols in (
+        ("round 6's features", [FEATURES.index(k) for k in ROUND6]),
+        ("these features", columns),
+    ):
+        print(
+            f"  {name}: {cross_validated(x[:, cols], y, teach, groups, args.C)} of {int(y.sum())}"
+        )
+    x = x[:, columns]
     model = LogisticRegression(C=args.C, max_iter=1000).fit(x, y)
     p = model.predict_proba(x)[:, 1]
     print(f"{len(y)} named turns, {int((~y).sum())} wrong ({int((~y & teach).sum())} teaches)")
@@ -111,7 +152,9 @@ def main() -> None:
             print(f"| {name} | {t:.2f} | {false} | {caught} | {asked} of {int(y.sum())} |")
     safe = [t for t in np.unique(p) if not ((p >= t) & ~y & teach).any()]
     point = float(min(safe)) if safe else 0.99
-    w = dict(zip(FEATURES, (float(c) for c in model.coef_[0]), strict=True))
+    w = dict.fromkeys(FEATURES, 0.0) | dict(
+        zip(chosen, (float(c) for c in model.coef_[0]), strict=True)
+    )
     intercept = float(model.intercept_[0]) - logit(min(point, 0.999)) + logit(BELOW)
     print()
     asked = int(((p < point) & y).sum())

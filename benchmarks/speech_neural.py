@@ -23,14 +23,15 @@ utterance the endpointer did not end within the clip is ended at its end and cou
 ``dialogue.confirm_name_below`` / ``confirm_heard_below``), false teaches (a teach or
 correction with a wrong name the rule would not ask: learned unchecked), end of speech to
 reply (the transcriber's latency + ``hear()``), median and p95; "right asked" counts the
-right names asked back (the confirmation's cost). Three doubt rules on the same decodings
+right names asked back (the confirmation's cost). Four doubt rules on the same decodings
 (:data:`RULES`): ``old`` = the name's word confidences only (``heard_score`` without the
 lexicon, the agent's rule before issue 24), ``prior`` = round 5's
 :func:`teachbot.dialogue.hearing.rehear` with ``weights=None`` (confidence x the lexicon's
-prior, re-ranking to an alternative's name) and ``new`` = ``rehear`` as the agent calls it
-(the fitted name score, ``NAME_WEIGHTS``). Prints markdown tables. Piper samples its voice
-afresh for every synthesis, so two runs hear slightly different clips; the variants of one
-run share each clip.
+prior, re-ranking to an alternative's name), ``r6`` = round 6's fitted name score
+(``ROUND6_WEIGHTS``) and ``r7`` = ``rehear`` as the agent calls it (``NAME_WEIGHTS``: also the
+beam's margin and, on a ``/soundalikes`` variant, the sound-alike's). Prints markdown
+tables. Piper samples its voice afresh for every synthesis, so two runs hear slightly
+different clips; the variants of one run share each clip.
 """
 
 from __future__ import annotations
@@ -77,8 +78,9 @@ REPEAT_BELOW = DialogueConfig().confirm_heard_below
 DOUBTED = ("teach", "correct", "forget", "confirm", "deny")
 #: The doubt rules judged on the same decodings: ``old`` the name's confidences only (before
 #: issue 24), ``prior`` round 5's (confidence x the lexicon's prior, re-ranking to the beam),
-#: ``new`` the fitted name score (``hearing.NAME_WEIGHTS``) with round 5's re-ranking.
-RULES = ("old", "prior", "new")
+#: ``r6`` round 6's fitted name score (``hearing.ROUND6_WEIGHTS``) with round 5's re-ranking,
+#: ``r7`` the agent's (``hearing.NAME_WEIGHTS``: the beam's margin and the sound-alike's too).
+RULES = ("old", "prior", "r6", "r7")
 
 
 class Voices:
@@ -160,12 +162,19 @@ def variant_config(spec: str) -> TeachbotConfig:
     return replace(base, speech=speech, descriptor=replace(base.descriptor, cache=False))
 
 
+#: A variant flag that gives the recogniser the dialogue's sound-alike names
+#: (``hearing.SoundAlikeNames``; ``tiny.en/soundalikes``), which the agent does not (yet).
+SOUNDALIKES = "soundalikes"
+
+
 def engine_options(spec: str, options: Any) -> dict[str, Any]:
     """The :class:`WhisperOptions` fields a variant sets: ``/flag`` (True) or ``/key=value``
     for a field that is no ``speech:`` key (``tiny.en/prompt_prefix=`` turns the prefix off)."""
     fields: dict[str, Any] = {}
     speech = TeachbotConfig().speech
     for key in spec.split("/")[1:]:
+        if key == SOUNDALIKES:
+            continue
         name, eq, value = key.partition("=")
         if not eq:
             fields[name] = True
@@ -202,7 +211,11 @@ def judge(
     parser = agent.parser
     first = parser.parse(u.text)
     rules = {"old": (first, hearing.heard_score(u, first))}  # no lexicon: the rule before
-    for rule, weights in (("prior", None), ("new", hearing.NAME_WEIGHTS)):
+    for rule, weights in (
+        ("prior", None),
+        ("r6", hearing.ROUND6_WEIGHTS),
+        ("r7", hearing.NAME_WEIGHTS),
+    ):
         heard = hearing.rehear(u, first, parser, weights)
         rules[rule] = (heard.parse, heard.score)
     for rule, (parse, score) in rules.items():
@@ -214,7 +227,7 @@ def judge(
         tally.asked_right[rule] += asked and right
         if got_intent in ("teach", "correct") and got_label and got_label != label and not asked:
             tally.false_teach[rule] += 1
-        if rule == "new" and not right:
+        if rule == "r7" and not right:
             alts = " | ".join(u.alternatives[:4])
             tally.misses.append(
                 f"{text!r} -> {u.text!r} ({parse.label}, {score:.2f}{', asked' if asked else ''})"
@@ -299,6 +312,9 @@ def main() -> None:
             recognizer.options = replace(recognizer.options, **flags)
             if recognizer.second is not None:
                 recognizer.second.options = recognizer.options
+            if SOUNDALIKES in spec.split("/")[1:]:
+                recognizer.soundalikes = hearing.SoundAlikeNames(agents[spec].parser.lexicon)
+                recognizer.soundalikes.setup()
         clock = 0.0
         for voice in args.voices.split(","):
             clips = [voices.say(voice, text, tmp) for text, _, _ in phrases]

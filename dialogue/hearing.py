@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 from teachbot.dialogue.understanding import Intent, Parse
 from teachbot.perception.events import Utterance
@@ -31,16 +31,22 @@ if TYPE_CHECKING:
     from teachbot.dialogue.understanding import UtteranceParser
 
 __all__ = [
+    "MARGIN_CAP",
     "NAME_WEIGHTS",
     "PLAUSIBLE",
+    "ROUND6_WEIGHTS",
+    "SOUNDALIKE_PRIOR",
     "Heard",
     "NameWeights",
     "ObjectPrior",
+    "SoundAlikeNames",
+    "beam_margin",
     "heard_score",
     "name_features",
     "name_score",
     "plausibility",
     "rehear",
+    "soundalike_margin",
 ]
 
 #: An object name whose lexicon prior reaches this is as likely as any thing; below it the
@@ -52,6 +58,12 @@ RERANK_MARGIN = 0.3
 #: What an alternative's name can score at most: it was not the recogniser's first choice,
 #: so it is asked before it is learned (the dialogue's threshold is 0.8).
 ALTERNATIVE_CAP = 0.5
+#: The log-probability margin (nats) a rival of the beam is weighed at when there is none, and
+#: at most: beyond it the beam's doubt is no doubt (round 7: dev margins of right names with a
+#: rival had a median of about 1.5).
+MARGIN_CAP = 5.0
+#: A word is offered as a sound-alike of a heard name when its object prior reaches this.
+SOUNDALIKE_PRIOR = 0.8
 #: Intents whose name the doubt rule weighs (the rest carry no name to learn).
 _NAMED = (Intent.TEACH, Intent.CORRECT, Intent.VERIFY, Intent.FORGET)
 
@@ -72,12 +84,27 @@ class NameWeights:
     rival: float
     """On the prior of the name the beam's next named command says, when it is another
     name (0 when it agrees or the beam names nothing)."""
+    near: float = 0.0
+    """On how much likelier the decoder found the heard name's last word than its likeliest
+    sound-alike in its place (``Utterance.soundalike_margin``, capped at :data:`MARGIN_CAP`;
+    the cap without one). 0: round 6's score."""
+    margin: float = 0.0
+    """On how much likelier the decoder found the kept text than the beam's first named
+    command with another name (log-probability difference, capped at :data:`MARGIN_CAP`;
+    the cap when the beam names nothing else, 0 when it gives no scores). 0: round 6's
+    score."""
 
 
-#: Fitted by ``benchmarks/speech_name_fit.py`` on the neural dev phrases only
+#: Round 6's, fitted by ``benchmarks/speech_name_fit.py`` on the neural dev phrases only
 #: (``NEURAL_DEV``, tiny.en, three styles, clean and pink 10 dB; docs/speech.md round 6).
-NAME_WEIGHTS = NameWeights(
+ROUND6_WEIGHTS = NameWeights(
     intercept=-0.683, confidence=0.342, prior=0.633, agree=0.925, rival=-0.58
+)
+#: Round 7 (docs/speech.md): refitted on two dev dumps (``NEURAL_DEV``, tiny.en, three styles,
+#: clean and pink 10 dB, 406 named turns) with the beam's margin in place of the rival's prior
+#: (whose weight came out positive beside the margin: a score no one could reason about).
+NAME_WEIGHTS = NameWeights(
+    intercept=-1.232, confidence=0.316, prior=1.642, agree=0.286, rival=0.0, margin=0.348
 )
 
 
@@ -148,14 +175,66 @@ def name_features(
     least = min(w.conf for w in utterance.words)
     conf = name_confidence(utterance.words, (parse.label, parse.wrong_label))
     others = [parser.parse(text) for text in utterance.alternatives]
-    named = [o.label for o in others if o.intent in _NAMED and o.label]
-    rival = named[0] if named and named[0] != parse.label else None
+    named = [(k, o.label) for k, o in enumerate(others) if o.intent in _NAMED and o.label]
+    rival = named[0][1] if named and named[0][1] != parse.label else None
     return {
         "confidence": _logit(least if conf is None else conf),
         "prior": math.log(max(1e-3, min(1.0, float(prior(parse.label))))),
-        "agree": sum(n == parse.label for n in named) / len(named) if named else 1.0,
+        "agree": sum(n == parse.label for _, n in named) / len(named) if named else 1.0,
         "rival": min(1.0, float(prior(rival))) if rival else 0.0,
+        "margin": beam_margin(utterance, [k for k, n in named if n != parse.label]),
+        "near": soundalike_margin(utterance, parse.label),
     }
+
+
+def soundalike_margin(utterance: Utterance, label: str) -> float:
+    """``utterance.soundalike_margin`` when the sound-alike was weighed in the place of the
+    name's last word (the utterance's last word), in [-:data:`MARGIN_CAP`,
+    :data:`MARGIN_CAP`]; the cap otherwise."""
+    margin = utterance.soundalike_margin
+    words = [w.word.lower() for w in utterance.words]
+    if margin is None or not words or words[-1] != label.lower().split()[-1]:
+        return MARGIN_CAP
+    return max(-MARGIN_CAP, min(MARGIN_CAP, margin))
+
+
+def beam_margin(utterance: Utterance, rivals: list[int]) -> float:
+    """How much likelier (in nats) the recogniser found the kept text than the first of its
+    alternatives ``rivals`` (indices into ``utterance.alternatives``), in
+    [-:data:`MARGIN_CAP`, :data:`MARGIN_CAP`]: the cap when there is no rival, 0 when the
+    recogniser gave no scores (nothing says the rival is far, so it is taken as close).
+    Negative: the rival was the likelier text (the kept one was chosen as the first command,
+    or the beam's per-token ranking preferred a longer one)."""
+    scores = utterance.alternative_scores
+    if not rivals:
+        return MARGIN_CAP
+    if utterance.score is None or len(scores) != len(utterance.alternatives):
+        return 0.0
+    return max(-MARGIN_CAP, min(MARGIN_CAP, utterance.score - scores[rivals[0]]))
+
+
+class SoundAlikeNames:
+    """The plausible object names one phoneme from a heard word, for the whisper engine's
+    ``soundalikes`` (``perception.speech.soundalike``): words of CMUdict with a thing sense in
+    WordNet and an object prior of at least :data:`SOUNDALIKE_PRIOR` ("pin", "pan", "pine" for
+    "pen"). ``setup()`` indexes them (about 4 s and 60 MB, once, when the recogniser is set
+    up)."""
+
+    def __init__(self, lexicon: object) -> None:
+        from teachbot.perception.speech.soundalike import SoundAlikes
+
+        self.lexicon = lexicon
+        self._near = SoundAlikes(self._keep)
+
+    def _keep(self, word: str) -> bool:
+        lex: Any = self.lexicon
+        return bool(lex.thing_sense(word)) and float(lex.object_prior(word)) >= SOUNDALIKE_PRIOR
+
+    def setup(self) -> None:
+        self._near.setup()
+
+    def __call__(self, word: str) -> list[str]:
+        return self._near.near(word)
 
 
 def name_score(features: dict[str, float], weights: NameWeights = NAME_WEIGHTS) -> float:
@@ -183,7 +262,10 @@ def rehear(
     score = heard_score(utterance, parse, lexicon)
     features = name_features(utterance, parse, parser) if weights is not None else None
     if features is not None:
-        score = name_score(features, weights or NAME_WEIGHTS)
+        chosen = weights or NAME_WEIGHTS
+        if chosen.near and utterance.soundalike is None:
+            chosen = ROUND6_WEIGHTS  # no sound-alike was weighed: the score fitted without one
+        score = name_score(features, chosen)
     named = parse.label if parse.intent in _NAMED else parse.surprising
     if lexicon is None or not named or not _is_recognised(utterance):
         return Heard(parse, score, "heard")

@@ -59,10 +59,20 @@ class Utterance:
     """Which engine produced it (``text``, ``pocketsphinx``, ``vosk``)."""
     alternatives: tuple[str, ...] = ()
     """Other transcripts the recogniser considered (its beam), best first, when it gives them."""
+    score: float | None = None
+    """The recogniser's log-probability of :attr:`text` (whisper: the beam's), when it gives one."""
+    alternative_scores: tuple[float, ...] = ()
+    """The same for each of :attr:`alternatives` (empty when it gives none)."""
+    soundalike: str | None = None
+    """A word that sounds like the last one heard and that the recogniser weighed in its place
+    ("pin" for "pen"); "" when it looked for one and found none; None when it did not look."""
+    soundalike_margin: float | None = None
+    """How much likelier (log-probability) the heard last word was than :attr:`soundalike`."""
 
     def to_dict(self) -> dict[str, Any]:
         """The wire form: ``{"text", "start", "end", "source", "words": [...]}`` (and
-        ``alternatives`` when there are any)."""
+        ``alternatives``, ``score``, ``alternative_scores``, ``soundalike`` and
+        ``soundalike_margin`` when there are any)."""
         out: dict[str, Any] = {
             "text": self.text,
             "start": self.start,
@@ -72,6 +82,14 @@ class Utterance:
         }
         if self.alternatives:
             out["alternatives"] = list(self.alternatives)
+        if self.score is not None:
+            out["score"] = self.score
+        if self.alternative_scores:
+            out["alternative_scores"] = list(self.alternative_scores)
+        if self.soundalike is not None:
+            out["soundalike"] = self.soundalike
+        if self.soundalike_margin is not None:
+            out["soundalike_margin"] = self.soundalike_margin
         return out
 
     @classmethod
@@ -84,6 +102,10 @@ class Utterance:
             tuple(Word.from_dict(w) for w in data.get("words", [])),
             str(data.get("source", "text")),
             tuple(str(a) for a in data.get("alternatives", [])),
+            None if data.get("score") is None else float(data["score"]),
+            tuple(float(s) for s in data.get("alternative_scores", [])),
+            None if data.get("soundalike") is None else str(data["soundalike"]),
+            None if data.get("soundalike_margin") is None else float(data["soundalike_margin"]),
         )
 
     def shifted(self, offset: float) -> Utterance:

@@ -38,12 +38,35 @@ class Transcript:
     alternatives: tuple[str, ...] = ()
     """The other transcripts the engine considered (whisper: its beam), best first; the
     dialogue weighs a name against them (``dialogue/hearing.py``)."""
+    score: float | None = None
+    """The kept transcript's log-probability under the engine's decoder (whisper: the beam's
+    sum over its tokens, prompt included as context), None when the engine gives none."""
+    alternative_scores: tuple[float, ...] = ()
+    """The same for each of :attr:`alternatives`, in their order (empty when the engine gives
+    none): the margin between the kept text and a rival tells how close the beam was."""
+    soundalike: str | None = None
+    """The word one phoneme from the kept text's last word that the decoder found likeliest
+    in its place (whisper with ``soundalikes``; "pin" for a heard "pen"); "" when it looked
+    and found none, None when it did not look."""
+    soundalike_margin: float | None = None
+    """How much likelier (nats) the heard last word was than :attr:`soundalike` there."""
 
     def as_utterance(self, offset: float = 0.0) -> Utterance:
         words = tuple(Word(w.word, w.start + offset, w.end + offset, w.conf) for w in self.words)
         start = words[0].start if words else offset
         end = words[-1].end if words else offset
-        return Utterance(self.text, start, end, words, self.engine, self.alternatives)
+        return Utterance(
+            self.text,
+            start,
+            end,
+            words,
+            self.engine,
+            self.alternatives,
+            self.score,
+            self.alternative_scores,
+            self.soundalike,
+            self.soundalike_margin,
+        )
 
 
 @runtime_checkable
