@@ -29,6 +29,8 @@ sys.path.insert(0, str(ROOT))
 
 from teachbot.dialogue.config import DialogueConfig  # noqa: E402
 from teachbot.dialogue.hearing import (  # noqa: E402
+    ROUND6_WEIGHTS,
+    ROUND7_WEIGHTS,
     NameWeights,
     heard_score,
     name_features,
@@ -37,8 +39,8 @@ from teachbot.dialogue.hearing import (  # noqa: E402
 from teachbot.dialogue.understanding import UtteranceParser  # noqa: E402
 from teachbot.perception.events import Utterance  # noqa: E402
 
-FEATURES = ("confidence", "prior", "agree", "rival", "margin", "near")
-#: Round 6's four (the round-7 fit adds the beam's margin and the sound-alike's).
+FEATURES = ("confidence", "prior", "agree", "rival", "margin")
+#: Round 6's four (round 7 adds the beam's margin).
 ROUND6 = FEATURES[:4]
 BELOW = DialogueConfig().confirm_name_below
 
@@ -48,17 +50,23 @@ def logit(p: float) -> float:
 
 
 def shipped(x: np.ndarray, y: np.ndarray, teach: np.ndarray) -> None:
-    """The shipped score's false teaches and right names asked at each threshold."""
-    score = np.array([name_score(dict(zip(FEATURES, row, strict=True))) for row in x])
+    """Round 6's and round 7's scores side by side: false teaches and right names asked at
+    each threshold (``confirm_name_below``), on the same turns."""
+    scores = {
+        name: np.array([name_score(dict(zip(FEATURES, row, strict=True)), w) for row in x])
+        for name, w in (("round 6", ROUND6_WEIGHTS), ("round 7", ROUND7_WEIGHTS))
+    }
     print(f"{len(y)} named turns, {int((~y).sum())} wrong")
     print()
-    print("| confirm_name_below | false teaches | wrong, asked | right, asked |")
-    print("|---|---|---|---|")
-    for t in (0.3, 0.4, 0.5, 0.6, 0.7, 0.8):
-        false = int(((score >= t) & ~y & teach).sum())
-        caught = int(((score < t) & ~y).sum())
-        asked = int(((score < t) & y).sum())
-        print(f"| {t:.1f} | {false} | {caught} | {asked} of {int(y.sum())} |")
+    print("| confirm_name_below | " + " | ".join(
+        f"{n}: false teaches / right asked" for n in scores) + " |")  # fmt: skip
+    print("|---|---|---|")
+    for t in (0.5, 0.6, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95):
+        cells = [
+            f"{int(((s >= t) & ~y & teach).sum())} / {int(((s < t) & y).sum())} of {int(y.sum())}"
+            for s in scores.values()
+        ]
+        print(f"| {t:.2f} | " + " | ".join(cells) + " |")
 
 
 def no_false_teach_cost(p: np.ndarray, y: np.ndarray, teach: np.ndarray) -> int:
@@ -93,7 +101,7 @@ def main() -> None:
     ap.add_argument(
         "--shipped",
         action="store_true",
-        help="no fitting: what NAME_WEIGHTS does at each confirm_name_below (any dump)",
+        help="no fitting: round 6's and round 7's weights at each confirm_name_below (any dump)",
     )
     ap.add_argument("--noise", default="", help="only this noise's rows (clean, pink10)")
     ap.add_argument(

@@ -28,10 +28,10 @@ right names asked back (the confirmation's cost). Four doubt rules on the same d
 lexicon, the agent's rule before issue 24), ``prior`` = round 5's
 :func:`teachbot.dialogue.hearing.rehear` with ``weights=None`` (confidence x the lexicon's
 prior, re-ranking to an alternative's name), ``r6`` = round 6's fitted name score
-(``ROUND6_WEIGHTS``) and ``r7`` = ``rehear`` as the agent calls it (``NAME_WEIGHTS``: also the
-beam's margin and, on a ``/soundalikes`` variant, the sound-alike's). Prints markdown
-tables. Piper samples its voice afresh for every synthesis, so two runs hear slightly
-different clips; the variants of one run share each clip.
+(``ROUND6_WEIGHTS``, the agent's ``NAME_WEIGHTS``) and ``r7`` = round 7's
+(``ROUND7_WEIGHTS``: also the beam's margin). Prints markdown tables. Piper samples its
+voice afresh for every synthesis, so two runs hear slightly different clips; the variants
+of one run share each clip.
 """
 
 from __future__ import annotations
@@ -79,7 +79,7 @@ DOUBTED = ("teach", "correct", "forget", "confirm", "deny")
 #: The doubt rules judged on the same decodings: ``old`` the name's confidences only (before
 #: issue 24), ``prior`` round 5's (confidence x the lexicon's prior, re-ranking to the beam),
 #: ``r6`` round 6's fitted name score (``hearing.ROUND6_WEIGHTS``) with round 5's re-ranking,
-#: ``r7`` the agent's (``hearing.NAME_WEIGHTS``: the beam's margin and the sound-alike's too).
+#: ``r7`` round 7's (``hearing.ROUND7_WEIGHTS``: the beam's margin too; not the agent's).
 RULES = ("old", "prior", "r6", "r7")
 
 
@@ -162,19 +162,12 @@ def variant_config(spec: str) -> TeachbotConfig:
     return replace(base, speech=speech, descriptor=replace(base.descriptor, cache=False))
 
 
-#: A variant flag that gives the recogniser the dialogue's sound-alike names
-#: (``hearing.SoundAlikeNames``; ``tiny.en/soundalikes``), which the agent does not (yet).
-SOUNDALIKES = "soundalikes"
-
-
 def engine_options(spec: str, options: Any) -> dict[str, Any]:
     """The :class:`WhisperOptions` fields a variant sets: ``/flag`` (True) or ``/key=value``
     for a field that is no ``speech:`` key (``tiny.en/prompt_prefix=`` turns the prefix off)."""
     fields: dict[str, Any] = {}
     speech = TeachbotConfig().speech
     for key in spec.split("/")[1:]:
-        if key == SOUNDALIKES:
-            continue
         name, eq, value = key.partition("=")
         if not eq:
             fields[name] = True
@@ -214,7 +207,7 @@ def judge(
     for rule, weights in (
         ("prior", None),
         ("r6", hearing.ROUND6_WEIGHTS),
-        ("r7", hearing.NAME_WEIGHTS),
+        ("r7", hearing.ROUND7_WEIGHTS),
     ):
         heard = hearing.rehear(u, first, parser, weights)
         rules[rule] = (heard.parse, heard.score)
@@ -312,9 +305,6 @@ def main() -> None:
             recognizer.options = replace(recognizer.options, **flags)
             if recognizer.second is not None:
                 recognizer.second.options = recognizer.options
-            if SOUNDALIKES in spec.split("/")[1:]:
-                recognizer.soundalikes = hearing.SoundAlikeNames(agents[spec].parser.lexicon)
-                recognizer.soundalikes.setup()
         clock = 0.0
         for voice in args.voices.split(","):
             clips = [voices.say(voice, text, tmp) for text, _, _ in phrases]

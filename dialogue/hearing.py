@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING, Protocol
 
 from teachbot.dialogue.understanding import Intent, Parse
 from teachbot.perception.events import Utterance
@@ -35,18 +35,16 @@ __all__ = [
     "NAME_WEIGHTS",
     "PLAUSIBLE",
     "ROUND6_WEIGHTS",
-    "SOUNDALIKE_PRIOR",
+    "ROUND7_WEIGHTS",
     "Heard",
     "NameWeights",
     "ObjectPrior",
-    "SoundAlikeNames",
     "beam_margin",
     "heard_score",
     "name_features",
     "name_score",
     "plausibility",
     "rehear",
-    "soundalike_margin",
 ]
 
 #: An object name whose lexicon prior reaches this is as likely as any thing; below it the
@@ -62,8 +60,6 @@ ALTERNATIVE_CAP = 0.5
 #: at most: beyond it the beam's doubt is no doubt (round 7: dev margins of right names with a
 #: rival had a median of about 1.5).
 MARGIN_CAP = 5.0
-#: A word is offered as a sound-alike of a heard name when its object prior reaches this.
-SOUNDALIKE_PRIOR = 0.8
 #: Intents whose name the doubt rule weighs (the rest carry no name to learn).
 _NAMED = (Intent.TEACH, Intent.CORRECT, Intent.VERIFY, Intent.FORGET)
 
@@ -84,10 +80,6 @@ class NameWeights:
     rival: float
     """On the prior of the name the beam's next named command says, when it is another
     name (0 when it agrees or the beam names nothing)."""
-    near: float = 0.0
-    """On how much likelier the decoder found the heard name's last word than its likeliest
-    sound-alike in its place (``Utterance.soundalike_margin``, capped at :data:`MARGIN_CAP`;
-    the cap without one). 0: round 6's score."""
     margin: float = 0.0
     """On how much likelier the decoder found the kept text than the beam's first named
     command with another name (log-probability difference, capped at :data:`MARGIN_CAP`;
@@ -103,9 +95,15 @@ ROUND6_WEIGHTS = NameWeights(
 #: Round 7 (docs/speech.md): refitted on two dev dumps (``NEURAL_DEV``, tiny.en, three styles,
 #: clean and pink 10 dB, 406 named turns) with the beam's margin in place of the rival's prior
 #: (whose weight came out positive beside the margin: a score no one could reason about).
-NAME_WEIGHTS = NameWeights(
+#: Measured, not the default: on the held-out set it asked fewer right names at 0.8 (81 of 149
+#: clean, round 6's 112) but let 4 wrong names through unasked where round 6's let none, and
+#: wherever it lets none through it asks more right names than round 6's does.
+ROUND7_WEIGHTS = NameWeights(
     intercept=-1.232, confidence=0.316, prior=1.642, agree=0.286, rival=0.0, margin=0.348
 )
+#: The agent's (``dialogue/turns.py``): round 6's, the one with no wrong name learned unasked
+#: on the held-out set.
+NAME_WEIGHTS = ROUND6_WEIGHTS
 
 
 class ObjectPrior(Protocol):
@@ -183,19 +181,7 @@ def name_features(
         "agree": sum(n == parse.label for _, n in named) / len(named) if named else 1.0,
         "rival": min(1.0, float(prior(rival))) if rival else 0.0,
         "margin": beam_margin(utterance, [k for k, n in named if n != parse.label]),
-        "near": soundalike_margin(utterance, parse.label),
     }
-
-
-def soundalike_margin(utterance: Utterance, label: str) -> float:
-    """``utterance.soundalike_margin`` when the sound-alike was weighed in the place of the
-    name's last word (the utterance's last word), in [-:data:`MARGIN_CAP`,
-    :data:`MARGIN_CAP`]; the cap otherwise."""
-    margin = utterance.soundalike_margin
-    words = [w.word.lower() for w in utterance.words]
-    if margin is None or not words or words[-1] != label.lower().split()[-1]:
-        return MARGIN_CAP
-    return max(-MARGIN_CAP, min(MARGIN_CAP, margin))
 
 
 def beam_margin(utterance: Utterance, rivals: list[int]) -> float:
@@ -211,30 +197,6 @@ def beam_margin(utterance: Utterance, rivals: list[int]) -> float:
     if utterance.score is None or len(scores) != len(utterance.alternatives):
         return 0.0
     return max(-MARGIN_CAP, min(MARGIN_CAP, utterance.score - scores[rivals[0]]))
-
-
-class SoundAlikeNames:
-    """The plausible object names one phoneme from a heard word, for the whisper engine's
-    ``soundalikes`` (``perception.speech.soundalike``): words of CMUdict with a thing sense in
-    WordNet and an object prior of at least :data:`SOUNDALIKE_PRIOR` ("pin", "pan", "pine" for
-    "pen"). ``setup()`` indexes them (about 4 s and 60 MB, once, when the recogniser is set
-    up)."""
-
-    def __init__(self, lexicon: object) -> None:
-        from teachbot.perception.speech.soundalike import SoundAlikes
-
-        self.lexicon = lexicon
-        self._near = SoundAlikes(self._keep)
-
-    def _keep(self, word: str) -> bool:
-        lex: Any = self.lexicon
-        return bool(lex.thing_sense(word)) and float(lex.object_prior(word)) >= SOUNDALIKE_PRIOR
-
-    def setup(self) -> None:
-        self._near.setup()
-
-    def __call__(self, word: str) -> list[str]:
-        return self._near.near(word)
 
 
 def name_score(features: dict[str, float], weights: NameWeights = NAME_WEIGHTS) -> float:
@@ -262,10 +224,7 @@ def rehear(
     score = heard_score(utterance, parse, lexicon)
     features = name_features(utterance, parse, parser) if weights is not None else None
     if features is not None:
-        chosen = weights or NAME_WEIGHTS
-        if chosen.near and utterance.soundalike is None:
-            chosen = ROUND6_WEIGHTS  # no sound-alike was weighed: the score fitted without one
-        score = name_score(features, chosen)
+        score = name_score(features, weights or NAME_WEIGHTS)
     named = parse.label if parse.intent in _NAMED else parse.surprising
     if lexicon is None or not named or not _is_recognised(utterance):
         return Heard(parse, score, "heard")

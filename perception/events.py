@@ -63,16 +63,10 @@ class Utterance:
     """The recogniser's log-probability of :attr:`text` (whisper: the beam's), when it gives one."""
     alternative_scores: tuple[float, ...] = ()
     """The same for each of :attr:`alternatives` (empty when it gives none)."""
-    soundalike: str | None = None
-    """A word that sounds like the last one heard and that the recogniser weighed in its place
-    ("pin" for "pen"); "" when it looked for one and found none; None when it did not look."""
-    soundalike_margin: float | None = None
-    """How much likelier (log-probability) the heard last word was than :attr:`soundalike`."""
 
     def to_dict(self) -> dict[str, Any]:
         """The wire form: ``{"text", "start", "end", "source", "words": [...]}`` (and
-        ``alternatives``, ``score``, ``alternative_scores``, ``soundalike`` and
-        ``soundalike_margin`` when there are any)."""
+        ``alternatives``, ``score`` and ``alternative_scores`` when there are any)."""
         out: dict[str, Any] = {
             "text": self.text,
             "start": self.start,
@@ -86,10 +80,6 @@ class Utterance:
             out["score"] = self.score
         if self.alternative_scores:
             out["alternative_scores"] = list(self.alternative_scores)
-        if self.soundalike is not None:
-            out["soundalike"] = self.soundalike
-        if self.soundalike_margin is not None:
-            out["soundalike_margin"] = self.soundalike_margin
         return out
 
     @classmethod
@@ -104,8 +94,6 @@ class Utterance:
             tuple(str(a) for a in data.get("alternatives", [])),
             None if data.get("score") is None else float(data["score"]),
             tuple(float(s) for s in data.get("alternative_scores", [])),
-            None if data.get("soundalike") is None else str(data["soundalike"]),
-            None if data.get("soundalike_margin") is None else float(data["soundalike_margin"]),
         )
 
     def shifted(self, offset: float) -> Utterance:

@@ -16,9 +16,10 @@ from teachbot.agent.core import Agent
 from teachbot.dialogue.hearing import (
     ALTERNATIVE_CAP,
     MARGIN_CAP,
+    NAME_WEIGHTS,
     ROUND6_WEIGHTS,
-    SOUNDALIKE_PRIOR,
-    SoundAlikeNames,
+    ROUND7_WEIGHTS,
+    NameWeights,
     beam_margin,
     heard_score,
     name_features,
@@ -158,12 +159,12 @@ def test_no_fork_fixes_a_doubted_name_in_one_turn(tmp_path: Path, answer: str) -
 
 
 def test_a_repair_heard_at_0_9_still_takes_one_turn(tmp_path: Path) -> None:
-    """The fitted score asks a first teach heard at 0.8; an answer to the robot's own doubt
-    is held to the confidence and prior (round 5's rule), so "no, it's a spoon" heard at 0.9,
-    as a recogniser hears it, fixes the name at once instead of asking again."""
+    """The fitted score asks a first teach heard at 0.9; an answer to the robot's own doubt
+    is held to the confidence and prior (round 5's rule), so "no, it's a fork" heard as a
+    recogniser hears it fixes the name at once instead of asking again."""
     with _agent(tmp_path) as agent:
         agent.see(_show(0.0))
-        r = agent.hear(heard("this is a fork", 0.8, start=0.1))
+        r = agent.hear(heard("this is a fork", 0.9, start=0.1))
         assert r.changes == () and agent.state == "awaiting_confirmation"
         r = agent.hear(heard("no it's a spoon", 0.9, start=2.0))
         assert [c.label for c in r.changes] == ["spoon"] and agent.state == "idle"
@@ -184,20 +185,6 @@ def test_the_agent_asks_a_confidently_heard_implausible_name(tmp_path: Path) -> 
         assert agent.memory.labels() == ["mouse"]
 
 
-def test_sound_alike_names_are_plausible_things_one_phoneme_away(
-    lexicon: WordNetLexicon,
-) -> None:
-    """CMUdict (pocketsphinx's copy) through the lexicon: what "pen" may have been."""
-    pytest.importorskip("pocketsphinx", reason="needs pocketsphinx's CMUdict")
-    near = SoundAlikeNames(lexicon)
-    near.setup()
-    assert {"pin", "pan"} <= set(near("pen")) and "pen" not in near("pen")
-    assert "rope" in near("robe") and "tree" in near("tray")  # round 6's false teaches
-    assert "mouth" not in near("mouse")  # a body part is no name to offer
-    assert all(lexicon.object_prior(w) >= SOUNDALIKE_PRIOR for w in near("cup"))
-    assert near("xqzzy") == []  # a word CMUdict lacks
-
-
 def scored(text: str, conf: float, score: float, *alternatives: tuple[str, float]) -> Utterance:
     """:func:`heard` with the decoder's log-probabilities (whisper's beam, round 7)."""
     u = heard(text, conf, *(a for a, _ in alternatives))
@@ -207,20 +194,22 @@ def scored(text: str, conf: float, score: float, *alternatives: tuple[str, float
 def test_a_rival_the_beam_found_far_less_likely_is_learned_a_close_one_asked(
     parser: UtteranceParser,
 ) -> None:
-    """Round 7: the beam's margin between the kept name and a rival name. "fork" heard at
-    0.995 with "fort" far below it is learned; with "fort" nearly as likely it is asked."""
+    """Round 7's score (``ROUND7_WEIGHTS``, measured beside the agent's round-6 one): the
+    beam's margin between the kept name and a rival name. "fork" heard at 0.995 with "fort"
+    far below it is learned; with "fort" nearly as likely it is asked."""
     wide = scored("this is a fork", 0.995, -1.0, ("this is a fort", -9.0))
     close = scored("this is a fork", 0.995, -1.0, ("this is a fort", -1.2))
-    assert rehear(wide, parser.parse(wide.text), parser).score >= BELOW
-    assert rehear(close, parser.parse(close.text), parser).score < BELOW
+
+    def score(u: Utterance, weights: NameWeights = ROUND7_WEIGHTS) -> float:
+        return rehear(u, parser.parse(u.text), parser, weights).score
+
+    assert score(wide) >= BELOW and score(close) < BELOW
     # a rival that only differs in the article is no rival: the margin is to another name
-    same = scored("this is a fork", 0.995, -1.0, ("this is the fork", -1.1))
-    assert rehear(same, parser.parse(same.text), parser).score >= BELOW
+    assert score(scored("this is a fork", 0.995, -1.0, ("this is the fork", -1.1))) >= BELOW
     assert beam_margin(close, [0]) == pytest.approx(0.2)
     assert beam_margin(close, []) == MARGIN_CAP  # no rival
     assert beam_margin(heard("this is a fork", 0.9, "this is a fort"), [0]) == 0.0  # no scores
-    # round 6's weights, which the benchmarks compare, take no margin
-    f = name_features(wide, parser.parse(wide.text), parser)
-    g = name_features(close, parser.parse(close.text), parser)
-    assert f is not None and g is not None
-    assert name_score(f, ROUND6_WEIGHTS) == pytest.approx(name_score(g, ROUND6_WEIGHTS))
+    # the agent's weights (round 6's) take no margin: both are asked for the rival's name
+    assert NAME_WEIGHTS == ROUND6_WEIGHTS and NAME_WEIGHTS.margin == 0.0
+    assert score(wide, NAME_WEIGHTS) == pytest.approx(score(close, NAME_WEIGHTS))
+    assert score(wide, NAME_WEIGHTS) < BELOW

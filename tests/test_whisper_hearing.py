@@ -179,21 +179,3 @@ def test_the_neural_voice_s_names_are_heard_right_or_asked(
     # deterministic speech (piper_say): 4 of the 6 are heard right here; one of slack for
     # another CPU's int8 kernels, while losing two (a real regression) fails
     assert right >= 3
-
-
-@pytest.mark.skipif(not shutil.which("flite"), reason="needs flite (apt install flite)")
-def test_a_sound_alike_of_the_last_word_is_weighed_by_the_decoder(tmp_path: Path) -> None:
-    wav = tmp_path / "a.wav"
-    subprocess.run(["flite", "-voice", "slt", "-t", "this is a fork", "-o", str(wav)], check=True)
-    near = WhisperRecognizer(
-        prompt=lambda: "What is this.",
-        soundalikes=lambda w: ["fort", "cork"] if w == "fork" else [],
-    )
-    near.setup()
-    heard = near.decode(read_audio(wav))
-    assert heard.text.split()[-1] == "fork", heard
-    assert heard.soundalike in ("fort", "cork") and heard.soundalike_margin is not None
-    assert heard.soundalike_margin > 0  # the heard word was the likelier one
-    plain = WhisperRecognizer()
-    plain.setup()
-    assert plain.decode(read_audio(wav)).soundalike is None  # not asked to look

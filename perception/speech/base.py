@@ -44,12 +44,6 @@ class Transcript:
     alternative_scores: tuple[float, ...] = ()
     """The same for each of :attr:`alternatives`, in their order (empty when the engine gives
     none): the margin between the kept text and a rival tells how close the beam was."""
-    soundalike: str | None = None
-    """The word one phoneme from the kept text's last word that the decoder found likeliest
-    in its place (whisper with ``soundalikes``; "pin" for a heard "pen"); "" when it looked
-    and found none, None when it did not look."""
-    soundalike_margin: float | None = None
-    """How much likelier (nats) the heard last word was than :attr:`soundalike` there."""
 
     def as_utterance(self, offset: float = 0.0) -> Utterance:
         words = tuple(Word(w.word, w.start + offset, w.end + offset, w.conf) for w in self.words)
@@ -64,8 +58,6 @@ class Transcript:
             self.alternatives,
             self.score,
             self.alternative_scores,
-            self.soundalike,
-            self.soundalike_margin,
         )
 
 

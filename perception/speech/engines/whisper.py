@@ -26,7 +26,7 @@ import logging
 import os
 import shutil
 import tempfile
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
@@ -37,7 +37,6 @@ from teachbot.perception.events import Word
 from teachbot.perception.speech.audio import SAMPLE_RATE, AudioError, to_int16
 from teachbot.perception.speech.base import Transcript
 from teachbot.perception.speech.engines.whisper_text import (
-    _TOKEN,
     _once,
     _plain,
     _within,
@@ -251,8 +250,6 @@ class _Beam:
     score: float | None = None
     alternatives: tuple[str, ...] = ()
     alternative_scores: tuple[float, ...] = ()
-    soundalike: str | None = None
-    soundalike_margin: float | None = None
 
 
 class WhisperRecognizer:
@@ -275,7 +272,6 @@ class WhisperRecognizer:
         hotwords: Callable[[], str | None] | None = None,
         choose: Callable[[list[str]], int] | None = None,
         cache: Path | None = None,
-        soundalikes: Callable[[str], Sequence[str]] | None = None,
     ) -> None:
         self.model_path = model
         self.cache = cache
@@ -285,11 +281,6 @@ class WhisperRecognizer:
         self.prompt = prompt
         self.hotwords = hotwords
         self.choose = choose
-        self.soundalikes = soundalikes
-        """The words that sound like a heard word and could be meant instead (the dialogue's:
-        plausible object names one phoneme away, ``dialogue.hearing.SoundAlikeNames``); the
-        decoder weighs each in the last word's place (:attr:`Transcript.soundalike`). A
-        ``setup()`` it has is called by this one's."""
         self.second: WhisperRecognizer | None = None
         """``bundled:FIRST+SECOND``: the model that decodes again what the first was unsure
         of (:attr:`WhisperOptions.second_below`)."""
@@ -380,9 +371,6 @@ class WhisperRecognizer:
         )
         self._suppress = list(get_suppressed_tokens(self._tokenizer, [-1]) or ())
         log.info("whisper model %s loaded (%s)", folder, self.options.compute_type)
-        ready = getattr(self.soundalikes, "setup", None)
-        if callable(ready):
-            ready()
         if self.second is not None:
             self.second.setup()
 
@@ -425,7 +413,6 @@ class WhisperRecognizer:
         if min(w.conf for w in first.words) >= self.options.second_below:
             return first
         second.prompt, second.hotwords, second.choose = self.prompt, self.hotwords, self.choose
-        second.soundalikes = self.soundalikes
         again = second._decode_one(samples, partial)
         if not again.words:
             return first
@@ -454,8 +441,6 @@ class WhisperRecognizer:
             alternatives=beam.alternatives,
             score=beam.score,
             alternative_scores=beam.alternative_scores,
-            soundalike=beam.soundalike,
-            soundalike_margin=beam.soundalike_margin,
         )
 
     def _decode_full(
@@ -545,74 +530,13 @@ class WhisperRecognizer:
             float(score) * max(1, len(ids))
             for score, ids in zip(result.scores, result.sequences_ids, strict=True)
         ]
-        near: tuple[str, float | None] | None = None
-        if self.soundalikes is not None and not partial and words:
-            near = self._nearest(encoded, tokens_prompt, tokens, self.soundalikes)
         kept = " ".join(w.word for w in words)
         others: dict[str, float] = {}
         for k, t in enumerate(texts):
             plain = _plain(t)
             if k != pick and plain and plain != kept and plain not in others:
                 others[plain] = totals[k]  # a duplicate keeps the better (earlier) score
-        return words, _Beam(
-            totals[pick],
-            tuple(others),
-            tuple(others.values()),
-            near[0] if near else None,
-            near[1] if near else None,
-        )
-
-    def _nearest(
-        self,
-        encoded: Any,
-        tokens_prompt: list[int],
-        tokens: list[int],
-        soundalikes: Callable[[str], Sequence[str]],
-    ) -> tuple[str, float | None]:
-        """The sound-alike of the kept text's last word that the decoder finds likeliest in
-        its place, and by how much (nats) the heard word's first token is likelier: one
-        greedy step of the decoder forced through the words before it (the prompt as
-        context, as the beam had), its log-probabilities over the whole vocabulary read for
-        each sound-alike's first token. ``("", None)`` when the last word has no sound-alike
-        (or none that starts with another token). About 20-30 ms on tiny.en
-        (docs/speech.md, round 7)."""
-        tokenizer = self._tokenizer
-        pieces, groups = tokenizer.split_to_word_tokens([*tokens, tokenizer.eot])
-        spoken = [i for i, piece in enumerate(pieces[:-1]) if _TOKEN.search(piece)]
-        if not spoken:
-            return "", None
-        last = spoken[-1]
-        heard = _plain(pieces[last])
-        candidates = [w for w in soundalikes(heard) if w != heard]
-        if not candidates or not groups[last]:
-            return "", None
-        before = [t for group in groups[:last] for t in group]
-        result = self._model.model.generate(
-            encoded,
-            [tokens_prompt + before],
-            beam_size=1,
-            max_length=len(tokens_prompt) + len(before),  # the words before, then one step
-            return_logits_vocab=True,
-            suppress_blank=False,
-        )[0]
-        steps = result.logits[0] if result.logits else []
-        if len(steps) <= len(before):
-            return "", None
-        logits = np.asarray(steps[len(before)], dtype=np.float64).ravel()
-        top = logits.max()
-        logp = logits - (top + np.log(np.exp(logits - top).sum()))
-        piece = pieces[last]
-        lead = piece[: len(piece) - len(piece.lstrip())]
-        upper = piece.lstrip()[:1].isupper()
-        first = groups[last][0]
-        best: tuple[str, float] | None = None
-        for word in candidates:
-            token = tokenizer.encode(lead + (word.capitalize() if upper else word))[0]
-            if token != first and (best is None or logp[token] > best[1]):
-                best = (word, float(logp[token]))
-        if best is None:
-            return "", None
-        return best[0], float(logp[first]) - best[1]
+        return words, _Beam(totals[pick], tuple(others), tuple(others.values()))
 
     def close(self) -> None:
         self._model = None
