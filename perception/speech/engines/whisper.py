@@ -13,9 +13,11 @@ Whisper is not a streaming decoder: ``accept`` buffers the utterance and ``finis
 in one piece (on a short encoder window, ``speech.whisper_window``); ``peek`` decodes it so
 far, which the endpointer uses to decode during the trailing silence. Word
 confidences are Whisper's word probabilities and the beam's other hypotheses come as the
-transcript's ``alternatives``, so the dialogue's doubt rule (``dialogue/hearing.py``) asks a
-doubtful or implausible name back. Text the decoder made up is cut: spans said twice in a row,
-words after the audio's end, more words than the audio can hold, text over silence.
+transcript's ``alternatives``, each with its log-probability (``score``,
+``alternative_scores``), so the dialogue's doubt rule (``dialogue/hearing.py``) asks a
+doubtful or implausible name back. Text the decoder made up is cut (``whisper_text.py``):
+spans said twice in a row, words after the audio's end, more words than the audio can hold,
+text over silence.
 ``bundled:tiny.en+base`` decodes again with base what tiny.en was unsure of.
 """
 
