@@ -31,11 +31,15 @@ if TYPE_CHECKING:
     from teachbot.dialogue.understanding import UtteranceParser
 
 __all__ = [
+    "MARGIN_CAP",
     "NAME_WEIGHTS",
     "PLAUSIBLE",
+    "ROUND6_WEIGHTS",
+    "ROUND7_WEIGHTS",
     "Heard",
     "NameWeights",
     "ObjectPrior",
+    "beam_margin",
     "heard_score",
     "name_features",
     "name_score",
@@ -52,6 +56,10 @@ RERANK_MARGIN = 0.3
 #: What an alternative's name can score at most: it was not the recogniser's first choice,
 #: so it is asked before it is learned (the dialogue's threshold is 0.8).
 ALTERNATIVE_CAP = 0.5
+#: The log-probability margin (nats) a rival of the beam is weighed at when there is none, and
+#: at most: beyond it the beam's doubt is no doubt (round 7: dev margins of right names with a
+#: rival had a median of about 1.5).
+MARGIN_CAP = 5.0
 #: Intents whose name the doubt rule weighs (the rest carry no name to learn).
 _NAMED = (Intent.TEACH, Intent.CORRECT, Intent.VERIFY, Intent.FORGET)
 
@@ -72,13 +80,30 @@ class NameWeights:
     rival: float
     """On the prior of the name the beam's next named command says, when it is another
     name (0 when it agrees or the beam names nothing)."""
+    margin: float = 0.0
+    """On how much likelier the decoder found the kept text than the beam's first named
+    command with another name (log-probability difference, capped at :data:`MARGIN_CAP`;
+    the cap when the beam names nothing else, 0 when it gives no scores). 0: round 6's
+    score."""
 
 
-#: Fitted by ``benchmarks/speech_name_fit.py`` on the neural dev phrases only
+#: Round 6's, fitted by ``benchmarks/speech_name_fit.py`` on the neural dev phrases only
 #: (``NEURAL_DEV``, tiny.en, three styles, clean and pink 10 dB; docs/speech.md round 6).
-NAME_WEIGHTS = NameWeights(
+ROUND6_WEIGHTS = NameWeights(
     intercept=-0.683, confidence=0.342, prior=0.633, agree=0.925, rival=-0.58
 )
+#: Round 7 (docs/speech.md): refitted on two dev dumps (``NEURAL_DEV``, tiny.en, three styles,
+#: clean and pink 10 dB, 406 named turns) with the beam's margin in place of the rival's prior
+#: (whose weight came out positive beside the margin: a score no one could reason about).
+#: Measured, not the default: on the held-out set it asked fewer right names at 0.8 (81 of 149
+#: clean, round 6's 112) but let 4 wrong names through unasked where round 6's let none, and
+#: wherever it lets none through it asks more right names than round 6's does.
+ROUND7_WEIGHTS = NameWeights(
+    intercept=-1.232, confidence=0.316, prior=1.642, agree=0.286, rival=0.0, margin=0.348
+)
+#: The agent's (``dialogue/turns.py``): round 6's, the one with no wrong name learned unasked
+#: on the held-out set.
+NAME_WEIGHTS = ROUND6_WEIGHTS
 
 
 class ObjectPrior(Protocol):
@@ -148,14 +173,30 @@ def name_features(
     least = min(w.conf for w in utterance.words)
     conf = name_confidence(utterance.words, (parse.label, parse.wrong_label))
     others = [parser.parse(text) for text in utterance.alternatives]
-    named = [o.label for o in others if o.intent in _NAMED and o.label]
-    rival = named[0] if named and named[0] != parse.label else None
+    named = [(k, o.label) for k, o in enumerate(others) if o.intent in _NAMED and o.label]
+    rival = named[0][1] if named and named[0][1] != parse.label else None
     return {
         "confidence": _logit(least if conf is None else conf),
         "prior": math.log(max(1e-3, min(1.0, float(prior(parse.label))))),
-        "agree": sum(n == parse.label for n in named) / len(named) if named else 1.0,
+        "agree": sum(n == parse.label for _, n in named) / len(named) if named else 1.0,
         "rival": min(1.0, float(prior(rival))) if rival else 0.0,
+        "margin": beam_margin(utterance, [k for k, n in named if n != parse.label]),
     }
+
+
+def beam_margin(utterance: Utterance, rivals: list[int]) -> float:
+    """How much likelier (in nats) the recogniser found the kept text than the first of its
+    alternatives ``rivals`` (indices into ``utterance.alternatives``), in
+    [-:data:`MARGIN_CAP`, :data:`MARGIN_CAP`]: the cap when there is no rival, 0 when the
+    recogniser gave no scores (nothing says the rival is far, so it is taken as close).
+    Negative: the rival was the likelier text (the kept one was chosen as the first command,
+    or the beam's per-token ranking preferred a longer one)."""
+    scores = utterance.alternative_scores
+    if not rivals:
+        return MARGIN_CAP
+    if utterance.score is None or len(scores) != len(utterance.alternatives):
+        return 0.0
+    return max(-MARGIN_CAP, min(MARGIN_CAP, utterance.score - scores[rivals[0]]))
 
 
 def name_score(features: dict[str, float], weights: NameWeights = NAME_WEIGHTS) -> float:

@@ -59,10 +59,14 @@ class Utterance:
     """Which engine produced it (``text``, ``pocketsphinx``, ``vosk``)."""
     alternatives: tuple[str, ...] = ()
     """Other transcripts the recogniser considered (its beam), best first, when it gives them."""
+    score: float | None = None
+    """The recogniser's log-probability of :attr:`text` (whisper: the beam's), when it gives one."""
+    alternative_scores: tuple[float, ...] = ()
+    """The same for each of :attr:`alternatives` (empty when it gives none)."""
 
     def to_dict(self) -> dict[str, Any]:
         """The wire form: ``{"text", "start", "end", "source", "words": [...]}`` (and
-        ``alternatives`` when there are any)."""
+        ``alternatives``, ``score`` and ``alternative_scores`` when there are any)."""
         out: dict[str, Any] = {
             "text": self.text,
             "start": self.start,
@@ -72,6 +76,10 @@ class Utterance:
         }
         if self.alternatives:
             out["alternatives"] = list(self.alternatives)
+        if self.score is not None:
+            out["score"] = self.score
+        if self.alternative_scores:
+            out["alternative_scores"] = list(self.alternative_scores)
         return out
 
     @classmethod
@@ -84,6 +92,8 @@ class Utterance:
             tuple(Word.from_dict(w) for w in data.get("words", [])),
             str(data.get("source", "text")),
             tuple(str(a) for a in data.get("alternatives", [])),
+            None if data.get("score") is None else float(data["score"]),
+            tuple(float(s) for s in data.get("alternative_scores", [])),
         )
 
     def shifted(self, offset: float) -> Utterance:

@@ -15,6 +15,12 @@ from teachbot.agent.config import TeachbotConfig
 from teachbot.agent.core import Agent
 from teachbot.dialogue.hearing import (
     ALTERNATIVE_CAP,
+    MARGIN_CAP,
+    NAME_WEIGHTS,
+    ROUND6_WEIGHTS,
+    ROUND7_WEIGHTS,
+    NameWeights,
+    beam_margin,
     heard_score,
     name_features,
     name_score,
@@ -177,3 +183,33 @@ def test_the_agent_asks_a_confidently_heard_implausible_name(tmp_path: Path) -> 
         assert "mouse" in r.text
         r = agent.hear(heard("yes", 1.0, start=2.0))
         assert agent.memory.labels() == ["mouse"]
+
+
+def scored(text: str, conf: float, score: float, *alternatives: tuple[str, float]) -> Utterance:
+    """:func:`heard` with the decoder's log-probabilities (whisper's beam, round 7)."""
+    u = heard(text, conf, *(a for a, _ in alternatives))
+    return replace(u, score=score, alternative_scores=tuple(s for _, s in alternatives))
+
+
+def test_a_rival_the_beam_found_far_less_likely_is_learned_a_close_one_asked(
+    parser: UtteranceParser,
+) -> None:
+    """Round 7's score (``ROUND7_WEIGHTS``, measured beside the agent's round-6 one): the
+    beam's margin between the kept name and a rival name. "fork" heard at 0.995 with "fort"
+    far below it is learned; with "fort" nearly as likely it is asked."""
+    wide = scored("this is a fork", 0.995, -1.0, ("this is a fort", -9.0))
+    close = scored("this is a fork", 0.995, -1.0, ("this is a fort", -1.2))
+
+    def score(u: Utterance, weights: NameWeights = ROUND7_WEIGHTS) -> float:
+        return rehear(u, parser.parse(u.text), parser, weights).score
+
+    assert score(wide) >= BELOW and score(close) < BELOW
+    # a rival that only differs in the article is no rival: the margin is to another name
+    assert score(scored("this is a fork", 0.995, -1.0, ("this is the fork", -1.1))) >= BELOW
+    assert beam_margin(close, [0]) == pytest.approx(0.2)
+    assert beam_margin(close, []) == MARGIN_CAP  # no rival
+    assert beam_margin(heard("this is a fork", 0.9, "this is a fort"), [0]) == 0.0  # no scores
+    # the agent's weights (round 6's) take no margin: both are asked for the rival's name
+    assert NAME_WEIGHTS == ROUND6_WEIGHTS and NAME_WEIGHTS.margin == 0.0
+    assert score(wide, NAME_WEIGHTS) == pytest.approx(score(close, NAME_WEIGHTS))
+    assert score(wide, NAME_WEIGHTS) < BELOW
