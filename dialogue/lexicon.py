@@ -123,6 +123,8 @@ class NameLexicon(Protocol):
 
     def holdable(self, word: str) -> bool: ...
 
+    def counted(self, word: str) -> bool: ...
+
 
 class WordNetLexicon:
     """WordNet 3.0 noun senses from the ``dict`` folder of a WordNet installation."""
@@ -365,6 +367,11 @@ class WordNetLexicon:
             file in HOLDABLE_FILES or (file == 10 and self._reaches(offset, WRITTEN_SYNSETS))
             for file, offset in self._noun_senses(word)
         )
+
+    def counted(self, word: str) -> bool:
+        """Whether WordNet's sense-tagged corpus has a use of the word as a noun ("jenny",
+        "teddy": none; a lower-case first name after a person noun is a name, not a noun)."""
+        return bool(self._tagged_uses(word if self._senses(word) else self.singular(word)))
 
     def known(self, word: str) -> bool:
         """Whether WordNet has the word as a noun or an adjective (else a brand, a made-up

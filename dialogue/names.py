@@ -100,6 +100,17 @@ class NamePolicy:
         if self._a_person(words):
             return NameKind.SURPRISING  # "my neighbour", "my friend tom": someone, not a thing
         kind = self.lexicon.kind(name)
+        of = _of_head(words)
+        if of and kind is NameKind.OBJECT and self.lexicon.head(name) != name.replace("'", ""):
+            # "the tip of the iceberg", "the luck of the draw": the head of "N of N" is the
+            # first noun (a part of a thing is a thing: "the lid of the pot")
+            kind = self.lexicon.kind(" ".join(words[:of]))
+        return self._evaluated(words, kind)
+
+    def _evaluated(self, words: list[str], kind: NameKind) -> NameKind:
+        from teachbot.dialogue.lexicon import NameKind
+
+        assert self.lexicon is not None
         if (
             kind is NameKind.OBJECT
             and len(words) > 1
@@ -137,11 +148,19 @@ class NamePolicy:
         such a name may be asked back or renamed to; one with no thing sense ("shame",
         "beautiful day") is chatter, and so is a person noun unless ``someone`` (a rename's
         new name: "planter")."""
+        from teachbot.dialogue.lexicon import NameKind
+
         if self.lexicon is None:
             return True
         if not someone and self._a_person(name.split()):
             return False  # "my neighbour at the window", "my boss": someone, no question
-        head = self.lexicon.head(name).replace(" ", "_")
+        words = name.split()
+        of = _of_head(words)
+        head = self.lexicon.head(name)
+        if of and head != name.replace("'", "") and self.lexicon.kind(name) is NameKind.OBJECT:
+            head = " ".join(words[:of])  # "the tip of the iceberg": the tip ("a matter of
+            # time" stays with the time, and an idiom WordNet has is judged whole)
+        head = head.replace(" ", "_")
         if self.lexicon.holdable(head):
             return True
         return not self.lexicon.known(head)
@@ -210,8 +229,14 @@ class NamePolicy:
         cut = next((i for i, w in enumerate(words) if i > 0 and w in self._name_cut_at), None)
         if cut is not None:
             words = words[:cut]  # "cup for my coffee", "cup you saw before" -> "cup"
+        inner = next((i for i in range(1, len(words)) if words[i] in _CLAUSE_DETERMINERS
+                      and words[i - 1] not in _PREPOSITIONS), None)  # fmt: skip
+        if inner is not None:
+            words = words[:inner]  # "the cup the kids use", "the way the cookie crumbles"
         if any(w in self._clause_verbs for w in words[1:-1]):
             return None, False  # "pot is a bowl": a clause, not a name
+        if self._an_event(words):
+            return None, True  # "my phone ringing", "the washing machine beeping"
         if not words or len(words) > self.max_name_words or tuple(words) in self._determiners:
             return None, False
         if words[-1] in self._not_name_ends or words[0] in self._not_name_starts:
@@ -225,6 +250,15 @@ class NamePolicy:
         if one_of and self.lexicon is not None:
             words[-1] = self.lexicon.singular(words[-1])  # "red socks" -> "red sock"
         return " ".join(words), False
+
+    def _an_event(self, words: list[str]) -> bool:
+        """A noun phrase that ends in a verb's -ing form the lexicon has no thing for ("the
+        kettle boiling", "my phone ringing") says what is happening, not what is shown ("a
+        rolling pin", "a spinning top" end in the thing)."""
+        last = words[-1] if len(words) > 1 else ""
+        if self.lexicon is None or not last.endswith("ing") or len(last) < 6:
+            return False
+        return not self.lexicon.thing_sense(last)
 
     def framed_as_talk(self, name: str, text: str) -> bool:
         """Whether the words before the name make the sentence talk rather than a teach: a
@@ -241,8 +275,10 @@ class NamePolicy:
         if any(w in self._talk_question_words for w in before):
             return True
         return any(
-            tuple(before[-len(p) :]) == p for p in self._talk_subjects if len(before) >= len(p)
-        )
+            tuple(before[-len(p) :]) == p or tuple(before[: len(p)]) == p
+            for p in self._talk_subjects
+            if len(before) >= len(p)
+        )  # "you are a clever robot"; "she is the apple of my eye": said of a person
 
     def introduces_person(self, raw: str, text: str) -> bool:
         """ "my friend Tom", "my daughter, Emma": a person noun before a proper name (written
@@ -259,14 +295,28 @@ class NamePolicy:
             if words and said[i : i + len(words)] == words:
                 words = said[max(0, i - 1) : i] + words
                 break
-        while len(words) >= 2 and not self.lexicon.is_person(words[0], uncounted=True):
+        while len(words) >= 2 and not self._person_noun(words[0]):
             words = words[1:]  # up to the person noun ("my", "the")
         if len(words) < 2 or proper(words[0], f"x {text}"):
             return False  # "meet Captain Fluff": the title is part of a proper name
         rest = " ".join(words[1:])
         if rest.split()[0] in ("the", "a", "an"):
             return False
-        return proper(rest, text) or self.lexicon.kind(rest) is NameKind.UNKNOWN
+        if proper(rest, text) or self.lexicon.kind(rest) is NameKind.UNKNOWN:
+            return True
+        # "my flatmate jenny": a word the tagged corpus never used as a noun, after a person
+        # noun and a possessive, is the person's first name ("my baby monitor" is a thing)
+        possessed = any(w in _POSSESSIVE_DETERMINERS for w in said)
+        return possessed and len(words) == 2 and not self.lexicon.counted(words[1])
+
+    def _person_noun(self, word: str) -> bool:
+        """A person noun, also one WordNet lacks that ends in one ("stepdad", "workmate")."""
+        assert self.lexicon is not None
+        if self.lexicon.is_person(word, uncounted=True):
+            return True
+        if self.lexicon.known(word):
+            return False
+        return any(self.lexicon.is_person(word[k:], strict=True) for k in range(3, len(word) - 2))
 
     def _a_person(self, words: list[str]) -> bool:
         """A person noun (WordNet's commonest sense in noun.person), alone or before the
@@ -294,6 +344,21 @@ _BARE_OPENERS = frozenset({"and", "next", "now", "ok", "okay", "so", "here", "th
 
 #: Articles: "a ruler" is a thing, "my ruler"... is asked.
 _ARTICLES = frozenset({"a", "an", "the"})
+
+#: Determiners inside a name that start a clause about its first noun ("the way the cookie
+#: crumbles", "the cup the kids use"), unless after a preposition ("the tip of the pen").
+_CLAUSE_DETERMINERS = frozenset({"the", "a", "an", "my", "your", "his", "her", "our", "their"})
+_PREPOSITIONS = frozenset({"of", "on", "in", "for", "with", "from", "at", "to", "under", "over",
+                           "like", "and", "or", "before", "after", "behind", "into", "by",
+                           "near", "about", "through", "off", "onto", "inside"})  # fmt: skip
+
+
+def _of_head(words: list[str]) -> int:
+    """Where "of" follows the head noun of "N of N" ("tip of the iceberg": 1), or 0 (a measure,
+    "a bar of soap", is judged by what it measures before this is asked)."""
+    at = next((i for i, w in enumerate(words) if w == "of"), 0)
+    return at if 0 < at <= 2 and at < len(words) - 1 else 0
+
 
 #: Determiners that say whose something is ("the cup of my father").
 _POSSESSIVE_DETERMINERS = frozenset({"my", "your", "his", "her", "our", "their"})

@@ -186,6 +186,12 @@ class UtteranceParser:
                 reverse=True,
             )
             self._fillers = frozenset(str(w).lower() for w in norm.get("fillers", []))
+            yeses = sorted((str(b).lower() for b in norm.get("backchannels", [])), key=len)
+            self._backchannels = re.compile(
+                r"\b(?:" + "|".join(re.escape(b) for b in reversed(yeses)) + r")\b"
+                if yeses
+                else r"(?!)"
+            )
             self._openers = sorted(
                 (tuple(str(d).lower().split()) for d in norm.get("openers", [])),
                 key=len,
@@ -254,7 +260,7 @@ class UtteranceParser:
         """Lower case, no punctuation, contractions spelled out, fillers removed."""
         self._require_setup()
         text = unicodedata.normalize("NFKC", text).translate(_APOSTROPHES).lower()
-        text = _PUNCTUATION.sub(" ", text)
+        text = self._backchannels.sub(" yes ", _PUNCTUATION.sub(" ", text))  # "uh huh"
         words = []
         for word in text.split():
             if word in self._fillers:

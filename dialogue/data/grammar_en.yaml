@@ -57,6 +57,10 @@ normalize:
     "mhmm": mhm
     "uh-huh": uh huh
   # Hesitations: removed wherever they occur, so they never become part of a name.
+  # Backchannels that mean yes, read before the fillers (whose "uh" and "mm" they hold:
+  # "uh huh" was "huh", a pardon).
+  backchannels: ["uh huh", "uh-huh", "uh hu", "mm hmm", "mm-hmm", "mm hm", "mm-hm", "mhm",
+                 "mhmm", "m-hm"]
   fillers: [um, umm, uh, uhh, uhm, er, erm, err, hmm, hm, mm, mmm, ah, ahh, eh]
   # Dropped from the front of a name: "my red mug" -> "red mug".
   determiners: [also, a, an, the, my, your, his, her, our, their, its, this, that, these, those,
@@ -130,7 +134,11 @@ normalize:
   # itself ("you are a clever little robot", "you're such a good listener").
   talk_question_words: [where, when, why, who, whose]
   talk_subjects: ["you are", "you were", "you are such", "you are really", "you are so",
-                  "you are the", "you are a", "you are an", "you are such a", "you are a real"]
+                  "you are the", "you are a", "you are an", "you are such a", "you are a real",
+                  # a person said of: "she's a smart cookie", "he is a real gem"
+                  "he is", "she is", "he was", "she was", "he is such", "she is such",
+                  "he is a", "she is a", "he is the", "she is the", "he is such a",
+                  "she is such a", "he is a real", "she is a real"]
   # A name after one of these is one object of several: its last word is made singular with
   # the lexicon ("one of my socks" -> "sock"; a plural WordNet lists as its own noun stays:
   # "one of the scissors").
@@ -264,6 +272,9 @@ intents:
         sentences:
           - "is <demo> [called|named] [<det>] {name}"
           - "are <plural_demo> [<det>] {name}"
+          # a negative question without its question mark ("aren't these my keys")
+          - "are not <plural_demo> [<det>] {name}"
+          - "(is|are) (<demo>|<plural_demo>) not [<det>] {name}"
           - "(do you think|would you say|can you tell if|can you tell me if|tell me if|i wonder if|is it true that) <demo> is [<det>] {name}"
           - "(do you think|would you say) (these|those) are [<det>] {name}"
           - "is it [<det>] {name} or not"
@@ -368,7 +379,7 @@ intents:
       - sentences:
           - "[please] [can you|could you] (undo|take back|revert|cancel|scratch) (that|it|this|the last one|the last thing|what you just learned|what you learned) [please]"
           - "[please] undo"
-          - "[please] forget (that|what i just said|the last one|the last thing)"
+          - "[please] forget (that|what i [just] said|what i [just] told you|[the|that] last (one|thing) [i (said|told you|showed you)])"
           - "never mind that"
           - "[oh|sorry|no|oh no|oops] [please] (do not|dont) (learn|remember|save|keep|store|memorise|memorize|write down) (that|this|it|that one|this one|what i said) [please|after all]"
           - "(never mind|forget) (that|that one|the last one) [please]"
