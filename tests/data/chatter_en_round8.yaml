@@ -9,7 +9,10 @@
 # Halves chosen before any measurement by alternation: lines 1, 3, 5, ... as written are
 # `dev`, 2, 4, 6, ... `heldout`.
 #
-# First run: (filled in after the blind commit, see below)
+# First run, before any change (code: main 9102977; this set as committed blind in 19de661),
+# a line taught if parse() gives teach, correct or verify:
+#   dev      5/50 taught
+#   heldout  9/50 taught
 chatter:
   dev:
     - "that's the way the cookie crumbles"

@@ -16,7 +16,11 @@
 # Halves chosen before any measurement by alternation: entries 1, 3, 5, ... are `dev`,
 # 2, 4, 6, ... `heldout` (the order is the order they were written in, grouped by topic).
 #
-# First run: (filled in after the blind commit, see below)
+# First run, before any change (code: main 9102977; this set as committed blind in 19de661),
+# judged as tests/test_understanding_round6.py judges (intent, label, and kind where given):
+#   dev     69/76 (0.908)
+#   heldout 71/76 (0.934)
+#   all    140/152 (0.921)
 phrasings:
   - {split: dev, text: "um this is a rubber duck", intent: teach, label: "rubber duck"}
   - {split: heldout, text: "ok robot this here is my coffee mug", intent: teach, label: "coffee mug"}
