@@ -4,6 +4,8 @@ requires:
 objects:
   red pepper:
   - ../../../../../../shared/data/coil100/obj063/
+  tomato:
+  - ../../../../../../shared/data/coil100/obj063/
 turns:
 - say: this is a tomato
   interaction: show

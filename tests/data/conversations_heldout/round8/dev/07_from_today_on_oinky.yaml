@@ -4,6 +4,8 @@ requires:
 objects:
   oinky:
   - ../../../../../../shared/data/coil100/obj048/
+  piggy bank:
+  - ../../../../../../shared/data/coil100/obj048/
 turns:
 - say: this is a piggy bank
   interaction: show

@@ -4,6 +4,8 @@ requires:
 objects:
   quackers:
   - ../../../../../../shared/data/coil100/obj074/
+  rubber duck:
+  - ../../../../../../shared/data/coil100/obj074/
 turns:
 - say: look robot a rubber duck
   interaction: show

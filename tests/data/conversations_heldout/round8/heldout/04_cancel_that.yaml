@@ -6,6 +6,8 @@ objects:
   - ../../../../../../shared/data/coil100/obj075/
   green pepper:
   - ../../../../../../shared/data/coil100/obj082/
+  apple:
+  - ../../../../../../shared/data/coil100/obj082/
 turns:
 - say: this is a strawberry
   interaction: show
