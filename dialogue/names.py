@@ -70,6 +70,7 @@ class NamePolicy:
         self._counts = _phrases(norm, "counts")
         self.max_name_words = int(norm.get("max_name_words", 5))
         self.determiners = frozenset(self._determiners)
+        self._titles = _words(norm, "titles")
         self._talk_question_words = _words(norm, "talk_question_words")
         self._talk_subjects = _phrases(norm, "talk_subjects")
 
@@ -132,6 +133,9 @@ class NamePolicy:
             return None
         if text and proper(name, text):
             return name
+        words = name.split()
+        if len(words) == 2 and words[0] in self._titles and words[1] not in self._not_names:
+            return name  # "mr fluffy", "captain fluff": a title makes a proper name
         if self.kind(name) is NameKind.SURPRISING:
             if self._literal_measure(name, text) or self._thing_with_article(name, text):
                 return name
@@ -245,11 +249,34 @@ class NamePolicy:
             return None, True  # "nearly ten", "half past three", "the weekend soon"
         if all(w in self._not_names for w in words):
             return None, True
-        if len(words) == 1 and (words[0].endswith("ing") or words[0].endswith("ly")):
+        if len(words) == 1 and (words[0].endswith("ing") or self._adverb(words[0])):
             return None, True  # "this is amazing", "it's raining", "that's lovely"
-        if one_of and self.lexicon is not None:
-            words[-1] = self.lexicon.singular(words[-1])  # "red socks" -> "red sock"
+        if self.lexicon is not None:
+            words = self._number(words, one_of)
         return " ".join(words), False
+
+    def _adverb(self, word: str) -> bool:
+        """An -ly word that is no thing ("lovely", "chilly"; "a dolly", "holly", "Molly"
+        are names)."""
+        if not word.endswith("ly"):
+            return False
+        if self.lexicon is None:
+            return True
+        return self.lexicon.known(word) and not self.lexicon.thing_sense(word)
+
+    def _number(self, words: list[str], one_of: bool) -> list[str]:
+        """One of several is named in the singular ("one of my red socks" -> "red sock"; a
+        compound WordNet writes as one word too: "one of our wine glasses" -> "wine glass")."""
+        assert self.lexicon is not None
+        if not one_of:
+            return words
+        last = self.lexicon.singular(words[-1])
+        if last == words[-1] and len(words) > 1:
+            joined = words[-2] + words[-1]
+            one = self.lexicon.singular(joined)
+            if one != joined and joined.startswith(one[: len(words[-2])]):
+                last = one[len(words[-2]) :]  # "wineglasses" -> "wineglass": "glass"
+        return [*words[:-1], last]
 
     def _an_event(self, words: list[str]) -> bool:
         """A noun phrase that ends in a verb's -ing form the lexicon has no thing for ("the

@@ -62,6 +62,10 @@ normalize:
   backchannels: ["uh huh", "uh-huh", "uh hu", "mm hmm", "mm-hmm", "mm hm", "mm-hm", "mhm",
                  "mhmm", "m-hm"]
   fillers: [um, umm, uh, uhh, uhm, er, erm, err, hmm, hm, mm, mmm, ah, ahh, eh]
+  # A name that starts with one of these is a proper name, however it is written ("my
+  # daughter calls it mr fluffy", "this is captain fluff").
+  titles: [mr, mrs, miss, ms, mister, dr, captain, sir, lady, lord, professor, prof, auntie,
+           aunty, princess, prince, king, queen, sergeant, duke, madame, monsieur, senor]
   # Dropped from the front of a name: "my red mug" -> "red mug".
   determiners: [also, a, an, the, my, your, his, her, our, their, its, this, that, these, those,
                 some, another, one, "one of", "one of my", "one of the", "another of",
@@ -224,7 +228,7 @@ expansion_rules:
   plural_demo: "(these|those|the things)"
   neg: "(no [no|wait|sorry|actually|no|silly|robot|buddy|dear|dummy]|wait no|nope|nah|wrong|actually|sorry|oops|wait|incorrect|not (quite|really|exactly)|that (is|was) (wrong|not right|incorrect|not correct)|you are wrong)"
   agree: "(yes [it is|that is right|that is correct|indeed|exactly|you are right|please]|yeah|yep|yup|yea|ya|sure|correct|right|exactly [that|so|right]|indeed|absolutely|of course|definitely|precisely|affirmative|true|that is (right|correct|true|it|the one)|you are right|you got it|got it|bingo|spot on|it is|that is|uh huh|mhm)"
-  disagree: "(no [it is not|it is not that|that is wrong|that is not right|that is not it|way|you are wrong|not really|no|wait]|wait [wait] no|hold on no|[oops|sorry|no] that was (wrong|not right|a mistake|not it)|you got it wrong|no that was wrong|nope [wrong]|nah|wrong [answer|one]|incorrect|not (really|quite|at all|that)|it is not [that]|that is (not it|wrong|not right|incorrect|not correct)|you are wrong|negative|guess again|try again)"
+  disagree: "(no [it is not|it is not that|that is wrong|that is not right|that is not it|way|you are wrong|not really|no|wait]|wait [wait] no|hold on no|[oops|sorry|no] that was (wrong|not right|a mistake|not it)|you got it wrong|no that was wrong|nope [wrong]|nah|wrong [answer|one]|incorrect|not (really|quite|at all|that)|it is not [that]|that is (not it|wrong|not right|incorrect|not correct)|you are wrong|negative|guess again|try again|almost|nearly|close|so close|not exactly|close but no|good try|nice try|not quite right)"
   call_verb: "(is called|is named|is known as|is what we call|is what i call|we call|i call|you call|they call|people call)"
 
 lists:
@@ -388,7 +392,7 @@ intents:
       # a denial; before a name, a correction of kind `swap` (the conversation can relabel
       # both objects, not only the answered view).
       - sentences:
-          - "[no|oh no|oops] (you|we|i) (mixed|got|have got|have mixed|confused|swapped|switched|mixed up) (them|those|these|the two|it|that|those two|these two|the two of them|both) [up|mixed up|wrong|around|the wrong way (round|around)|the other way (round|around)]"
+          - "[no|oh no|oops] (you|we|i) (mixed|got|have got|have mixed|confused|swapped|switched|mixed up) (them|those|these|the two|it|that|those two|these two|the two of them|both) [up|mixed up|wrong|around|backwards|back to front|muddled [up]|the wrong way [round|around]|the other way (round|around)]"
           - "[no] (they are|those are|these are) (mixed up|the other way round|the other way around|swapped)"
           - "[no] it is the other way (round|around)"
         metadata: {kind: mixed_up}
