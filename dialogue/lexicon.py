@@ -125,6 +125,10 @@ class NameLexicon(Protocol):
 
     def counted(self, word: str) -> bool: ...
 
+    def person_sense(self, word: str) -> bool: ...
+
+    def animal(self, word: str) -> bool: ...
+
 
 class WordNetLexicon:
     """WordNet 3.0 noun senses from the ``dict`` folder of a WordNet installation."""
@@ -136,10 +140,10 @@ class WordNetLexicon:
 
     def setup(self) -> None:
         """Map the index and data files; raises LexiconError naming a missing file."""
-        for name in ("index.noun", "index.adj", "data.noun", "cntlist.rev"):
+        for name in ("index.noun", "index.adj", "data.noun", "cntlist.rev", "index.adv"):
             path = self.folder / name
-            if name == "cntlist.rev" and not path.is_file():
-                continue  # sense counts are optional: the object prior then uses senses only
+            if name in ("cntlist.rev", "index.adv") and not path.is_file():
+                continue  # sense counts and adverbs are optional
             try:
                 with path.open("rb") as f:
                     self._maps[name] = mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ)
@@ -374,9 +378,13 @@ class WordNetLexicon:
         return bool(self._tagged_uses(word if self._senses(word) else self.singular(word)))
 
     def known(self, word: str) -> bool:
-        """Whether WordNet has the word as a noun or an adjective (else a brand, a made-up
-        name, a word it lacks)."""
-        return bool(self._noun_senses(word)) or self._index_line("index.adj", word) is not None
+        """Whether WordNet has the word as a noun, an adjective or an adverb (else a brand, a
+        made-up name, a word it lacks)."""
+        return (
+            bool(self._noun_senses(word))
+            or self._index_line("index.adj", word) is not None
+            or self._adverb(word)
+        )
 
     def head(self, name: str) -> str:
         """The longest WordNet noun entry at the end of a name ("teddy bear" in "old teddy
@@ -413,9 +421,28 @@ class WordNetLexicon:
                     bool(self._tagged_uses(lemma if self._senses(lemma) else self.singular(lemma))),
                 )
         head = words[-1]
-        if self._index_line("index.adj", head) is not None:
-            return NameKind.SURPRISING  # "this is so tricky": an adjective, not a thing
+        if self._index_line("index.adj", head) is not None or self._adverb(head):
+            return NameKind.SURPRISING  # "this is so tricky", "it's always": no thing
         return NameKind.UNKNOWN
+
+    def _adverb(self, word: str) -> bool:
+        return "index.adv" in self._maps and self._index_line("index.adv", word) is not None
+
+    def animal(self, word: str) -> bool:
+        """Whether the word's commonest noun sense is an animal (05 noun.animal)."""
+        senses = self._noun_senses(word)
+        return bool(senses) and senses[0][0] == 5
+
+    def person_sense(self, word: str) -> bool:
+        """Whether one of the word's first four noun senses is a person, as said of one
+        figuratively ("a tough cookie", "a real gem", "a hard nut"; a watch's sentry is its
+        fifth). Instances (the goddess Nut, Lucy Stone) are not counted as senses."""
+        data = self._maps["data.noun"]
+        senses = []
+        for file, offset in self._noun_senses(word):
+            if b" @i " not in data[offset : data.find(b"\n", offset)]:
+                senses.append(file)
+        return PERSON_FILE in senses[:4]
 
 
 def _ends(n: int) -> list[int]:

@@ -71,6 +71,8 @@ class NamePolicy:
         self.max_name_words = int(norm.get("max_name_words", 5))
         self.determiners = frozenset(self._determiners)
         self._titles = _words(norm, "titles")
+        self._character_words = _words(norm, "character_words")
+        self._intensifiers = _words(norm, "intensifiers")
         self._talk_question_words = _words(norm, "talk_question_words")
         self._talk_subjects = _phrases(norm, "talk_subjects")
 
@@ -112,6 +114,8 @@ class NamePolicy:
         from teachbot.dialogue.lexicon import NameKind
 
         assert self.lexicon is not None
+        if self._figure_of_speech(words):
+            return NameKind.SURPRISING
         if (
             kind is NameKind.OBJECT
             and len(words) > 1
@@ -158,6 +162,8 @@ class NamePolicy:
             return True
         if not someone and self._a_person(name.split()):
             return False  # "my neighbour at the window", "my boss": someone, no question
+        if self._figure_of_speech(name.split()):
+            return False  # "a tough cookie", "a real eye opener": said of someone or something
         words = name.split()
         of = _of_head(words)
         head = self.lexicon.head(name)
@@ -254,6 +260,23 @@ class NamePolicy:
         if self.lexicon is not None:
             words = self._number(words, one_of)
         return " ".join(words), False
+
+    def _figure_of_speech(self, words: list[str]) -> bool:
+        """A word of character before a noun with a person sense ("a tough cookie", "a smart
+        cookie", "a hard nut": said of someone; not an animal's name, since toy animals get
+        words of character: "a cheeky monkey"), or an intensifier before a noun
+        that is not first of all a thing ("a real eye opener", "a total game changer"; "a real
+        apple" is an apple)."""
+        from teachbot.dialogue.lexicon import NameKind
+
+        if self.lexicon is None or len(words) < 2:
+            return False
+        head = self.lexicon.head(" ".join(words[1:])).replace(" ", "_")
+        if words[0] in self._character_words and self.lexicon.person_sense(head):
+            return not self.lexicon.animal(head)  # "a cheeky monkey", "a lazy cat": toys
+        return words[0] in self._intensifiers and (
+            self.lexicon.kind(" ".join(words[1:]), strict=True) is not NameKind.OBJECT
+        )
 
     def _adverb(self, word: str) -> bool:
         """An -ly word that is no thing ("lovely", "chilly"; "a dolly", "holly", "Molly"

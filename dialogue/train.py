@@ -6,7 +6,9 @@ The training set is built from three sources, all in this repository:
    template, the ``{name}`` and ``{wrong}`` wildcards filled with names drawn from WordNet's
    things (artifacts, food, plants, animals, objects, substances), made-up words and proper
    names;
-2. the paraphrase bank (``dialogue/data/paraphrases_en.yaml``), filled the same way;
+2. the paraphrase bank (``dialogue/data/paraphrases_en.yaml``), filled the same way, and its
+   generated chatter (templates of figures of speech, sounds in the house, people
+   introduced by a first name, verdicts on what is no thing, filled from its word lists);
 3. the project's own messy conversations: the phrasing and chatter sets of ``tests/data``
    (never the ``heldout`` half of issue 23's sets) and the scenario turns that say their
    intent (``scenarios/``).
@@ -237,6 +239,46 @@ def _paraphrase_examples(
     for text in bank["chatter"]:
         words = parser.normalize(text).split()
         yield words, ["O"] * len(words), "other", False, 2.0, (False,) * len(words)
+    generated = bank.get("generated_chatter") or {}
+    norm = parser.grammar["normalize"]
+    slots = {"character": norm.get("character_words", []),
+             "intensifier": norm.get("intensifiers", []), **generated.get("slots", {})}  # fmt: skip
+    rng = names.rng
+    for template in generated.get("templates", []):
+        seen: set[str] = set()
+        for _ in range(per_template // 2):
+            words = parser.normalize(_fill_chatter(template, slots, rng)).split()
+            if words and " ".join(words) not in seen:
+                seen.add(" ".join(words))
+                # no tags: the tagger still finds a name in "it is a tough cookie" (as in
+                # "it is a red cup"); the classifier learns which words make it talk
+                yield words, None, "other", False, 1.0, (False,) * len(words)
+
+
+_OPTIONAL = re.compile(r"\[([^\[\]]*)\]")
+_SLOT = re.compile(r"\{(\w+)\}")
+
+
+def _fill_chatter(template: str, slots: dict[str, list[str]], rng: random.Random) -> str:
+    """One random sentence of a generated-chatter template: ``[words]`` said or not,
+    ``{slot}`` a random word of the slot's list (slots may hold slots), ``{a}`` "a" or "an"
+    for the word after it."""
+    text = template
+    for _ in range(4):
+        text = _OPTIONAL.sub(lambda m: m.group(1) if rng.random() < 0.5 else "", text)
+        text = _SLOT.sub(
+            lambda m: m.group(0) if m.group(1) == "a" else rng.choice(slots[m.group(1)]), text
+        )
+        if not _SLOT.search(text.replace("{a}", "")):
+            break
+    words = text.split()
+    out = []
+    for i, word in enumerate(words):
+        if word == "{a}":
+            nxt = words[i + 1] if i + 1 < len(words) else ""
+            word = "an" if nxt[:1] in tuple("aeiou") else "a"
+        out.append(word)
+    return " ".join(out)
 
 
 def _locate(words: list[str], label: str) -> list[str] | None:

@@ -57,7 +57,6 @@ def token_features(words: list[str], question: bool, caps: Sequence[bool] = ()) 
         feats = [
             "b",
             f"w={word}",
-            f"s3={word[-3:]}",
             f"p1={p1}",
             f"p2={p2}",
             f"n1={n1}",
@@ -67,6 +66,8 @@ def token_features(words: list[str], question: bool, caps: Sequence[bool] = ()) 
             f"wn1={word}|{n1}",
             f"n1n2={n1}|{n2}",
         ]
+        if len(word) > 4:  # (a short word's ending is a word: "hat" in "what", "that")
+            feats.append(f"s3={word[-3:]}")
         if i == 0:
             feats.append("first")
         if i == len(words) - 1:

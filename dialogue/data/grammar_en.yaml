@@ -66,6 +66,14 @@ normalize:
   # daughter calls it mr fluffy", "this is captain fluff").
   titles: [mr, mrs, miss, ms, mister, dr, captain, sir, lady, lord, professor, prof, auntie,
            aunty, princess, prince, king, queen, sergeant, duke, madame, monsieur, senor]
+  # Words of character: before a noun with a person sense the name is a figure of speech said
+  # of someone ("a tough cookie", "a sly fox"; names.NamePolicy._figure_of_speech). The
+  # trained parser's generated chatter uses the same list (paraphrases_en.yaml {character}).
+  character_words: [tough, smart, clever, sly, crafty, tricky, wise, cheeky, shrewd, wily,
+                    sneaky, brave, daft, hard, cool, sharp, bright, lucky, nasty, rotten, odd,
+                    funny, dark, loose, cunning, wicked, silly, lazy, nosy, grumpy]
+  # Intensifiers: before a noun that is not first of all a thing, talk ("a real eye opener").
+  intensifiers: [real, total, complete, absolute, utter, proper, right, "true", perfect]
   # Dropped from the front of a name: "my red mug" -> "red mug".
   determiners: [also, a, an, the, my, your, his, her, our, their, its, this, that, these, those,
                 some, another, one, "one of", "one of my", "one of the", "another of",

@@ -716,3 +716,63 @@ chatter:
   - "that is my mom over by the car"
   - "that is my granny outside"
   - "that is my nana coming in"
+# Chatter generated from templates (session 24): each template is filled `per_template` times
+# with random words of its slots, so that the trained parser learns the class (an evaluative
+# word and a figure of speech said of a person or a situation, a sound in the house as an
+# event, a person noun and a first name, a verdict on something that is no thing), not one
+# sentence. Slots are {word lists} below, or the grammar's normalize lists ({character}: its
+# character_words, {intensifier}: its intensifiers); {a} is "a" or "an" for the next word.
+generated_chatter:
+  slots:
+    figure: [cookie, nut, gem, star, fox, egg, apple, potato, cucumber, peach, pickle,
+             chestnut, snake, rat, pig, chicken, lamb, mouse, tiger, shark, monkey, horse,
+             cannon, wire, diamond, sweetheart, cupcake, bunny, bean, sausage, muffin, nugget,
+             pumpkin, donkey, goose, weasel, customer, character, eye opener, game changer,
+             head scratcher, tear jerker, crowd pleaser, page turner, no brainer, nail biter,
+             show stopper, heart breaker]
+    frame: ["it is {a}", "that is {a}", "she is {a}", "he is {a}", "you are {a}", "what {a}",
+            "that is one", "he is one", "she is one", "it is such {a}", "she is such {a}",
+            "this is {a}", "that was {a}", "it was {a}", "what {a} {character} {figure} she is",
+            "they are {a}", "my boss is {a}", "my brother is {a}", "that kid is {a}"]
+    device: [doorbell, phone, telephone, oven timer, timer, smoke alarm, fire alarm, alarm,
+             kettle, microwave, washing machine, dishwasher, tumble dryer, car alarm, radio,
+             telly, baby monitor, buzzer, intercom, clock, alarm clock, landline, mobile,
+             front door, back door, door, toaster, fridge, printer, dog, cat, baby, postman]
+    sound: [ringing, beeping, going off, buzzing, whistling, boiling, bleeping,
+            humming, playing up, barking, crying, knocking, at it again, finished, done]
+    visitor: [postman, neighbour, neighbours, delivery man, delivery, plumber, courier,
+              kids, builders, cat, dog, taxi, pizza, window cleaner, electrician, landlord,
+              next door, school run, milkman, parcel]
+    person_noun: [bestie, bff, hubby, missus, bro, sis, gran, nan, grandad, stepmum, stepdad,
+                  fiance, fiancee, roomie, flatmate, housemate, workmate, colleague, boss,
+                  buddy, mate, pal, cousin, auntie, uncle, neighbour, boyfriend, girlfriend,
+                  partner, wife, husband, son, daughter, kid, nephew, niece, godson, carer,
+                  lodger, tenant, landlady, flatmate's friend, classmate, teammate, teacher]
+    first: [dave, priya, greg, lou, jenny, kim, raj, tom, sue, ahmed, maria, jo, sam, chris,
+            pat, alex, jess, ben, amy, liz, mo, nina, olga, paul, rosie, steve, tina, yusuf,
+            zoe, fatima, kevin, sophie, jack, ella, harry, grace, leo, mia, noah, ruby]
+    topic: [show, film, movie, game, weather, meeting, song, party, match, lesson, class,
+            traffic, news, week, day, queue, programme, episode, trip, holiday, music, noise,
+            advert, series, app, update, website, homework, job, idea, plan, joke, story]
+    verdict: [rubbish, great, boring, awful, brilliant, terrible, a joke, a nightmare, so good,
+              the best, fun, hilarious, a disaster, too long, amazing, garbage, dull, a mess,
+              pants, a laugh, a bit much, ace, wicked, lame, a waste of time, crap, epic]
+  templates:
+    - "{frame} {character} {figure}"
+    - "{frame} {intensifier} {figure}"
+    - "{frame} {character} {character} {figure}"
+    - "that is the {device} {sound}"
+    - "there goes the {device} [again]"
+    - "that is my {device} {sound}"
+    - "that will be the {visitor}"
+    - "that must be the {visitor}"
+    - "it is the {visitor} again"
+    - "that is the {visitor} at the door"
+    - "this is my {person_noun} {first}"
+    - "that is my {person_noun} {first}"
+    - "meet my {person_noun} {first}"
+    - "this is {first} my {person_noun}"
+    - "say hello to my {person_noun} {first}"
+    - "this {topic} is {verdict}"
+    - "the {topic} is {verdict}"
+    - "that {topic} was {verdict}"
