@@ -16,7 +16,7 @@ The training set is built from three sources, all in this repository:
 Everything is seeded: the same tree gives the same file. scikit-learn fits the intent
 classifier (multinomial logistic regression), sklearn-crfsuite the name tagger (a linear-chain
 CRF); their weights go to one JSON file that :mod:`teachbot.dialogue.trained` reads without
-either library. The classifier's temperature is fitted on the ``dev`` half of issue 23's sets.
+either library. The classifier's temperature is fitted on the ``dev`` halves of the measured sets.
 Takes about a minute on two cores.
 """
 
@@ -252,7 +252,7 @@ def _paraphrase_examples(
                 seen.add(" ".join(words))
                 # no tags: the tagger still finds a name in "it is a tough cookie" (as in
                 # "it is a red cup"); the classifier learns which words make it talk
-                yield words, None, "other", False, 1.0, (False,) * len(words)
+                yield words, None, "other", False, 0.5, (False,) * len(words)
 
 
 _OPTIONAL = re.compile(r"\[([^\[\]]*)\]")
@@ -419,23 +419,28 @@ def train(seed: int = 0, per_template: int = 6, c: float = 4.0) -> dict[str, Any
 
 
 def _fit_temperature(doc: dict[str, Any]) -> float:
-    """The temperature that minimises the log loss on issue 23's dev half (phrasings and
-    chatter), where the grammar's coverage ends and the classifier's begins."""
+    """The temperature that minimises the log loss on the dev halves of the measured sets
+    (phrasings and chatter of issue 23 and rounds 6 to 9; never a held-out half), where the
+    grammar's coverage ends and the classifier's begins."""
     from teachbot.dialogue.trained import TrainedModel
 
     parser = UtteranceParser(lexicon="none", trained="none")
     parser.setup()
     model = TrainedModel(doc, "training")
-    tests = ROOT / "tests" / "data"
-    items = [
-        (e["text"], _class_of(e["intent"], e.get("kind")))
-        for e in yaml.safe_load((tests / "phrasings_en_issue23.yaml").read_text("utf-8"))[
-            "phrasings"
+    items = []
+    for path in sorted((ROOT / "tests" / "data").glob("*_en*.yaml")):
+        if not any(m in path.name for m in MEASURED_SETS):
+            continue
+        doc_ = yaml.safe_load(path.read_text("utf-8"))
+        items += [
+            (e["text"], _class_of(e["intent"], e.get("kind")))
+            for e in doc_.get("phrasings", [])
+            if e.get("split") == "dev"
         ]
-        if e["split"] == "dev"
-    ]
-    chatter = yaml.safe_load((tests / "chatter_en_issue23.yaml").read_text("utf-8"))["chatter"]
-    items += [(t, "other") for t in chatter["dev"]]
+        chatter = doc_.get("chatter")
+        items += [
+            (t, "other") for t in (chatter.get("dev", []) if isinstance(chatter, dict) else [])
+        ]
     logits = []
     for text, want in items:
         words = parser.normalize(text).split()

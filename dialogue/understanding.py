@@ -37,9 +37,9 @@ __all__ = [
 MAX_UTTERANCE_CHARS = 300
 #: Below this probability the trained parser's reading is not acted on: the parse is `other`
 #: and the reading is kept in ``Parse.alternatives`` (fitted on issue 23's dev half).
-TRAINED_FLOOR = 0.5
+TRAINED_FLOOR = 0.55
 #: From this probability of `other` the trained parser overrules a template's name as chatter.
-TRAINED_VETO = 0.8
+TRAINED_VETO = 0.85
 
 
 class Intent(StrEnum):

@@ -17,7 +17,11 @@ from teachbot.dialogue.trained import ModelError, load_model, model_path
 from teachbot.dialogue.understanding import Intent, UtteranceParser, parse
 
 DATA = Path(__file__).parent / "data"
-CONVERSATIONS = sorted((DATA / "conversations_heldout").rglob("*.yaml"))
+#: Issue 23's conversations (round 8's, in their own folder, are measured by the benchmark:
+#: its dev half in tests/test_understanding_round9.py, its held-out half only there).
+CONVERSATIONS = sorted(
+    p for p in (DATA / "conversations_heldout").rglob("*.yaml") if "round8" not in p.parts
+)
 
 needs_wordnet = pytest.mark.skipif(
     not Path("/usr/share/wordnet/index.noun").is_file(),

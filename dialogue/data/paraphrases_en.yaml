@@ -761,13 +761,13 @@ generated_chatter:
     - "{frame} {character} {figure}"
     - "{frame} {intensifier} {figure}"
     - "{frame} {character} {character} {figure}"
-    - "that is the {device} {sound}"
+    # (not "that is the {device} ...": the frame of a teach; a name ending in a sound's -ing
+    # is an event by the name policy)
     - "there goes the {device} [again]"
-    - "that is my {device} {sound}"
+    - "there goes the {device} {sound}"
     - "that will be the {visitor}"
     - "that must be the {visitor}"
     - "it is the {visitor} again"
-    - "that is the {visitor} at the door"
     - "this is my {person_noun} {first}"
     - "that is my {person_noun} {first}"
     - "meet my {person_noun} {first}"
