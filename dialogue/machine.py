@@ -37,6 +37,10 @@ STATES: list[State] = list(State)
 _OWN_TRIGGER_KINDS = ("unfinished", "dismiss", "pardon")
 #: A denial that starts an answer to the robot's question ("no fork": no, it's a fork).
 _NO = ("no", "nope", "nah")
+#: Pronouns: a name with one inside is a clause ("grandpa brought it back").
+_PRONOUNS = frozenset({"it", "me", "him", "her", "them", "us", "i", "we", "they", "he", "she"})
+#: Words that make an acknowledgement a yes ("yes, no problem"; "no problem" alone is none).
+_YES = ("yes", "yeah", "yep", "yup", "ok", "okay", "sure", "right", "correct")
 
 # One row per transition: trigger, source(s), destination (None: stay), guards, action.
 # For one trigger and source the first row whose guards pass is taken. Guards prefixed
@@ -152,8 +156,11 @@ def choose_trigger(
             trigger = parse.kind
         elif waiting:
             named = parser.parse_name(parse.text)
-            if named is not None:
+            if named is not None and _said_first(parser, parse.text, named):
                 trigger, name = "named", named
+    ack = parse.intent is Intent.CONFIRM and parse.kind == "ack" and state == CONFIRMATION
+    if ack and parser.normalize(parse.text).split()[:1] not in [[w] for w in _YES]:
+        trigger = "other"  # "no problem" to "Is it a cup?": no yes, the robot still asks
     # (a denial the grammar knows, "no, robot", "no wait", stays a denial)
     guessed = parse.intent is Intent.OTHER or (
         parse.intent is Intent.DENY and parse.source == "trained"
@@ -164,6 +171,31 @@ def choose_trigger(
         if named is not None:  # "no fork" (no comma, as a recogniser gives it): no, a fork
             trigger, name = "correct", named
     return trigger, name
+
+
+def _said_first(parser: UtteranceParser, text: str, name: str) -> bool:
+    """Whether the name is what an answer starts with, after openers, an answer's prefix
+    ("it's called"), determiners and possessors: "a kettle I think", "it's my kettle"; a
+    whole sentence ("well I bought it at the market") names no object by a word in it."""
+    words = parser.strip_openers(parser.normalize(text)).split()
+    for prefix in parser.answer_prefixes:
+        if len(words) > len(prefix) and tuple(words[: len(prefix)]) == prefix:
+            words = words[len(prefix) :]
+            break
+    changed = True
+    while changed and words:
+        changed = False
+        for det in sorted(parser.names.determiners, key=len, reverse=True):
+            if len(words) > len(det) and tuple(words[: len(det)]) == det:
+                words, changed = words[len(det) :], True
+                break
+        if len(words) > 1 and words[0].endswith("'s"):
+            words, changed = words[1:], True
+    said = name.split()
+    if len(said) > 3 or any(w in _PRONOUNS for w in said):
+        return False  # "grandpa brought it back (from india)": a clause, not a name
+    first = said[0]
+    return bool(words) and (words[0] == first or words[0].startswith(first[:-1] or first))
 
 
 def mermaid_diagram(title: str = "teachbot dialogue") -> str:

@@ -312,6 +312,13 @@ class UtteranceParser:
                     break
         return " ".join(words)
 
+    @property
+    def answer_prefixes(self) -> list[tuple[str, ...]]:
+        """What people say before a bare answer ("it's called", "I think it's"), longest
+        first."""
+        self._require_setup()
+        return self._answer_prefixes
+
     def name_kind(self, name: str) -> NameKind:
         """What the lexicon makes of a cleaned name (UNKNOWN without a lexicon)."""
         self._require_setup()

@@ -382,7 +382,12 @@ intents:
       - sentences:
           - "<agree> [<agree>] [thank you|thanks|good|great|well done|good job|nice]"
           # An acknowledgement that opens with "no" is no denial ("no problem", "no worries").
-          - "[<agree>|ok|okay|oh] (no problem|no worries|not a problem|no bother|no trouble|no prob|no probs) [at all|robot|buddy|here you go]"
+          - "(<agree>|ok|okay) (no problem|no worries|not a problem|no bother|no trouble|no prob|no probs) [at all|robot|buddy|here you go]"
+      # Said alone it is no answer to "Is it a cup?" either (kind `ack`: machine.choose_trigger
+      # reads it as small talk while the robot waits for a yes or no).
+      - sentences:
+          - "[oh] (no problem|no worries|not a problem|no bother|no trouble|no prob|no probs) [at all|robot|buddy|here you go]"
+        metadata: {kind: ack}
   deny:
     data:
       - sentences:
