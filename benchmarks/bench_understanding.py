@@ -11,7 +11,8 @@ verify), the older phrasing sets and chatter set (regression), parse time per ut
 (median and p95 over every text, each the median of ``repeats``), setup time, the memory the
 parser adds (RSS after setup less RSS before the import), the wall time of ``python -m
 teachbot parse "this is a mug"`` (median of 3), and issue 23's 30 conversations through
-``python -m teachbot scenario``. Prints a markdown table.
+``python -m teachbot scenario``; the same for rounds 6 to 9 (round 8's 16 conversations
+too). Prints markdown tables.
 """
 
 from __future__ import annotations
@@ -33,6 +34,8 @@ DATA = ROOT / "tests" / "data"
 #: The last commit before issue 23's code changes (it adds only the held-out sets).
 BASELINE = "7f8cb5b"
 CONVERSATIONS = DATA / "conversations_heldout"
+#: Sets measured in their own columns (never in "older sets"; none is trained on).
+MEASURED = ("issue23", "round6", "round7", "round8", "round9")
 
 
 def _rss_mb() -> float:
@@ -92,17 +95,32 @@ def measure(trained: str, repeats: int) -> dict[str, Any]:
     old_sets = [
         e
         for path in sorted(DATA.glob("phrasings_en*.yaml"))
-        if not any(m in path.name for m in ("issue23", "round6", "round7"))
+        if not any(m in path.name for m in MEASURED)
         for e in yaml.safe_load(path.read_text("utf-8"))["phrasings"]
     ]
     out["older_sets"] = (sum(right(e) for e in old_sets), len(old_sets))
     round7 = yaml.safe_load((DATA / "phrasings_en_round7_dev.yaml").read_text("utf-8"))
     out["round7_dev"] = (sum(right(e) for e in round7["phrasings"]), len(round7["phrasings"]))
+    # round 8 (written blind, session 24) and round 9's dev batches (session 24)
+    round8 = yaml.safe_load((DATA / "phrasings_en_round8.yaml").read_text("utf-8"))["phrasings"]
+    chatter8 = yaml.safe_load((DATA / "chatter_en_round8.yaml").read_text("utf-8"))["chatter"]
+    for half in ("dev", "heldout"):
+        entries = [e for e in round8 if e["split"] == half]
+        out[f"round8_{half}"] = (sum(right(e) for e in entries), len(entries))
+        out[f"round8_chatter_{half}"] = (
+            sum(teaches(t) for t in chatter8[half]),
+            len(chatter8[half]),
+        )
+    round9 = yaml.safe_load((DATA / "phrasings_en_round9_dev.yaml").read_text("utf-8"))["phrasings"]
+    out["round9_dev"] = (sum(right(e) for e in round9), len(round9))
+    chatter9 = yaml.safe_load((DATA / "chatter_en_round9_dev.yaml").read_text("utf-8"))["chatter"]
+    out["round9_chatter"] = (sum(teaches(t) for t in chatter9["dev"]), len(chatter9["dev"]))
     # every chatter line, said with an object shown: the robot asks back "Is it really called
     # ...?" when the parse is `surprising` (session 23's outside tester: 46 of 65)
     every_chatter = [
         line
         for path in sorted(DATA.glob("chatter_en*.yaml"))
+        if "round8" not in path.name and "round9" not in path.name  # session 23's 297 lines
         for lines in [yaml.safe_load(path.read_text("utf-8"))["chatter"]]
         for line in (lines if isinstance(lines, list) else [x for v in lines.values() for x in v])
     ]
@@ -112,6 +130,7 @@ def measure(trained: str, repeats: int) -> dict[str, Any]:
     )
     old_chatter = yaml.safe_load((DATA / "chatter_en.yaml").read_text("utf-8"))["chatter"]
     out["older_chatter"] = (sum(teaches(t) for t in old_chatter), len(old_chatter))
+    out["every_chatter_taught"] = (sum(teaches(t) for t in every_chatter), len(every_chatter))
     texts = [e["text"] for e in issue + old_sets] + chatter["dev"] + chatter["heldout"]
     per_text = []
     for text in texts:
@@ -163,7 +182,7 @@ def _startup_ms(code_root: Path, extra: list[str]) -> float:
 def _conversations(code_root: Path) -> dict[str, tuple[int, int]]:
     env = {**os.environ, "PYTHONPATH": str(code_root)}
     out = {}
-    for half in ("dev", "heldout"):
+    for half in ("dev", "heldout", "round8/dev", "round8/heldout"):
         with tempfile.NamedTemporaryFile(suffix=".json") as report:
             subprocess.run(
                 [sys.executable, "-m", "teachbot", "scenario", str(CONVERSATIONS / half),
@@ -246,6 +265,26 @@ def main() -> None:
         )
     print(f"\nround 6 (session 22) and round 7 (session 23)\n{r6}\n|---|---|---|---|---|---|")
     print("\n".join(rows6))
+    print(
+        "\nround 8 (written blind, session 24) and round 9 (session 24's dev batches)\n"
+        "| parser | round 8 phrasings dev | round 8 phrasings heldout | "
+        "round 8 chatter taught dev / heldout | round 8 conversations dev / heldout | "
+        "round 9 phrasings dev | round 9 chatter taught dev | all chatter taught |\n"
+        "|---|---|---|---|---|---|---|---|"
+    )
+    for name, r in results.items():
+        conv = r.get("conversations") or {}
+        conv8 = "-"
+        if conv:
+            d8, h8 = conv["round8/dev"], conv["round8/heldout"]
+            conv8 = f"{d8[0]}/{d8[1]} / {h8[0]}/{h8[1]}"
+        c8d, c8h = r["round8_chatter_dev"], r["round8_chatter_heldout"]
+        print(
+            f"| {name} | {frac(r['round8_dev'])} | {frac(r['round8_heldout'])} | "
+            f"{c8d[0]}/{c8d[1]} / {c8h[0]}/{c8h[1]} | {conv8} | {frac(r['round9_dev'])} | "
+            f"{r['round9_chatter'][0]}/{r['round9_chatter'][1]} | "
+            f"{r['every_chatter_taught'][0]}/{r['every_chatter_taught'][1]} |"
+        )
     model = ROOT / "dialogue" / "data" / "trained_en.json"
     size = model.stat().st_size / 1e6
     print(f"\ninstall added: {model.name} {size:.2f} MB (no new run-time package)")
