@@ -16,7 +16,10 @@ parser's tagged words, a bare answer. The rule (docs/dialogue.md, "Understanding
   person's own name, introduces someone, not an object ("my neighbour", "my friend Tom");
 - a hedge ("a cup or maybe a mug"), a comparison, talk of time or the weather ("nearly ten",
   "half past three") is no name; neither is a head the lexicon knows only as something else
-  ("my favourite", "a beautiful day"): that one is asked back.
+  ("my favourite", "a beautiful day"): that one is asked back;
+- a figure of speech is no name ("a tough cookie", "a real page turner"), nor an event ("my
+  phone ringing"); the head of "N of N" is the first noun ("the tip of the iceberg"), and a
+  determiner inside a name starts a clause ("the way the world works" -> "way").
 
 The word lists are data, in the grammar's ``normalize`` section.
 """
