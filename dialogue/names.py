@@ -16,7 +16,10 @@ parser's tagged words, a bare answer. The rule (docs/dialogue.md, "Understanding
   person's own name, introduces someone, not an object ("my neighbour", "my friend Tom");
 - a hedge ("a cup or maybe a mug"), a comparison, talk of time or the weather ("nearly ten",
   "half past three") is no name; neither is a head the lexicon knows only as something else
-  ("my favourite", "a beautiful day"): that one is asked back.
+  ("my favourite", "a beautiful day"): that one is asked back;
+- a figure of speech is no name ("a tough cookie", "a real page turner"), nor an event ("my
+  phone ringing"); the head of "N of N" is the first noun ("the tip of the iceberg"), and a
+  determiner inside a name starts a clause ("the way the world works" -> "way").
 
 The word lists are data, in the grammar's ``normalize`` section.
 """
@@ -70,6 +73,9 @@ class NamePolicy:
         self._counts = _phrases(norm, "counts")
         self.max_name_words = int(norm.get("max_name_words", 5))
         self.determiners = frozenset(self._determiners)
+        self._titles = _words(norm, "titles")
+        self._character_words = _words(norm, "character_words")
+        self._intensifiers = _words(norm, "intensifiers")
         self._talk_question_words = _words(norm, "talk_question_words")
         self._talk_subjects = _phrases(norm, "talk_subjects")
 
@@ -100,6 +106,19 @@ class NamePolicy:
         if self._a_person(words):
             return NameKind.SURPRISING  # "my neighbour", "my friend tom": someone, not a thing
         kind = self.lexicon.kind(name)
+        of = _of_head(words)
+        if of and kind is NameKind.OBJECT and self.lexicon.head(name) != name.replace("'", ""):
+            # "the tip of the iceberg", "the luck of the draw": the head of "N of N" is the
+            # first noun (a part of a thing is a thing: "the lid of the pot")
+            kind = self.lexicon.kind(" ".join(words[:of]))
+        return self._evaluated(words, kind)
+
+    def _evaluated(self, words: list[str], kind: NameKind) -> NameKind:
+        from teachbot.dialogue.lexicon import NameKind
+
+        assert self.lexicon is not None
+        if self._figure_of_speech(words):
+            return NameKind.SURPRISING
         if (
             kind is NameKind.OBJECT
             and len(words) > 1
@@ -121,6 +140,9 @@ class NamePolicy:
             return None
         if text and proper(name, text):
             return name
+        words = name.split()
+        if len(words) == 2 and words[0] in self._titles and words[1] not in self._not_names:
+            return name  # "mr fluffy", "captain fluff": a title makes a proper name
         if self.kind(name) is NameKind.SURPRISING:
             if self._literal_measure(name, text) or self._thing_with_article(name, text):
                 return name
@@ -137,11 +159,21 @@ class NamePolicy:
         such a name may be asked back or renamed to; one with no thing sense ("shame",
         "beautiful day") is chatter, and so is a person noun unless ``someone`` (a rename's
         new name: "planter")."""
+        from teachbot.dialogue.lexicon import NameKind
+
         if self.lexicon is None:
             return True
         if not someone and self._a_person(name.split()):
             return False  # "my neighbour at the window", "my boss": someone, no question
-        head = self.lexicon.head(name).replace(" ", "_")
+        if self._figure_of_speech(name.split()):
+            return False  # "a tough cookie", "a real eye opener": said of someone or something
+        words = name.split()
+        of = _of_head(words)
+        head = self.lexicon.head(name)
+        if of and head != name.replace("'", "") and self.lexicon.kind(name) is NameKind.OBJECT:
+            head = " ".join(words[:of])  # "the tip of the iceberg": the tip ("a matter of
+            # time" stays with the time, and an idiom WordNet has is judged whole)
+        head = head.replace(" ", "_")
         if self.lexicon.holdable(head):
             return True
         return not self.lexicon.known(head)
@@ -210,8 +242,14 @@ class NamePolicy:
         cut = next((i for i, w in enumerate(words) if i > 0 and w in self._name_cut_at), None)
         if cut is not None:
             words = words[:cut]  # "cup for my coffee", "cup you saw before" -> "cup"
+        inner = next((i for i in range(1, len(words)) if words[i] in _CLAUSE_DETERMINERS
+                      and words[i - 1] not in _PREPOSITIONS), None)  # fmt: skip
+        if inner is not None:
+            words = words[:inner]  # "the cup the kids use", "the way the cookie crumbles"
         if any(w in self._clause_verbs for w in words[1:-1]):
             return None, False  # "pot is a bowl": a clause, not a name
+        if self._an_event(words):
+            return None, True  # "my phone ringing", "the washing machine beeping"
         if not words or len(words) > self.max_name_words or tuple(words) in self._determiners:
             return None, False
         if words[-1] in self._not_name_ends or words[0] in self._not_name_starts:
@@ -220,11 +258,60 @@ class NamePolicy:
             return None, True  # "nearly ten", "half past three", "the weekend soon"
         if all(w in self._not_names for w in words):
             return None, True
-        if len(words) == 1 and (words[0].endswith("ing") or words[0].endswith("ly")):
+        if len(words) == 1 and (words[0].endswith("ing") or self._adverb(words[0])):
             return None, True  # "this is amazing", "it's raining", "that's lovely"
-        if one_of and self.lexicon is not None:
-            words[-1] = self.lexicon.singular(words[-1])  # "red socks" -> "red sock"
+        if self.lexicon is not None:
+            words = self._number(words, one_of)
         return " ".join(words), False
+
+    def _figure_of_speech(self, words: list[str]) -> bool:
+        """A word of character before a noun with a person sense ("a tough cookie", "a smart
+        cookie", "a hard nut": said of someone; not an animal's name, since toy animals get
+        words of character: "a cheeky monkey"), or an intensifier before a noun
+        that is not first of all a thing ("a real eye opener", "a total game changer"; "a real
+        apple" is an apple)."""
+        from teachbot.dialogue.lexicon import NameKind
+
+        if self.lexicon is None or len(words) < 2:
+            return False
+        head = self.lexicon.head(" ".join(words[1:])).replace(" ", "_")
+        if words[0] in self._character_words and self.lexicon.person_sense(head):
+            return not self.lexicon.animal(head)  # "a cheeky monkey", "a lazy cat": toys
+        return words[0] in self._intensifiers and (
+            self.lexicon.kind(" ".join(words[1:]), strict=True) is not NameKind.OBJECT
+        )
+
+    def _adverb(self, word: str) -> bool:
+        """An -ly word that is no thing ("lovely", "chilly"; "a dolly", "holly", "Molly"
+        are names)."""
+        if not word.endswith("ly"):
+            return False
+        if self.lexicon is None:
+            return True
+        return self.lexicon.known(word) and not self.lexicon.thing_sense(word)
+
+    def _number(self, words: list[str], one_of: bool) -> list[str]:
+        """One of several is named in the singular ("one of my red socks" -> "red sock"; a
+        compound WordNet writes as one word too: "one of our wine glasses" -> "wine glass")."""
+        assert self.lexicon is not None
+        if not one_of:
+            return words
+        last = self.lexicon.singular(words[-1])
+        if last == words[-1] and len(words) > 1:
+            joined = words[-2] + words[-1]
+            one = self.lexicon.singular(joined)
+            if one != joined and joined.startswith(one[: len(words[-2])]):
+                last = one[len(words[-2]) :]  # "wineglasses" -> "wineglass": "glass"
+        return [*words[:-1], last]
+
+    def _an_event(self, words: list[str]) -> bool:
+        """A noun phrase that ends in a verb's -ing form the lexicon has no thing for ("the
+        kettle boiling", "my phone ringing") says what is happening, not what is shown ("a
+        rolling pin", "a spinning top" end in the thing)."""
+        last = words[-1] if len(words) > 1 else ""
+        if self.lexicon is None or not last.endswith("ing") or len(last) < 6:
+            return False
+        return not self.lexicon.thing_sense(last)
 
     def framed_as_talk(self, name: str, text: str) -> bool:
         """Whether the words before the name make the sentence talk rather than a teach: a
@@ -241,8 +328,10 @@ class NamePolicy:
         if any(w in self._talk_question_words for w in before):
             return True
         return any(
-            tuple(before[-len(p) :]) == p for p in self._talk_subjects if len(before) >= len(p)
-        )
+            tuple(before[-len(p) :]) == p or tuple(before[: len(p)]) == p
+            for p in self._talk_subjects
+            if len(before) >= len(p)
+        )  # "you are a clever robot"; "she is the apple of my eye": said of a person
 
     def introduces_person(self, raw: str, text: str) -> bool:
         """ "my friend Tom", "my daughter, Emma": a person noun before a proper name (written
@@ -259,14 +348,28 @@ class NamePolicy:
             if words and said[i : i + len(words)] == words:
                 words = said[max(0, i - 1) : i] + words
                 break
-        while len(words) >= 2 and not self.lexicon.is_person(words[0], uncounted=True):
+        while len(words) >= 2 and not self._person_noun(words[0]):
             words = words[1:]  # up to the person noun ("my", "the")
         if len(words) < 2 or proper(words[0], f"x {text}"):
             return False  # "meet Captain Fluff": the title is part of a proper name
         rest = " ".join(words[1:])
         if rest.split()[0] in ("the", "a", "an"):
             return False
-        return proper(rest, text) or self.lexicon.kind(rest) is NameKind.UNKNOWN
+        if proper(rest, text) or self.lexicon.kind(rest) is NameKind.UNKNOWN:
+            return True
+        # "my flatmate jenny": a word the tagged corpus never used as a noun, after a person
+        # noun and a possessive, is the person's first name ("my baby monitor" is a thing)
+        possessed = any(w in _POSSESSIVE_DETERMINERS for w in said)
+        return possessed and len(words) == 2 and not self.lexicon.counted(words[1])
+
+    def _person_noun(self, word: str) -> bool:
+        """A person noun, also one WordNet lacks that ends in one ("stepdad", "workmate")."""
+        assert self.lexicon is not None
+        if self.lexicon.is_person(word, uncounted=True):
+            return True
+        if self.lexicon.known(word):
+            return False
+        return any(self.lexicon.is_person(word[k:], strict=True) for k in range(3, len(word) - 2))
 
     def _a_person(self, words: list[str]) -> bool:
         """A person noun (WordNet's commonest sense in noun.person), alone or before the
@@ -294,6 +397,21 @@ _BARE_OPENERS = frozenset({"and", "next", "now", "ok", "okay", "so", "here", "th
 
 #: Articles: "a ruler" is a thing, "my ruler"... is asked.
 _ARTICLES = frozenset({"a", "an", "the"})
+
+#: Determiners inside a name that start a clause about its first noun ("the way the cookie
+#: crumbles", "the cup the kids use"), unless after a preposition ("the tip of the pen").
+_CLAUSE_DETERMINERS = frozenset({"the", "a", "an", "my", "your", "his", "her", "our", "their"})
+_PREPOSITIONS = frozenset({"of", "on", "in", "for", "with", "from", "at", "to", "under", "over",
+                           "like", "and", "or", "before", "after", "behind", "into", "by",
+                           "near", "about", "through", "off", "onto", "inside"})  # fmt: skip
+
+
+def _of_head(words: list[str]) -> int:
+    """Where "of" follows the head noun of "N of N" ("tip of the iceberg": 1), or 0 (a measure,
+    "a bar of soap", is judged by what it measures before this is asked)."""
+    at = next((i for i, w in enumerate(words) if w == "of"), 0)
+    return at if 0 < at <= 2 and at < len(words) - 1 else 0
+
 
 #: Determiners that say whose something is ("the cup of my father").
 _POSSESSIVE_DETERMINERS = frozenset({"my", "your", "his", "her", "our", "their"})

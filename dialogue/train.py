@@ -6,7 +6,9 @@ The training set is built from three sources, all in this repository:
    template, the ``{name}`` and ``{wrong}`` wildcards filled with names drawn from WordNet's
    things (artifacts, food, plants, animals, objects, substances), made-up words and proper
    names;
-2. the paraphrase bank (``dialogue/data/paraphrases_en.yaml``), filled the same way;
+2. the paraphrase bank (``dialogue/data/paraphrases_en.yaml``), filled the same way, and its
+   generated chatter (templates of figures of speech, sounds in the house, people
+   introduced by a first name, verdicts on what is no thing, filled from its word lists);
 3. the project's own messy conversations: the phrasing and chatter sets of ``tests/data``
    (never the ``heldout`` half of issue 23's sets) and the scenario turns that say their
    intent (``scenarios/``).
@@ -14,7 +16,7 @@ The training set is built from three sources, all in this repository:
 Everything is seeded: the same tree gives the same file. scikit-learn fits the intent
 classifier (multinomial logistic regression), sklearn-crfsuite the name tagger (a linear-chain
 CRF); their weights go to one JSON file that :mod:`teachbot.dialogue.trained` reads without
-either library. The classifier's temperature is fitted on the ``dev`` half of issue 23's sets.
+either library. The classifier's temperature is fitted on the ``dev`` halves of the measured sets.
 Takes about a minute on two cores.
 """
 
@@ -41,8 +43,8 @@ ROOT = Path(__file__).resolve().parents[1]
 DATA = Path(__file__).resolve().parent / "data"
 #: Sets that measure the parser (tests/data files whose names hold one of these): issue 23's
 #: dev half calibrates and its held-out half measures, round 6's dev and held-out files
-#: measure; none is trained on.
-MEASURED_SETS = ("issue23", "round6", "round7")
+#: measure, as do round 7's, round 8's and round 9's; none is trained on.
+MEASURED_SETS = ("issue23", "round6", "round7", "round8", "round9")
 
 #: One labelled utterance: normalised words, their BIO tags (None: no slot annotation, used by
 #: the classifier only), the class, a question mark, a weight, which words had a capital.
@@ -237,6 +239,46 @@ def _paraphrase_examples(
     for text in bank["chatter"]:
         words = parser.normalize(text).split()
         yield words, ["O"] * len(words), "other", False, 2.0, (False,) * len(words)
+    generated = bank.get("generated_chatter") or {}
+    norm = parser.grammar["normalize"]
+    slots = {"character": norm.get("character_words", []),
+             "intensifier": norm.get("intensifiers", []), **generated.get("slots", {})}  # fmt: skip
+    rng = names.rng
+    for template in generated.get("templates", []):
+        seen: set[str] = set()
+        for _ in range(per_template // 2):
+            words = parser.normalize(_fill_chatter(template, slots, rng)).split()
+            if words and " ".join(words) not in seen:
+                seen.add(" ".join(words))
+                # no tags: the tagger still finds a name in "it is a tough cookie" (as in
+                # "it is a red cup"); the classifier learns which words make it talk
+                yield words, None, "other", False, 0.5, (False,) * len(words)
+
+
+_OPTIONAL = re.compile(r"\[([^\[\]]*)\]")
+_SLOT = re.compile(r"\{(\w+)\}")
+
+
+def _fill_chatter(template: str, slots: dict[str, list[str]], rng: random.Random) -> str:
+    """One random sentence of a generated-chatter template: ``[words]`` said or not,
+    ``{slot}`` a random word of the slot's list (slots may hold slots), ``{a}`` "a" or "an"
+    for the word after it."""
+    text = template
+    for _ in range(4):
+        text = _OPTIONAL.sub(lambda m: m.group(1) if rng.random() < 0.5 else "", text)
+        text = _SLOT.sub(
+            lambda m: m.group(0) if m.group(1) == "a" else rng.choice(slots[m.group(1)]), text
+        )
+        if not _SLOT.search(text.replace("{a}", "")):
+            break
+    words = text.split()
+    out = []
+    for i, word in enumerate(words):
+        if word == "{a}":
+            nxt = words[i + 1] if i + 1 < len(words) else ""
+            word = "an" if nxt[:1] in tuple("aeiou") else "a"
+        out.append(word)
+    return " ".join(out)
 
 
 def _locate(words: list[str], label: str) -> list[str] | None:
@@ -377,23 +419,28 @@ def train(seed: int = 0, per_template: int = 6, c: float = 4.0) -> dict[str, Any
 
 
 def _fit_temperature(doc: dict[str, Any]) -> float:
-    """The temperature that minimises the log loss on issue 23's dev half (phrasings and
-    chatter), where the grammar's coverage ends and the classifier's begins."""
+    """The temperature that minimises the log loss on the dev halves of the measured sets
+    (phrasings and chatter of issue 23 and rounds 6 to 9; never a held-out half), where the
+    grammar's coverage ends and the classifier's begins."""
     from teachbot.dialogue.trained import TrainedModel
 
     parser = UtteranceParser(lexicon="none", trained="none")
     parser.setup()
     model = TrainedModel(doc, "training")
-    tests = ROOT / "tests" / "data"
-    items = [
-        (e["text"], _class_of(e["intent"], e.get("kind")))
-        for e in yaml.safe_load((tests / "phrasings_en_issue23.yaml").read_text("utf-8"))[
-            "phrasings"
+    items = []
+    for path in sorted((ROOT / "tests" / "data").glob("*_en*.yaml")):
+        if not any(m in path.name for m in MEASURED_SETS):
+            continue
+        doc_ = yaml.safe_load(path.read_text("utf-8"))
+        items += [
+            (e["text"], _class_of(e["intent"], e.get("kind")))
+            for e in doc_.get("phrasings", [])
+            if e.get("split") == "dev"
         ]
-        if e["split"] == "dev"
-    ]
-    chatter = yaml.safe_load((tests / "chatter_en_issue23.yaml").read_text("utf-8"))["chatter"]
-    items += [(t, "other") for t in chatter["dev"]]
+        chatter = doc_.get("chatter")
+        items += [
+            (t, "other") for t in (chatter.get("dev", []) if isinstance(chatter, dict) else [])
+        ]
     logits = []
     for text, want in items:
         words = parser.normalize(text).split()

@@ -57,7 +57,23 @@ normalize:
     "mhmm": mhm
     "uh-huh": uh huh
   # Hesitations: removed wherever they occur, so they never become part of a name.
+  # Backchannels that mean yes, read before the fillers (whose "uh" and "mm" they hold:
+  # "uh huh" was "huh", a pardon).
+  backchannels: ["uh huh", "uh-huh", "uh hu", "mm hmm", "mm-hmm", "mm hm", "mm-hm", "mhm",
+                 "mhmm", "m-hm"]
   fillers: [um, umm, uh, uhh, uhm, er, erm, err, hmm, hm, mm, mmm, ah, ahh, eh]
+  # A name that starts with one of these is a proper name, however it is written ("my
+  # daughter calls it mr fluffy", "this is captain fluff").
+  titles: [mr, mrs, miss, ms, mister, dr, captain, sir, lady, lord, professor, prof, auntie,
+           aunty, princess, prince, king, queen, sergeant, duke, madame, monsieur, senor]
+  # Words of character: before a noun with a person sense the name is a figure of speech said
+  # of someone ("a tough cookie", "a sly fox"; names.NamePolicy._figure_of_speech). The
+  # trained parser's generated chatter uses the same list (paraphrases_en.yaml {character}).
+  character_words: [tough, smart, clever, sly, crafty, tricky, wise, cheeky, shrewd, wily,
+                    sneaky, brave, daft, hard, cool, sharp, bright, lucky, nasty, rotten, odd,
+                    funny, dark, loose, cunning, wicked, silly, lazy, nosy, grumpy]
+  # Intensifiers: before a noun that is not first of all a thing, talk ("a real eye opener").
+  intensifiers: [real, total, complete, absolute, utter, proper, right, "true", perfect]
   # Dropped from the front of a name: "my red mug" -> "red mug".
   determiners: [also, a, an, the, my, your, his, her, our, their, its, this, that, these, those,
                 some, another, one, "one of", "one of my", "one of the", "another of",
@@ -130,7 +146,11 @@ normalize:
   # itself ("you are a clever little robot", "you're such a good listener").
   talk_question_words: [where, when, why, who, whose]
   talk_subjects: ["you are", "you were", "you are such", "you are really", "you are so",
-                  "you are the", "you are a", "you are an", "you are such a", "you are a real"]
+                  "you are the", "you are a", "you are an", "you are such a", "you are a real",
+                  # a person said of: "she's a smart cookie", "he is a real gem"
+                  "he is", "she is", "he was", "she was", "he is such", "she is such",
+                  "he is a", "she is a", "he is the", "she is the", "he is such a",
+                  "she is such a", "he is a real", "she is a real"]
   # A name after one of these is one object of several: its last word is made singular with
   # the lexicon ("one of my socks" -> "sock"; a plural WordNet lists as its own noun stays:
   # "one of the scissors").
@@ -216,7 +236,7 @@ expansion_rules:
   plural_demo: "(these|those|the things)"
   neg: "(no [no|wait|sorry|actually|no|silly|robot|buddy|dear|dummy]|wait no|nope|nah|wrong|actually|sorry|oops|wait|incorrect|not (quite|really|exactly)|that (is|was) (wrong|not right|incorrect|not correct)|you are wrong)"
   agree: "(yes [it is|that is right|that is correct|indeed|exactly|you are right|please]|yeah|yep|yup|yea|ya|sure|correct|right|exactly [that|so|right]|indeed|absolutely|of course|definitely|precisely|affirmative|true|that is (right|correct|true|it|the one)|you are right|you got it|got it|bingo|spot on|it is|that is|uh huh|mhm)"
-  disagree: "(no [it is not|it is not that|that is wrong|that is not right|that is not it|way|you are wrong|not really|no|wait]|wait [wait] no|hold on no|[oops|sorry|no] that was (wrong|not right|a mistake|not it)|you got it wrong|no that was wrong|nope [wrong]|nah|wrong [answer|one]|incorrect|not (really|quite|at all|that)|it is not [that]|that is (not it|wrong|not right|incorrect|not correct)|you are wrong|negative|guess again|try again)"
+  disagree: "(no [it is not|it is not that|that is wrong|that is not right|that is not it|way|you are wrong|not really|no|wait]|wait [wait] no|hold on no|[oops|sorry|no] that was (wrong|not right|a mistake|not it)|you got it wrong|no that was wrong|nope [wrong]|nah|wrong [answer|one]|incorrect|not (really|quite|at all|that)|it is not [that]|that is (not it|wrong|not right|incorrect|not correct)|you are wrong|negative|guess again|try again|almost|nearly|close|so close|not exactly|close but no|good try|nice try|not quite right)"
   call_verb: "(is called|is named|is known as|is what we call|is what i call|we call|i call|you call|they call|people call)"
 
 lists:
@@ -264,6 +284,9 @@ intents:
         sentences:
           - "is <demo> [called|named] [<det>] {name}"
           - "are <plural_demo> [<det>] {name}"
+          # a negative question without its question mark ("aren't these my keys")
+          - "are not <plural_demo> [<det>] {name}"
+          - "(is|are) (<demo>|<plural_demo>) not [<det>] {name}"
           - "(do you think|would you say|can you tell if|can you tell me if|tell me if|i wonder if|is it true that) <demo> is [<det>] {name}"
           - "(do you think|would you say) (these|those) are [<det>] {name}"
           - "is it [<det>] {name} or not"
@@ -359,7 +382,12 @@ intents:
       - sentences:
           - "<agree> [<agree>] [thank you|thanks|good|great|well done|good job|nice]"
           # An acknowledgement that opens with "no" is no denial ("no problem", "no worries").
-          - "[<agree>|ok|okay|oh] (no problem|no worries|not a problem|no bother|no trouble|no prob|no probs) [at all|robot|buddy|here you go]"
+          - "(<agree>|ok|okay) (no problem|no worries|not a problem|no bother|no trouble|no prob|no probs) [at all|robot|buddy|here you go]"
+      # Said alone it is no answer to "Is it a cup?" either (kind `ack`: machine.choose_trigger
+      # reads it as small talk while the robot waits for a yes or no).
+      - sentences:
+          - "[oh] (no problem|no worries|not a problem|no bother|no trouble|no prob|no probs) [at all|robot|buddy|here you go]"
+        metadata: {kind: ack}
   deny:
     data:
       - sentences:
@@ -368,7 +396,7 @@ intents:
       - sentences:
           - "[please] [can you|could you] (undo|take back|revert|cancel|scratch) (that|it|this|the last one|the last thing|what you just learned|what you learned) [please]"
           - "[please] undo"
-          - "[please] forget (that|what i just said|the last one|the last thing)"
+          - "[please] forget (that|what i [just] said|what i [just] told you|[the|that] last (one|thing) [i (said|told you|showed you)])"
           - "never mind that"
           - "[oh|sorry|no|oh no|oops] [please] (do not|dont) (learn|remember|save|keep|store|memorise|memorize|write down) (that|this|it|that one|this one|what i said) [please|after all]"
           - "(never mind|forget) (that|that one|the last one) [please]"
@@ -377,7 +405,7 @@ intents:
       # a denial; before a name, a correction of kind `swap` (the conversation can relabel
       # both objects, not only the answered view).
       - sentences:
-          - "[no|oh no|oops] (you|we|i) (mixed|got|have got|have mixed|confused|swapped|switched|mixed up) (them|those|these|the two|it|that|those two|these two|the two of them|both) [up|mixed up|wrong|around|the wrong way (round|around)|the other way (round|around)]"
+          - "[no|oh no|oops] (you|we|i) (mixed|got|have got|have mixed|confused|swapped|switched|mixed up) (them|those|these|the two|it|that|those two|these two|the two of them|both) [up|mixed up|wrong|around|backwards|back to front|muddled [up]|the wrong way [round|around]|the other way (round|around)]"
           - "[no] (they are|those are|these are) (mixed up|the other way round|the other way around|swapped)"
           - "[no] it is the other way (round|around)"
         metadata: {kind: mixed_up}
