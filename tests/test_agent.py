@@ -255,7 +255,10 @@ def test_answers_to_did_i_hear_that_right(tmp_path: Path, answer: str, labels: l
         ("i don't know", ["apple"], "idle"),
         ("never mind", ["apple"], "idle"),
         ("no idea what it is", ["apple"], "idle"),
-        ("something to eat", ["apple"], "awaiting_label"),  # was learned as a name
+        # was learned as a name; now asked back as a yes/no question ("Sorry, was that an
+        # eat?"), which a "no" answers (before, the question left the robot awaiting_label
+        # and a "yes" to it got "What is it, then?")
+        ("something to eat", ["apple"], "awaiting_confirmation"),
         ("i think it's a pear", ["apple", "pear"], "idle"),
         ("call it pear", ["apple", "pear"], "idle"),
     ],
