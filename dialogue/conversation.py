@@ -676,7 +676,7 @@ class Conversation(Answering, MixUps, Sides):
         if self._views and last is not None and not self.alike(self._views, last.views):
             self._moved_on = True
         kind = parse.kind if parse is not None else None
-        if kind in ("greeting", "thanks", "goodbye", "praise", "how_are_you", "help"):
+        if kind in ("greeting", "thanks", "goodbye", "praise", "how_are_you", "help", "negated"):
             self._say(kind)
         elif self.state == "awaiting_view" or parse is None or parse.surprising is not None:
             self._say("chatter")  # small talk while waiting, or talk shaped like a teach

@@ -356,13 +356,16 @@ class UtteranceParser:
         self._require_setup()
         if not isinstance(text, str):
             raise TypeError(f"parse() takes a string, got {type(text).__name__}")
+        from teachbot.dialogue.negation import unless_negated
+
+        parsed = None
         if len(text) <= MAX_UTTERANCE_CHARS:
             from teachbot.dialogue.repair import resolve
 
-            repaired = resolve(text, self._parse_unrepaired, self.parse_name)
-            if repaired is not None:
-                return repaired
-        return self._parse_unrepaired(text)
+            parsed = resolve(text, self._parse_unrepaired, self.parse_name)
+        parsed = parsed if parsed is not None else self._parse_unrepaired(text)
+        words = self.normalize(text[:MAX_UTTERANCE_CHARS]).split()
+        return unless_negated(parsed, words)
 
     def _parse_unrepaired(self, text: str) -> Parse:
         grammar = self.parse_grammar(text)

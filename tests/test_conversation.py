@@ -616,6 +616,15 @@ def test_a_correction_long_after_the_teach_renames_nothing() -> None:
     assert d.action == "relabel_last_learned" and c.memory.labels() == ["vase"]
 
 
+def test_dont_forget_keeps_the_object() -> None:
+    """ "don't forget the vase" forgot the vase (the outside tester, session 5)."""
+    c = make()
+    say(c, "this is a vase", view("v1", APPLE), view("v2", APPLE))
+    d = say(c, "don't forget the vase", now=1.0)
+    assert not d.changes and c.memory.labels() == ["vase"]
+    assert d.replies[0].key == "negated"
+
+
 def test_a_doubtful_rename_is_said_again_first() -> None:
     c = make()
     say(c, "this is a jar", view("j1", APPLE))

@@ -48,6 +48,9 @@ ask_undo:
 kept_last:
   - "OK, I'll keep it."
   - "All right, it stays."
+negated:
+  - "OK, I won't."
+  - "All right, I won't."
 nothing_to_undo:
   - "There's nothing to undo."
 cannot_undo:
