@@ -254,6 +254,10 @@ class NamePolicy:
             return None, False
         if words[-1] in self._not_name_ends or words[0] in self._not_name_starts:
             return None, False
+        if words[-1].endswith("'s") or any(
+            w == "and" and words[i + 1 : i + 2] in (["a"], ["an"]) for i, w in enumerate(words)
+        ):
+            return None, False  # "this is Tom's": whose, not what; "a phone and a charger": two
         if words[0] in self._chatter_starts or words[-1] in self._chatter_ends:
             return None, True  # "nearly ten", "half past three", "the weekend soon"
         if all(w in self._not_names for w in words):

@@ -84,13 +84,20 @@ normalize:
                 "bunch of", "plenty of", "the same", "one more", "view of", "other view of",
                 "side of", "other side of", "back of", "front of", "angle of", "other angle of",
                 "in english", "in my language", "two of", "three of", "some of", "a few of",
-                "both of", "a couple of", "two of my", "two of the", "some of my"]
+                "both of", "a couple of", "two of my", "two of the", "some of my",
+                # learner English: "this is calling cup", "it is called as telephone"
+                calling, called, "called as", named,
+                # adverbs before the name ("this is literally a plate", "still a cup")
+                literally, simply, definitely, totally, kinda, honestly, clearly, obviously,
+                technically, apparently, supposedly, basically, seriously, truly, only, still,
+                even, usually, always, just, probably, certainly, surely]
   # Dropped from the end of a name: "a stapler right here" -> "stapler".
   trailing: [instead, here, "right here", "over here", there, "over there", "right there", please,
              "i think", "i guess", "i believe", now, "by the way", too, also, okay, ok,
              "you know", "for you", again, then, "if you like", "remember", "remember that",
              "of mine", "of yours", "thank you", thanks, "in my hand", "in my hands", "as well",
-             "once more", "one more time", "of course", really, "any more", anymore]
+             "once more", "one more time", "of course", really, "any more", anymore,
+             lol, haha, "ha ha", hehe, btw, lmao, xd]
   # A "name" made only of these words is chatter, not an object: "this is great".
   not_names: [nice, great, good, bad, cool, awesome, amazing, fun, funny, hard, easy, late,
               early, cold, hot, warm, wet, dry, raining, snowing, sunny, cloudy, windy, weird,
@@ -117,6 +124,7 @@ normalize:
                   it, this, that, me, you, right, correct, ever]
   # A name that starts with one of these is a clause, not an object ("it is what it is").
   not_name_starts: [what, who, where, when, why, how, which, if, because, so, very, really,
+                    from, in, "on", at, with, by,
                     too, not, just, going, gonna, i, you, he, she, we, they, it, there, getting,
                     being, is, are, was, were, to, for, about, and, but, or, would, will,
                     should, could, might, must, be, been, had, does, did, am, same, sorry,

@@ -1,0 +1,51 @@
+"""Names from the outside tester's words (session 5): what was learned, unasked, as a name.
+
+"this is literally a plate" learned "literally a plate", "this is a block lol" "block lol",
+"this is still a cup" "still", "this is calling cup" "calling cup", "this is Tom's" "tom's",
+"a phone and a charger" one object, "this is the one from the kitchen" "from the kitchen".
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from teachbot.dialogue.understanding import Intent, UtteranceParser
+
+TAUGHT = [
+    ("this is literally a plate", "plate"),
+    ("this is only a napkin", "napkin"),
+    ("this is definitely a cup", "cup"),
+    ("this is kinda a cup", "cup"),
+    ("this is still a cup", "cup"),
+    ("this is a block lol", "block"),
+    ("this is a cup haha", "cup"),
+    ("this is a cup btw", "cup"),
+    ("this is calling cup", "cup"),
+    ("it is called as telephone", "telephone"),
+    ("this is salt and pepper", "salt and pepper"),
+]
+NOT_TAUGHT = [
+    "this is Tom's",
+    "it's Tom's",
+    "a phone and a charger",
+    "this is the one from the kitchen",
+]
+
+
+@pytest.fixture(scope="module")
+def parser() -> UtteranceParser:
+    p = UtteranceParser()
+    p.setup()
+    return p
+
+
+@pytest.mark.parametrize(("text", "label"), TAUGHT)
+def test_the_name_is_the_object_s(parser: UtteranceParser, text: str, label: str) -> None:
+    parse = parser.parse(text)
+    assert parse.intent is Intent.TEACH and parse.label == label, parse
+
+
+@pytest.mark.parametrize("text", NOT_TAUGHT)
+def test_no_name_is_taken(parser: UtteranceParser, text: str) -> None:
+    parse = parser.parse(text)
+    assert parse.intent is not Intent.TEACH or parse.label is None, parse
