@@ -406,6 +406,10 @@ class WordNetLexicon:
             return NameKind.SURPRISING
         if any(w.isdigit() for w in words):
             return NameKind.UNKNOWN  # "block 3", "object number 2": a name someone made up
+        if len(words) == 1 and self._index_line("index.adj", words[0]) is not None:
+            # "it's red", "this one is blue": said alone, a word that is also an adjective
+            # is a thing only when its commonest noun sense is one ("orange", "key")
+            strict = True
         # The longest WordNet entry at the end of the name: "teddy bear", then "bear".
         for start in _ends(len(words)):
             senses = self._noun_senses("_".join(words[start:]))

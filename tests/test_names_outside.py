@@ -23,8 +23,13 @@ TAUGHT = [
     ("this is calling cup", "cup"),
     ("it is called as telephone", "telephone"),
     ("this is salt and pepper", "salt and pepper"),
+    ("this is an orange", "orange"),  # a colour word whose commonest noun sense is a thing
+    ("this is a key", "key"),
 ]
 NOT_TAUGHT = [
+    "this one is blue",  # a colour said of it (learned "blue")
+    "it is red",
+    "ok um this blue thing is a wall hook",
     "this is Tom's",
     "it's Tom's",
     "a phone and a charger",
