@@ -174,6 +174,18 @@ def choose_trigger(
         named = parser.parse_name(rest) if head in _NO and rest else None
         if named is not None:  # "no fork" (no comma, as a recogniser gives it): no, a fork
             trigger, name = "correct", named
+        elif head in _NO and state == CONFIRMATION:
+            trigger = "deny"  # "no it's a cop" (no name taken): still a no to the question
+    if parse.intent is Intent.CONFIRM and state == CONFIRMATION:
+        words = parser.normalize(parse.text).split()
+        if "other" in words:
+            trigger = "deny"  # "yes, the other one" to "A cup or a mug?": not the guess
+        elif any(
+            w in _NO and words[i + 1 : i + 2] not in (["problem"], ["worries"])
+            for i, w in enumerate(words)
+            if i > 0
+        ):
+            trigger = "pardon"  # "yes and no" ("yes, no problem" is a yes): it asks again
     return trigger, name
 
 

@@ -625,6 +625,29 @@ def test_dont_forget_keeps_the_object() -> None:
     assert d.replies[0].key == "negated"
 
 
+def test_a_yes_that_says_otherwise_is_no_yes() -> None:
+    """ "A cup or a mug? I think a cup. Am I right?" - "yes, the other one" learned the cup
+    (the outside tester); "yes and no" is asked again; "no it's a cop" (a name the policy
+    refuses) after "Is it really called a gift?" left the question open for a later yes."""
+    for answer, action in (
+        ("yes, the other one", "ask_label"),
+        ("yes and no", "say_again"),
+        ("yes, no problem", "learn_guess"),
+    ):
+        c = make()
+        say(c, "this is a cup", view("c1", APPLE), view("c2", APPLE))
+        say(c, "this is a mug", view("m1", MUG), view("m2", MUG))
+        d = say(c, "what is this?", ObjectView("x", vector=0.55 * APPLE + 0.45 * MUG), now=30)
+        assert d.action == "ask_confirm", d.replies
+        assert say(c, answer, now=31).action == action, answer
+    c = make()
+    say(c, "this is a gift", view("g1", APPLE))
+    assert c.state == "awaiting_confirmation"
+    say(c, "no it's a cop", now=2.0)
+    say(c, "yes", now=3.0)
+    assert c.memory.labels() == []
+
+
 def test_a_doubtful_rename_is_said_again_first() -> None:
     c = make()
     say(c, "this is a jar", view("j1", APPLE))
