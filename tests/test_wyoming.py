@@ -158,6 +158,21 @@ def test_a_client_that_disconnects_mid_stream(tmp_path: Path) -> None:
         asyncio.run(scenario(host, port))
 
 
+def test_a_malformed_event_gets_an_error(tmp_path: Path) -> None:
+    """A transcript event without ``text`` (the outside tester) got no answer and a
+    ``KeyError`` traceback on the server; now an ``error`` event, and the service goes on."""
+
+    async def scenario(host: str, port: int) -> None:
+        (refused,) = await ask(host, port, Event(type="transcript", data={}))
+        assert Error.is_type(refused.type), refused
+        assert "malformed" in Error.from_event(refused).text
+        (hello,) = await ask(host, port, Transcript(text="hello").event())
+        assert Handled.is_type(hello.type)
+
+    with wyoming_server(tmp_path) as (host, port):
+        asyncio.run(scenario(host, port))
+
+
 def test_a_text_only_config_offers_no_asr(tmp_path: Path) -> None:
     config = tmp_path / "text.yaml"
     config.write_text("speech:\n  asr: text\n", encoding="utf-8")

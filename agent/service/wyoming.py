@@ -113,6 +113,15 @@ def handler_factory(service: SharedAgent, info: Any) -> Callable[[Any, Any], Any
     from wyoming.ping import Ping, Pong
     from wyoming.server import AsyncEventHandler
 
+    def _parsed(kind: Any, event: Event) -> Any:
+        """The event as its message; a malformed one (a transcript without ``text``, a chunk
+        without ``rate``) is refused with an ``error`` event, not a traceback and silence."""
+        try:
+            return kind.from_event(event)
+        except (KeyError, TypeError, ValueError) as exc:
+            problem = f"{exc!r} missing or wrong"
+            raise ServiceError(f"malformed {event.type!r} event ({problem})") from None
+
     class Handler(AsyncEventHandler):
         def __init__(self, reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> None:
             super().__init__(reader, writer)
@@ -130,9 +139,9 @@ def handler_factory(service: SharedAgent, info: Any) -> Callable[[Any, Any], Any
                 if Describe.is_type(event.type):
                     await self.write_event(info.event())
                 elif Ping.is_type(event.type):
-                    await self.write_event(Pong(text=Ping.from_event(event).text).event())
+                    await self.write_event(Pong(text=_parsed(Ping, event).text).event())
                 elif Transcript.is_type(event.type):
-                    text = check_text(Transcript.from_event(event).text or "", "the transcript")
+                    text = check_text(_parsed(Transcript, event).text or "", "the transcript")
                     if not text.strip():
                         await self.write_event(NotHandled().event())
                         return True
@@ -146,12 +155,12 @@ def handler_factory(service: SharedAgent, info: Any) -> Callable[[Any, Any], Any
                     out = Handled(reply, context) if reply else NotHandled(None, context)
                     await self.write_event(out.event())
                 elif Transcribe.is_type(event.type):
-                    self.language = Transcribe.from_event(event).language
+                    self.language = _parsed(Transcribe, event).language
                     self.audio, self.size = None, 0
                 elif AudioStart.is_type(event.type):
                     self.audio, self.size, self.refused = [], 0, False
                 elif AudioChunk.is_type(event.type):
-                    await self._chunk(AudioChunk.from_event(event))
+                    await self._chunk(_parsed(AudioChunk, event))
                 elif AudioStop.is_type(event.type):
                     await self._stop(loop)
                 else:
