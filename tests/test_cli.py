@@ -163,7 +163,9 @@ def test_console_script_and_python_m(env: Path) -> None:
         cwd=ROOT,
         check=False,
     )
-    assert result.returncode == 0 and result.stdout == "" and not (env / "none.sqlite").exists()
+    # a --memory that names no file is refused (a typo read as an empty memory), as by copy
+    assert result.returncode == 2 and "no such memory file" in result.stderr
+    assert result.stdout == "" and not (env / "none.sqlite").exists()
     result = subprocess.run(
         [sys.executable, "-m", "teachbot", "memory", "forget", "x", "--bogus"],
         capture_output=True,

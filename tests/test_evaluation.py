@@ -7,6 +7,7 @@ import functools
 import numpy as np
 import pytest
 
+from teachbot.common import TeachbotError
 from teachbot.memory import make_learner
 from teachbot.memory.evaluation.dataset import DatasetError, load_manifest
 from teachbot.memory.evaluation.protocol import run_protocol
@@ -71,7 +72,8 @@ def test_seeded_and_parallel_runs_agree() -> None:
 
 def test_bad_protocol_input() -> None:
     xs, ys, gs = grouped_blobs()
-    with pytest.raises(ValueError, match="two groups"):
+    # a TeachbotError, so `teachbot eval` says it in one line (exit 2), not a traceback
+    with pytest.raises(TeachbotError, match="two groups"):
         run_protocol(xs, ys, ["g"] * len(ys), METHODS)
     with pytest.raises(ValueError, match="fractions"):
         run_protocol(xs, ys, gs, METHODS, fractions=(0.0,))

@@ -58,6 +58,13 @@ def _cmd_memory(args: argparse.Namespace, config: TeachbotConfig) -> int:
     if action == "copy":
         return _copy(args, config)
     path = memory_path(args, config)
+    named = getattr(args, "memory", None) is not None
+    reads = action in ("list", "show", "export", "recognize", "forget", "relabel")
+    if reads and named and isinstance(path, Path) and not path.is_file():
+        # a mistyped --memory was read as an empty memory ("labels": 0, exit 0)
+        raise UsageError(f"{path}: no such memory file (memory learn or import creates one)")
+    if action == "forget" and len(set(args.labels)) != len(args.labels):
+        raise UsageError("memory forget: a label is given twice")
     with open_store(path, config, write=False) as current:
         known = set(current.labels())
         descriptor_name = current.descriptor or config.descriptor.name

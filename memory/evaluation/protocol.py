@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from teachbot.memory.base import ObjectLearner
+from teachbot.memory.evaluation.dataset import DatasetError
 
 __all__ = ["DEFAULT_FRACTIONS", "FoldResult", "MethodResult", "plot_report", "run_protocol"]
 
@@ -217,7 +218,9 @@ def run_protocol(
         raise ValueError("features, labels and groups must have one row per view")
     unique_groups = sorted(set(groups_arr.tolist()))
     if len(unique_groups) < 2:
-        raise ValueError("leave-one-group-out needs at least two groups")
+        raise DatasetError(
+            f"leave-one-group-out needs at least two groups; the dataset has {len(unique_groups)}"
+        )
     if jobs < 1:
         raise ValueError(f"jobs must be at least 1, got {jobs}")
     _checkpoints(1, fractions)  # bad fractions fail before any work
