@@ -426,6 +426,32 @@ class Conversation(Answering, MixUps, Sides):
             self._learn(last.views, new)
         self._say("corrected_relabel", label=new)
 
+    def renames_onto_known(self) -> bool:
+        """ "call the mug a cup" with a cup known: the two would be one object for good."""
+        parse = self._turn.parse
+        old, new = (parse.wrong_label, self._turn.name) if parse is not None else (None, None)
+        labels = self.memory.labels()
+        return old is not None and new is not None and old != new and {old, new} <= set(labels)
+
+    def asked_merge(self) -> bool:
+        return self._pending.merge is not None
+
+    def ask_merge(self) -> None:
+        parse = self._turn.parse
+        if parse is None or parse.wrong_label is None or self._turn.name is None:
+            raise RuntimeError("ask_merge without two names")  # guarded by renames_onto_known
+        self._pending = Pending(merge=(parse.wrong_label, self._turn.name))
+        self._say("ask_merge", old=parse.wrong_label, label=self._turn.name)
+
+    def merge_asked(self) -> None:
+        merge = self._pending.merge
+        if merge is None:  # guarded by asked_merge
+            raise RuntimeError("merge_asked without a merge asked")
+        self._rename(*merge, None)
+        # two objects made one cannot be taken apart again: "undo" has nothing to take back
+        self._last_rename = None
+        self._last_learned = None
+
     def rename_named(self) -> None:
         """A rename by name ("call the jar a vase"): both names said, so no view is needed."""
         parse = self._turn.parse
@@ -433,6 +459,9 @@ class Conversation(Answering, MixUps, Sides):
         if old is None or new is None or old not in self.memory.labels():
             self._say("rename_unknown", label=old or "that")
             return
+        self._rename(old, new, parse)
+
+    def _rename(self, old: str, new: str, parse: Parse | None) -> None:
         self._clear_pending()
         if new == old:
             self._say("acknowledged")

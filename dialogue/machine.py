@@ -67,6 +67,7 @@ TRANSITIONS: list[tuple[str, list[State], State | None, list[str], str]] = [
     ("correct", _ANY, IDLE, [], "say_nothing_to_correct"),
     # "call the jar a vase": a known object renamed by its name, nothing in view needed
     ("rename", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
+    ("rename", _ANY, CONFIRMATION, ["renames_onto_known"], "ask_merge"),
     ("rename", _ANY, IDLE, [], "rename_named"),
     # "what is this?" / "is this X?"
     ("query", _ANY, IDLE, ["has_views", "recognised_sure"], "give_answer"),
@@ -84,6 +85,8 @@ TRANSITIONS: list[tuple[str, list[State], State | None, list[str], str]] = [
     ("deny", _ANY, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
     ("deny", [CONFIRMATION], IDLE, ["asked_name_back"], "drop_name_asked_back"),
     ("confirm", [CONFIRMATION], IDLE, ["asked_undo"], "undo_last"),
+    ("confirm", [CONFIRMATION], IDLE, ["asked_merge"], "merge_asked"),
+    ("deny", [CONFIRMATION], IDLE, ["asked_merge"], "keep_last"),
     ("deny", [CONFIRMATION], IDLE, ["asked_undo"], "keep_last"),
     ("confirm", [CONFIRMATION], VIEW, ["asked_side_or_new"], "learn_side_then_wait"),
     ("deny", [CONFIRMATION], IDLE, ["asked_side_or_new"], "learn_pending_as_named"),

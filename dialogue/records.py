@@ -136,6 +136,9 @@ class Pending:
     side_of: str | None = None
     """The object just taught that the views may be another side of ("Is this still the
     apple?"): yes learns them as its side, no as the pending teach's name."""
+    merge: tuple[str, str] | None = None
+    """A rename onto a name already known, asked first ("I already know a cup. Shall I put
+    the mug together with it?"): (old, new)."""
     undo: bool = False
     """The robot asked whether to take the last change back ("Shall I take back the yoyo?")."""
     since: tuple[ObjectView, ...] = ()

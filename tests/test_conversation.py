@@ -648,6 +648,22 @@ def test_a_yes_that_says_otherwise_is_no_yes() -> None:
     assert c.memory.labels() == []
 
 
+def test_a_rename_onto_a_known_name_is_asked_first() -> None:
+    """ "call the mug a cup" with a cup known joined the two for good, without a word (the
+    outside tester): now the robot asks; no keeps both, yes joins them (and undo cannot
+    take that apart, so it has nothing to undo)."""
+    for answer, labels in (("no", ["cup", "mug"]), ("yes", ["cup"])):
+        c = make()
+        say(c, "this is a mug", view("m1", MUG), view("m2", MUG))
+        say(c, "this is a cup", view("c1", APPLE), view("c2", APPLE), now=30.0)
+        d = say(c, "call the mug a cup", now=60.0)
+        assert d.action == "ask_merge" and not d.changes and c.state == "awaiting_confirmation"
+        say(c, answer, now=61.0)
+        assert sorted(c.memory.labels()) == labels and c.state == "idle", answer
+    d = say(c, "undo that", now=62.0)
+    assert not d.changes and c.memory.labels() == ["cup"]
+
+
 def test_a_doubtful_rename_is_said_again_first() -> None:
     c = make()
     say(c, "this is a jar", view("j1", APPLE))

@@ -137,6 +137,8 @@ renamed:
 swapped:
   - "Sorry, I had them the wrong way round: this one is {a_label}, and the other one is the {old}."
   - "Oops, I mixed them up. Fixed: this is {a_label}, and the other one is the {old}."
+ask_merge:
+  - "I already know {a_label}. Shall I put the {old} together with it, as one object?"
 rename_unknown:
   - "I don't know anything called {label}, so I can't rename it."
 list_empty:
