@@ -387,6 +387,9 @@ class UtteranceParser:
         assert self.model is not None
         if self.lexicon is None:
             return grammar  # lexicon: none learns any name a template captures
+        words = (grammar.label or "").split()
+        if len(words) > 1 and words[0].isalpha() and any(c.isdigit() for c in words[-1]):
+            return grammar  # "object 0", "block 3": a name someone numbered, never chatter
         text = grammar.text
         # the clause that named it is judged, not an afterthought ("a candle, a scented one")
         clauses = [c for c in _CLAUSE_END.split(text) if c.strip() and not _CLAUSE_END.fullmatch(c)]

@@ -25,6 +25,10 @@ TAUGHT = [
     ("this is salt and pepper", "salt and pepper"),
     ("this is an orange", "orange"),  # a colour word whose commonest noun sense is a thing
     ("this is a key", "key"),
+    # a numbered name is never vetoed as chatter (the generated chatter of session 24 had
+    # the trained parser veto "this is a object 0", and a fleet test failed)
+    ("this is a object 0", "object 0"),
+    ("this is a thing 2", "thing 2"),
 ]
 NOT_TAUGHT = [
     "this one is blue",  # a colour said of it (learned "blue")
@@ -34,6 +38,8 @@ NOT_TAUGHT = [
     "it's Tom's",
     "a phone and a charger",
     "this is the one from the kitchen",
+    "it is 5 o'clock",
+    "it's 20 degrees",
 ]
 
 

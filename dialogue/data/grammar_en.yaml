@@ -137,7 +137,9 @@ normalize:
   # not teach those words either.
   chatter_starts: [bit, nearly, almost, about, around, half, quarter, raining, pouring, snowing,
                    as, made]
-  chatter_ends: [exactly, soon, ago, than, tonight, today, tomorrow, yesterday]
+  chatter_ends: [exactly, soon, ago, than, tonight, today, tomorrow, yesterday,
+                 # "it's 5 o'clock", "it's 20 degrees", "it's 10 pm"
+                 "o'clock", oclock, degrees, minutes, pm, am]
   # A name ends before one of these ("a cup for my coffee", "the cup you saw before", "a cup
   # but it's broken" -> "cup"): what follows describes the object.
   name_cut_at: [for, with, from, that, which, who, you, i, we, he, she, they, but, because,
