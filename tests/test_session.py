@@ -511,6 +511,23 @@ def test_turn_result_type_is_what_the_session_returns(env: Path) -> None:
     assert results[0].parse is not None and str(results[0].parse.intent) == "list"
 
 
+def test_a_bad_stamp_is_refused_and_leaves_the_session_working(env: Path) -> None:
+    """A negative stamp was kept before it was checked, and every later call failed on it (the
+    outside tester); a stereo chunk was a plain ValueError, not a TeachbotError."""
+    from teachbot.common import TeachbotError
+
+    with make_agent(env) as agent:
+        session = Session(agent, transcriber=WordTranscriber({1: "what do you know"}))
+        for bad in (-10.0, float("nan")):
+            with pytest.raises(TeachbotError, match="stamp"):
+                session.feed_audio(bad, np.zeros(CHUNK, np.int16))
+        with pytest.raises(TeachbotError, match="mono"):
+            session.feed_audio(0.0, np.zeros((CHUNK, 2), np.int16))
+        results = session.feed_audio(0.0, np.full(CHUNK, 1, np.int16))
+        results += session.feed_audio(0.1, np.zeros(CHUNK, np.int16))
+    assert [str(r.parse.intent) for r in results if r.parse is not None] == ["list"]
+
+
 def test_live_loop_with_device_threads_and_a_real_clock(env: Path, fake_perception) -> None:
     """The live path without hardware: a microphone whose callback runs in a thread (as
     PortAudio's does) and a camera thread on a video file; stop() ends the loop cleanly."""

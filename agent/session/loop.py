@@ -8,6 +8,7 @@ most ``fps`` a second, ticks, spoken replies behind the hearing gate, and record
 from __future__ import annotations
 
 import contextlib
+import math
 import threading
 import time
 from collections.abc import Callable, Iterable
@@ -175,7 +176,7 @@ class Session:
         self._advance(stamp)
         samples = np.asarray(chunk)
         if samples.ndim != 1:
-            raise ValueError(f"audio chunks are mono (1-d), got shape {samples.shape}")
+            raise SessionError(f"audio chunks are mono (1-d), got shape {samples.shape}")
         if self.gate_audio and self.speaker is not None:
             samples = self.speaker.hearing_gate(samples)
         if self._audio_origin is None:
@@ -266,6 +267,9 @@ class Session:
         self._stop.set()
 
     def _advance(self, now: float) -> list[TurnResult]:
+        # checked before anything is kept: a bad stamp once stored made every later call fail
+        if not isinstance(now, (int, float)) or not math.isfinite(now) or now < 0:
+            raise SessionError(f"a stamp must be finite seconds, not negative; got {now!r}")
         if self._first is None:
             self._first = now
             self._next_tick = now
