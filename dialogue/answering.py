@@ -202,7 +202,7 @@ class Answering:
         assert rec.label is not None
         self._record_recognition(rec.label)
         verifying = self._turn.parse is not None and self._turn.parse.intent is Intent.VERIFY
-        self._pending = Pending(guess=rec.label, views=self._views[-1:])
+        self._pending = Pending(guess=rec.label, views=self._views[-1:], known=True)
         other = runner_up(rec)
         if verifying:
             self._say("verify_unsure", guess=rec.label)

@@ -136,6 +136,8 @@ class Pending:
     side_of: str | None = None
     """The object just taught that the views may be another side of ("Is this still the
     apple?"): yes learns them as its side, no as the pending teach's name."""
+    known: bool = False
+    """The guess is a known object's name (the robot's answer), not a name it heard."""
     merge: tuple[str, str] | None = None
     """A rename onto a name already known, asked first ("I already know a cup. Shall I put
     the mug together with it?"): (old, new)."""

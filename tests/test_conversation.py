@@ -664,6 +664,19 @@ def test_a_rename_onto_a_known_name_is_asked_first() -> None:
     assert not d.changes and c.memory.labels() == ["cup"]
 
 
+def test_a_yes_to_a_guess_forgotten_meanwhile_learns_nothing() -> None:
+    """ "I think it's a cup. Am I right?", the cup forgotten (the gallery's Forget), then
+    "yes": the cup came back holding the asked view (the outside tester)."""
+    c = make()
+    say(c, "this is a cup", view("c1", APPLE), view("c2", APPLE))
+    say(c, "this is a mug", view("m1", MUG), view("m2", MUG))
+    d = say(c, "what is this?", ObjectView("x", vector=0.55 * APPLE + 0.45 * MUG), now=30)
+    assert d.action == "ask_confirm"
+    c.memory.forget("cup")
+    d = say(c, "yes", now=31)
+    assert not d.changes and c.memory.labels() == ["mug"] and d.replies[0].key == "guess_gone"
+
+
 def test_a_doubtful_rename_is_said_again_first() -> None:
     c = make()
     say(c, "this is a jar", view("j1", APPLE))

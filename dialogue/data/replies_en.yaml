@@ -48,6 +48,8 @@ ask_undo:
 kept_last:
   - "OK, I'll keep it."
   - "All right, it stays."
+guess_gone:
+  - "The {label} has just been forgotten, so I won't learn that. Show me again and tell me what it is."
 negated:
   - "OK, I won't."
   - "All right, I won't."
