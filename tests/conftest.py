@@ -18,6 +18,17 @@ def shared_dataset(name: str) -> Path:
     return folder
 
 
+def passes_scenario(path: Path) -> None:
+    """Run one scenario file and fail with its failures, or skip when its data is absent."""
+    from teachbot.agent.harness.scenario import load_scenario, run_scenario
+
+    scenario = load_scenario(path)
+    if scenario.missing:
+        pytest.skip(f"needs {scenario.missing[0]} (../shared/data is absent here)")
+    result = run_scenario(scenario)
+    assert result.status == "passed", "\n".join(result.failures)
+
+
 def block_colour(patch: np.ndarray, mask: np.ndarray) -> str:
     """red | yellow | green | other | none: the median hue of a NICO block patch's saturated
     pixels (the pointing_nico labels name the block by colour)."""

@@ -13,6 +13,7 @@ from teachbot.agent.harness.scenario import (
     run_scenario,
     scenario_files,
 )
+from tests.conftest import passes_scenario
 
 SCENARIOS = scenario_files([Path(__file__).resolve().parents[1] / "scenarios"])
 
@@ -55,11 +56,7 @@ def test_a_folder_is_searched_recursively(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize("path", SCENARIOS, ids=[f"{p.parent.name}/{p.stem}" for p in SCENARIOS])
 def test_scenario(path: Path) -> None:
-    scenario = load_scenario(path)
-    if scenario.missing:
-        pytest.skip(f"needs {scenario.missing[0]} (../shared/data is absent here)")
-    result = run_scenario(scenario)
-    assert result.status == "passed", "\n".join(result.failures)
+    passes_scenario(path)
 
 
 @pytest.mark.parametrize(

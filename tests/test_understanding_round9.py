@@ -14,6 +14,7 @@ import yaml
 from teachbot.dialogue.fusion import Fusion, Mode
 from teachbot.dialogue.machine import State, choose_trigger
 from teachbot.dialogue.understanding import _default_parser, parse
+from tests.conftest import passes_scenario
 
 DATA = Path(__file__).parent / "data"
 ROUND9 = yaml.safe_load((DATA / "phrasings_en_round9_dev.yaml").read_text("utf-8"))["phrasings"]
@@ -72,13 +73,7 @@ def test_round8_dev_halves() -> None:
 
 @pytest.mark.parametrize("path", CONVERSATIONS8, ids=[p.stem for p in CONVERSATIONS8])
 def test_round8_dev_conversation(path: Path) -> None:
-    from teachbot.agent.harness.scenario import load_scenario, run_scenario
-
-    scenario = load_scenario(path)
-    if scenario.missing:
-        pytest.skip(f"needs {scenario.missing[0]} (../shared/data is absent here)")
-    result = run_scenario(scenario)
-    assert result.status == "passed", "\n".join(result.failures)
+    passes_scenario(path)
 
 
 @pytest.mark.parametrize(

@@ -15,6 +15,7 @@ from teachbot.dialogue.repair import split
 from teachbot.dialogue.train import _class_of
 from teachbot.dialogue.trained import ModelError, load_model, model_path
 from teachbot.dialogue.understanding import Intent, UtteranceParser, parse
+from tests.conftest import passes_scenario
 
 DATA = Path(__file__).parent / "data"
 #: Issue 23's conversations (round 8's, in their own folder, are measured by the benchmark:
@@ -304,10 +305,4 @@ def test_there_are_thirty_conversations() -> None:
 )
 def test_newcomer_conversation(path: Path) -> None:
     """First run before any change: dev 2/15, heldout 9/15 (the folder's README)."""
-    from teachbot.agent.harness.scenario import load_scenario, run_scenario
-
-    scenario = load_scenario(path)
-    if scenario.missing:
-        pytest.skip(f"needs {scenario.missing[0]} (../shared/data is absent here)")
-    result = run_scenario(scenario)
-    assert result.status == "passed", "\n".join(result.failures)
+    passes_scenario(path)
