@@ -519,7 +519,7 @@ def test_a_bad_stamp_is_refused_and_leaves_the_session_working(env: Path) -> Non
     with make_agent(env) as agent:
         session = Session(agent, transcriber=WordTranscriber({1: "what do you know"}))
         for bad in (-10.0, float("nan")):
-            with pytest.raises(TeachbotError, match="stamp"):
+            with pytest.raises(TeachbotError, match="event time"):
                 session.feed_audio(bad, np.zeros(CHUNK, np.int16))
         with pytest.raises(TeachbotError, match="mono"):
             session.feed_audio(0.0, np.zeros((CHUNK, 2), np.int16))

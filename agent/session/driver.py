@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable, Sequence
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from teachbot.common import TeachbotError
 from teachbot.perception.events import Interaction, InteractionKind, ObjectView, Utterance
@@ -37,6 +37,17 @@ SECONDS_PER_WORD = 0.3
 
 class DriverError(TeachbotError, ValueError):
     """An event time that cannot be used (not a finite number of session seconds)."""
+
+
+def event_time(at: Any) -> float:
+    """``at`` as session seconds; a DriverError when it is no finite, non-negative number."""
+    try:
+        value = float(at)
+    except (TypeError, ValueError):
+        raise DriverError(f"an event time must be a number of seconds, got {at!r}") from None
+    if not math.isfinite(value) or value < 0:
+        raise DriverError(f"an event time must be finite and not negative, got {at!r}")
+    return value
 
 
 def speech_seconds(text: str) -> float:
@@ -75,12 +86,7 @@ class TurnDriver:
     def _time(self, at: float | None) -> float:
         if at is None:
             return self.now()
-        try:
-            value = float(at)
-        except (TypeError, ValueError):
-            raise DriverError(f"an event time must be a number of seconds, got {at!r}") from None
-        if not math.isfinite(value) or value < 0:
-            raise DriverError(f"an event time must be finite and not negative, got {at!r}")
+        value = event_time(at)
         self._seen(value)
         return value
 

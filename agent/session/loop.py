@@ -8,7 +8,6 @@ most ``fps`` a second, ticks, spoken replies behind the hearing gate, and record
 from __future__ import annotations
 
 import contextlib
-import math
 import threading
 import time
 from collections.abc import Callable, Iterable
@@ -18,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from teachbot.agent.core import Agent, TurnResult
-from teachbot.agent.session.driver import TurnDriver
+from teachbot.agent.session.driver import TurnDriver, event_time
 from teachbot.agent.session.recording import SessionRecorder
 from teachbot.agent.session.sources import SessionError, TimedSource
 from teachbot.perception.events import Interaction
@@ -268,8 +267,7 @@ class Session:
 
     def _advance(self, now: float) -> list[TurnResult]:
         # checked before anything is kept: a bad stamp once stored made every later call fail
-        if not isinstance(now, (int, float)) or not math.isfinite(now) or now < 0:
-            raise SessionError(f"a stamp must be finite seconds, not negative; got {now!r}")
+        now = event_time(now)
         if self._first is None:
             self._first = now
             self._next_tick = now
