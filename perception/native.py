@@ -26,10 +26,12 @@ __all__ = ["NATIVE_LINE", "filter_native_stderr"]
 logger = logging.getLogger("teachbot.native")
 
 #: glog/absl lines (``W0000 00:00:...``, ``I1216 ...``), TFLite's and absl's banners, libpng
-#: (its errors too: the image loader says once what is wrong, as an ImageError).
+#: (its errors too: the image loader says once what is wrong, as an ImageError), and OpenCV's
+#: ``[ WARN:0@0.8] global cap_v4l.cpp ...`` (a camera that will not open is then one error).
 NATIVE_LINE = re.compile(
     rb"^(?:[IWEF]\d{4} \d\d:\d\d:\d\d|INFO: Created TensorFlow Lite|"
-    rb"WARNING: All log messages before absl::InitializeLog|libpng (?:warning|error):)"
+    rb"WARNING: All log messages before absl::InitializeLog|libpng (?:warning|error):|"
+    rb"\[ ?(?:WARN|INFO):\d+@\d)"
 )
 
 

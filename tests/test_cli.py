@@ -290,6 +290,19 @@ def test_scenario_command(capsys: pytest.CaptureFixture[str], env: Path, tmp_pat
     assert (tmp_path / "teach_then_ask.jsonl").is_file()
 
 
+def test_a_log_dir_that_is_a_file_is_a_usage_error(
+    capsys: pytest.CaptureFixture[str], env: Path, tmp_path: Path
+) -> None:
+    a_file = tmp_path / "notes.txt"
+    a_file.write_text("mine\n", "utf-8")
+    code, out, err = run(
+        capsys, "scenario", str(SCENARIO_DIR / "forget.yaml"), "--log-dir", str(a_file)
+    )
+    assert code == 2 and out == ""
+    assert err.strip() == f"teachbot: error: --log-dir {a_file}: not a folder"
+    assert a_file.read_text("utf-8") == "mine\n"
+
+
 def test_failing_scenario_exits_1(
     capsys: pytest.CaptureFixture[str], env: Path, tmp_path: Path
 ) -> None:

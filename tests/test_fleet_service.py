@@ -166,3 +166,17 @@ def test_the_python_api_keeps_native_lines_off_stderr() -> None:
     )
     assert done.returncode == 0, done.stderr
     assert done.stderr.strip().splitlines() == ["the program speaks"], done.stderr
+
+
+def test_a_camera_that_will_not_open_is_one_error_line() -> None:
+    """OpenCV's own ``[ WARN:0@...]`` lines about the device stay off the terminal."""
+    pytest.importorskip("cv2", reason="needs opencv (README)")
+    done = subprocess.run(
+        [sys.executable, "-m", "teachbot", "perceive", "camera:63"],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=120,
+    )
+    assert done.returncode == 2, done.stderr
+    assert done.stderr.strip().splitlines() == ["teachbot: error: camera:63: cannot open the video"]

@@ -33,6 +33,8 @@ def _cmd_scenario(args: argparse.Namespace, config: TeachbotConfig) -> int:
     if not files:
         raise UsageError(f"no scenario files in {', '.join(args.files)}")
     scenarios = [load_scenario(f) for f in files]  # every file is checked before any runs
+    if args.log_dir is not None and Path(args.log_dir).exists() and not Path(args.log_dir).is_dir():
+        raise UsageError(f"--log-dir {args.log_dir}: not a folder")
     base = config if args.config else None
     results = []
     for scenario in scenarios:
