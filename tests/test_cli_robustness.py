@@ -308,3 +308,19 @@ def test_hostile_files_are_one_line(tmp_path: Path, capsys: pytest.CaptureFixtur
     assert len(base_wav()) > 44
     with pytest.raises(AudioError, match="chunk"):
         read_audio(files["wav-fmt-4gb"])
+
+
+def test_chat_quit_ends_the_session_and_a_folder_is_not_an_image(tmp_path: Path) -> None:
+    """A person types /quit (or /exit) to leave, and /show at a folder is told it is a folder;
+    nothing after /quit is heard."""
+    memory = tmp_path / "m.sqlite"
+    done = teachbot(
+        "chat",
+        "--memory",
+        str(memory),
+        stdin=f"/show {tmp_path}\nthis is a kettle\n/quit\nforget the kettle\n",
+    )
+    assert done.returncode == 0, done.stderr
+    assert f"teachbot: {tmp_path}: a folder, not an image file" in done.stderr
+    replies = [line for line in done.stdout.splitlines() if line.startswith("robot: ")]
+    assert replies == ["robot: OK, a kettle. Show it to me."], replies

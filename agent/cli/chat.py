@@ -4,7 +4,7 @@ Each line is what the person says. A line ``/show PATH`` or ``/point PATH`` (an 
 gesture selects) or ``/frame PATH`` (a whole camera frame, through perception) is a gesture;
 the words that follow it claim it by the dialogue's one rule (docs/dialogue.md). Every reply is
 printed as one line ``robot: ...``; the end of input ends the session; the memory is the
-persistent one (``--memory`` or the config's).
+persistent one (``--memory`` or the config's); ``/quit`` or ``/exit`` ends it too.
 
 In a terminal, time is the wall clock: a prompt, a greeting, readline history, and each reply
 printed the moment the robot decides it (a timer lets the robot's patience run while nobody
@@ -37,12 +37,14 @@ __all__ = ["register", "run_chat", "run_terminal"]
 #: Seconds of conversation time between two lines of a script.
 LINE_GAP = 2.0
 PROMPT = "you> "
-GREETING = "robot: Hello! Hold something up with /show PATH and tell me what it is (Ctrl-D ends)."
+GREETING = "robot: Hello! Hold something up with /show PATH and tell me what it is (/quit ends)."
 #: How often the terminal's timer lets the robot's time run (seconds).
 TICK = 0.25
 
 _GESTURES = {"/show": "show", "/point": "point", "/frame": "frame"}
 _TIMES = ("/wait", "/at")
+#: Lines that end the session, like the end of input.
+_QUIT = ("/quit", "/exit")
 
 
 class _Line:
@@ -74,7 +76,8 @@ class _Line:
             return [self._time(command, arg)]
         if command in _GESTURES:
             if not Path(arg).is_file():
-                self.err.write(f"teachbot: {arg}: no such file\n")
+                what = "a folder, not an image file" if Path(arg).is_dir() else "no such file"
+                self.err.write(f"teachbot: {arg}: {what}\n")
                 return []
             if command == "/frame":
                 try:
@@ -91,7 +94,7 @@ class _Line:
         if text.startswith("/"):
             self.err.write(
                 f"teachbot: unknown command {command!r} "
-                "(use /show, /point, /frame PATH, /wait or /at SECONDS)\n"
+                "(use /show, /point, /frame PATH, /wait or /at SECONDS, /quit)\n"
             )
             return []
         if not text:
@@ -152,6 +155,8 @@ def run_chat(driver: TurnDriver, stream: TextIO, out: TextIO, err: TextIO) -> in
     act = _Line(driver, err, scripted=True)
     count = 0
     for raw in stream:
+        if raw.strip().lower() in _QUIT:
+            break
         count += 1
         say(_guarded(act, raw.rstrip("\r\n"), err))
     say([driver.pause()])
@@ -205,8 +210,8 @@ def run_terminal(driver: TurnDriver, out: TextIO, err: TextIO) -> int:
         except queue.Empty:
             say_now([driver.tick()])
             continue
-        if line is None:
-            out.write("\n")
+        if line is None or line.strip().lower() in _QUIT:
+            out.write("\n" if line is None else "")
             break
         count += 1
         say(_guarded(act, line, err))
