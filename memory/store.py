@@ -174,6 +174,7 @@ class MemoryStore(PersistentMemory):
         self.path = path
         self._db = connection
         self._data_version = self._version()
+        self._seen = cursor  # the newest event :meth:`follow` has reported (or the open read)
 
     @property
     def location(self) -> str:
@@ -381,6 +382,26 @@ class MemoryStore(PersistentMemory):
         if version != self._data_version:
             self._reload()
             self._data_version = version
+
+    def follow(self) -> list[MemoryEvent]:
+        """The changes other processes committed to this file since the last call, oldest
+        first, with the learner reloaded (one ``PRAGMA data_version`` when nothing changed):
+        a service sees a ``teachbot memory forget`` run beside it."""
+        if self._db is None or self._db.in_transaction:
+            return []
+        self._refresh()
+        if self.cursor <= self._seen:
+            return []
+        rows = self._db.execute(
+            "SELECT seq, time, op, label, detail FROM events WHERE seq > ? ORDER BY seq",
+            (self._seen,),
+        ).fetchall()
+        self._seen = self.cursor
+        return [
+            MemoryEvent(s, t, o, lab, json.loads(d))
+            for s, t, o, lab, d in rows
+            if s not in self._mine and s <= self.cursor
+        ]
 
     @contextmanager
     def _begin(self) -> Iterator[_SqliteTransaction]:

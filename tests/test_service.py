@@ -223,6 +223,36 @@ def test_events_stream_turns_and_memory_changes(tmp_path: Path) -> None:
                 break
 
 
+def test_a_change_by_another_process_on_the_file_reaches_the_listing_and_events(
+    tmp_path: Path,
+) -> None:
+    """``teachbot memory forget`` run beside a serving robot: /objects and /events say so
+    (the listing was refreshed only after the service's own changes)."""
+    from websockets.sync.client import connect
+
+    from teachbot.agent.cli import main
+
+    with (
+        served(tmp_path) as server,
+        httpx.Client(base_url=server.url) as client,
+        connect(server.url.replace("http", "ws") + "/events", open_timeout=5) as ws,
+    ):
+        teach(client, RED, "red cup")
+        teach(client, BLUE, "blue ball")
+        assert (
+            main(["memory", "forget", "red cup", "--memory", str(tmp_path / "memory.sqlite")]) == 0
+        )
+        deadline = time.monotonic() + 10
+        while True:
+            m = json.loads(ws.recv(timeout=10))
+            if m["type"] == "memory" and m["op"] == "forget" and m["label"] == "red cup":
+                break
+            assert time.monotonic() < deadline, "the forget was never streamed"
+        assert m["objects"] == [{"label": "blue ball", "views": 1}]
+        assert client.get("/objects").json() == [{"label": "blue ball", "views": 1}]
+        assert say(client, "what do you know?")["reply"] == "I know one object: blue ball."
+
+
 def test_concurrent_renames_of_one_object_apply_once(tmp_path: Path) -> None:
     with served(tmp_path) as server:
         with httpx.Client(base_url=server.url) as client:

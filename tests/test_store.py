@@ -418,6 +418,23 @@ def test_a_reader_follows_other_processes_commits(tmp_path) -> None:
         assert reader.predict_one(np.ones(4)) == "cup"
 
 
+def test_follow_reports_other_processes_changes_only(tmp_path) -> None:
+    """What a service beside ``teachbot memory forget`` is told: the others' changes, once,
+    oldest first, never its own."""
+    path = tmp_path / "m.sqlite"
+    with MemoryStore.open(path) as service:
+        assert service.follow() == []
+        service.learn_one(np.ones(4), "cup")
+        assert service.follow() == []  # its own learn
+        with MemoryStore.open(path) as other:
+            other.learn_one(np.full(4, 2.0), "ball")
+            other.forget("cup")
+        seen = service.follow()
+        assert [(e.op, e.label) for e in seen] == [("learn", "ball"), ("forget", "cup")]
+        assert service.labels() == ["ball"]
+        assert service.follow() == []  # told once
+
+
 def _half_created(path: Path) -> None:
     """What a crash leaves after the file appeared but before the schema committed."""
     db = sqlite3.connect(path, isolation_level=None)
