@@ -1,0 +1,37 @@
+# Round 10 held-out conversation, written blind before any change (session 6,
+# 2026-12-18) by the round-10 held-out helper, who had not read dialogue/, docs/dialogue.md
+# or any older conversation but one (for the format). Expectations follow README.md and
+# docs/interfaces.md only. First run: (filled in after the blind commit)
+name: 'a non-native speaker: a milk jug without article, cinnamon with a ''how you say'''
+requires:
+- ../../../../../../shared/data/coil100
+objects:
+  milk jug:
+  - ../../../../../../shared/data/coil100/obj097/
+  cinnamon:
+  - ../../../../../../shared/data/coil100/obj039/
+turns:
+- say: this one is milk jug
+  interaction: show
+  views:
+  - ../../../../../../shared/data/coil100/obj097/000.png
+  - ../../../../../../shared/data/coil100/obj097/120.png
+  expect:
+    learned:
+    - milk jug
+- say: and this, how you say, cinnamon
+  interaction: show
+  views:
+  - ../../../../../../shared/data/coil100/obj039/000.png
+  - ../../../../../../shared/data/coil100/obj039/120.png
+  expect:
+    learned:
+    - cinnamon
+- say: what it is this
+  view: ../../../../../../shared/data/coil100/obj097/240.png
+  expect:
+    answer: milk jug
+- say: and this one
+  view: ../../../../../../shared/data/coil100/obj039/240.png
+  expect:
+    answer: cinnamon
