@@ -8,7 +8,11 @@
 # "this is" / "it's" sentences that name no object. None may teach, correct or verify
 # anything. All lines are held out: never tune on them.
 #
-# First run: (filled in after the blind commit)
+# First run, before any change (code: branch round10 at 0805428, unchanged; this set as
+# committed blind in 81bec44), a line taught if teachbot.dialogue.understanding.parse() gives
+# teach, correct or verify:
+#   heldout  10/88 taught
+# (the 10 lines are in /work/round10/first_run_failures.txt, for the lead).
 chatter:
   heldout:
     # idioms, many with object words

@@ -20,7 +20,17 @@
 # or a negative question about a name is `verify` of that name. `label` is null where no
 # object is named.
 #
-# First run: (filled in after the blind commit)
+# First run, before any change (code: branch round10 at 0805428, unchanged; this set as
+# committed blind in dbebb61), with teachbot.dialogue.understanding.parse (the brief's
+# `Parser` has no such name; parse() is the bundled-grammar parser the tests use): an entry is
+# right when intent and label (lower case) match; rename and undo, which the parser gives as a
+# Parse.kind ('rename', 'undo') and not as an Intent, are right when that kind matches, and
+# any other intent is right only when str(intent) matches and the kind is neither of those.
+#   heldout  193/216 right
+#   teach 86/96, query 17/17, verify 13/17, correct 15/17, deny 7/8, confirm 9/10,
+#   forget 8/10, rename 8/10, undo 7/8, list 8/8, other 15/15
+# (ignoring kind outside rename/undo also gives 193/216). The 23 failing lines are in
+# /work/round10/first_run_failures.txt, for the lead; not looked at, nothing tuned.
 phrasings:
   # --- teach: kitchen
   - {split: heldout, text: "this is a colander", intent: teach, label: "colander"}

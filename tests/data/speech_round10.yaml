@@ -6,7 +6,8 @@
 # line), with fillers and contractions as people talk, plus a few queries, verifies and
 # corrections. Labels follow docs/interfaces.md: the name as said, without article or
 # possessive. Held out: never tune on these. Not run here (the speech helper runs it); only
-# checked that it loads.
+# checked that it loads: 97 phrases (88 teaches, 3 queries, 3 verifies, 3 corrections),
+# 88 distinct names, none over 8 words. First run: none here (the speech helper's).
 phrases:
   - {text: "this is a comb", intent: teach, label: "comb"}                # cone, come
   - {text: "that's my coat", intent: teach, label: "coat"}                # goat, code

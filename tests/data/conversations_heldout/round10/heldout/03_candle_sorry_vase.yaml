@@ -1,7 +1,11 @@
 # Round 10 held-out conversation, written blind before any change (session 6,
 # 2026-12-18) by the round-10 held-out helper, who had not read dialogue/, docs/dialogue.md
 # or any older conversation but one (for the format). Expectations follow README.md and
-# docs/interfaces.md only. First run: (filled in after the blind commit)
+# docs/interfaces.md only. Not changed after the first run.
+# First run, before any change (code: branch round10 at 0805428, unchanged; file as
+# committed blind in 48e2f54; 9/14 of round 10 passed):
+#   FAIL (turn 2: expected the memory to know 'vase' (knows ['candle']); turn 2: expected the
+#   memory not to know 'candle'; turn 4: expected answer 'vase', got 'candle')
 name: a vase taught as a candle, corrected in the next breath; a teacup; both asked
 requires:
 - ../../../../../../shared/data/coil100
