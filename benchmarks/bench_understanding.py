@@ -35,7 +35,7 @@ DATA = ROOT / "tests" / "data"
 BASELINE = "7f8cb5b"
 CONVERSATIONS = DATA / "conversations_heldout"
 #: Sets measured in their own columns (never in "older sets"; none is trained on).
-MEASURED = ("issue23", "round6", "round7", "round8", "round9")
+MEASURED = ("issue23", "round6", "round7", "round8", "round9", "round10")
 
 
 def _rss_mb() -> float:
@@ -115,12 +115,29 @@ def measure(trained: str, repeats: int) -> dict[str, Any]:
     out["round9_dev"] = (sum(right(e) for e in round9), len(round9))
     chatter9 = yaml.safe_load((DATA / "chatter_en_round9_dev.yaml").read_text("utf-8"))["chatter"]
     out["round9_chatter"] = (sum(teaches(t) for t in chatter9["dev"]), len(chatter9["dev"]))
+
+    # round 10 (written blind, session 6 of 2026-12-18): rename and undo are kinds of a parse
+    def right10(e: dict[str, Any]) -> bool:
+        p = parser.parse(e["text"])
+        kind = p.kind if p.kind in ("rename", "undo") else None
+        said = kind or str(p.intent)
+        label = p.label.lower() if p.label is not None else None
+        want = e["label"].lower() if e["label"] is not None else None
+        return said == e["intent"] and label == want
+
+    round10 = yaml.safe_load((DATA / "phrasings_en_round10.yaml").read_text("utf-8"))
+    out["round10"] = (sum(right10(e) for e in round10["phrasings"]), len(round10["phrasings"]))
+    chatter10 = yaml.safe_load((DATA / "chatter_en_round10.yaml").read_text("utf-8"))["chatter"]
+    out["round10_chatter"] = (
+        sum(teaches(t) for t in chatter10["heldout"]),
+        len(chatter10["heldout"]),
+    )
     # every chatter line, said with an object shown: the robot asks back "Is it really called
     # ...?" when the parse is `surprising` (session 23's outside tester: 46 of 65)
     every_chatter = [
         line
         for path in sorted(DATA.glob("chatter_en*.yaml"))
-        if "round8" not in path.name and "round9" not in path.name  # session 23's 297 lines
+        if not any(r in path.name for r in ("round8", "round9", "round10"))  # session 23's 297
         for lines in [yaml.safe_load(path.read_text("utf-8"))["chatter"]]
         for line in (lines if isinstance(lines, list) else [x for v in lines.values() for x in v])
     ]
@@ -182,7 +199,7 @@ def _startup_ms(code_root: Path, extra: list[str]) -> float:
 def _conversations(code_root: Path) -> dict[str, tuple[int, int]]:
     env = {**os.environ, "PYTHONPATH": str(code_root)}
     out = {}
-    for half in ("dev", "heldout", "round8/dev", "round8/heldout"):
+    for half in ("dev", "heldout", "round8/dev", "round8/heldout", "round10/heldout"):
         with tempfile.NamedTemporaryFile(suffix=".json") as report:
             subprocess.run(
                 [sys.executable, "-m", "teachbot", "scenario", str(CONVERSATIONS / half),
@@ -285,6 +302,16 @@ def main() -> None:
             f"{r['round9_chatter'][0]}/{r['round9_chatter'][1]} | "
             f"{r['every_chatter_taught'][0]}/{r['every_chatter_taught'][1]} |"
         )
+    print(
+        "\nround 10 (written blind, sixth session of 2026-12-18; all held out)\n"
+        "| parser | round 10 phrasings | round 10 chatter taught | round 10 conversations |\n"
+        "|---|---|---|---|"
+    )
+    for name, r in results.items():
+        conv10 = (r.get("conversations") or {}).get("round10/heldout")
+        c10 = f"{conv10[0]}/{conv10[1]}" if conv10 else "-"
+        ch = r["round10_chatter"]
+        print(f"| {name} | {frac(r['round10'])} | {ch[0]}/{ch[1]} | {c10} |")
     model = ROOT / "dialogue" / "data" / "trained_en.json"
     size = model.stat().st_size / 1e6
     print(f"\ninstall added: {model.name} {size:.2f} MB (no new run-time package)")

@@ -36,7 +36,7 @@ def test_chatter_with_no_holdable_sense_is_seldom_asked_back() -> None:
     46, of them three taught before ("the tip of the iceberg", "the way the cookie crumbles")."""
     lines = []
     for path in sorted(DATA.glob("chatter_en*.yaml")):
-        if "round8" in path.name or "round9" in path.name:
+        if any(r in path.name for r in ("round8", "round9", "round10")):
             continue  # written later (the 297 lines of session 23 are counted)
         doc = yaml.safe_load(path.read_text("utf-8"))["chatter"]
         lines += doc if isinstance(doc, list) else [x for v in doc.values() for x in v]
