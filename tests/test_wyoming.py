@@ -173,6 +173,34 @@ def test_a_malformed_event_gets_an_error(tmp_path: Path) -> None:
         asyncio.run(scenario(host, port))
 
 
+def test_wrong_field_types_and_unreadable_lines_get_an_error(tmp_path: Path) -> None:
+    """The sixth session's outside tester: a chunk at rate 0 or width 7, a transcript whose
+    text is a list, and a line of JSON nested 5,000 deep each ended the connection with a
+    traceback on the server and no answer. Now each gets an ``error`` event."""
+
+    async def scenario(host: str, port: int) -> None:
+        start = AudioStart(16000, 2, 1).event()
+        for fields in ({"rate": 0}, {"width": 7}, {"channels": 0}, {"rate": "fast"}):
+            chunk = {"rate": 16000, "width": 2, "channels": 1, **fields}
+            bad = Event(type="audio-chunk", data=chunk, payload=b"\0\0" * 160)
+            (refused,) = await ask(host, port, start, bad)
+            assert Error.is_type(refused.type), (fields, refused)
+            assert "audio-chunk" in Error.from_event(refused).text
+        (refused,) = await ask(host, port, Event(type="transcript", data={"text": [["x"]]}))
+        assert Error.is_type(refused.type) and "string" in Error.from_event(refused).text
+        reader, writer = await asyncio.open_connection(host, port)
+        writer.write(b"[" * 5_000 + b"\n")  # under the reader's 64 KiB line limit
+        await writer.drain()
+        line = await asyncio.wait_for(reader.readline(), 30)
+        assert json.loads(line)["type"] == "error", line
+        writer.close()
+        (hello,) = await ask(host, port, Transcript(text="hello").event())
+        assert Handled.is_type(hello.type)
+
+    with wyoming_server(tmp_path) as (host, port):
+        asyncio.run(scenario(host, port))
+
+
 def test_a_text_only_config_offers_no_asr(tmp_path: Path) -> None:
     config = tmp_path / "text.yaml"
     config.write_text("speech:\n  asr: text\n", encoding="utf-8")

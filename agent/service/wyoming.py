@@ -107,7 +107,7 @@ def handler_factory(service: SharedAgent, info: Any) -> Callable[[Any, Any], Any
     from wyoming.asr import Transcribe, Transcript
     from wyoming.audio import AudioChunk, AudioChunkConverter, AudioStart, AudioStop
     from wyoming.error import Error
-    from wyoming.event import Event
+    from wyoming.event import Event, async_read_event
     from wyoming.handle import Handled, NotHandled
     from wyoming.info import Describe
     from wyoming.ping import Ping, Pong
@@ -122,6 +122,18 @@ def handler_factory(service: SharedAgent, info: Any) -> Callable[[Any, Any], Any
             problem = f"{exc!r} missing or wrong"
             raise ServiceError(f"malformed {event.type!r} event ({problem})") from None
 
+    def _audio_format(chunk: Any) -> Any:
+        """A chunk the converter can take: whole numbers in range (a rate of 0 or a width of
+        7 used to end the connection with a traceback on the server)."""
+        for field, low, high in (("rate", 1, 384_000), ("width", 1, 4), ("channels", 1, 16)):
+            value = getattr(chunk, field)
+            if not isinstance(value, int) or isinstance(value, bool) or not low <= value <= high:
+                raise ServiceError(
+                    f"malformed 'audio-chunk' event ({field} must be a whole number from "
+                    f"{low} to {high}, got {value!r})"
+                )
+        return chunk
+
     class Handler(AsyncEventHandler):
         def __init__(self, reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> None:
             super().__init__(reader, writer)
@@ -133,6 +145,25 @@ def handler_factory(service: SharedAgent, info: Any) -> Callable[[Any, Any], Any
             self.refused = False
             self.language: str | None = None
 
+        async def run(self) -> None:
+            """The library's loop, but a line it cannot read (JSON nested too deep, a header
+            that is not an object) gets an ``error`` event before the connection closes (its
+            framing is lost), instead of a traceback on the server."""
+            self._is_running = True
+            try:
+                while self._is_running:
+                    try:
+                        event = await async_read_event(self.reader)
+                    except (RecursionError, AttributeError, KeyError, TypeError) as exc:
+                        problem = f"unreadable event ({type(exc).__name__}); closing"
+                        await self.write_event(Error(text=problem, code="ServiceError").event())
+                        break
+                    if event is None or not await self.handle_event(event):
+                        break
+            finally:
+                await self.disconnect()
+                self.writer.close()
+
         async def handle_event(self, event: Event) -> bool:
             loop = asyncio.get_running_loop()
             try:
@@ -141,7 +172,10 @@ def handler_factory(service: SharedAgent, info: Any) -> Callable[[Any, Any], Any
                 elif Ping.is_type(event.type):
                     await self.write_event(Pong(text=_parsed(Ping, event).text).event())
                 elif Transcript.is_type(event.type):
-                    text = check_text(_parsed(Transcript, event).text or "", "the transcript")
+                    said = _parsed(Transcript, event).text
+                    if said is not None and not isinstance(said, str):
+                        raise ServiceError("malformed 'transcript' event (text must be a string)")
+                    text = check_text(said or "", "the transcript")
                     if not text.strip():
                         await self.write_event(NotHandled().event())
                         return True
@@ -160,7 +194,7 @@ def handler_factory(service: SharedAgent, info: Any) -> Callable[[Any, Any], Any
                 elif AudioStart.is_type(event.type):
                     self.audio, self.size, self.refused = [], 0, False
                 elif AudioChunk.is_type(event.type):
-                    await self._chunk(_parsed(AudioChunk, event))
+                    await self._chunk(_audio_format(_parsed(AudioChunk, event)))
                 elif AudioStop.is_type(event.type):
                     await self._stop(loop)
                 else:
