@@ -41,6 +41,7 @@ from teachbot.dialogue.renames import Renames
 from teachbot.dialogue.replies import Replies, Reply, with_article
 from teachbot.dialogue.sides import Sides
 from teachbot.dialogue.understanding import Intent, Parse, UtteranceParser
+from teachbot.dialogue.waiting import Waiting
 from teachbot.memory.base import MemoryInputError, Recognition
 from teachbot.memory.persistence import MemoryUnavailableError
 from teachbot.perception.events import ObjectView
@@ -67,7 +68,7 @@ __all__ = [
 DialogueSettings = DialogueConfig
 
 
-class Conversation(Answering, MixUps, Renames, Sides):
+class Conversation(Answering, MixUps, Renames, Sides, Waiting):
     """The machine's model: dialogue context, guards and actions."""
 
     state: State  # set by transitions
@@ -455,6 +456,7 @@ class Conversation(Answering, MixUps, Renames, Sides):
 
     def wait_for_view(self) -> None:
         """Remember what was said and say what is missing; the object may still be shown."""
+        self._keep_earlier()
         if self._turn.parse is not None:
             self._pending = replace(self._pending, parse=self._turn.parse, heard=self._turn.heard)
         self._pending = replace(self._pending, asked_for_view=False)

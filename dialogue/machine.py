@@ -51,8 +51,11 @@ TRANSITIONS: list[tuple[str, list[State], State | None, list[str], str]] = [
     # "this is X"
     ("teach", _ANY, CONFIRMATION, ["misheard_maybe", "has_views"], "ask_heard_right"),
     ("teach", _WAITING, IDLE, ["has_views"], "learn_views"),
+    ("teach", [CONFIRMATION], VIEW, ["names_a_choice"], "learn_choice_then_wait"),
+    ("teach", [CONFIRMATION], VIEW, ["asked_side_or_new", "names_neither"], "drop_side_question"),
     ("teach", _WAITING, CONFIRMATION, ["misheard_maybe", "!names_the_guess"], "ask_heard_pending"),
     ("teach", _WAITING, IDLE, ["has_pending_view"], "learn_pending_as_label"),
+    ("teach", [VIEW], CONFIRMATION, ["resumes_two_names"], "ask_which_name"),
     ("teach", [IDLE, VIEW], CONFIRMATION, ["has_views", "side_or_new"], "ask_side_or_new"),
     ("teach", _ANY, IDLE, ["has_views"], "learn_views"),
     ("teach", _ANY, VIEW, ["several_candidates"], "ask_which"),
@@ -90,6 +93,7 @@ TRANSITIONS: list[tuple[str, list[State], State | None, list[str], str]] = [
     ("deny", [CONFIRMATION], IDLE, ["asked_undo"], "keep_last"),
     ("confirm", [CONFIRMATION], VIEW, ["asked_side_or_new"], "learn_side_then_wait"),
     ("deny", [CONFIRMATION], IDLE, ["asked_side_or_new"], "learn_pending_as_named"),
+    ("confirm", [CONFIRMATION], None, ["asked_which_name"], "say_again"),
     ("confirm", [CONFIRMATION], IDLE, [], "learn_guess"),
     ("confirm", [LABEL], None, [], "ask_label_again"),
     ("confirm", [IDLE, VIEW], None, [], "acknowledge"),
@@ -122,6 +126,7 @@ TRANSITIONS: list[tuple[str, list[State], State | None, list[str], str]] = [
     ("pardon", _ANY, None, [], "chat"),
     # a bare name answering "what is it?"
     ("named", _WAITING, None, ["misheard_maybe", "!repeats_doubt"], "ask_repeat"),
+    ("named", [CONFIRMATION], VIEW, ["names_a_choice"], "learn_choice_then_wait"),
     ("named", _WAITING, IDLE, ["has_pending_view"], "learn_pending_as_label"),
     # the person stayed silent
     ("timeout", [VIEW], None, ["!asked_for_view"], "ask_for_view"),

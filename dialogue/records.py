@@ -143,6 +143,9 @@ class Pending:
     the mug together with it?"): (old, new)."""
     undo: bool = False
     """The robot asked whether to take the last change back ("Shall I take back the yoyo?")."""
+    earlier: Parse | None = None
+    """A teach said just before the pending one, its object not shown either ("this is a
+    cinnamon jar" - "and this is a red car"): the next view is asked about."""
     since: tuple[ObjectView, ...] = ()
     """What was shown, with words the robot could not act on, after it asked ("What is it?"
     - [another object] "and this is" - "a block"): the person may have moved on to it."""

@@ -99,6 +99,19 @@ class Sides:
         self._say("side_or_new", label=side, new=self._turn.name)
         self._last_learned = None
 
+    def names_neither(self) -> bool:
+        """A third name after "Is this still the apple?" about a view the person had named
+        already: they moved on to the next object (its view is still to come)."""
+        pending = self._pending
+        said = pending.parse.label if pending.parse is not None else None
+        return self._turn.name not in (pending.side_of, said)
+
+    def drop_side_question(self) -> None:
+        """Neither the side nor the name said with it is confirmed: nothing is learned, and
+        the new name waits for its object."""
+        self._pending = Pending(parse=self._turn.parse, heard=self._turn.heard)
+        self._say("wait_view", label=self._turn.name)
+
     def learn_side_then_wait(self) -> None:
         """Yes, another side of the object before: learn it so, and wait for the new one."""
         pending = self._pending

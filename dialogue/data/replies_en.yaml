@@ -175,3 +175,8 @@ side_then_wait:
   - "Got it, more of the {label}. Where is the {new}?"
 memory_refused:
   - "I can't change my memory: {problem}"
+# two names said before either object was shown, then a view: which one is it?
+ask_which_name:
+  - "Is this the {label} or the {new}?"
+learned_then_wait:
+  - "Got it: {label}. Now show me the {new}."

@@ -96,3 +96,33 @@ timelines:
       - {at: 4.0, show: plum_1.png}
       - {at: 4.3, say: "thanks, and this one is a plum"}
     memory: {cup: [cup_1.png], plum: [plum_1.png]}
+  # The sixth session's outside tester, over HTTP (harm 1 before the change, both): an unanswered
+  # "is this still the apple?" about a view the person had named, then the next object named
+  # (the asked view was learned under the next name); two names said before either object was
+  # shown (the first view was learned under the second name). Now: the question is dropped and
+  # the new name waits for its view; the view is asked about ("Is this the banana or the mug?").
+  - name: unanswered_side_question_then_the_next_object
+    events:
+      - {at: 0.0, say: "this is an apple"}
+      - {at: 1.0, show: apple_1.png}
+      - {at: 2.0, show: apple_2.png}
+      - {at: 2.3, say: "this is a pear"}
+      - {at: 9.3, say: "this is a plum"}
+      - {at: 10.3, show: plum_1.png}
+    memory: {apple: [apple_1.png], plum: [plum_1.png]}
+  - name: two_names_then_two_views
+    events:
+      - {at: 0.0, say: "this is a banana"}
+      - {at: 1.0, say: "and this is a mug"}
+      - {at: 2.0, show: banana_1.png}
+      - {at: 3.0, say: "the banana"}
+      - {at: 4.0, show: mug_1.png}
+    memory: {banana: [banana_1.png], mug: [mug_1.png]}
+  - name: two_names_a_view_and_a_yes
+    events:
+      - {at: 0.0, say: "this is a box"}
+      - {at: 1.0, say: "and this is a cup"}
+      - {at: 2.0, show: cup_1.png}
+      - {at: 3.0, say: "yes"}
+      - {at: 4.0, say: "it's the cup"}
+    memory: {cup: [cup_1.png]}
