@@ -125,6 +125,9 @@ _PUNCTUATION = re.compile(r"[^\w\s'-]+|(?<!\w)['-]|['-](?!\w)")
 #: Where one clause ends and the next begins (the separator is kept: "?" marks a question).
 _CLAUSE_END = re.compile(r"([,.;:!?]+(?:\s|$))")
 _APOSTROPHES = str.maketrans({"’": "'", "‘": "'", "`": "'", "´": "'"})
+#: A word broken off ("a ba- banana", "a can of t- tea", "a sp- fork"): a hyphen then a space
+#: (a compound, "t-shirt", has none); the fragment is no part of what is said.
+_BROKEN_OFF = re.compile(r"\b\w+-(?=\s)")
 
 
 class UtteranceParser:
@@ -260,6 +263,7 @@ class UtteranceParser:
         """Lower case, no punctuation, contractions spelled out, fillers removed."""
         self._require_setup()
         text = unicodedata.normalize("NFKC", text).translate(_APOSTROPHES).lower()
+        text = _BROKEN_OFF.sub(" ", text)
         text = self._backchannels.sub(" yes ", _PUNCTUATION.sub(" ", text))  # "uh huh"
         words = []
         for word in text.split():

@@ -28,6 +28,11 @@ TAUGHT = [
     # a numbered name is never vetoed as chatter (the generated chatter of session 24 had
     # the trained parser veto "this is a object 0", and a fleet test failed)
     ("this is a object 0", "object 0"),
+    # a word broken off before the name (the sixth session's tester: "ba banana" learned)
+    ("this is a ba- banana", "banana"),
+    ("this is a can of t- tea", "can of tea"),
+    ("this is a sp- fork", "fork"),
+    ("this is my t-shirt", "t-shirt"),  # a compound keeps its hyphen
     ("this is a thing 2", "thing 2"),
 ]
 NOT_TAUGHT = [
