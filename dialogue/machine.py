@@ -119,7 +119,7 @@ TRANSITIONS: list[tuple[str, list[State], State | None, list[str], str]] = [
     ("unfinished", _ANY, LABEL, ["has_views"], "ask_label_unfinished"),
     ("unfinished", _ANY, None, [], "chat"),
     # "never mind", "i don't know": the robot stops waiting for a name or a view
-    ("dismiss", [LABEL, VIEW], IDLE, [], "stop_waiting"),
+    ("dismiss", [LABEL, VIEW, CONFIRMATION], IDLE, [], "stop_waiting"),
     ("dismiss", _ANY, None, [], "chat"),
     # "sorry?", "what?" while the robot waits for an answer: it asks again
     ("pardon", _WAITING, None, [], "say_again"),

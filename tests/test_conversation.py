@@ -560,6 +560,19 @@ def test_a_doubtful_name_for_the_object_asked_about_is_a_yes_no_question() -> No
         assert c.memory.labels() == learned and c.state == state, answer
 
 
+def test_never_mind_to_a_yes_no_question_lets_it_go() -> None:
+    """ "Sorry, was that a fork?" - "never mind": the robot stops asking and learns nothing
+    (it said "I'm not sure what you mean" and kept waiting for a yes)."""
+    c = make()
+    say(c, "what is this?", view("q1", APPLE))
+    c.handle(parse("it is a fork"), Fusion(Mode.DIALOGUE, ()), 1.0, heard=0.2)
+    assert c.state == "awaiting_confirmation"
+    d = say(c, "never mind", now=2.0)
+    assert d.action == "stop_waiting" and c.state == "idle" and c.memory.labels() == []
+    say(c, "yes", now=3.0)
+    assert c.memory.labels() == []
+
+
 def test_undo_after_another_object_was_shown_asks_what_to_take_back() -> None:
     """ "and this is a yoyo" (learned), [a tape shown] "um first aid tape this one" (not
     understood), "oh wait undo that": the person may mean the tape, so the robot asks before
