@@ -96,6 +96,7 @@ class Conversation(Answering, MixUps, Renames, Sides, Waiting):
         self._entered_at = 0.0
         self._last_learned: LastLearned | None = None
         self._last_rename: tuple[str, str] | None = None  # (old, new): what "undo" takes back
+        self._last_forgot: str | None = None  # "undo" cannot bring it back: the robot says so
         self._last_answer: tuple[str, tuple[ObjectView, ...]] | None = None
         self._recent: list[str] = []  # names lately taught or answered (mix-ups)
         self._recognition: Recognition | None = None
@@ -545,6 +546,9 @@ class Conversation(Answering, MixUps, Renames, Sides, Waiting):
 
     def say_nothing_to_undo(self) -> None:
         self._clear_pending()
+        if self._last_forgot is not None:
+            self._say("cannot_undo_forget", label=self._last_forgot)
+            return
         self._say("nothing_to_undo")
 
     def ask_heard_pending(self) -> None:
@@ -629,6 +633,7 @@ class Conversation(Answering, MixUps, Renames, Sides, Waiting):
         self._last_learned = None
         self._last_rename = None
         self._last_answer = None
+        self._last_forgot = label
         self._say("forgot", label=label)
 
     def list_labels(self) -> None:

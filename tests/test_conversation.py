@@ -573,6 +573,17 @@ def test_never_mind_to_a_yes_no_question_lets_it_go() -> None:
     assert c.memory.labels() == []
 
 
+def test_undo_after_a_forget_says_it_cannot_bring_it_back() -> None:
+    """ "forget the fire truck" - "undo that": "There's nothing to undo." was untrue."""
+    c = make()
+    say(c, "this is a fire truck", view("f1", APPLE))
+    say(c, "forget the fire truck", now=1.0)
+    d = say(c, "undo that", now=2.0)
+    assert d.action == "say_nothing_to_undo"
+    assert "can't bring back the fire truck" in d.replies[0].text
+    assert c.memory.labels() == []
+
+
 def test_undo_after_another_object_was_shown_asks_what_to_take_back() -> None:
     """ "and this is a yoyo" (learned), [a tape shown] "um first aid tape this one" (not
     understood), "oh wait undo that": the person may mean the tape, so the robot asks before

@@ -55,6 +55,8 @@ negated:
   - "All right, I won't."
 nothing_to_undo:
   - "There's nothing to undo."
+cannot_undo_forget:
+  - "Sorry, I can't bring back the {label} once it's forgotten. Show it to me again and tell me what it is."
 cannot_undo:
   - "Sorry, I can't take back the last {label} any more."
 praise:
