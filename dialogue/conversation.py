@@ -530,7 +530,8 @@ class Conversation(Answering, MixUps, Renames, Sides, Waiting):
             return
         self._last_learned = None
         self._more_for = None
-        self._say("undone", label=last.label)
+        kept = last.label in self.memory.labels()  # a side taken back: the object stays
+        self._say("undone_views" if kept else "undone", label=last.label)
 
     def ask_undo(self) -> None:
         """ "Shall I take back the yoyo?": yes undoes it, no keeps it."""

@@ -573,6 +573,17 @@ def test_never_mind_to_a_yes_no_question_lets_it_go() -> None:
     assert c.memory.labels() == []
 
 
+def test_undo_after_more_of_a_known_object_says_it_still_knows_it(tmp_path: Path) -> None:
+    """ "undo that" after another side of the tomato took the side back but said "no
+    tomato" (the tomato was still known)."""
+    c = make(MemoryStore.open(tmp_path / "m.sqlite", params={"distance": "euclidean"}))
+    say(c, "this is a tomato", view("t1", APPLE))
+    say(c, "this is a tomato", view("t2", APPLE), now=1.0)
+    d = say(c, "undo that", now=2.0)
+    assert d.action == "undo_last" and [r.key for r in d.replies] == ["undone_views"]
+    assert c.memory.labels() == ["tomato"]
+
+
 def test_undo_after_a_forget_says_it_cannot_bring_it_back() -> None:
     """ "forget the fire truck" - "undo that": "There's nothing to undo." was untrue."""
     c = make()

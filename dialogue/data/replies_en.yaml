@@ -40,6 +40,8 @@ name_not_taken:
   - "OK, I won't learn that."
 undone:
   - "OK, I've taken that back: no {label}."
+undone_views:
+  - "OK, I've taken back the views I just learned of the {label}; I still know it."
 undone_rename:
   - "OK, I've taken that back: the {old} is the {label} again."
 ask_undo:
