@@ -8,8 +8,11 @@ conversation. The rule (docs/dialogue.md draws it on a timeline):
    no earlier utterance claimed. Every utterance closes the floor: the gestures in its window
    are spent by it, used or not, so a teach the robot did not understand never hands its
    views to the next teach.
-2. A gesture while the robot waits to be shown something finishes that teach or question at
-   once, unless the person is speaking: then their words have the first claim.
+2. A gesture while the robot waits to be shown something finishes that teach or question
+   when no words claim it: words starting within ``before`` seconds of it (or while the
+   person is speaking, longer) that name another object or ask about it take it, and the
+   wait is dropped ("this is a kettle" - [a lamp] - "this is a lamp": the lamp); other
+   words, another gesture, or nobody speaking leave it to the wait.
 3. A gesture made silently right after a one-view teach of X (the robot asked for another
    side) is held as a candidate side of X. Words naming X or asking about it claim it; words
    that need no object make it X's side if it looks like X (else they spend it), and so does
@@ -84,6 +87,9 @@ class _Held:
     """The object just taught that it may be another side of."""
     speaking: bool
     """Made while the person spoke: their words get the first claim."""
+    waited: bool = False
+    """Made while the robot waited to be shown something (rule 2): words starting within
+    the window's ``before`` may still claim it."""
 
 
 @dataclass
@@ -153,6 +159,9 @@ class TurnTaker:
         if intent is Intent.OTHER and waiting and c.parser.parse_name(parse.text) is not None:
             intent = Intent.TEACH  # a bare name answering the robot: what is shown with it
         name = parse.label if intent is Intent.TEACH and not shaped else None
+        if intent not in _OBJECT_INTENTS:  # words that need no object: the wait has it first
+            for held in [h for h in self._held if h.waited and self._claims(utterance, h.gesture)]:
+                self._settle(held, utterance.start, steps)
         sides = [
             h for h in self._held if h.side_of is not None and self._claims(utterance, h.gesture)
         ]
@@ -192,9 +201,14 @@ class TurnTaker:
         self._interactions = [i for i in self._interactions if i.time >= keep]
         self._interactions.append(interaction)
         gesture = interaction.is_gesture and bool(interaction.views)
+        if gesture:  # another gesture: the one held before was what the robot waited for
+            for held in [h for h in self._held if h.waited]:
+                self._settle(held, interaction.time, steps)
         side = c.wants_views_of(interaction.time) if gesture else None
         if gesture and (speaking or side is not None):
             self._held.append(_Held(interaction, side, speaking))
+        elif gesture and c.state == VIEW:
+            self._held.append(_Held(interaction, None, speaking, waited=True))
         elif c.state == VIEW:
             views = self._views(_selected_views(interaction), steps)
             if views:
@@ -332,8 +346,11 @@ class TurnTaker:
                 self._settle(held, self._until(held), steps)
 
     def _until(self, held: _Held) -> float:
-        horizon = CLAIM_HORIZON_SPEAKING if held.speaking else self.horizon
-        return held.gesture.time + horizon
+        if held.speaking:
+            return held.gesture.time + CLAIM_HORIZON_SPEAKING
+        if held.waited:  # no words starting later can claim it
+            return held.gesture.time + self.window.before
+        return held.gesture.time + self.horizon
 
     def _settle(self, held: _Held, now: float, steps: _Steps) -> None:
         """A held gesture no words claimed: what the robot waited for, or the side asked for."""

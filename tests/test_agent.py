@@ -335,7 +335,9 @@ def test_a_heard_teach_waiting_for_its_view_is_still_confirmed(tmp_path: Path) -
         r = agent.hear(_heard("this is an apple", 0.1, 1.0, 0.5))
         assert agent.state == "awaiting_view"
         r = agent.see(shown(1.5, "apple_1.png"))
-        assert r.changes == () and agent.state == "awaiting_confirmation"
+        assert r.changes == () and agent.state == "awaiting_view"  # words may still claim it
+        r = agent.tick(5.0)  # nobody spoke: it is the apple's, and the heard name is asked
+        assert r is not None and r.changes == () and agent.state == "awaiting_confirmation"
         assert agent.memory.labels() == []
 
 

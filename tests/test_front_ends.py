@@ -130,8 +130,11 @@ def test_event_times_pair_words_with_the_gesture_they_went_with(tmp_path: Path) 
         assert client.post("/views", params={"time": now}, **image).status_code == 200
         late = client.post("/utterances", json={"text": "this is a lime", "time": now + 20})
         assert late.json()["state"] == "awaiting_view" and late.json()["changes"] == []
-        t = now + 25
-        assert client.post("/views", params={"time": t}, **image).json()["changes"]
+        t = client.get("/state").json()["now"]  # the lime shown now; nothing said after it
+        assert client.post("/views", params={"time": t}, **image).status_code == 200
+        deadline = time.monotonic() + 15  # words starting within 3 s could still claim it
+        while client.get("/objects").json() == [] and time.monotonic() < deadline:
+            time.sleep(0.2)
         assert client.get("/objects").json() == [{"label": "lime", "views": 1}]
         for bad in ("soon", -1, 1e300, True):
             r = client.post("/utterances", json={"text": "hello", "time": bad})

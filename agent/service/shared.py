@@ -191,6 +191,9 @@ class SharedAgent:
 
     def _close(self) -> None:
         if self._agent is not None:
+            if self._driver is not None and self._agent.turns.holding:
+                # the session ends as chat's does: the gestures held for words are settled
+                self._driver.tick(self._agent.turns.quiet_at())
             self._agent.close()
             self._agent = None
             self._driver = None

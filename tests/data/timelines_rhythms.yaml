@@ -115,8 +115,8 @@ timelines:
       - {at: 0.0, say: "this is a banana"}
       - {at: 1.0, say: "and this is a mug"}
       - {at: 2.0, show: banana_1.png}
-      - {at: 3.0, say: "the banana"}
-      - {at: 4.0, show: mug_1.png}
+      - {at: 6.0, say: "the banana"}
+      - {at: 7.0, show: mug_1.png}
     memory: {banana: [banana_1.png], mug: [mug_1.png]}
   - name: two_names_a_view_and_a_yes
     events:
@@ -126,3 +126,24 @@ timelines:
       - {at: 3.0, say: "yes"}
       - {at: 4.0, say: "it's the cup"}
     memory: {cup: [cup_1.png]}
+  # The same tester (harm 1, chat and HTTP): a name waiting for its view, then the next object
+  # shown and named the README's way (view, then words): the view was learned at once under
+  # the waiting name. Now words starting within the window's `before` that name it take it.
+  - name: waiting_name_then_the_next_object_shown_and_named
+    events:
+      - {at: 0.0, say: "this is a kettle"}
+      - {at: 3.0, show: box_1.png}
+      - {at: 3.3, say: "this is a box"}
+    memory: {box: [box_1.png]}
+  - name: waiting_name_then_the_next_object_named_two_seconds_later
+    events:
+      - {at: 0.0, say: "this is a kettle"}
+      - {at: 3.0, show: cup_1.png}
+      - {at: 5.0, say: "and this is a cup"}
+    memory: {cup: [cup_1.png]}
+  - name: waiting_name_then_its_view_then_chatter
+    events:
+      - {at: 0.0, say: "this is a plum"}
+      - {at: 3.0, show: plum_1.png}
+      - {at: 4.0, say: "there you go"}
+    memory: {plum: [plum_1.png]}
