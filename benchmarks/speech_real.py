@@ -8,7 +8,8 @@ punctuation normalised). FSDD: every 5th of the 300 test clips (8 kHz, resampled
 match with the open model (and, for pocketsphinx, a digits JSGF grammar). One recogniser per
 engine, as a session would use it. ``whisper`` is the default (8 s encoder window),
 ``whisper-30s`` the same model with Whisper's own 30 s window, ``whisper@base`` the bundled
-Whisper base (``speech.asr_model: bundled:base``).
+Whisper base (``speech.asr_model: bundled:base``), ``whisper-budget6`` the default with round
+7's token budget (6 tokens a second instead of 3).
 """
 
 from __future__ import annotations
@@ -60,6 +61,8 @@ def engine(name: str, grammar: str | None = None) -> Any:
         recognizer = WhisperRecognizer(engine_model(name)[1], cache=whisper_cache_dir())
     elif name == "whisper-30s":
         recognizer = WhisperRecognizer(options=WhisperOptions(window=0.0))
+    elif name == "whisper-budget6":  # round 7's token budget (6 a second, not 3)
+        recognizer = WhisperRecognizer(options=WhisperOptions(tokens_per_second=6.0))
     else:
         raise SystemExit(f"unknown engine {name}")
     recognizer.setup()

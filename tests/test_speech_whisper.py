@@ -12,7 +12,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from teachbot.perception.speech import AudioError, WhisperRecognizer, make_recognizer, read_audio
+from teachbot.perception.speech import (
+    AudioError,
+    WhisperOptions,
+    WhisperRecognizer,
+    make_recognizer,
+    read_audio,
+)
 from teachbot.perception.speech.engines.whisper import (
     BUNDLED_MODEL_SHA256,
     bundled_model_path,
@@ -225,3 +231,47 @@ def test_the_beam_is_rescored_by_the_dialogue(tmp_path: Path) -> None:
     agent.parser.setup()
     assert agent._first_command(["This is it. No.", "This is a pillow.", "a pillow"]) == 1
     assert agent._first_command(["hmm", "la la"]) == 0
+
+
+def test_the_window_s_features_are_those_of_the_whole_padded_window(tmp_path: Path) -> None:
+    """log_mel computes the spectrogram over the utterance and 1 s of zeros only and copies
+    the floor into the rest of the window: the encoder must see exactly the features of the
+    whole zero-padded window (a flite utterance, a click, a quiet one, a 9 s one)."""
+    from faster_whisper.feature_extractor import FeatureExtractor
+
+    from teachbot.perception.speech.engines.whisper import log_mel
+
+    wav = tmp_path / "fork.wav"
+    subprocess.run(["flite", "-t", "this is a fork", "-o", str(wav)], check=True)
+    speech = read_audio(wav).astype(np.float32) / 32768.0
+    rng = np.random.default_rng(3)
+    extract = FeatureExtractor()
+    for audio in (
+        speech,
+        speech * 1e-4,
+        rng.normal(0, 0.2, 1600).astype(np.float32),
+        np.tile(speech, 9)[: 9 * 16000],
+    ):
+        total = int(max(8.0, audio.size / 16000 + 1.0) * 16000)
+        whole = extract(np.concatenate([audio, np.zeros(total - audio.size, np.float32)]))
+        whole = whole[:, : whole.shape[-1] - whole.shape[-1] % 2]
+        assert np.array_equal(log_mel(extract, audio, total), whole)
+
+
+def test_speech_longer_than_the_token_budget_is_decoded_again_whole(tmp_path: Path) -> None:
+    """The short budget (WhisperOptions.tokens_per_second) only cuts a decoder that says the
+    utterance again; one that ran out of it mid-sentence is decoded again with the full one."""
+    from dataclasses import replace
+
+    wav = tmp_path / "long.wav"
+    said = "this is a fork and that is a spoon and here is my coffee cup"
+    subprocess.run(["flite", "-t", said, "-o", str(wav)], check=True)
+    audio = read_audio(wav)
+    recognizer = WhisperRecognizer(options=WhisperOptions(tokens_per_second=6.0))
+    recognizer.setup()
+    whole = recognizer.decode(audio).text
+    assert recognizer.redecoded == 0  # the full budget is never decoded again
+    assert "coffee cup" in whole
+    recognizer.options = replace(recognizer.options, tokens_per_second=0.5)  # ~8 tokens
+    assert recognizer.decode(audio).text == whole
+    assert recognizer.redecoded == 1

@@ -68,6 +68,10 @@ _MODEL_FILE = "model.bin"
 
 #: Silence after the utterance in the encoder's input (Whisper expects speech to end).
 _PAD_SECONDS = 1.0
+#: The most tokens a second of speech takes (with the 6 of any utterance): an utterance whose
+#: first decoding ran out of :attr:`WhisperOptions.tokens_per_second`'s budget without
+#: repeating itself is decoded again with this one.
+FULL_TOKENS_PER_SECOND = 6.0
 #: With a prompt, a result at least this likely to be no speech whose words average under
 #: :data:`_PROMPTED_WORDS` is the prompt said back over noise, not words: white noise and a
 #: hum gave "this is my cup" / "what is this" (no-speech 0.54-0.82, words 0.06-0.15 on
@@ -227,6 +231,14 @@ class WhisperOptions:
     objects, said the way people say it. The grammar's own first sentences ("This is it.")
     taught tiny.en to hear "this is it" for "this is a lamp"; with these first, 0.72 of the
     neural dev phrases were right against 0.68 (docs/speech.md, round 6). Empty: off."""
+    tokens_per_second: float = 3.0
+    """The short-window decoder's token budget: 6 tokens plus this many a second of audio.
+    A prompted decoder often says the utterance again into the window's silence ("this is a
+    candle. this is a candle. ...", cut back to once afterwards) until the budget ends, so
+    the budget is decoding time: 3 instead of 6 took a sixth off the mean decoding on the
+    dev clips with the same words (docs/speech.md, round 8). A first decoding that ran out
+    of budget without repeating itself is decoded again with :data:`FULL_TOKENS_PER_SECOND`,
+    so long or fast speech is not cut short."""
     max_no_speech: float = 0.9
     """A result whose no-speech probability is above this is silence or noise, not words:
     digital silence gave 0.99 ("you"), white noise 0.94 ("I'm"); short flite/espeak-ng
@@ -242,6 +254,25 @@ class WhisperOptions:
             "vad_filter": False,  # the session's endpointer has already cut the utterance
             "without_timestamps": False,
         }
+
+
+def log_mel(extract: Callable[[np.ndarray], np.ndarray], audio: np.ndarray, total: int) -> Any:
+    """Whisper's log-mel features of ``audio`` padded with zeros to ``total`` samples (an
+    even number of frames), the spectrogram computed only over the audio and 1 s of zeros.
+
+    A frame of nothing but zeros comes out as the floor in every bin (log10 of the clip
+    1e-10, raised to the utterance's maximum less 8, then scaled), so the frames past that
+    second are the last frame's value copied, equal to computing them (tested): the 8 s
+    window's STFT over 5-6 s of silence took 10-60 ms a reply (docs/speech.md, round 8)."""
+    short = min(total, audio.size + SAMPLE_RATE * int(_PAD_SECONDS))
+    padded = np.concatenate([audio, np.zeros(short - audio.size, np.float32)])
+    features = extract(padded)
+    frames = (total + 160) // 160  # faster-whisper pads 160 samples; its STFT drops the last
+    frames -= frames % 2
+    if features.shape[-1] < frames:  # its last frame is all zeros: every bin is the floor
+        tail = np.full((features.shape[0], frames - features.shape[-1]), features[0, -1])
+        features = np.concatenate([features, tail], axis=1)
+    return features[:, :frames]
 
 
 @dataclass(frozen=True)
@@ -293,6 +324,8 @@ class WhisperRecognizer:
         self._model: Any = None
         self._kwargs: dict[str, Any] = {}
         self._audio: list[np.ndarray] = []
+        self.redecoded = 0
+        """Decodings run again with the full token budget (benchmarks count them)."""
 
     def resolve(self) -> tuple[Path, str | None]:
         """The model folder and the sha256 its ``model.bin`` must have (None: unpinned); a
@@ -474,11 +507,7 @@ class WhisperRecognizer:
         model, tokenizer = self._model, self._tokenizer
         seconds = audio.size / SAMPLE_RATE
         padded = max(self.options.window, seconds + _PAD_SECONDS)
-        audio = np.concatenate(
-            [audio, np.zeros(int(padded * SAMPLE_RATE) - audio.size, audio.dtype)]
-        )
-        features = model.feature_extractor(audio)
-        features = features[:, : features.shape[-1] - features.shape[-1] % 2]
+        features = log_mel(model.feature_extractor, audio, int(padded * SAMPLE_RATE))
         encoded = model.model.encode(
             ctranslate2.StorageView.from_array(np.ascontiguousarray(features[None])),
             to_cpu=False,
@@ -490,18 +519,34 @@ class WhisperRecognizer:
         beam_size = 1 if partial else self.options.beam_size
         choose = None if partial else self.choose
         hypotheses = beam_size  # the alternatives the dialogue weighs a name against
-        result = model.model.generate(
-            encoded,
-            [tokens_prompt],
-            beam_size=beam_size,
-            num_hypotheses=hypotheses,
-            # a short utterance has few tokens; a loop that repeats it is cut here
-            max_length=min(448, len(tokens_prompt) + 6 + int(6 * seconds)),
-            return_scores=True,
-            return_no_speech_prob=True,
-            suppress_blank=True,
-            suppress_tokens=self._suppress,
-        )[0]
+
+        def budget(per_second: float) -> int:
+            return 6 + int(per_second * seconds)
+
+        def generate(per_second: float) -> Any:
+            # ctranslate2's Whisper generates at most min(max_length - len(prompt) + 1,
+            # max_length // 2) tokens (measured: unprompted, max_length 20 gives 10)
+            tokens = budget(per_second)
+            return model.model.generate(
+                encoded,
+                [tokens_prompt],
+                beam_size=beam_size,
+                num_hypotheses=hypotheses,
+                max_length=min(448, max(len(tokens_prompt) - 1 + tokens, 2 * tokens)),
+                return_scores=True,
+                return_no_speech_prob=True,
+                suppress_blank=True,
+                suppress_tokens=self._suppress,
+            )[0]
+
+        # a short utterance has few tokens; a loop that repeats it is cut by the budget
+        per_second = self.options.tokens_per_second
+        result = generate(per_second)
+        if per_second < FULL_TOKENS_PER_SECOND:
+            top = [t for t in result.sequences_ids[0] if t < tokenizer.eot]
+            if len(top) >= budget(per_second) and _once(tokenizer, top) == top:
+                self.redecoded += 1
+                result = generate(FULL_TOKENS_PER_SECOND)  # the budget ended words, no loop
         if result.no_speech_prob > self.options.max_no_speech:
             return [], _Beam()  # silence or noise: Whisper's "you" / "Thank you." is not words
         beam = [
