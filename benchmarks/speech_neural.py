@@ -3,7 +3,12 @@ product's own path, models side by side in one run (issue 24).
 
     python benchmarks/speech_neural.py [--variants tiny.en,base,tiny.en+base]
         [--voices piper:plain,piper:fast,piper:low | flite:slt,...,espeak-ng:en-us]
-        [--noise clean,pink10,white20,...,babble5] [--set held|dev|flite1|flite2] [--limit N]
+        [--noise clean,pink10,white20,...,babble5] [--set held|dev|flite1|flite2|round10]
+        [--limit N]
+
+``--set round10`` reads the blind set ``tests/data/speech_round10.yaml``; a variant
+``tiny.en/main`` decodes as main did before round 8's token budget (:data:`MAIN`), so
+``--variants tiny.en/main,tiny.en`` is old against new in one run.
 
 Each phrase (``speech_neural_phrases.py``; ``flite1``/``flite2`` are ``speech_heldout.py``'s
 two sets) is synthesised once per voice: Piper's joe voice at 22,050 Hz, then sox for the
@@ -169,11 +174,36 @@ def engine_options(spec: str, options: Any) -> dict[str, Any]:
     speech = TeachbotConfig().speech
     for key in spec.split("/")[1:]:
         name, eq, value = key.partition("=")
-        if not eq:
+        if key == MAIN:
+            fields["tokens_per_second"] = 6.0  # main's budget, never decoded again
+        elif not eq:
             fields[name] = True
         elif not hasattr(speech, name):
             fields[name] = type(getattr(options, name))(value)
     return fields
+
+
+#: A variant flag (``tiny.en/main``): the decoder as on main at 0805428, before round 8's
+#: token budget: max_length = the prompt + 6 + 6 a second (which ctranslate2 caps at half of
+#: it), never decoded again. Round 8's other change (the features) is bit-equal (tested).
+MAIN = "main"
+
+
+def main_max_length(prompt: int, tokens: int) -> int:
+    """Main's ``max_length`` (``tokens`` is 6 + 6 a second with ``tokens_per_second`` 6)."""
+    return min(448, prompt + tokens)
+
+
+def round10() -> list[tuple[str, str, str | None]]:
+    """The blind set written by the round-10 helper (``tests/data/speech_round10.yaml``)."""
+    import yaml
+
+    path = ROOT / "tests" / "data" / "speech_round10.yaml"
+    if not path.is_file():
+        raise SystemExit(f"{path}: no such file (the round-10 blind set)")
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    rows = data.get("phrases", data) if isinstance(data, dict) else data
+    return [(str(r["text"]), str(r["intent"]), r.get("label")) for r in rows]
 
 
 @dataclass
@@ -270,7 +300,7 @@ def main() -> None:
     ap.add_argument("--variants", default="tiny.en,base")
     ap.add_argument("--voices", default="piper:plain,piper:fast,piper:low")
     ap.add_argument("--noise", default="clean")
-    ap.add_argument("--set", default="held", choices=("held", "dev", "flite1", "flite2"))
+    ap.add_argument("--set", default="held", choices=("held", "dev", "flite1", "flite2", "round10"))
     ap.add_argument("--limit", type=int, default=0)
     ap.add_argument("--show", action="store_true", help="print every phrase not right")
     ap.add_argument("--dump", type=Path, help="write each phrase's utterances (JSON lines)")
@@ -284,6 +314,8 @@ def main() -> None:
         from speech_heldout import HELDOUT_2, HELDOUT_PHRASES
 
         phrases = HELDOUT_PHRASES if args.set == "flite1" else HELDOUT_2
+    elif args.set == "round10":
+        phrases = round10()
     else:
         phrases = NEURAL_HELDOUT if args.set == "held" else NEURAL_DEV
     phrases = phrases[: args.limit or None]
@@ -303,6 +335,8 @@ def main() -> None:
             recognizer = transcriber.recognizer
             flags = engine_options(spec, recognizer.options)
             recognizer.options = replace(recognizer.options, **flags)
+            if MAIN in spec.split("/"):
+                recognizer.max_length = main_max_length
             if recognizer.second is not None:
                 recognizer.second.options = recognizer.options
         clock = 0.0

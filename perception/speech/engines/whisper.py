@@ -524,15 +524,12 @@ class WhisperRecognizer:
             return 6 + int(per_second * seconds)
 
         def generate(per_second: float) -> Any:
-            # ctranslate2's Whisper generates at most min(max_length - len(prompt) + 1,
-            # max_length // 2) tokens (measured: unprompted, max_length 20 gives 10)
-            tokens = budget(per_second)
             return model.model.generate(
                 encoded,
                 [tokens_prompt],
                 beam_size=beam_size,
                 num_hypotheses=hypotheses,
-                max_length=min(448, max(len(tokens_prompt) - 1 + tokens, 2 * tokens)),
+                max_length=self.max_length(len(tokens_prompt), budget(per_second)),
                 return_scores=True,
                 return_no_speech_prob=True,
                 suppress_blank=True,
@@ -584,6 +581,13 @@ class WhisperRecognizer:
             if k != pick and plain and plain != kept and plain not in others:
                 others[plain] = totals[k]  # a duplicate keeps the better (earlier) score
         return words, _Beam(totals[pick], tuple(others), tuple(others.values()))
+
+    @staticmethod
+    def max_length(prompt: int, tokens: int) -> int:
+        """ctranslate2's ``max_length`` for at most ``tokens`` new tokens after a prompt of
+        ``prompt``: its Whisper generates at most min(max_length - prompt + 1,
+        max_length // 2) (measured: unprompted, max_length 20 gave 10 tokens)."""
+        return min(448, max(prompt - 1 + tokens, 2 * tokens))
 
     def close(self) -> None:
         self._model = None
