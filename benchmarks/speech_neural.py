@@ -3,7 +3,7 @@ product's own path, models side by side in one run (issue 24).
 
     python benchmarks/speech_neural.py [--variants tiny.en,base,tiny.en+base]
         [--voices piper:plain,piper:fast,piper:low | flite:slt,...,espeak-ng:en-us]
-        [--noise clean,pink10,white20,...,babble5] [--set held|dev|flite1|flite2|round10]
+        [--noise clean,pink10,white20,...,babble5] [--set held|dev|pauses|flite1|flite2|round10]
         [--limit N]
 
 ``--set round10`` reads the blind set ``tests/data/speech_round10.yaml``; a variant
@@ -61,7 +61,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from speech_neural_phrases import NEURAL_DEV, NEURAL_HELDOUT  # noqa: E402
+from speech_neural_phrases import NEURAL_DEV, NEURAL_DEV_PAUSES, NEURAL_HELDOUT  # noqa: E402
 from speech_replay import babble  # noqa: E402
 
 from teachbot.agent.config import TeachbotConfig  # noqa: E402
@@ -300,7 +300,11 @@ def main() -> None:
     ap.add_argument("--variants", default="tiny.en,base")
     ap.add_argument("--voices", default="piper:plain,piper:fast,piper:low")
     ap.add_argument("--noise", default="clean")
-    ap.add_argument("--set", default="held", choices=("held", "dev", "flite1", "flite2", "round10"))
+    ap.add_argument(
+        "--set",
+        default="held",
+        choices=("held", "dev", "pauses", "flite1", "flite2", "round10"),
+    )
     ap.add_argument("--limit", type=int, default=0)
     ap.add_argument("--show", action="store_true", help="print every phrase not right")
     ap.add_argument("--dump", type=Path, help="write each phrase's utterances (JSON lines)")
@@ -316,6 +320,8 @@ def main() -> None:
         phrases = HELDOUT_PHRASES if args.set == "flite1" else HELDOUT_2
     elif args.set == "round10":
         phrases = round10()
+    elif args.set == "pauses":
+        phrases = NEURAL_DEV_PAUSES
     else:
         phrases = NEURAL_HELDOUT if args.set == "held" else NEURAL_DEV
     phrases = phrases[: args.limit or None]

@@ -166,3 +166,21 @@ NEURAL_DEV: list[tuple[str, str, str | None]] = [
     ("this is a thermometer", "teach", "thermometer"),
     ("this is a paint brush", "teach", "paint brush"),
 ]
+
+#: Dev phrases with a pause at a comma (round 8, written after the round-10 blind set showed
+#: "look, it's a rock" split in two; none of its phrases): for the endpointer's trailing
+#: silence, measured on these only.
+NEURAL_DEV_PAUSES: list[tuple[str, str, str | None]] = [
+    ("well, this is a plate", "teach", "plate"),
+    ("okay, this is my mug", "teach", "mug"),
+    ("look, it's a banana", "teach", "banana"),
+    ("no, it's a knife", "correct", "knife"),
+    ("hmm, this is a stapler", "teach", "stapler"),
+    ("so, this is my phone", "teach", "phone"),
+    ("right, this is a lemon", "teach", "lemon"),
+    ("no, that's a glass", "correct", "glass"),
+    ("and now, this is a remote", "teach", "remote"),
+    ("oh, this is my wallet", "teach", "wallet"),
+    ("see, this is a pencil", "teach", "pencil"),
+    ("yes, that's right", "confirm", None),
+]
