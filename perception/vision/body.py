@@ -25,6 +25,7 @@ __all__ = [
     "HandObservation",
     "MediaPipeBody",
     "PerceptionError",
+    "auto_gain",
     "check_frame",
 ]
 
@@ -134,6 +135,23 @@ def check_frame(frame: Any) -> np.ndarray:
     elif frame.dtype != np.uint8:
         raise PerceptionError(f"a frame is uint8 (or uint16), got {frame.dtype}")
     return np.ascontiguousarray(frame[:, :, :3])
+
+
+def auto_gain(image: np.ndarray) -> np.ndarray:
+    """A dim frame brightened (``GAIN_BELOW``, ``GAIN_TARGET``, ``GAIN_MAX``), else the frame
+    itself: what the models see (the mean is read off every few pixels, under 1 ms). Tried as
+    the show rule's colour input too, it took the dev clips' usable show from 0.74 to 0.18
+    (the rule reads colours at the hands' own floor instead, ``targets.lift_exposure``)."""
+    import cv2
+
+    height, width = image.shape[:2]
+    step = max(1, max(height, width) // 160)
+    sample = np.ascontiguousarray(image[::step, ::step])
+    mean = float(cv2.mean(cv2.cvtColor(sample, cv2.COLOR_RGB2GRAY))[0]) / 255.0
+    if mean >= GAIN_BELOW:
+        return image
+    gain = min(GAIN_MAX, GAIN_TARGET / max(mean, 1e-3))
+    return cv2.convertScaleAbs(image, alpha=gain)
 
 
 class MediaPipeBody:
@@ -267,11 +285,7 @@ class MediaPipeBody:
         import cv2
 
         if self.enhance == "gain":
-            mean = float(cv2.mean(cv2.cvtColor(small, cv2.COLOR_RGB2GRAY))[0]) / 255.0
-            if mean >= GAIN_BELOW:
-                return small
-            gain = min(GAIN_MAX, GAIN_TARGET / max(mean, 1e-3))
-            return cv2.convertScaleAbs(small, alpha=gain)
+            return auto_gain(small)
 
         if self._clahe is None:
             self._clahe = cv2.createCLAHE(clipLimit=CLAHE_CLIP, tileGridSize=(8, 8))

@@ -29,6 +29,7 @@ import numpy as np
 
 from teachbot.perception.vision.body import BodyObservation, HandObservation
 from teachbot.perception.vision.candidates import border_colours, colour_distance, weighted_lab
+from teachbot.perception.vision.targets import skin_gain, skin_mask
 
 __all__ = ["HELD_METHODS", "Held", "find_held", "held_object"]
 
@@ -80,11 +81,6 @@ class Held:
     """Why it was kept (or, for a rejected one, why not)."""
 
 
-def _skin(rgb: np.ndarray) -> np.ndarray:
-    ycrcb = cv2.cvtColor(rgb, cv2.COLOR_RGB2YCrCb)
-    return cv2.inRange(ycrcb, (0, 135, 85), (255, 180, 135)) > 0
-
-
 def _face_polygon(body: BodyObservation) -> np.ndarray | None:
     """The face's hull from the pose (nose, eyes, ears, mouth), grown to cover chin and hair."""
     points = [body.pose_point(i) for i in _FACE]
@@ -118,9 +114,9 @@ def _seeds(
     body: BodyObservation,
     roi: tuple[int, int, int, int, float],
     scene: np.ndarray,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Work-copy image, GrabCut label map (GC_*), the hand-attachment zone, and the pixels
-    of the scene's colours (watershed's background marker)."""
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Work-copy image, GrabCut label map (GC_*), the hand-attachment zone, the pixels of
+    the scene's colours (watershed's background marker), and the skin."""
     x0, y0, x1, y1, scale = roi
     crop = rgb[y0:y1, x0:x1]
     h, w = max(4, round((y1 - y0) * scale)), max(4, round((x1 - x0) * scale))
@@ -143,7 +139,7 @@ def _seeds(
     if len(hands) == 2:  # the span between two hands holding one thing
         both = np.concatenate([(hd.landmarks[:, :2] - offset) * scale for hd in hands])
         cv2.fillConvexPoly(grasp, cv2.convexHull(both.astype(np.int32)), 1)
-    skin = _skin(small)
+    skin = skin_mask(small, skin_gain(small, hand_px > 0))
     near = cv2.dilate(attach, np.ones((3, 3), np.uint8), iterations=2) > 0
     hand_area = hand_px > 0
     # The hand's own pixels are background where they are skin; where they are not, the object
@@ -184,7 +180,7 @@ def _seeds(
     if x1 < width:
         labels[:, -1] = cv2.GC_BGD
     scene_like = (distinct < 0.5 * DISTINCT_LEVEL) & (labels == cv2.GC_PR_BGD)
-    return small, labels, attach.astype(bool), scene_like
+    return small, labels, attach.astype(bool), scene_like, skin
 
 
 def scene_colours(frame: np.ndarray) -> np.ndarray:
@@ -261,7 +257,7 @@ def find_held(
         x0, y0, x1, y1, scale = roi
         if x1 - x0 < 8 or y1 - y0 < 8:
             return "hand at the frame's edge"
-        small, labels, attach, scene_like = _seeds(frame, hands, body, roi, scene)
+        small, labels, attach, scene_like, skin = _seeds(frame, hands, body, roi, scene)
         if method == "grabcut":
             cut = _cut_grabcut(small, labels)
         else:
@@ -283,7 +279,7 @@ def find_held(
         return "a speck"
     if area > MAX_ROI_SHARE * obj.size:
         return "the whole scene"
-    if float(_skin(small)[obj].mean()) > MAX_SKIN:
+    if float(skin[obj].mean()) > MAX_SKIN:
         return "skin"
     if _on_far_edge(obj, roi, (height, width), hands):
         return "along the frame's edge"

@@ -27,11 +27,13 @@ from typing import Any
 import numpy as np
 
 from teachbot.perception.events import Interaction, InteractionKind, ObjectView
+from teachbot.perception.vision.bars import content_box, shift_body, shift_mask
 from teachbot.perception.vision.body import (
     BodyObservation,
     BodyTracker,
     HandObservation,
     MediaPipeBody,
+    check_frame,
 )
 from teachbot.perception.vision.held import HELD_METHODS, Held, find_held, scene_colours
 from teachbot.perception.vision.interaction import (
@@ -41,7 +43,12 @@ from teachbot.perception.vision.interaction import (
     best_point,
     hand_groups,
 )
-from teachbot.perception.vision.targets import Target, point_target, speak_targets
+from teachbot.perception.vision.targets import (
+    Target,
+    lift_exposure,
+    point_target,
+    speak_targets,
+)
 
 __all__ = ["HOLD", "PERSIST", "Perceiver", "Perception", "draw_overlay"]
 
@@ -128,7 +135,9 @@ class Perceiver:
         self.held_method = held
         self.tracker: BodyTracker = tracker or MediaPipeBody(video=video, process_size=process_size)
         self.smoother = InteractionSmoother(smooth_window if video else 0.0, persist)
-        self._holding: tuple[float, tuple[HandObservation, ...], _Look] | None = None
+        self._holding: (
+            tuple[float, tuple[HandObservation, ...], _Look, tuple[int, int, int, int]] | None
+        ) = None
 
     def setup(self) -> Perceiver:
         self.tracker.setup()
@@ -145,13 +154,23 @@ class Perceiver:
 
     def process(self, frame: np.ndarray, timestamp: float = 0.0, index: int = 0) -> Perception:
         t0 = time.perf_counter()
-        body = self.tracker.observe(frame, timestamp)
-        raw, target = self.decide(frame, body)
+        frame = check_frame(frame)
+        height, width = frame.shape[:2]
+        x0, y0, x1, y1 = content_box(frame)  # letterbox bars off: the picture alone
+        picture = frame[y0:y1, x0:x1] if (x1 - x0, y1 - y0) != (width, height) else frame
+        body = self.tracker.observe(picture, timestamp)
+        raw, target = self.decide(picture, body)
         if self.video:
-            raw, target = self._hold_over(frame, body, timestamp, raw, target)
+            raw, target = self._hold_over(picture, body, timestamp, raw, target, (x0, y0, x1, y1))
         smoothed = self.smoother.update(timestamp, raw) if self.video else raw
         if smoothed.kind is not raw.kind or not self.want_targets:
             target = None  # the frame disagrees with its neighbours: no target from it
+        if picture is not frame:
+            body = shift_body(body, x0, y0, width, height)
+            target = None if target is None else _shifted(target, x0, y0, width, height)
+            if smoothed.ray is not None:
+                ox, oy = smoothed.ray.origin
+                smoothed = replace(smoothed, ray=replace(smoothed.ray, origin=(ox + x0, oy + y0)))
         return Perception(
             timestamp,
             index,
@@ -169,7 +188,9 @@ class Perceiver:
     def decide(
         self, frame: np.ndarray, body: BodyObservation
     ) -> tuple[FrameInteraction, Target | None]:
-        """One frame's interaction and target, by the rule in the module docstring."""
+        """One frame's interaction and target, by the rule in the module docstring. Colours
+        are read off the frame lifted to the hands' floor brightness (``lift_exposure``)."""
+        frame = lift_exposure(frame, body.hands)
         point = best_point(body)
         holders = tuple(h for h in body.hands if point is None or h is not point.hand)
         why = "no hand" if not body.hands else "hands hold nothing"
@@ -199,16 +220,19 @@ class Perceiver:
         timestamp: float,
         raw: FrameInteraction,
         target: Target | None,
+        picture: tuple[int, int, int, int],
     ) -> tuple[FrameInteraction, Target | None]:
         """A video frame where the hand model lost the hands (a hand behind the object, motion
         blur) within ``HOLD`` seconds of the last frame that saw them show: the hands' last
         place prompts the object, which must still look like the one last shown (its colour
         and size, ``HOLD_COLOUR``, ``HOLD_AREA``)."""
+        held_hands = body.hands or (self._holding[1] if self._holding is not None else ())
+        frame = lift_exposure(frame, held_hands)
         if raw.kind is InteractionKind.SHOW and target is not None:
-            self._holding = (timestamp, raw.hands, _Look.of(frame, target.mask))
+            self._holding = (timestamp, raw.hands, _Look.of(frame, target.mask), picture)
         elif not body.hands and self._holding is not None:
-            since, hands, last = self._holding
-            if 0.0 <= timestamp - since <= HOLD:
+            since, hands, last, where = self._holding
+            if 0.0 <= timestamp - since <= HOLD and where == picture:
                 found = find_held(frame, body, hands, self.held_method)
                 if isinstance(found, Held) and last.like(_Look.of(frame, found.mask)):
                     show, target = self._show(hands, found)
@@ -246,6 +270,13 @@ class Perceiver:
             kind = InteractionKind.SPEAK
         hand = perception.hands[0].side if perception.hands else None
         return Interaction(kind, perception.time, views, hand=hand, score=perception.score)
+
+
+def _shifted(target: Target, x0: int, y0: int, width: int, height: int) -> Target:
+    """A target found in the picture inside letterbox bars, on the whole frame."""
+    x, y, w, h = target.box
+    mask = shift_mask(target.mask, x0, y0, width, height)
+    return replace(target, box=(x + x0, y + y0, w, h), mask=mask)
 
 
 @dataclass(frozen=True)

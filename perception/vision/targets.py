@@ -14,7 +14,7 @@ Every target carries its full-frame mask and box and cuts its own patch for the 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import cv2
@@ -27,9 +27,11 @@ from teachbot.perception.vision.interaction import FrameInteraction, Ray
 __all__ = [
     "Target",
     "extract_target",
+    "lift_exposure",
     "person_mask",
     "point_target",
     "show_target",
+    "skin_gain",
     "skin_mask",
     "speak_targets",
 ]
@@ -61,10 +63,59 @@ class Target:
         return ObjectView(f"{source}@{x},{y},{w},{h}", image=image, mask=mask, box=self.box)
 
 
-def skin_mask(frame: np.ndarray) -> np.ndarray:
-    """Skin-coloured pixels (a broad YCrCb range; used only near detected hands)."""
+#: Skin in YCrCb (a broad range; used only near detected hands, and on faces).
+SKIN_LOW, SKIN_HIGH = (0, 135, 85), (255, 180, 135)
+#: The skin test's floor: a hand darker than this grey level (0-255, its pixels' median) is
+#: judged as if it were this bright (``skin_gain``; the dim GestureIMT dev clips' hands sit at
+#: 42-59, where the range still finds 60-80% of a hand's bone pixels, so they are unchanged)...
+SKIN_MIN_LUMA = 40.0
+#: ...brightened at most this much.
+SKIN_GAIN_MAX = 4.0
+
+
+def skin_gain(image: np.ndarray, hand: np.ndarray) -> float:
+    """How much brighter ``skin_mask`` must see ``image``, from the hand's pixels (``hand``,
+    a bool mask): a hand darker than ``SKIN_MIN_LUMA`` is judged as if it were that bright.
+    An exposure change scales Cr - 128 and Cb - 128 with the brightness, so this undoes a
+    darker camera or a dimmer room; a hand at or above the floor is judged as it is."""
+    if not hand.any():
+        return 1.0
+    luma = float(np.median(cv2.cvtColor(image, cv2.COLOR_RGB2GRAY)[hand]))
+    return float(min(SKIN_GAIN_MAX, max(1.0, SKIN_MIN_LUMA / max(luma, 1.0))))
+
+
+def lift_exposure(frame: np.ndarray, hands: tuple[HandObservation, ...]) -> np.ndarray:
+    """The frame brightened until its hands reach ``SKIN_MIN_LUMA`` (at most
+    ``SKIN_GAIN_MAX`` times), or the frame itself when they already do: what the show and
+    point rules read colours from. A darker camera shrinks every colour difference with the
+    brightness, so both the skin test and the held object's contrast with the scene fail
+    together on it (dev clips at half brightness: usable show 0.64 -> 0.00 before this)."""
+    if not hands:
+        return frame
+    pts = np.concatenate([h.landmarks[:, :2] for h in hands])
+    x0, y0 = np.clip(pts.min(axis=0), 0, None).astype(int)
+    x1, y1 = (pts.max(axis=0) + 1).astype(int)
+    crop = frame[y0:y1, x0:x1]  # the hands' box only: the grey conversion is then cheap
+    if crop.size == 0:
+        return frame
+    on = np.zeros(crop.shape[:2], bool)
+    for hand in hands:
+        moved = replace(hand, landmarks=hand.landmarks - np.array([x0, y0, 0.0]))
+        on |= _hand_hull(crop.shape[:2], moved, 0.0)
+    gain = skin_gain(np.ascontiguousarray(crop), on)
+    return frame if gain == 1.0 else cv2.convertScaleAbs(frame, alpha=gain)
+
+
+def skin_mask(frame: np.ndarray, gain: float = 1.0) -> np.ndarray:
+    """Skin-coloured pixels, judged as if the frame were ``gain`` times brighter.
+
+    Cr and Cb lie 128 plus a share of the brightness, so a darker camera (or a dim room)
+    pulls a hand's Cr under the range's floor (dev clips at half brightness: 73% -> 11% of
+    the hands' bone pixels still skin); ``skin_gain`` says how much to brighten by."""
+    if gain != 1.0:
+        frame = cv2.convertScaleAbs(frame, alpha=gain)
     ycrcb = cv2.cvtColor(frame, cv2.COLOR_RGB2YCrCb)
-    return cv2.inRange(ycrcb, (0, 135, 85), (255, 180, 135)).astype(bool)
+    return cv2.inRange(ycrcb, SKIN_LOW, SKIN_HIGH).astype(bool)
 
 
 def _hand_hull(shape: tuple[int, int], hand: HandObservation, grow: float) -> np.ndarray:
@@ -84,7 +135,10 @@ def person_mask(frame: np.ndarray, body: BodyObservation, torso: bool = True) ->
     shape = frame.shape[:2]
     mask = np.zeros(shape, bool)
     if body.hands:
-        skin = skin_mask(frame)
+        hands = np.zeros(shape, bool)
+        for hand in body.hands:
+            hands |= _hand_hull(shape, hand, 0.0)
+        skin = skin_mask(frame, skin_gain(frame, hands))
         for hand in body.hands:
             near = _hand_hull(shape, hand, 1.0)
             mask |= _hand_hull(shape, hand, 0.25) | (skin & near)
