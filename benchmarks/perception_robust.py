@@ -300,52 +300,51 @@ def _run(root: Path, part: str, args: argparse.Namespace) -> Any:
     return json.loads(done.stdout.strip().splitlines()[-1])
 
 
+def _cell(fn: Callable[[Any], str], data: Any) -> str:
+    """One tree's cell, or "-" where that tree has no records for it."""
+    try:
+        return fn(data)
+    except (KeyError, TypeError):
+        return "-"
+
+
+def _perturbed_cell(c: dict[str, Any]) -> str:
+    dev = usable([x for n in DEV for x in c[n]])[0]
+    held = usable([x for n in HELDOUT for x in c[n]])[0]
+    return f"{dev:.2f} / {held:.2f} / {tissue(c['show_tissue_box'])}"
+
+
+def _false_cell(kinds: list[str]) -> str:
+    bad = sum(k in ("point", "show") for k in kinds)
+    return f"{bad / len(kinds):.3f} ({bad}/{len(kinds)})"
+
+
 def table(trees: list[tuple[str, dict[str, Any]]]) -> list[str]:
+    """The markdown table: a line per measure, a column per tree ("-": not measured)."""
     names = [n for n, _ in trees]
     out = ["| measure | " + " | ".join(names) + " |", "|---|" + "---|" * len(names)]
 
-    def line(label: str, cells: list[str]) -> None:
-        out.append(f"| {label} | " + " | ".join(cells) + " |")
-
-    def each(part: str, fn: Callable[[Any], list[str]], labels: list[str]) -> None:
-        if not all(part in r for _, r in trees):
-            return
-        cells = [fn(r[part]) for _, r in trees]
-        for i, label in enumerate(labels):
-            line(label, [c[i] for c in cells])
+    def line(label: str, fn: Callable[[dict[str, Any]], str]) -> None:
+        cells = [_cell(fn, r) for _, r in trees]
+        if any(c != "-" for c in cells):
+            out.append(f"| {label} | " + " | ".join(cells) + " |")
 
     for part, what in (("clips", "every frame, tracking"), ("still", "still images")):
-        each(part, lambda c: list(_halves(c)),
-             [f"{what}: dev 01-06 usable", f"{what}: held-out 07-12 usable",
-              f"{what}: tissue box on the box"])  # fmt: skip
-    if all("clips" in r for _, r in trees):
-        line("every frame: clip 04 usable",
-             [f"{usable(r['clips']['04'])[0]:.2f}" for _, r in trees])  # fmt: skip
-    if all("hutics" in r for _, r in trees):
-        cells = [_hutics(r["hutics"]) for _, r in trees]
-        for i, (label, _) in enumerate(cells[0]):
-            line(label, [c[i][1] for c in cells])
-    if all("perturbed" in r for _, r in trees):
-        for pert in PERTURBATIONS:
-            cells = []
-            for _, r in trees:
-                c = r["perturbed"][pert]
-                dev = usable([x for n in DEV for x in c[n]])[0]
-                held = usable([x for n in HELDOUT for x in c[n]])[0]
-                cells.append(f"{dev:.2f} / {held:.2f} / {tissue(c['show_tissue_box'])}")
-            line(f"perturbed {pert}: dev / held-out usable / tissue", cells)
-    if all("nonpoint" in r for _, r in trees):
-        for pert in PERTURBATIONS:
-            cells = []
-            for _, r in trees:
-                kinds = r["nonpoint"][pert]
-                bad = sum(k in ("point", "show") for k in kinds)
-                cells.append(f"{bad / len(kinds):.3f} ({bad}/{len(kinds)})")
-            line(f"non-pointing {pert}: point or show", cells)
-    if all("time" in r for _, r in trees):
-        line("time: raw pose + hands / Perceiver.process, median ms",
-             [f"{r['time']['raw']:.1f} / {r['time']['ours']:.1f}" for _, r in trees])  # fmt: skip
-        line("time: ratio (<= 1.3)", [f"{r['time']['ratio']:.2f}" for _, r in trees])
+        for i, half in enumerate(("dev 01-06 usable", "held-out 07-12 usable", "tissue box")):
+            line(f"{what}: {half}", lambda r, p=part, i=i: _halves(r[p])[i])
+    line("every frame: clip 04 usable", lambda r: f"{usable(r['clips']['04'])[0]:.2f}")
+    for i, kind in enumerate(("exhibit", "present", "point", "touch")):
+        label = f"HuTics {kind}" + (" (not scored): called" if kind == "touch" else
+                                    ": type right / target on the object")  # fmt: skip
+        line(label, lambda r, i=i: _hutics(r["hutics"])[i][1])
+    for pert in PERTURBATIONS:
+        line(f"perturbed {pert}: dev / held-out usable / tissue",
+             lambda r, p=pert: _perturbed_cell(r["perturbed"][p]))  # fmt: skip
+    for pert in PERTURBATIONS:
+        line(f"non-pointing {pert}: point or show", lambda r, p=pert: _false_cell(r["nonpoint"][p]))
+    line("time: raw pose + hands / Perceiver.process, median ms",
+         lambda r: f"{r['time']['raw']:.1f} / {r['time']['ours']:.1f}")  # fmt: skip
+    line("time: ratio (<= 1.3)", lambda r: f"{r['time']['ratio']:.2f}")
     return out
 
 

@@ -65,10 +65,12 @@ class Target:
 
 #: Skin in YCrCb (a broad range; used only near detected hands, and on faces).
 SKIN_LOW, SKIN_HIGH = (0, 135, 85), (255, 180, 135)
-#: The skin test's floor: a hand darker than this grey level (0-255, its pixels' median) is
-#: judged as if it were this bright (``skin_gain``; the dim GestureIMT dev clips' hands sit at
-#: 42-59, where the range still finds 60-80% of a hand's bone pixels, so they are unchanged)...
-SKIN_MIN_LUMA = 40.0
+#: The colour rules' floor: a hand darker than this grey level (0-255, the median over its
+#: hull) is judged as if it were this bright (``skin_gain``, ``lift_exposure``). Chosen on the
+#: dev clips (01-06, every 10th frame, tracking) darkened x0.5 / as they are: floor 40 gave
+#: usable 0.40 / 0.73, 55 gave 0.63 / 0.73, 65 gave 0.66 / 0.73 (clip 03 lost 0.95 -> 0.86);
+#: their hands' bone pixels sit at 42-59...
+SKIN_MIN_LUMA = 55.0
 #: ...brightened at most this much.
 SKIN_GAIN_MAX = 4.0
 
