@@ -26,11 +26,41 @@ another camera, or a single photo, gets (the split of ``perception_show.py`` hol
 Each (tree, part) is a subprocess of its own (``--worker``); ``--jobs 2`` runs two at a time
 (the time part always runs alone, after the rest).
 
-First run (issue 25's third session, before any change, 0805428 = main; 17:40 UTC):
-see docs/perception.md's table "someone else's footage" for the numbers of that run beside the
-new ones; the first-run table is kept below as printed.
+First run, on the unchanged code (0805428 = main, issue 25's third session, 17:28-18:17 UTC,
+the parts as separate workers, perturbed every 15th frame; HuTics from a run of the same tree
+at 17:27); docs/perception.md has it beside this branch's numbers:
 
-    (filled in from the first run)
+    | measure | 0805428 |
+    |---|---|
+    | every frame, tracking: dev 01-06 usable | 0.76 |
+    | every frame, tracking: held-out 07-12 usable | 0.78 |
+    | every frame, tracking: tissue box | 0.94 of 16/19 show |
+    | still images: dev 01-06 usable | 0.56 |
+    | still images: held-out 07-12 usable | 0.75 |
+    | still images: tissue box | 1.00 of 11/19 show |
+    | every frame: clip 04 usable | 0.29 |
+    | HuTics exhibit: type right / target on the object | 0/3 / 0/3 |
+    | HuTics present: type right / target on the object | 0/3 / 0/3 |
+    | HuTics point: type right / target on the object | 1/3 / 1/3 |
+    | HuTics touch (not scored): called | show none none |
+    | perturbed none: dev / held-out usable / tissue | 0.64 / 0.76 / 1.00 of 2/7 show |
+    | perturbed mirror: dev / held-out usable / tissue | 0.70 / 0.76 / 1.00 of 2/7 show |
+    | perturbed half: dev / held-out usable / tissue | 0.65 / 0.77 / 1.00 of 2/7 show |
+    | perturbed double: dev / held-out usable / tissue | 0.62 / 0.76 / 1.00 of 2/7 show |
+    | perturbed dark: dev / held-out usable / tissue | 0.00 / 0.01 / 1.00 of 2/7 show |
+    | perturbed bright: dev / held-out usable / tissue | 0.72 / 0.76 / 1.00 of 1/7 show |
+    | perturbed jpeg30: dev / held-out usable / tissue | 0.55 / 0.73 / 1.00 of 2/7 show |
+    | perturbed rot90: dev / held-out usable / tissue | 0.68 / 0.78 / 1.00 of 2/7 show |
+    | perturbed letterbox: dev / held-out usable / tissue | 0.70 / 0.76 / 1.00 of 1/7 show |
+    | non-pointing none: point or show | 0.024 (4/168) |
+    | non-pointing mirror: point or show | 0.024 (4/168) |
+    | non-pointing half: point or show | 0.000 (0/168) |
+    | non-pointing double: point or show | 0.000 (0/168) |
+    | non-pointing dark: point or show | 0.000 (0/168) |
+    | non-pointing bright: point or show | 0.054 (9/168) |
+    | non-pointing jpeg30: point or show | 0.000 (0/168) |
+    | non-pointing rot90: point or show | 0.024 (4/168) |
+    | non-pointing letterbox: point or show | 0.000 (0/168) |
 """
 
 from __future__ import annotations

@@ -54,6 +54,10 @@ def _leading_bar(lines: np.ndarray) -> int:
 
 def content_box(frame: np.ndarray) -> tuple[int, int, int, int]:
     """x0, y0, x1, y1 of the picture inside flat bars (the whole frame when there are none)."""
+    height, width = frame.shape[:2]
+    edges = (frame[0], frame[-1], frame[:, 0], frame[:, -1])
+    if not any(int(e.max()) - int(e.min()) <= BAR_LEVELS and e.mean() <= BAR_DARK for e in edges):
+        return 0, 0, width, height  # the usual frame: no outermost line is flat and dark
     grey = cv2.cvtColor(frame, cv2.COLOR_RGB2GRAY)
     height, width = grey.shape
     top = _leading_bar(grey)
