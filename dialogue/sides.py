@@ -20,6 +20,8 @@ __all__ = ["MORE_VIEWS", "Sides"]
 MORE_VIEWS = 3
 #: Words that make a "no" deny the name just learned rather than the robot's last question.
 _NAME_DENIALS = frozenset({"not", "wrong", "incorrect", "mistake", "called"})
+#: Words before a "not" that say what the person cannot or will not do, not what it is.
+_CANNOT = frozenset({"can", "could", "do", "does", "did", "will", "would", "have", "has"})
 
 
 class Sides:
@@ -61,7 +63,14 @@ class Sides:
         parse = self._turn.parse
         if not self._side_asked or last is None or parse is None:
             return False
-        words = set(self.parser.normalize(parse.text).split())
+        said = self.parser.normalize(parse.text).split()
+        # "no, I can't turn it", "it doesn't turn", "I don't have another": the person cannot
+        # do what was asked, which denies nothing of the name
+        words = {
+            w
+            for i, w in enumerate(said)
+            if not (w == "not" and i > 0 and said[i - 1] in _CANNOT)
+        }
         return not words & _NAME_DENIALS and not set(last.label.split()) <= words
 
     def asked_side_or_new(self) -> bool:

@@ -560,6 +560,25 @@ def test_a_doubtful_name_for_the_object_asked_about_is_a_yes_no_question() -> No
         assert c.memory.labels() == learned and c.state == state, answer
 
 
+@pytest.mark.parametrize(
+    "answer",
+    ["no, I can't turn it", "no sorry it doesn't turn", "no, I don't have another one", "nope"],
+)
+def test_no_i_cannot_to_another_side_keeps_the_object(answer: str) -> None:
+    """ "Can you show me another side of it?" - "no, I can't turn it": the tomato was taken
+    back (the outside tester: 3 of 4 objects forgotten); "not a tomato" still is."""
+    c = make()
+    say(c, "this is a tomato", view("t1", APPLE))
+    d = say(c, answer, now=1.0)
+    assert d.action == "stop_asking_sides" and c.memory.labels() == ["tomato"], answer
+
+
+def test_not_the_name_after_another_side_still_takes_it_back() -> None:
+    c = make()
+    say(c, "this is a tomato", view("t1", APPLE))
+    assert say(c, "no, it's not a tomato", now=1.0).action == "undo_and_ask_label"
+
+
 def test_never_mind_to_a_yes_no_question_lets_it_go() -> None:
     """ "Sorry, was that a fork?" - "never mind": the robot stops asking and learns nothing
     (it said "I'm not sure what you mean" and kept waiting for a yes)."""
