@@ -67,9 +67,7 @@ class Sides:
         # "no, I can't turn it", "it doesn't turn", "I don't have another": the person cannot
         # do what was asked, which denies nothing of the name
         words = {
-            w
-            for i, w in enumerate(said)
-            if not (w == "not" and i > 0 and said[i - 1] in _CANNOT)
+            w for i, w in enumerate(said) if not (w == "not" and i > 0 and said[i - 1] in _CANNOT)
         }
         return not words & _NAME_DENIALS and not set(last.label.split()) <= words
 
