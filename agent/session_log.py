@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 from teachbot.common import TeachbotError
+from teachbot.memory.store import is_database_file
 from teachbot.perception.events import Interaction, Utterance
 
 if TYPE_CHECKING:
@@ -36,6 +37,10 @@ class SessionLog:
     def __init__(self, path: str | os.PathLike[str]) -> None:
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
+        if is_database_file(self.path):
+            raise SessionLogError(
+                f"{self.path}: that is a database file (a memory?); write the log elsewhere"
+            )
         self._file: TextIO | None = self.path.open("a", encoding="utf-8")
 
     def _put(self, record: dict[str, Any]) -> None:

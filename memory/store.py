@@ -56,7 +56,30 @@ __all__ = [
     "MemoryUnavailableError",
     "copy_memory_file",
     "default_memory_path",
+    "is_database_file",
 ]
+
+#: The first bytes of every SQLite database (a teachbot memory file is one).
+_SQLITE_HEADER = b"SQLite format 3\x00"
+#: The files SQLite keeps beside a database while it is open.
+_SIDE_FILES = ("-wal", "-shm", "-journal")
+
+
+def is_database_file(path: str | os.PathLike[str]) -> bool:
+    """Whether ``path`` is an SQLite database or one of its side files: an output file (a
+    session log, a report, an export) given there by a slip of the hand would destroy a
+    memory, so the commands refuse it."""
+    target = Path(path)
+    for suffix in _SIDE_FILES:
+        if target.name.endswith(suffix) and len(target.name) > len(suffix):
+            target = target.with_name(target.name[: -len(suffix)])
+            break
+    try:
+        with target.open("rb") as handle:
+            return handle.read(len(_SQLITE_HEADER)) == _SQLITE_HEADER
+    except OSError:  # absent, a folder, unreadable: nothing of a memory to lose
+        return False
+
 
 log = logging.getLogger(__name__)
 

@@ -10,6 +10,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from teachbot.agent.cli import main
@@ -324,3 +325,27 @@ def test_chat_quit_ends_the_session_and_a_folder_is_not_an_image(tmp_path: Path)
     assert f"teachbot: {tmp_path}: a folder, not an image file" in done.stderr
     replies = [line for line in done.stdout.splitlines() if line.startswith("robot: ")]
     assert replies == ["robot: OK, a kettle. Show it to me."], replies
+
+
+def test_an_output_file_that_is_a_memory_is_refused(tmp_path: Path) -> None:
+    """The outside tester: ``memory export OTHER.sqlite`` and ``scenario --json M.sqlite``
+    wrote over another memory, and ``chat --log M.sqlite`` appended JSON into a live one."""
+    from teachbot.memory import MemoryStore
+
+    memory, other = tmp_path / "m.sqlite", tmp_path / "other.sqlite"
+    for path in (memory, other):
+        with MemoryStore.open(path) as store:
+            store.learn_one(np.ones(4), "cup")
+    before = other.read_bytes()
+    for argv in (
+        ["memory", "--memory", str(memory), "export", str(other)],
+        ["scenario", str(ROOT / "scenarios" / "verify.yaml"), "--json", str(other)],
+        ["chat", "--memory", str(memory), "--log", str(other)],
+        ["chat", "--memory", str(memory), "--log", f"{memory}-wal"],
+    ):
+        done = teachbot(*argv, stdin="hello\n")
+        assert done.returncode == 2, (argv, done.stderr)
+        assert "database file" in done.stderr and len(done.stderr.strip().splitlines()) == 1
+    assert other.read_bytes() == before
+    with MemoryStore.open(memory) as store:
+        assert store.labels() == ["cup"] and store.integrity_check() == "ok"

@@ -35,6 +35,10 @@ def _cmd_scenario(args: argparse.Namespace, config: TeachbotConfig) -> int:
     scenarios = [load_scenario(f) for f in files]  # every file is checked before any runs
     if args.log_dir is not None and Path(args.log_dir).exists() and not Path(args.log_dir).is_dir():
         raise UsageError(f"--log-dir {args.log_dir}: not a folder")
+    from teachbot.memory.store import is_database_file
+
+    if args.json is not None and is_database_file(args.json):
+        raise UsageError(f"--json {args.json}: that is a database file (a memory?)")
     base = config if args.config else None
     results = []
     for scenario in scenarios:

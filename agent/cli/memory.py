@@ -91,6 +91,10 @@ def _cmd_memory(args: argparse.Namespace, config: TeachbotConfig) -> int:
             and Path(args.file).resolve() == path.resolve()
         ):
             raise UsageError(f"{args.file}: that is the memory itself; export to another file")
+        from teachbot.memory.store import is_database_file
+
+        if action == "export" and is_database_file(args.file):
+            raise UsageError(f"{args.file}: that is a database file (a memory?); export elsewhere")
         if action in ("list", "show", "export", "recognize"):
             _memory_read(args, current, vectors)
             return 0
