@@ -35,7 +35,7 @@ DATA = ROOT / "tests" / "data"
 BASELINE = "7f8cb5b"
 CONVERSATIONS = DATA / "conversations_heldout"
 #: Sets measured in their own columns (never in "older sets"; none is trained on).
-MEASURED = ("issue23", "round6", "round7", "round8", "round9")
+MEASURED = ("issue23", "round6", "round7", "round8", "round9", "round10", "round11")
 
 
 def _rss_mb() -> float:
@@ -120,7 +120,7 @@ def measure(trained: str, repeats: int) -> dict[str, Any]:
     every_chatter = [
         line
         for path in sorted(DATA.glob("chatter_en*.yaml"))
-        if "round8" not in path.name and "round9" not in path.name  # session 23's 297 lines
+        if not any(r in path.name for r in MEASURED[3:])  # session 23's 297 lines
         for lines in [yaml.safe_load(path.read_text("utf-8"))["chatter"]]
         for line in (lines if isinstance(lines, list) else [x for v in lines.values() for x in v])
     ]

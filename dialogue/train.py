@@ -44,7 +44,7 @@ DATA = Path(__file__).resolve().parent / "data"
 #: Sets that measure the parser (tests/data files whose names hold one of these): issue 23's
 #: dev half calibrates and its held-out half measures, round 6's dev and held-out files
 #: measure, as do round 7's, round 8's and round 9's; none is trained on.
-MEASURED_SETS = ("issue23", "round6", "round7", "round8", "round9", "round10")
+MEASURED_SETS = ("issue23", "round6", "round7", "round8", "round9", "round10", "round11")
 
 #: One labelled utterance: normalised words, their BIO tags (None: no slot annotation, used by
 #: the classifier only), the class, a question mark, a weight, which words had a capital.
