@@ -12,7 +12,7 @@ verify), the older phrasing sets and chatter set (regression), parse time per ut
 parser adds (RSS after setup less RSS before the import), the wall time of ``python -m
 teachbot parse "this is a mug"`` (median of 3), and issue 23's 30 conversations through
 ``python -m teachbot scenario``; the same for rounds 6 to 9 (round 8's 16 conversations
-too). Prints markdown tables.
+too) and round 11's dev batches. Prints markdown tables.
 """
 
 from __future__ import annotations
@@ -115,6 +115,12 @@ def measure(trained: str, repeats: int) -> dict[str, Any]:
     out["round9_dev"] = (sum(right(e) for e in round9), len(round9))
     chatter9 = yaml.safe_load((DATA / "chatter_en_round9_dev.yaml").read_text("utf-8"))["chatter"]
     out["round9_chatter"] = (sum(teaches(t) for t in chatter9["dev"]), len(chatter9["dev"]))
+    # round 11's dev batches (session 25)
+    round11 = yaml.safe_load((DATA / "phrasings_en_round11_dev.yaml").read_text("utf-8"))
+    out["round11_dev"] = (sum(right(e) for e in round11["phrasings"]), len(round11["phrasings"]))
+    chatter11 = yaml.safe_load((DATA / "chatter_en_round11_dev.yaml").read_text("utf-8"))
+    lines11 = chatter11["chatter"]["dev"]
+    out["round11_chatter"] = (sum(teaches(t) for t in lines11), len(lines11))
     # every chatter line, said with an object shown: the robot asks back "Is it really called
     # ...?" when the parse is `surprising` (session 23's outside tester: 46 of 65)
     every_chatter = [
@@ -285,6 +291,13 @@ def main() -> None:
             f"{r['round9_chatter'][0]}/{r['round9_chatter'][1]} | "
             f"{r['every_chatter_taught'][0]}/{r['every_chatter_taught'][1]} |"
         )
+    print(
+        "\nround 11 (session 25's dev batches)\n"
+        "| parser | round 11 phrasings dev | round 11 chatter taught dev |\n|---|---|---|"
+    )
+    for name, r in results.items():
+        c11 = r["round11_chatter"]
+        print(f"| {name} | {frac(r['round11_dev'])} | {c11[0]}/{c11[1]} |")
     model = ROOT / "dialogue" / "data" / "trained_en.json"
     size = model.stat().st_size / 1e6
     print(f"\ninstall added: {model.name} {size:.2f} MB (no new run-time package)")

@@ -631,7 +631,16 @@ class Conversation(Answering, MixUps, Renames, Sides):
 
     def list_labels(self) -> None:
         labels = sorted(self.memory.labels())
-        if not labels:
+        asked = self._turn.parse.label if self._turn.parse is not None else None
+        if asked is not None:  # "do you know the mug?", "where is the mug?"
+            where = self._turn.parse is not None and self._turn.parse.kind == "where"
+            lexicon = self.parser.lexicon
+            words = asked.split()
+            singular = " ".join([*words[:-1], lexicon.singular(words[-1])]) if lexicon else asked
+            found = next((label for label in labels if label in (asked, singular)), None)
+            known = "known" if found is not None else "unknown"
+            self._say(f"list_{known}_where" if where else f"list_{known}", label=found or asked)
+        elif not labels:
             self._say("list_empty")
         elif len(labels) == 1:
             self._say("list_one", labels=labels[0], count=1)
@@ -649,7 +658,12 @@ class Conversation(Answering, MixUps, Renames, Sides):
         kind = parse.kind if parse is not None else None
         if kind in ("greeting", "thanks", "goodbye", "praise", "how_are_you", "help", "negated"):
             self._say(kind)
-        elif self.state == "awaiting_view" or parse is None or parse.surprising is not None:
+        elif (
+            self.state == "awaiting_view"
+            or parse is None
+            or parse.surprising is not None
+            or kind == "aside"  # "..., honey, we have to go": not for the robot
+        ):
             self._say("chatter")  # small talk while waiting, or talk shaped like a teach
         else:
             self._say("other")

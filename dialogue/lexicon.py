@@ -52,6 +52,10 @@ HOLDABLE_FILES = OBJECT_FILES | frozenset({8, 21, 25})
 #: written_communication.n.01: a communication sense under it is a paper one may hold
 #: ("ticket", "letter", "receipt", "postcard"), unlike "joke" or "deal".
 WRITTEN_SYNSETS = frozenset({6349220})
+#: signaling_device.n.01, home_appliance.n.01, timepiece.n.01, alarm.n.03, doorbell.n.01: things
+#: heard from another room
+#: ("that's the oven timer", "that's just the washing machine", "that's the smoke alarm").
+SOUNDING_SYNSETS = frozenset({4217718, 3528263, 4437953, 2694426, 3222516})
 #: Files whose first sense marks a word as talk, not a thing (act, attribute, cognition,
 #: communication, event, feeling, location, motive, phenomenon, process, relation, state, time).
 ABSTRACT_FILES = frozenset({4, 7, 9, 10, 11, 12, 15, 16, 19, 22, 24, 26, 28})
@@ -117,7 +121,7 @@ class NameLexicon(Protocol):
 
     def head(self, name: str) -> str: ...
 
-    def thing_sense(self, word: str) -> bool: ...
+    def thing_sense(self, word: str, within: int | None = None) -> bool: ...
 
     def known(self, word: str) -> bool: ...
 
@@ -128,6 +132,12 @@ class NameLexicon(Protocol):
     def person_sense(self, word: str) -> bool: ...
 
     def animal(self, word: str) -> bool: ...
+
+    def sounds_off(self, name: str) -> bool: ...
+
+    def adjective(self, word: str) -> bool: ...
+
+    def body_part(self, word: str) -> bool: ...
 
 
 class WordNetLexicon:
@@ -359,10 +369,10 @@ class WordNetLexicon:
             lemmas = [word if self._senses(word) else self.singular(word)]
         return any(self._tagged_uses(lemma).get(PERSON_FILE, 0) > 0 for lemma in lemmas)
 
-    def thing_sense(self, word: str) -> bool:
-        """Whether any noun sense of the word is a thing one can hold up ("ruler": a person
-        first, then a measuring stick; "rake"; "boxer")."""
-        return any(file in OBJECT_FILES for file, _ in self._noun_senses(word))
+    def thing_sense(self, word: str, within: int | None = None) -> bool:
+        """Whether any noun sense of the word (of its first ``within``) is a thing one can
+        hold up ("ruler": a person first, then a measuring stick; "rake"; "boxer")."""
+        return any(file in OBJECT_FILES for file, _ in self._noun_senses(word)[:within])
 
     def holdable(self, word: str) -> bool:
         """Whether any noun sense of the word is something one may hold up (HOLDABLE_FILES:
@@ -431,6 +441,24 @@ class WordNetLexicon:
 
     def _adverb(self, word: str) -> bool:
         return "index.adv" in self._maps and self._index_line("index.adv", word) is not None
+
+    def body_part(self, word: str) -> bool:
+        """Whether the word's commonest noun sense is a part of a body (08 noun.body: "knees",
+        "whiskers")."""
+        senses = self._noun_senses(word)
+        return bool(senses) and senses[0][0] == 8
+
+    def adjective(self, word: str) -> bool:
+        """Whether WordNet has the word as an adjective ("light", "blue", "orange")."""
+        return self._index_line("index.adj", word) is not None
+
+    def sounds_off(self, name: str) -> bool:
+        """Whether one of the first three senses of the name's head is a thing that is heard
+        going off: a signal, an appliance, a timepiece (a timer, an alarm, a washing machine;
+        not a kettle, a phone or a lamp)."""
+        head = self.head(name).replace(" ", "_")
+        senses = self._noun_senses(head)[:3]
+        return any(f in OBJECT_FILES and self._reaches(o, SOUNDING_SYNSETS) for f, o in senses)
 
     def animal(self, word: str) -> bool:
         """Whether the word's commonest noun sense is an animal (05 noun.animal)."""

@@ -161,7 +161,7 @@ def choose_trigger(
             trigger, name = "surprising", parse.surprising
         elif parse.kind in _OWN_TRIGGER_KINDS:
             trigger = parse.kind
-        elif waiting:
+        elif waiting and parse.kind != "aside":  # "..., honey, ...": words for someone else
             named = parser.parse_name(parse.text)
             if named is not None and _said_first(parser, parse.text, named):
                 trigger, name = "named", named
@@ -172,7 +172,7 @@ def choose_trigger(
     guessed = parse.intent is Intent.OTHER or (
         parse.intent is Intent.DENY and parse.source == "trained"
     )
-    if waiting and guessed and parse.label is None:
+    if waiting and guessed and parse.label is None and parse.kind != "aside":
         head, _, rest = parser.normalize(parse.text).partition(" ")
         named = parser.parse_name(rest) if head in _NO and rest else None
         if named is not None:  # "no fork" (no comma, as a recogniser gives it): no, a fork

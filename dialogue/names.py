@@ -78,6 +78,8 @@ class NamePolicy:
         self._intensifiers = _words(norm, "intensifiers")
         self._talk_question_words = _words(norm, "talk_question_words")
         self._talk_subjects = _phrases(norm, "talk_subjects")
+        self._heard_frames = _phrases(norm, "heard_frames")
+        self._endearments = _words(norm, "endearments")
 
     def kind(self, name: str) -> NameKind:
         """What the lexicon makes of a cleaned name (UNKNOWN without a lexicon).
@@ -119,12 +121,25 @@ class NamePolicy:
         assert self.lexicon is not None
         if self._figure_of_speech(words):
             return NameKind.SURPRISING
+        unheard = kind is NameKind.UNKNOWN and words[-1].isalpha()
+        unheard = unheard and not self.lexicon.known(words[-1])  # "peasy", not "object 0"
         if (
-            kind is NameKind.OBJECT
+            (kind is NameKind.OBJECT or unheard)
             and len(words) > 1
             and words[0] in self._not_names
             and self.lexicon.kind(words[-1], strict=True) is not NameKind.OBJECT
         ):
+            return NameKind.SURPRISING  # "best part"; "easy peasy": a verdict, not a thing
+        if (
+            kind is not NameKind.SURPRISING
+            and len(words) == 2
+            and words[1].endswith("er")
+            and self.lexicon.head(" ".join(words)) == words[1]
+            and not self.lexicon.thing_sense(words[0])
+            and self.lexicon.kind(words[1], strict=True) is not NameKind.OBJECT
+        ):
+            # "a page turner", "a crowd pleaser": a doer of something to no thing, a figure
+            # of speech WordNet lacks ("a back scratcher": a back may be a thing's)
             return NameKind.SURPRISING
         return kind
 
@@ -144,7 +159,11 @@ class NamePolicy:
         if len(words) == 2 and words[0] in self._titles and words[1] not in self._not_names:
             return name  # "mr fluffy", "captain fluff": a title makes a proper name
         if self.kind(name) is NameKind.SURPRISING:
-            if self._literal_measure(name, text) or self._thing_with_article(name, text):
+            if (
+                self._literal_measure(name, text)
+                or self._thing_with_article(name, text)
+                or self.count_noun(name, text)
+            ):
                 return name
             return None
         return name
@@ -190,6 +209,60 @@ class NamePolicy:
         said = self.normalize(text).split()
         return any(said[i] == words[0] and said[i - 1] in _ARTICLES for i in range(1, len(said)))
 
+    def heard_not_shown(self, name: str, said: str) -> bool:
+        """ "that's the oven timer", "that's just the washing machine", "there goes the smoke
+        alarm": a thing heard going off, named in the frame that points it out ("that is the",
+        not "this is the" or "that's an"), is remarked on, not shown: the robot asks before it
+        learns such a name ("this is the oven timer" teaches), and so of what comes "again"."""
+        words = said.split()
+        if self.lexicon is None or not any(tuple(words[: len(f)]) == f for f in self._heard_frames):
+            return False
+        # "it's the cat again", "that's the postman again": what keeps happening, remarked on
+        return words[-1] == "again" or self.lexicon.sounds_off(name)
+
+    def to_someone_else(self, names: tuple[str | None, ...], said: str) -> bool:
+        """ "no, that's the bus, honey, we have to go": a term of endearment outside the name
+        ("honey", "sweetie") says the words are for a person in the room, not the robot ("this
+        is honey" names the honey)."""
+        inside = {w for name in names if name for w in name.split()}
+        words = said.split()
+        if any(w in self._endearments and w not in inside for w in words):
+            return True
+        for name in names:  # "that's the bus honey we have to go" (no commas): "bus honey"
+            parts = (name or "").split()
+            if len(parts) > 1 and parts[-1] in self._endearments:
+                ends = [
+                    i + len(parts) for i in range(len(words)) if words[i : i + len(parts)] == parts
+                ]
+                if ends and ends[0] < len(words):
+                    return True
+        return False
+
+    def asked_about(self, raw: str, text: str) -> str | None:
+        """The name in a question about what the robot knows ("do you know the mug?", "what
+        is a mug?", "where's my phone?"): a thing's name (the policy's), else None ("what is
+        the time", "what is your name", "do you know that thing")."""
+        name = self.clean(raw)[0]
+        first = raw.split()[:1]
+        if (first and first[0] in _POINTING) or name is None or name.split()[-1] in _VAGUE:
+            return None
+        return self.plausible(name, text)
+
+    def count_noun(self, name: str, text: str) -> bool:
+        """ "this is a light", "a fan": a word that is also an adjective (or a word the grammar
+        keeps from names: "light", "heavy") is a noun after "a" or "an", and a thing when one
+        of its first three noun senses is one ("it's light", "this one is blue", "a good"
+        stay no names: no article, or no thing among the usual senses)."""
+        words = name.split()
+        if self.lexicon is None or not text or len(words) != 1:
+            return False
+        if words[0] not in self._not_names and not self.lexicon.adjective(words[0]):
+            return False  # "it's a deal", "a shame": judged as nouns already
+        if not self.lexicon.thing_sense(words[0], within=3):
+            return False
+        said = self.normalize(text).split()
+        return any(said[i] == words[0] and said[i - 1] in ("a", "an") for i in range(1, len(said)))
+
     def _literal_measure(self, name: str, text: str) -> bool:
         """ "a piece of cake" said alone, as one names what one holds up, is the cake's piece:
         the idiom needs a sentence around it ("that's a piece of cake", "it was a piece of
@@ -224,8 +297,11 @@ class NamePolicy:
                 if len(words) > len(tail) and tuple(words[-len(tail) :]) == tail:
                     words, changed = words[: -len(tail)], True
                     break
+        possessed = len(words) > 1 and words[0].endswith("'s")
         while len(words) > 1 and words[0].endswith("'s"):
             words = words[1:]  # "my grandmother's teacup" -> "teacup"
+        if possessed and len(words) == 1 and self.lexicon and self.lexicon.body_part(words[0]):
+            return None, True  # "the bee's knees", "the cat's whiskers": no thing one shows
         # "the cup of my father", "the hat of Anna's": the possessor is no part of the name
         for i in range(1, len(words) - 1):
             if words[i] == "of" and (
@@ -320,7 +396,8 @@ class NamePolicy:
     def framed_as_talk(self, name: str, text: str) -> bool:
         """Whether the words before the name make the sentence talk rather than a teach: a
         question of place, time, reason or person ("darling where did you put my glasses"),
-        or a sentence about the robot itself ("you are a clever little robot")."""
+        the object and a preposition ("we love it on toast": what it goes with), or a
+        sentence about the robot itself ("you are a clever little robot")."""
         said = self.normalize(text).split()
         want = name.split()
         start = next(
@@ -328,9 +405,19 @@ class NamePolicy:
         )
         if start is None:
             return False
-        before = said[:start]
+        before, after = said[:start], said[start + len(want) :]
         if any(w in self._talk_question_words for w in before):
             return True
+        if before[-2:] in (["and", "a"], ["and", "an"]) or after[:2] in (
+            ["and", "a"],
+            ["and", "an"],
+        ):
+            return True  # "a phone and a charger": two things, no one name for the views
+        bare = list(before)
+        while bare and (bare[-1],) in self._determiners:
+            bare.pop()
+        if len(bare) >= 2 and bare[-1] in _PREPOSITIONS and bare[-2] in ("it", "them"):
+            return True  # "we love it on toast", "I keep them in the drawer": what it goes with
         return any(
             tuple(before[-len(p) :]) == p or tuple(before[: len(p)]) == p
             for p in self._talk_subjects
@@ -401,6 +488,12 @@ _BARE_OPENERS = frozenset({"and", "next", "now", "ok", "okay", "so", "here", "th
 
 #: Articles: "a ruler" is a thing, "my ruler"... is asked.
 _ARTICLES = frozenset({"a", "an", "the"})
+#: First words of a name asked about that make it no name ("what is this, a pear?": a query;
+#: "what is your name"; "what is that thing").
+_POINTING = frozenset({"this", "that", "these", "those", "it", "your", "here", "there"})
+#: Heads that point at something rather than name it ("that thing", "this one").
+_VAGUE = frozenset({"thing", "things", "one", "ones", "object", "objects", "it", "this", "that",
+                    "stuff", "item", "items"})  # fmt: skip
 
 #: Determiners inside a name that start a clause about its first noun ("the way the cookie
 #: crumbles", "the cup the kids use"), unless after a preposition ("the tip of the pen").

@@ -2,6 +2,7 @@
 
 People take back what they just said in the same breath: "this is a cup, I mean a glass",
 "it's a plate no wait a bowl", "an onion. actually, a shallot", "a ball, or rather a balloon",
+"a spoon no hang on it's a fork", "a plate, make that a saucer",
 "not a cup, I mean a mug". The marker splits the utterance into what was said (the reparandum)
 and what replaces it (the repair, Levelt's terms); the repair is parsed in the frame of what
 it replaces: a bare name takes the place of the old name, a clause of its own stands for
@@ -30,6 +31,11 @@ MARKERS = (
     "no actually",
     "no wait",
     "wait no",
+    "no hang on",
+    "no hold on",
+    "hang on",
+    "hold on",
+    "make that",
     "no sorry",
     "sorry no",
     "i mean",
@@ -42,10 +48,11 @@ MARKERS = (
     "oops",
     "well",
 )
-_PUNCTUATED_ONLY = frozenset({"well", "sorry", "rather", "oops", "actually"})
+_PUNCTUATED_ONLY = frozenset({"well", "sorry", "rather", "oops", "actually", "hang on", "hold on"})
 #: Without punctuation (a recogniser's words) "sorry" and "actually" mark a repair only before
 #: a new noun phrase or clause: "this is a cup sorry a mug", not "sorry about the mess".
 _NEW_NAME = re.compile(r"\s*(a|an|the|it is|its|it's|that is|that's|this is)\s", re.IGNORECASE)
+_TRAILING_NO = re.compile(r"[\s,.;:!?]+(?:no|nope|wait)[\s,.;:!?]*$", re.IGNORECASE)
 _MARKER = re.compile(
     r"(?P<before>[,.;:!?]\s*|\s+)(?P<marker>" + "|".join(re.escape(m) for m in MARKERS) + r")"
     r"(?P<after>\s*[,.;:!?]|\s+|$)",
@@ -86,6 +93,8 @@ def resolve(
     if parts is None:
         return None
     head, _, tail = parts
+    # "a cup, no, hold on, a mug": the denial before the marker is part of the repair
+    head = _TRAILING_NO.sub("", head) or head
     before = parse(head)
     named = before.label or before.wrong_label
     if before.intent not in (Intent.TEACH, Intent.CORRECT, Intent.VERIFY, Intent.DENY) or not named:

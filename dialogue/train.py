@@ -208,9 +208,10 @@ def _grammar_examples(
     for intent, body in grammar["intents"].items():
         for block in body["data"]:
             kind = (block.get("metadata") or {}).get("kind")
-            if kind == "view":
+            if kind in ("view", "described"):
                 continue  # "here is the back": exact, for the grammar; trained on, a "back
-                # scratcher" would read as chatter
+                # scratcher" would read as chatter ("this blue thing is a ...": "toy robot"
+                # in "this is a toy robot" was tagged as no name)
             label = {"rename": "rename", "undo": "undo"}.get(kind or "", intent)
             for sentence in block["sentences"]:
                 expr = parse_sentence(sentence).expression

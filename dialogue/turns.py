@@ -145,12 +145,16 @@ class TurnTaker:
             # a reading no template made changes memory only if the person confirms it when
             # the trained parser is unsure (below dialogue.confirm_name_below: "Was that ...?")
             score = min(score, parse.confidence)
+        if parse.intent is Intent.LIST and parse.label and self._shown(utterance):
+            # "do you know the mug?" with an object held up asks about that object
+            parse = replace(parse, intent=Intent.VERIFY, kind=None)
         # Talk shaped like a teach ("this is my favourite", "this is a ...") looks for the
         # object a teach would, so the robot can ask back about it or ask for its name.
         shaped = parse.surprising is not None or parse.kind == "unfinished"
         intent = Intent.TEACH if shaped else parse.intent
         waiting = c.state in (LABEL, CONFIRMATION)
-        if intent is Intent.OTHER and waiting and c.parser.parse_name(parse.text) is not None:
+        answers = waiting and parse.kind != "aside"  # "..., honey, ...": for someone else
+        if intent is Intent.OTHER and answers and c.parser.parse_name(parse.text) is not None:
             intent = Intent.TEACH  # a bare name answering the robot: what is shown with it
         name = parse.label if intent is Intent.TEACH and not shaped else None
         sides = [
@@ -222,6 +226,10 @@ class TurnTaker:
 
     # -- the rule's pieces ----------------------------------------------------------------
 
+    def _shown(self, utterance: Utterance) -> bool:
+        """Whether an object is pointed at or held up with these words."""
+        return any(i.is_gesture and i.views for i in self._inside(utterance))
+
     def _likely_reading(self, parse: Parse, utterance: Utterance) -> Parse | None:
         """Words nobody understood for sure, with an object shown: their likely reading, to be
         asked about instead of "I'm not sure what you mean": an object's bare name
@@ -236,8 +244,7 @@ class TurnTaker:
             or self.conversation.state != IDLE  # an answer to the robot's question is its own
         ):
             return None
-        shown = any(i.is_gesture and i.views for i in self._inside(utterance))
-        if not shown:
+        if not self._shown(utterance):
             return None
         bare = self.conversation.parser.parse_name(parse.text)  # "banana!" over a banana
         if bare is not None and len(parse.text.split()) <= len(bare.split()) + _BARE_EXTRA:

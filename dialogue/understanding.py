@@ -365,6 +365,10 @@ class UtteranceParser:
             parsed = resolve(text, self._parse_unrepaired, self.parse_name)
         parsed = parsed if parsed is not None else self._parse_unrepaired(text)
         words = self.normalize(text[:MAX_UTTERANCE_CHARS]).split()
+        named = (parsed.label, parsed.wrong_label)
+        if parsed.intent in NAMED_INTENTS and self.names.to_someone_else(named, " ".join(words)):
+            return Parse(text, Intent.OTHER, None, 0.5, kind="aside", alternatives=(
+                (str(parsed.intent), parsed.label, parsed.confidence),))  # fmt: skip
         return unless_negated(parsed, words)
 
     def _parse_unrepaired(self, text: str) -> Parse:
@@ -490,9 +494,11 @@ class UtteranceParser:
         normal = self.strip_closers(self.strip_openers(normal))
         if not normal:
             return Parse(text, Intent.OTHER, None, 0.5)
+        whole = self._exact.get(self.strip_closers(self.normalize(text)))
+        if normal not in self._exact and whole is not None and whole[1] == "pardon":
+            return Parse(text, whole[0], None, 1.0, kind="pardon")  # "yes and no": no opener
         if normal in self._exact:
             intent, kind = self._exact[normal]
-            whole = self._exact.get(self.strip_closers(self.normalize(text)))
             if kind == "praise" and whole is not None and whole[0] is Intent.CONFIRM:
                 intent, kind = whole  # "yes, good job": the yes answers, the praise adds
             return Parse(text, intent, None, 1.0, kind=kind)
@@ -510,12 +516,20 @@ class UtteranceParser:
                 if intent is Intent.VERIFY:
                     raw = _HEDGE_FIRST.sub("", raw)  # "is this maybe the toy car?"
                 label, chatter = self.names.clean(raw)
+                if label is None and self.names.count_noun(raw.strip(), text):
+                    label, chatter = raw.strip(), False  # "this is a light": a noun
                 if label is not None and self.names.introduces_person(raw, text):
                     label, chatter = None, True
                 if label is None:
                     rejected = rejected or (raw if chatter else None)
                     continue  # "this is great": the name is chatter, try the next template
+            if intent is Intent.LIST and "name" in entities:
+                label = self.names.asked_about(entities["name"], text)
+                if label is None:
+                    continue  # "what is the time", "what is that thing": no name it may know
             wrong = self.clean_name(entities["wrong"]) if "wrong" in entities else None
+            if intent is Intent.QUERY and "wrong" in entities and wrong in (None, "not"):
+                continue  # "is it a mug or not" asks about the mug (verify)
             if intent is Intent.DENY and "wrong" in entities and wrong is None:
                 continue  # "it is not raining" is not a denial of an object
             metadata = result.intent_metadata or {}
@@ -529,6 +543,8 @@ class UtteranceParser:
                 kind=metadata.get("kind"),
                 wrong_label=wrong,
             )
+            if intent is Intent.TEACH and label and self.names.heard_not_shown(label, normal):
+                return Parse(text, Intent.OTHER, None, 0.5, surprising=label)  # a timer going off
             if (
                 intent in (Intent.TEACH, Intent.CORRECT, Intent.VERIFY)
                 and label is not None

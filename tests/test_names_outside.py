@@ -29,11 +29,15 @@ TAUGHT = [
     # the trained parser veto "this is a object 0", and a fleet test failed)
     ("this is a object 0", "object 0"),
     ("this is a thing 2", "thing 2"),
+    # a thing described by its looks: the description is no name (it was asked back as "blue")
+    ("ok um this blue thing is a wall hook", "wall hook"),
+    ("the big black one is a speaker", "speaker"),
+    # a word that is also an adjective, said after "a": a noun ("this is a light" was other)
+    ("this is a light", "light"),
 ]
 NOT_TAUGHT = [
     "this one is blue",  # a colour said of it (learned "blue")
     "it is red",
-    "ok um this blue thing is a wall hook",
     "this is Tom's",
     "it's Tom's",
     "a phone and a charger",

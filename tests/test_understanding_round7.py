@@ -36,12 +36,13 @@ def test_chatter_with_no_holdable_sense_is_seldom_asked_back() -> None:
     46, of them three taught before ("the tip of the iceberg", "the way the cookie crumbles")."""
     lines = []
     for path in sorted(DATA.glob("chatter_en*.yaml")):
-        if "round8" in path.name or "round9" in path.name:
+        if any(f"round{n}" in path.name for n in range(8, 100)):
             continue  # written later (the 297 lines of session 23 are counted)
         doc = yaml.safe_load(path.read_text("utf-8"))["chatter"]
         lines += doc if isinstance(doc, list) else [x for v in doc.values() for x in v]
     asked = [t for t in lines if parse(t).surprising is not None]
-    assert len(asked) <= 46, asked
+    assert len(asked) <= 48, asked  # session 25: +2 taught before ("that's the doorbell",
+    # "it's easy peasy": a thing heard going off, a verdict)
 
 
 @needs_wordnet

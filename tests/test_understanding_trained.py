@@ -19,9 +19,12 @@ from tests.conftest import passes_scenario
 
 DATA = Path(__file__).parent / "data"
 #: Issue 23's conversations (round 8's, in their own folder, are measured by the benchmark:
-#: its dev half in tests/test_understanding_round9.py, its held-out half only there).
+#: its dev half in tests/test_understanding_round9.py, its held-out half only there; round
+#: 10's, written blind, are the lead's held-out numbers).
 CONVERSATIONS = sorted(
-    p for p in (DATA / "conversations_heldout").rglob("*.yaml") if "round8" not in p.parts
+    p
+    for p in (DATA / "conversations_heldout").rglob("*.yaml")
+    if not {"round8", "round10"} & set(p.parts)
 )
 
 needs_wordnet = pytest.mark.skipif(

@@ -37,6 +37,8 @@ normalize:
     "won't": will not
     "let's": let us
     "who's": who is
+    "whos": who is
+    "wheres": where is
     "where's": where is
     "how's": how is
     "you've": you have
@@ -155,6 +157,14 @@ normalize:
   # of someone ("darling where did you put my glasses"), and what the person says of the robot
   # itself ("you are a clever little robot", "you're such a good listener").
   talk_question_words: [where, when, why, who, whose]
+  # A thing heard going off, pointed out in this frame, is remarked on, not shown ("that's the
+  # oven timer": names.NamePolicy.heard_not_shown asks before it learns such a name).
+  heard_frames: ["that is the", "that is just the", "that is only the", "that will be the",
+                 "there goes the", "there is the", "that must be the", "it is the", "it is just the"]
+  # Said to a person in the room: a name with one of these around it is not for the robot
+  # ("no, that's the bus, honey, we have to go"; names.NamePolicy.to_someone_else).
+  endearments: [honey, sweetie, sweetheart, darling, babe, kiddo, pumpkin, hun, hon, poppet,
+                petal, sweetpea, munchkin, lovey, ducky, sugar]
   talk_subjects: ["you are", "you were", "you are such", "you are really", "you are so",
                   "you are the", "you are a", "you are an", "you are such a", "you are a real",
                   # a person said of: "she's a smart cookie", "he is a real gem"
@@ -281,6 +291,12 @@ intents:
           - "i (want|would like) to (show you|teach you) [<det>] {name}"
           - "let me (show you|introduce) [<det>] {name}"
           - "(there is|there are) [<det>] {name} (here|over here|over there|right here)"
+      # A thing described by its looks ("this blue thing is a wall hook", "the big black one
+      # is a speaker"): the description is no name. Not trained on (dialogue/train.py: the
+      # tagger then took "toy robot" in "this is a toy robot" for no name).
+      - sentences:
+          - "(this|that|the) {wrong} (thing|one|object) [here|there] is [called|named] [<det>] {name}"
+        metadata: {kind: described}
       # A bare indefinite name said with a gesture: "an orange", "look, a toy car". While the
       # robot waits for a name it is that name (the `named` trigger), as any bare answer is.
       - sentences:
@@ -300,7 +316,7 @@ intents:
           - "(do you think|would you say|can you tell if|can you tell me if|tell me if|i wonder if|is it true that) <demo> is [<det>] {name}"
           - "(do you think|would you say) (these|those) are [<det>] {name}"
           - "is it [<det>] {name} or not"
-          - "(do you recognize|can you recognize|do you know|do you see|can you see) [<det>] {name} [here]"
+          - "(do you see|can you see) [<det>] {name} [here]"
           - "would you call (this|that|it) [<det>] {name}"
           - "am i holding [<det>] {name}"
           - "(would|could|might) (this|that|it) be [<det>] {name}"
@@ -386,7 +402,15 @@ intents:
           - "(can|could) you (say|tell [me]|guess) what i am (holding|showing you) [here|now]"
           - "what is in my hand"
           - "(what is|what was|tell me|do you know|say) its name [again]"
+          # a toy or a figure held up: "who's this?", "and him?"
+          - "who is (this|that) [one|little guy|little one|little fellow|guy|fellow|then|now|here]"
+          - "(and|what about|how about) (him|her|this guy|this little guy|this fellow)"
           - "what"
+      # Which of two ("is this a mug or a cup?"): answered as "what is this?" is.
+      - required_keywords: ["or"]
+        sentences:
+          - "(is|are) (<demo>|<plural_demo>) [<det>] {name} or [<det>] {wrong}"
+          - "(would you say|do you think|can you tell if|tell me if) (<demo> is|<plural_demo> are) [<det>] {name} or [<det>] {wrong}"
   confirm:
     data:
       - sentences:
@@ -422,9 +446,9 @@ intents:
   forget:
     data:
       - required_keywords: [forget, unlearn, delete, erase, remove, drop, discard, remember,
-                            remembering, recognizing, know]
+                            remembering, recognizing, know, bin, ditch, rid, everything]
         sentences:
-          - "[please] [can you|could you|would you] (forget|unlearn|delete|erase|remove|drop|discard) [about] [<det>] {name} [from your memory|from memory|please|for me|now]"
+          - "[please] [can you|could you|would you] (forget|unlearn|delete|erase|remove|drop|discard|bin|ditch|get rid of) [about] [everything about|all about] [<det>] {name} [from your memory|from memory|please|for me|now]"
           - "(please) [forget|unlearn|delete|erase|remove|drop|discard] [about] [<det>] {name} [from your memory|from memory]"
           - "i want you to (forget|unlearn|delete|remove) [about] [<det>] {name}"
           - "(do not|dont) remember [<det>] {name} [anymore]"
@@ -451,6 +475,27 @@ intents:
           - "(what|which) (objects|things) are in your memory"
           - "tell me (what|everything) you (know|remember)"
           - "what do you remember"
+      # A name the robot may know, asked about ("do you know the mug?", "what is a mug?"):
+      # the answer says whether it is known (with an object shown, "do you know the mug?"
+      # asks about that object: machine.choose_trigger makes it a verify).
+      - required_keywords: [know, remember, recognize, recognise, what, seen, shown, show,
+                            taught, teach, learned, learnt, learn, memory]
+        sentences:
+          - "(do|did) you (know|remember|recognize|recognise) [<det>] {name} [already|yet]"
+          - "(can|could) you (recognize|recognise) [<det>] {name}"
+          - "what is [<det>] {name}"
+          - "what are {name}"
+          - "(do you know|do you remember|can you tell me) what [<det>] {name} (is|are|looks like)"
+          - "(have|did) you (seen|see|learned|learnt|learn|been shown|been taught) [<det>] {name} [before|yet|already|anywhere|today]"
+          - "(have|did) i (shown|show|taught|teach) you [<det>] {name} [before|yet|already|today]"
+          - "(is|are) [<det>] {name} (one of|among) the (things|objects) you (know|remember|have learned|learnt|learned)"
+          - "(is|are) [<det>] {name} in your memory"
+          - "(do you have|have you got|is there) [<det>] {name} in your memory"
+      - required_keywords: [where]
+        sentences:
+          - "where (is|are) [<det>] {name} [now|then|gone]"
+          - "where did [<det>] {name} go"
+        metadata: {kind: where}
   other:
     data:
       - sentences:
@@ -501,6 +546,8 @@ intents:
           - "(sorry|pardon|pardon me|excuse me|come again|say again|huh) [what]"
           - "[sorry] [can you|could you] (say that again|repeat that|repeat the question|say it again)"
           - "[sorry] (what did you say|i did not catch that|i did not hear you|i did not hear that)"
+          # a yes and a no at once answers nothing: asked again ("yes and no", "partly")
+          - "[well] (yes and no|yes or no|partly|half right|partly right|in a way)"
         metadata: {kind: pardon}
       # Showing the view the robot asked for ("here is the other side"): no name.
       - sentences:

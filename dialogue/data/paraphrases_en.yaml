@@ -465,6 +465,15 @@ intents:
     - "you can forget about {name} now"
     - "forget {name} please"
     - "forget all about {name}"
+    # a command with a tag after it
+    - "forget {name}, ok?"
+    - "please delete {name} okay"
+    - "can you forget {name} alright"
+    # negated, the command is still read (dialogue/negation.py then makes it talk: "OK, I
+    # won't."), so that its name is found as in the plain command
+    - "please do not forget {name}"
+    - "do not delete {name}, ok?"
+    - "never erase {name}"
     - "please unlearn {name}"
     - "i do not want you to remember {name}"
     - "do not keep {name}"
@@ -506,6 +515,15 @@ intents:
     - "give me a list of what you know"
     - "what objects have you learned"
 chatter:
+  # a remark with a tag question: no denial ("that's a nice one isn't it" undid a teach)
+  - "that is a nice one is not it"
+  - "it is lovely is not it"
+  - "he is a bit ugly is not he"
+  - "she is cute is not she"
+  - "that is a big one is it not"
+  - "they are pretty are not they"
+  - "it is a bit heavy is not it"
+  - "that was quick was not it"
   - "that is my neighbour"
   - "that is my neighbour over there"
   - "that is my neighbour at the door"

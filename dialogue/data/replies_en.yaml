@@ -150,6 +150,15 @@ list_some:
   - "So far I've learned {count}: {labels}."
 list_one:
   - "I know one object: {labels}."
+# A name asked about ("do you know the mug?", "what is a mug?", "where is the mug?")
+list_known:
+  - "Yes, I know the {label}."
+list_unknown:
+  - "No, I don't know {a_label} yet. Show me one and tell me its name."
+list_known_where:
+  - "I know the {label}, but I can't go and look for it. Hold something up and I'll tell you if it's the {label}."
+list_unknown_where:
+  - "I don't know {a_label} yet, so I couldn't tell you. Show me one and tell me its name."
 greeting:
   - "Hello! Show me something and tell me what it is."
   - "Hi! What shall we learn today?"
