@@ -234,9 +234,19 @@ def _paraphrase_examples(
         for text in sentences:
             segs = _segments(text)
             n = per_template if any(k == "slot" for k, _ in segs) else 1
+            # a line of a naming class written out whole ("this is a lego robot") teaches
+            # the classifier only: its name is not marked for the tagger
+            untagged = n == 1 and label in ("teach", "verify", "correct", "forget", "rename")
             for _ in range(n):
                 words, tags, caps = _fill(segs, names, parser)
-                yield words, tags, label, question, 2.0 if n == 1 else 1.0, caps
+                yield (
+                    words,
+                    None if untagged else tags,
+                    label,
+                    question,
+                    2.0 if n == 1 else 1.0,
+                    caps,
+                )
     for text in bank["chatter"]:
         words = parser.normalize(text).split()
         yield words, ["O"] * len(words), "other", False, 2.0, (False,) * len(words)

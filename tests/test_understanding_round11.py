@@ -197,3 +197,16 @@ def test_hang_on_and_make_that_repair(text: str, label: str) -> None:
 def test_no_name_from_an_adjective_alone_or_a_question_of_talk(text: str) -> None:
     p = parse(text)
     assert p.intent not in (Intent.TEACH, Intent.LIST) or p.label is None
+
+
+def test_the_next_of_a_row_broken_off_asks_for_its_name() -> None:
+    """ "and this is" with the next object held up was `other` (the round-8 writer's chat):
+    the robot asks "A what?" and the next name is that object's."""
+    assert parse("and this is").kind == "unfinished"
+    with Agent(memory=make_learner("incremental")) as agent:
+        driver = _driver(agent)
+        _show(driver, "mug_1.png", at=0.0)
+        r = driver.hear(driver.utterance("and this is", start=0.2))
+        assert r.changes == () and r.text.endswith("?")
+        r = driver.hear(driver.utterance("a mug", start=3.0))
+        assert [c.label for c in r.changes] == ["mug"]

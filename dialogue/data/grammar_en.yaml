@@ -312,6 +312,7 @@ intents:
           - "are <plural_demo> [<det>] {name}"
           # a negative question without its question mark ("aren't these my keys")
           - "are not <plural_demo> [<det>] {name}"
+          - "is not <demo> [<det>] {name}"
           - "(is|are) (<demo>|<plural_demo>) not [<det>] {name}"
           - "(do you think|would you say|can you tell if|can you tell me if|tell me if|i wonder if|is it true that) <demo> is [<det>] {name}"
           - "(do you think|would you say) (these|those) are [<det>] {name}"
@@ -558,6 +559,9 @@ intents:
       # "that is" and "it is" alone are a yes, so they need the article.
       - sentences:
           - "(this|this one|this thing|here) is [a|an|the|my|our|your|his|her]"
+          # the next of a row, broken off ("and this is", with the next object held up)
+          - "(and|next|now) (this|this one|that|that one|here) is [a|an|the|my|our|your|his|her]"
+          - "(and|next|now) (these|those) are [the|my|our|your|some]"
           - "(that|that one|it|here) is (a|an|the|my|our|your|his|her)"
           - "(these|those) are [the|my|our|your|some]"
           - "i am (holding|showing you) (a|an|the|my)"

@@ -11,6 +11,13 @@
 # Everything else is said literally. `chatter` lines are `other` as they stand.
 intents:
   teach:
+    # a robot that is a thing one holds up (a toy, a gadget), not the robot praised
+    - "this is my robot toy"
+    - "here is a little tin robot"
+    - "this is a lego robot"
+    - "that is a wind up robot"
+    - "this is our robot vacuum"
+    - "it is a plastic robot"
     - "would you memorise this it is {name}"
     - "would you memorize this one please it is called {name}"
     - "could you remember this for me it is {name}"
