@@ -124,6 +124,7 @@ class Parse:
 _PUNCTUATION = re.compile(r"[^\w\s'-]+|(?<!\w)['-]|['-](?!\w)")
 #: Where one clause ends and the next begins (the separator is kept: "?" marks a question).
 _CLAUSE_END = re.compile(r"([,.;:!?]+(?:\s|$))")
+_PLURAL_POSSESSOR = re.compile(r"(\w)s'(?=\s)")
 _APOSTROPHES = str.maketrans({"’": "'", "‘": "'", "`": "'", "´": "'"})
 
 
@@ -260,6 +261,7 @@ class UtteranceParser:
         """Lower case, no punctuation, contractions spelled out, fillers removed."""
         self._require_setup()
         text = unicodedata.normalize("NFKC", text).translate(_APOSTROPHES).lower()
+        text = _PLURAL_POSSESSOR.sub(r"\1s's", text)  # "the kids' crayons": a possessor
         text = self._backchannels.sub(" yes ", _PUNCTUATION.sub(" ", text))  # "uh huh"
         words = []
         for word in text.split():

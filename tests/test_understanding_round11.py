@@ -210,3 +210,17 @@ def test_the_next_of_a_row_broken_off_asks_for_its_name() -> None:
         assert r.changes == () and r.text.endswith("?")
         r = driver.hear(driver.utterance("a mug", start=3.0))
         assert [c.label for c in r.changes] == ["mug"]
+
+
+@pytest.mark.parametrize(
+    ("text", "intent", "label"),
+    [
+        ("this is one of the boys' marbles", Intent.TEACH, "marble"),  # a plural possessor
+        ("is this the blue cup or not", Intent.VERIFY, "blue cup"),
+        ("she is called lady fluff", Intent.TEACH, "lady fluff"),  # a toy named as a pet
+        ("you know this one?", Intent.QUERY, None),
+    ],
+)
+def test_possessors_or_not_and_pet_names(text: str, intent: Intent, label: str | None) -> None:
+    p = parse(text)
+    assert (p.intent, p.label) == (intent, label)

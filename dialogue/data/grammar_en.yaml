@@ -274,6 +274,8 @@ intents:
           # A learner's tag ("this is tomato, yes?") asks for no answer: the name is taught.
           - "<demo> is [<det>] {name} (yes|ok|okay|alright|good)"
           - "<demo> is what we call [<det>] {name}"
+          # a toy or a figure named as one names a pet ("he is called mister wiggles")
+          - "(he|she) is (called|named) [<det>] {name}"
           - "<demo> <call_verb> [<det>] {name}"
           - "<plural_demo> are [called|named] [<det>] {name}"
           - "<plural_demo> are what we call [<det>] {name}"
@@ -317,6 +319,7 @@ intents:
           - "(do you think|would you say|can you tell if|can you tell me if|tell me if|i wonder if|is it true that) <demo> is [<det>] {name}"
           - "(do you think|would you say) (these|those) are [<det>] {name}"
           - "is it [<det>] {name} or not"
+          - "(is|are) (<demo>|<plural_demo>) [<det>] {name} or not"
           - "(do you see|can you see) [<det>] {name} [here]"
           - "would you call (this|that|it) [<det>] {name}"
           - "am i holding [<det>] {name}"
@@ -396,6 +399,7 @@ intents:
           - "what is (it|this|that) then"
           - "(do you know|do you recognize|can you recognize|do you remember) (this|that|it|this one|that one|this thing|this object)"
           - "[do] you (recognize|recognise) [this|that|it|this one|that one]"
+          - "[do] you know (it|this|that|this one|that one) [then|now]"
           - "what do we have here"
           - "(this|that|this one|that one|this thing|that thing|these|those) [then|now|here|there]"
           - "what have i got [here]"
