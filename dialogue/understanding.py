@@ -434,6 +434,8 @@ class UtteranceParser:
                 return other
             if intent is not Intent.FORGET and self.names.framed_as_talk(name, text):
                 return other  # "where did you put my glasses", "you are a clever robot"
+            if not any(f" {name} " in f" {self.normalize(c)} " for c in _CLAUSE_END.split(text)):
+                return other  # "it's the news, shush": a name never runs across a comma
             if self.plausible_name(name, text) is None:
                 if intent is Intent.FORGET or not self.names.may_be_thing(name):
                     return replace(other, rejected=name)

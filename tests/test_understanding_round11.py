@@ -224,3 +224,10 @@ def test_the_next_of_a_row_broken_off_asks_for_its_name() -> None:
 def test_possessors_or_not_and_pet_names(text: str, intent: Intent, label: str | None) -> None:
     p = parse(text)
     assert (p.intent, p.label) == (intent, label)
+
+
+@pytest.mark.parametrize("text", ["it's the radio, hush", "i'm all thumbs today"])
+def test_a_trained_name_neither_crosses_a_comma_nor_says_who_the_person_is(text: str) -> None:
+    """The trained parser took "news shush" across the comma of "it's the news, shush" and
+    "ears" from "i'm all ears"."""
+    assert parse(text).intent not in (Intent.TEACH, Intent.CORRECT, Intent.VERIFY)

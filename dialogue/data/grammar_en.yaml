@@ -170,7 +170,10 @@ normalize:
                   # a person said of: "she's a smart cookie", "he is a real gem"
                   "he is", "she is", "he was", "she was", "he is such", "she is such",
                   "he is a", "she is a", "he is the", "she is the", "he is such a",
-                  "she is such a", "he is a real", "she is a real"]
+                  "she is such a", "he is a real", "she is a real",
+                  # the person said of: "i'm all ears", "we're all set"
+                  "i am all", "i am a", "i am an", "i am the", "i am such a", "we are all",
+                  "we are the"]
   # A name after one of these is one object of several: its last word is made singular with
   # the lexicon ("one of my socks" -> "sock"; a plural WordNet lists as its own noun stays:
   # "one of the scissors").
