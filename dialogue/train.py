@@ -44,7 +44,7 @@ DATA = Path(__file__).resolve().parent / "data"
 #: Sets that measure the parser (tests/data files whose names hold one of these): issue 23's
 #: dev half calibrates and its held-out half measures, round 6's dev and held-out files
 #: measure, as do round 7's, round 8's and round 9's; none is trained on.
-MEASURED_SETS = ("issue23", "round6", "round7", "round8", "round9", "round10")
+MEASURED_SETS = ("issue23", "round6", "round7", "round8", "round9", "round10", "round11")
 
 #: One labelled utterance: normalised words, their BIO tags (None: no slot annotation, used by
 #: the classifier only), the class, a question mark, a weight, which words had a capital.
@@ -208,9 +208,10 @@ def _grammar_examples(
     for intent, body in grammar["intents"].items():
         for block in body["data"]:
             kind = (block.get("metadata") or {}).get("kind")
-            if kind == "view":
+            if kind in ("view", "described"):
                 continue  # "here is the back": exact, for the grammar; trained on, a "back
-                # scratcher" would read as chatter
+                # scratcher" would read as chatter ("this blue thing is a ...": "toy robot"
+                # in "this is a toy robot" was tagged as no name)
             label = {"rename": "rename", "undo": "undo"}.get(kind or "", intent)
             for sentence in block["sentences"]:
                 expr = parse_sentence(sentence).expression
@@ -233,9 +234,19 @@ def _paraphrase_examples(
         for text in sentences:
             segs = _segments(text)
             n = per_template if any(k == "slot" for k, _ in segs) else 1
+            # a line of a naming class written out whole ("this is a lego robot") teaches
+            # the classifier only: its name is not marked for the tagger
+            untagged = n == 1 and label in ("teach", "verify", "correct", "forget", "rename")
             for _ in range(n):
                 words, tags, caps = _fill(segs, names, parser)
-                yield words, tags, label, question, 2.0 if n == 1 else 1.0, caps
+                yield (
+                    words,
+                    None if untagged else tags,
+                    label,
+                    question,
+                    2.0 if n == 1 else 1.0,
+                    caps,
+                )
     for text in bank["chatter"]:
         words = parser.normalize(text).split()
         yield words, ["O"] * len(words), "other", False, 2.0, (False,) * len(words)

@@ -18,8 +18,9 @@ from teachbot.dialogue.understanding import Intent, UtteranceParser, parse
 from tests.conftest import passes_scenario
 
 DATA = Path(__file__).parent / "data"
-#: Issue 23's conversations (round 8's and round 10's, in their own folders, are measured by
-#: the benchmark: round 8's dev half in tests/test_understanding_round9.py).
+#: Issue 23's conversations (round 8's, in their own folder, are measured by the benchmark:
+#: its dev half in tests/test_understanding_round9.py, its held-out half only there; round
+#: 10's, written blind, are the lead's held-out numbers).
 CONVERSATIONS = sorted(
     p
     for p in (DATA / "conversations_heldout").rglob("*.yaml")
