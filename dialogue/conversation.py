@@ -66,6 +66,9 @@ __all__ = [
 #: record for the conversation and the config file's ``dialogue`` section).
 
 DialogueSettings = DialogueConfig
+#: Seconds after a teach or rename that "undo that" still takes it back (a person says it
+#: right after; minutes later it is about something else, docs/dialogue.md).
+UNDO_WITHIN = 120.0
 
 
 class Conversation(Answering, MixUps, Renames, Sides, Waiting):
@@ -97,6 +100,7 @@ class Conversation(Answering, MixUps, Renames, Sides, Waiting):
         self._last_learned: LastLearned | None = None
         self._last_rename: tuple[str, str] | None = None  # (old, new): what "undo" takes back
         self._last_forgot: str | None = None  # "undo" cannot bring it back: the robot says so
+        self._changed_at = 0.0  # session time of the last teach or rename (for "undo")
         self._last_answer: tuple[str, tuple[ObjectView, ...]] | None = None
         self._recent: list[str] = []  # names lately taught or answered (mix-ups)
         self._recognition: Recognition | None = None
@@ -283,8 +287,18 @@ class Conversation(Answering, MixUps, Renames, Sides, Waiting):
         return self._last_learned is not None
 
     def has_last_change(self) -> bool:
-        """A teach or a rename "undo" can take back (the last change made)."""
+        """A teach or a rename "undo" can take back (the last change made, not long ago)."""
+        if self._turn.now - self._changed_at > UNDO_WITHIN:
+            return False
         return self._last_rename is not None or self._last_learned is not None
+
+    def changed_elsewhere(self) -> None:
+        """The memory was changed outside the conversation (the gallery's Rename or Forget,
+        another robot): "undo that" or "no, it's a pear" has no change of its own to act on
+        (undo took back an older teach and left the gallery's merge)."""
+        self._last_learned = None
+        self._last_rename = None
+        self._last_answer = None
 
     def moved_on(self) -> bool:
         """Since the last change, another object was shown with words the robot could not
@@ -336,6 +350,7 @@ class Conversation(Answering, MixUps, Renames, Sides, Waiting):
         self._out.changes.append(MemoryChange("learn", label, tuple(learned)))
         self._involved(label)
         self._last_learned = LastLearned(label, tuple(views), checkpoint, was_new, self._turn.now)
+        self._changed_at = self._turn.now
         self._last_rename = None
         self._moved_on = False
         self._last_answer = None

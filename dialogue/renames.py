@@ -36,6 +36,7 @@ class Renames:
     _last_rename: tuple[str, str] | None
     _last_answer: tuple[str, tuple[ObjectView, ...]] | None
     _moved_on: bool
+    _changed_at: float
 
     if TYPE_CHECKING:
 
@@ -86,6 +87,7 @@ class Renames:
         self.memory.relabel(old, new)
         self._out.changes.append(MemoryChange("relabel", new, old_label=old))
         self._last_rename = (old, new)
+        self._changed_at = self._turn.now
         self._moved_on = False
         if self._last_learned is not None and self._last_learned.label == old:
             self._last_learned = replace(self._last_learned, label=new, checkpoint=None)

@@ -603,6 +603,19 @@ def test_undo_after_more_of_a_known_object_says_it_still_knows_it(tmp_path: Path
     assert c.memory.labels() == ["tomato"]
 
 
+def test_undo_minutes_later_or_after_a_change_elsewhere_takes_nothing_back() -> None:
+    """The outside tester: "undo that" four minutes after a teach, or after the gallery's
+    Rename, forgot the object taught (and left the gallery's merge)."""
+    c = make()
+    say(c, "this is a teapot", view("t1", APPLE))
+    d = say(c, "undo that", now=200.0)
+    assert d.action == "say_nothing_to_undo" and c.memory.labels() == ["teapot"]
+    say(c, "this is a mug", view("m1", MUG), now=210.0)
+    c.changed_elsewhere()  # e.g. PATCH /objects/lamp {"label": "bell"}
+    d = say(c, "undo that", now=215.0)
+    assert d.action == "say_nothing_to_undo" and sorted(c.memory.labels()) == ["mug", "teapot"]
+
+
 def test_undo_after_a_forget_says_it_cannot_bring_it_back() -> None:
     """ "forget the fire truck" - "undo that": "There's nothing to undo." was untrue."""
     c = make()

@@ -253,6 +253,17 @@ def test_a_change_by_another_process_on_the_file_reaches_the_listing_and_events(
         assert say(client, "what do you know?")["reply"] == "I know one object: blue ball."
 
 
+def test_undo_after_a_gallery_rename_does_not_take_back_an_older_teach(tmp_path: Path) -> None:
+    with served(tmp_path) as server, httpx.Client(base_url=server.url) as client:
+        teach(client, RED, "lamp")
+        teach(client, BLUE, "teapot")
+        assert client.patch("/objects/lamp", json={"label": "bell"}).status_code == 200
+        turn = say(client, "undo that")
+        assert turn["changes"] == [] and turn["reply"] == "There's nothing to undo."
+        labels = sorted(o["label"] for o in client.get("/objects").json())
+        assert labels == ["bell", "teapot"]
+
+
 def test_concurrent_renames_of_one_object_apply_once(tmp_path: Path) -> None:
     with served(tmp_path) as server:
         with httpx.Client(base_url=server.url) as client:
