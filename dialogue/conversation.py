@@ -179,16 +179,17 @@ class Conversation(Answering, MixUps, Renames, Sides, Waiting):
 
     def tick(self, now: float) -> Decision | None:
         """Fire ``timeout`` when the current state has waited too long; never blocks."""
-        if self.state == "idle":
-            return None
-        limit = (
-            self.settings.view_timeout
-            if self.state == "awaiting_view"
-            else self.settings.answer_timeout
-        )
-        if now - self._entered_at < limit:
+        if not self.times_out(now):
             return None
         return self._fire("timeout", TurnContext(now=now))
+
+    def times_out(self, now: float) -> bool:
+        """Whether :meth:`tick` at ``now`` fires ``timeout``."""
+        if self.state == "idle":
+            return False
+        view = self.state == "awaiting_view"
+        limit = self.settings.view_timeout if view else self.settings.answer_timeout
+        return now - self._entered_at >= limit
 
     def reset(self) -> None:
         """Back to idle with no context (a new session, same memory)."""

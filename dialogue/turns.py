@@ -131,7 +131,7 @@ class TurnTaker:
         c = self.conversation
         steps = _Steps()
         self._expire(utterance.start, steps)
-        steps.add(c.tick(utterance.start))
+        self._timeouts(utterance.start, steps)
         for held in [h for h in self._held if not self._claims(utterance, h.gesture)]:
             self._settle(held, utterance.start, steps)
         # How sure the robot is of the words (their confidences, the name's plausibility; a
@@ -200,7 +200,7 @@ class TurnTaker:
         c = self.conversation
         steps = _Steps()
         self._expire(interaction.time, steps)
-        steps.add(c.tick(interaction.time))
+        self._timeouts(interaction.time, steps)
         keep = interaction.time - self.window.before - _KEEP
         self._interactions = [i for i in self._interactions if i.time >= keep]
         self._interactions.append(interaction)
@@ -226,7 +226,7 @@ class TurnTaker:
         """Let time pass: timeouts that are due, and gestures no words can claim any more."""
         steps = _Steps()
         self._expire(now, steps)
-        steps.add(self.conversation.tick(now))
+        self._timeouts(now, steps)
         return TurnOutcome(tuple(steps.decisions), errors=tuple(steps.errors))
 
     def quiet_at(self) -> float:
@@ -346,6 +346,14 @@ class TurnTaker:
             else:
                 log.info("a view of %s is not taught as %s", other, name)
         return replace(fusion, views=tuple(views))
+
+    def _timeouts(self, now: float, steps: _Steps) -> None:
+        """The conversation's timeouts that are due; a view held for the wait goes to it
+        first (shown just before the robot would have given up on it)."""
+        if self.conversation.times_out(now):
+            for held in [h for h in self._held if h.waited]:
+                self._settle(held, now, steps)
+        steps.add(self.conversation.tick(now))
 
     def _expire(self, now: float, steps: _Steps) -> None:
         for held in sorted(self._held, key=self._until):

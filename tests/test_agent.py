@@ -341,6 +341,18 @@ def test_a_heard_teach_waiting_for_its_view_is_still_confirmed(tmp_path: Path) -
         assert agent.memory.labels() == []
 
 
+def test_a_view_shown_just_before_the_robot_gives_up_is_still_learned(tmp_path: Path) -> None:
+    """The view a waiting teach gets is held 3 s for words that may name it; shown just
+    before the robot would give up (11 s here), it was lost with the wait."""
+    with Agent(config(tmp_path), memory_path=tmp_path / "m.sqlite") as agent:
+        agent.hear(Utterance("this is an apple", 0.0, 1.0))
+        agent.tick(6.0)  # "I still can't see the apple..."
+        agent.see(shown(10.5, "apple_1.png"))
+        r = agent.tick(11.0)
+        assert r is not None and [c.op for c in r.changes] == ["learn"]
+        assert agent.memory.labels() == ["apple"]
+
+
 def test_doubtful_yes_or_forget_acts_only_when_said_again(tmp_path: Path) -> None:
     with Agent(
         config(tmp_path, sure_at=1.01, sure_margin=1e9), memory_path=tmp_path / "m.sqlite"
