@@ -293,10 +293,10 @@ class Conversation(Answering, MixUps, Renames, Sides, Waiting):
             return False
         return self._last_rename is not None or self._last_learned is not None
 
-    def changed_elsewhere(self) -> None:
-        """The memory was changed outside the conversation (the gallery's Rename or Forget,
-        another robot): "undo that" or "no, it's a pear" has no change of its own to act on
-        (undo took back an older teach and left the gallery's merge)."""
+    def drop_last_change(self) -> None:
+        """Nothing before is a change "undo that" or "no, it's a pear" may act on: after a
+        forget, or a change made outside the conversation (the gallery's Rename or Forget,
+        another robot; undo had taken back an older teach and left the gallery's merge)."""
         self._last_learned = None
         self._last_rename = None
         self._last_answer = None
@@ -647,9 +647,7 @@ class Conversation(Answering, MixUps, Renames, Sides, Waiting):
             return
         self.memory.forget(label)
         self._out.changes.append(MemoryChange("forget", label))
-        self._last_learned = None
-        self._last_rename = None
-        self._last_answer = None
+        self.drop_last_change()
         self._last_forgot = label
         self._say("forgot", label=label)
 

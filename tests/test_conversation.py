@@ -611,7 +611,7 @@ def test_undo_minutes_later_or_after_a_change_elsewhere_takes_nothing_back() -> 
     d = say(c, "undo that", now=200.0)
     assert d.action == "say_nothing_to_undo" and c.memory.labels() == ["teapot"]
     say(c, "this is a mug", view("m1", MUG), now=210.0)
-    c.changed_elsewhere()  # e.g. PATCH /objects/lamp {"label": "bell"}
+    c.drop_last_change()  # e.g. PATCH /objects/lamp {"label": "bell"}
     d = say(c, "undo that", now=215.0)
     assert d.action == "say_nothing_to_undo" and sorted(c.memory.labels()) == ["mug", "teapot"]
 

@@ -291,7 +291,7 @@ class SharedAgent:
         followed = self._agent.memory.follow()  # type: ignore[attr-defined]
         if not followed:
             return
-        self._agent.conversation.changed_elsewhere()
+        self._agent.conversation.drop_last_change()
         listing = self._objects()
         for event in followed:
             old = event.detail.get("old") if event.op == "relabel" else None
@@ -543,7 +543,7 @@ class SharedAgent:
     def _forget(self, label: str) -> dict[str, Any]:
         label = self._known(label)
         self.agent.memory.forget(label)
-        self.agent.conversation.changed_elsewhere()
+        self.agent.conversation.drop_last_change()
         self._gallery.op("delete", label)
         out = {"forgot": label, "objects": self._objects()}
         self._publish({"type": "memory", "op": "forget", "label": label, "via": "api", **out})
@@ -568,7 +568,7 @@ class SharedAgent:
         if new == old:
             raise BadRequest(f"{old!r} is already called that")
         self.agent.memory.relabel(old, new)
-        self.agent.conversation.changed_elsewhere()
+        self.agent.conversation.drop_last_change()
         self._gallery.op("rename", old, new)
         out = {"renamed": old, "as": new, "objects": self._objects()}
         event = {"type": "memory", "op": "rename", "label": new, "old_label": old, "via": "api"}
